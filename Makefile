@@ -1,0 +1,36 @@
+# kgrasp: the two commands of the README, plus bench.
+#   make demo   install missing Debian packages, build, build the shipped
+#               objects' bundles, run the grasping pipeline, print a summary
+#   make test   install, build, run the whole test suite through ctest
+#   make bench  install, build, run every benchmark (figures to out/bench/)
+BUILD ?= build
+JOBS ?= $(shell nproc)
+KGRASP := $(BUILD)/kgrasp
+OUT ?= out
+
+.PHONY: all deps configure build test demo bench clean
+
+all: build
+
+deps:
+	@./scripts/install_deps.sh
+
+$(BUILD)/build.ninja: | deps
+	cmake -S . -B $(BUILD) -G Ninja -DCMAKE_BUILD_TYPE=Release
+
+configure: $(BUILD)/build.ninja
+
+build: deps configure
+	cmake --build $(BUILD) -j $(JOBS)
+
+test: build
+	ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS)
+
+demo: build
+	./scripts/demo.sh $(KGRASP) $(OUT)
+
+bench: build
+	./scripts/bench.sh $(KGRASP) $(OUT)/bench
+
+clean:
+	rm -rf $(BUILD) $(OUT)

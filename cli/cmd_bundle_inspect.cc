@@ -1,0 +1,116 @@
+// kgrasp bundle inspect FILE [--json]: print what a model bundle holds.
+
+#include <iostream>
+#include <memory>
+
+#include <nlohmann/json.hpp>
+
+#include "cli/command_registry.h"
+#include "runtime/bundle/bundle_reader.h"
+
+namespace kg::cli {
+namespace {
+
+struct Options {
+  std::string file;
+  bool json = false;
+};
+
+const char* DTypeText(h5::DType t) {
+  switch (t) {
+    case h5::DType::kFloat64: return "float64";
+    case h5::DType::kFloat32: return "float32";
+    case h5::DType::kInt64: return "int64";
+    case h5::DType::kInt32: return "int32";
+    case h5::DType::kUInt8: return "uint8";
+    default: return "other";
+  }
+}
+
+nlohmann::json Describe(const h5::Group& g) {
+  nlohmann::json out = nlohmann::json::object();
+  nlohmann::json attrs = nlohmann::json::object();
+  for (const auto& [k, v] : g.AttributesAsText()) attrs[k] = v;
+  if (!attrs.empty()) out["attributes"] = attrs;
+  for (const auto& child : g.Children()) {
+    if (g.IsGroup(child)) {
+      out["groups"][child] = Describe(g.OpenGroup(child));
+    } else {
+      const h5::DatasetInfo info = g.Info(child);
+      out["datasets"][child] = {{"shape", info.shape}, {"dtype", DTypeText(info.dtype)}};
+    }
+  }
+  return out;
+}
+
+void PrintTree(const nlohmann::json& node, const std::string& indent) {
+  if (node.contains("attributes")) {
+    for (const auto& [k, v] : node["attributes"].items()) {
+      std::string text = v.get<std::string>();
+      if (text.size() > 100) text = text.substr(0, 97) + "...";
+      std::cout << indent << "@" << k << " = " << text << "\n";
+    }
+  }
+  if (node.contains("datasets")) {
+    for (const auto& [k, v] : node["datasets"].items()) {
+      std::cout << indent << k << "  (";
+      const auto& shape = v["shape"];
+      for (size_t i = 0; i < shape.size(); ++i) std::cout << (i ? " x " : "") << shape[i].get<long long>();
+      std::cout << ") " << v["dtype"].get<std::string>() << "\n";
+    }
+  }
+  if (node.contains("groups")) {
+    for (const auto& [k, v] : node["groups"].items()) {
+      std::cout << indent << k << "/\n";
+      PrintTree(v, indent + "  ");
+    }
+  }
+}
+
+int Run(const Options& opt) {
+  const BundleReader reader(opt.file);
+  const BundleMeta& m = reader.meta();
+  nlohmann::json sections = nlohmann::json::object();
+  for (const auto& s : reader.Sections()) sections[s] = Describe(reader.Section(s));
+  if (opt.json) {
+    nlohmann::json j;
+    j["file"] = opt.file;
+    j["meta"] = {{"name", m.name},
+                 {"units", m.units},
+                 {"symmetry", std::string(ToString(m.symmetry))},
+                 {"schema_version", m.schema_version},
+                 {"tool_version", m.tool_version},
+                 {"build_params", nlohmann::json::parse(m.build_params, nullptr, false)},
+                 {"seed", m.seed},
+                 {"source_hash", m.source_hash},
+                 {"created_utc", m.created_utc}};
+    j["sections"] = sections;
+    std::cout << j.dump(2) << "\n";
+    return 0;
+  }
+  std::cout << opt.file << "\n"
+            << "  object         " << m.name << "\n"
+            << "  symmetry       " << ToString(m.symmetry) << "\n"
+            << "  schema         " << m.schema_version << " (kgrasp " << m.tool_version << ")\n"
+            << "  seed           " << m.seed << "\n"
+            << "  source hash    " << m.source_hash << "\n"
+            << "  created        " << m.created_utc << "\n"
+            << "  build params   " << m.build_params << "\n"
+            << "  sections       " << (sections.empty() ? "(none)" : "") << "\n";
+  for (const auto& [name, node] : sections.items()) {
+    std::cout << "    " << name << "/\n";
+    PrintTree(node, "      ");
+  }
+  return 0;
+}
+
+const Registrar kReg("bundle inspect", "Print what a model bundle holds: metadata, sections, datasets and shapes",
+                     [](CLI::App& app) -> RunFn {
+                       auto opt = std::make_shared<Options>();
+                       app.add_option("file", opt->file, "bundle file (.h5)")->required();
+                       app.add_flag("--json", opt->json, "print JSON instead of text");
+                       return [opt] { return Run(*opt); };
+                     });
+
+}  // namespace
+}  // namespace kg::cli

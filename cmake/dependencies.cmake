@@ -1,0 +1,43 @@
+# Every external package, found once. Folders link the imported targets they
+# need; the runtime links neither NLopt nor Ceres (see ../shared/STYLE.md).
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(Threads REQUIRED)
+find_package(HDF5 REQUIRED COMPONENTS C)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(GTest REQUIRED)
+find_package(benchmark REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
+find_package(assimp REQUIRED)
+include(GoogleTest)
+
+add_library(kg_hdf5 INTERFACE)
+target_include_directories(kg_hdf5 INTERFACE ${HDF5_INCLUDE_DIRS})
+target_link_libraries(kg_hdf5 INTERFACE ${HDF5_C_LIBRARIES})
+target_compile_definitions(kg_hdf5 INTERFACE ${HDF5_DEFINITIONS})
+
+find_package(NLopt REQUIRED CONFIG)          # NLopt::nlopt   (offline only)
+find_package(Ceres REQUIRED)                 # Ceres::ceres   (offline only)
+find_package(fcl REQUIRED CONFIG)            # fcl            (grasp database)
+find_package(mujoco REQUIRED CONFIG)         # mujoco::mujoco (simulation)
+find_package(embree 3 REQUIRED CONFIG)       # embree         (depth camera)
+find_package(orocos_kdl REQUIRED CONFIG)     # orocos-kdl     (arm kinematics)
+find_package(PCL 1.12 REQUIRED COMPONENTS common io search kdtree sample_consensus segmentation features registration)
+
+# PCL's exported flags and includes, as one target. Link it only from the few
+# translation units that include PCL headers (they compile slowly).
+add_library(kg_pcl INTERFACE)
+target_include_directories(kg_pcl SYSTEM INTERFACE ${PCL_INCLUDE_DIRS})
+target_link_libraries(kg_pcl INTERFACE ${PCL_LIBRARIES})
+target_compile_definitions(kg_pcl INTERFACE ${PCL_DEFINITIONS})
+
+# OpenCV's surface_matching (PPF baseline in `kgrasp bench ppf`). Debian's
+# libopencv-contrib-dev ships no CMake config: find the libraries directly.
+find_path(OPENCV_INCLUDE_DIR opencv2/surface_matching.hpp PATH_SUFFIXES opencv4 REQUIRED)
+find_library(OPENCV_CORE_LIB opencv_core REQUIRED)
+find_library(OPENCV_SURFACE_MATCHING_LIB opencv_surface_matching REQUIRED)
+find_library(OPENCV_FLANN_LIB opencv_flann REQUIRED)
+add_library(kg_opencv_ppf INTERFACE)
+target_include_directories(kg_opencv_ppf SYSTEM INTERFACE ${OPENCV_INCLUDE_DIR})
+target_link_libraries(kg_opencv_ppf INTERFACE ${OPENCV_SURFACE_MATCHING_LIB} ${OPENCV_FLANN_LIB} ${OPENCV_CORE_LIB})

@@ -1,0 +1,52 @@
+# Project-wide CMake helpers: one library target per folder, one test
+# executable per *_test.cc file.
+
+set(KG_WARNINGS -Wall -Wextra -Wno-unused-parameter)
+
+# kg_add_library(NAME <name> SOURCES <...> [PUBLIC_DEPS <...>] [PRIVATE_DEPS <...>])
+# Builds kg_<name> (alias kg::<name>) with the repository root on the include
+# path, so headers are included as "runtime/geometry/pose.h".
+function(kg_add_library)
+  cmake_parse_arguments(ARG "" "NAME" "SOURCES;PUBLIC_DEPS;PRIVATE_DEPS" ${ARGN})
+  add_library(kg_${ARG_NAME} STATIC ${ARG_SOURCES})
+  add_library(kg::${ARG_NAME} ALIAS kg_${ARG_NAME})
+  target_include_directories(kg_${ARG_NAME} PUBLIC ${PROJECT_SOURCE_DIR})
+  target_compile_options(kg_${ARG_NAME} PRIVATE ${KG_WARNINGS})
+  target_link_libraries(kg_${ARG_NAME} PUBLIC ${ARG_PUBLIC_DEPS} PRIVATE ${ARG_PRIVATE_DEPS})
+  set_property(GLOBAL APPEND PROPERTY KG_LIBRARIES kg_${ARG_NAME})
+endfunction()
+
+# kg_add_subdirectories(): adds every direct subfolder that has a CMakeLists.txt.
+macro(kg_add_subdirectories)
+  file(GLOB _kg_children RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/*)
+  list(SORT _kg_children)
+  foreach(_kg_child ${_kg_children})
+    if(IS_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/${_kg_child}
+       AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${_kg_child}/CMakeLists.txt)
+      add_subdirectory(${_kg_child})
+    endif()
+  endforeach()
+endmacro()
+
+# kg_add_test(<file>_test.cc DEPS <targets...> [LABELS <...>] [TIMEOUT s])
+# One GoogleTest executable per file; tests are discovered into ctest. The
+# working directory is the build tree; KG_SOURCE_DIR and KG_SHARED_DIR are
+# compiled in so tests find shipped files and ../shared/data.
+function(kg_add_test FILE)
+  cmake_parse_arguments(ARG "" "TIMEOUT" "DEPS;LABELS" ${ARGN})
+  get_filename_component(_name ${FILE} NAME_WE)
+  add_executable(${_name} ${FILE})
+  target_compile_options(${_name} PRIVATE ${KG_WARNINGS})
+  target_compile_definitions(${_name} PRIVATE
+    KG_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    KG_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared"
+    KG_CLI="$<TARGET_FILE:kgrasp>")
+  target_link_libraries(${_name} PRIVATE ${ARG_DEPS} GTest::gtest GTest::gtest_main kg::testing)
+  if(NOT ARG_TIMEOUT)
+    set(ARG_TIMEOUT 300)
+  endif()
+  gtest_discover_tests(${_name}
+    WORKING_DIRECTORY ${CMAKE_BINARY_DIR}
+    DISCOVERY_TIMEOUT 60
+    PROPERTIES TIMEOUT ${ARG_TIMEOUT} LABELS "${ARG_LABELS}")
+endfunction()

@@ -1,0 +1,1 @@
+# kg::models -- placeholder until written

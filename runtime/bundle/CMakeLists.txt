@@ -1,0 +1,4 @@
+kg_add_library(NAME bundle
+  SOURCES h5.cc bundle_writer.cc bundle_reader.cc mesh_section.cc
+  PUBLIC_DEPS kg::geometry
+  PRIVATE_DEPS kg_hdf5)

@@ -1,0 +1,75 @@
+#include "runtime/bundle/bundle_writer.h"
+
+#include <unistd.h>
+
+#include <ctime>
+#include <system_error>
+
+#include "runtime/common/error.h"
+
+namespace kg {
+
+std::string UtcNowIso8601() {
+  const std::time_t now = std::time(nullptr);
+  std::tm tm{};
+  gmtime_r(&now, &tm);
+  char buf[32];
+  std::strftime(buf, sizeof(buf), "%Y-%m-%dT%H:%M:%SZ", &tm);
+  return buf;
+}
+
+BundleWriter::BundleWriter(std::filesystem::path path, BundleMeta meta)
+    : path_(std::move(path)), meta_(std::move(meta)) {
+  KG_CHECK_ARG(!meta_.name.empty(), "meta.name must not be empty");
+  KG_CHECK_ARG(meta_.units == "m", "bundles are in metres, got units '", meta_.units, "'");
+  if (meta_.created_utc.empty()) meta_.created_utc = UtcNowIso8601();
+  const auto dir = path_.has_parent_path() ? path_.parent_path() : std::filesystem::path(".");
+  if (!std::filesystem::is_directory(dir)) {
+    throw InputError(path_.string() + ": output folder '" + dir.string() + "' does not exist");
+  }
+  tmp_path_ = path_;
+  tmp_path_ += ".tmp." + std::to_string(::getpid());
+  file_.emplace(h5::File::Create(tmp_path_.string()));
+  h5::Group m = file_->Root().CreateGroup("meta");
+  m.SetAttr("name", meta_.name);
+  m.SetAttr("units", meta_.units);
+  m.SetAttr("symmetry", std::string(ToString(meta_.symmetry)));
+  m.SetAttr("schema_version", meta_.schema_version);
+  m.SetAttr("tool_version", meta_.tool_version);
+  m.SetAttr("build_params", meta_.build_params);
+  m.SetAttr("seed", meta_.seed);
+  m.SetAttr("source_hash", meta_.source_hash);
+  m.SetAttr("created_utc", meta_.created_utc);
+}
+
+BundleWriter::~BundleWriter() {
+  if (committed_) return;
+  if (file_) {
+    try {
+      file_->Close();
+    } catch (...) {
+    }
+  }
+  std::error_code ec;
+  std::filesystem::remove(tmp_path_, ec);
+}
+
+h5::Group BundleWriter::CreateSection(const std::string& name) {
+  KG_CHECK_ARG(!committed_, "bundle already committed");
+  KG_CHECK_ARG(!name.empty() && name != "meta", "invalid section name '", name, "'");
+  return file_->Root().CreateGroup(name);
+}
+
+void BundleWriter::Commit() {
+  KG_CHECK_ARG(!committed_, "bundle already committed");
+  file_->Close();
+  std::error_code ec;
+  std::filesystem::rename(tmp_path_, path_, ec);
+  if (ec) {
+    std::filesystem::remove(tmp_path_);
+    throw InputError(path_.string() + ": cannot move bundle into place: " + ec.message());
+  }
+  committed_ = true;
+}
+
+}  // namespace kg

@@ -1,0 +1,33 @@
+#include "runtime/common/hash.h"
+
+#include <cstdio>
+#include <fstream>
+#include <iterator>
+
+#include "runtime/common/error.h"
+
+namespace kg {
+
+std::uint64_t Fnv1a64(std::string_view bytes, std::uint64_t seed) {
+  std::uint64_t h = seed;
+  for (unsigned char c : bytes) {
+    h ^= c;
+    h *= 0x100000001b3ULL;
+  }
+  return h;
+}
+
+std::string HashFile(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path.string() + ": cannot open file for hashing");
+  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  return ToHex64(Fnv1a64(bytes));
+}
+
+std::string ToHex64(std::uint64_t value) {
+  char buf[17];
+  std::snprintf(buf, sizeof(buf), "%016llx", static_cast<unsigned long long>(value));
+  return buf;
+}
+
+}  // namespace kg

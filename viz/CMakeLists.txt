@@ -1,0 +1,1 @@
+# kg::viz (PNG plots with cairo) -- placeholder until written
