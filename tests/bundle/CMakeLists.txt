@@ -1,0 +1,1 @@
+kg_add_test(bundle_test.cc DEPS kg::bundle)

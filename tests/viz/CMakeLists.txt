@@ -1,0 +1,1 @@
+kg_add_test(figure_test.cc DEPS kg::viz)
