@@ -1,0 +1,200 @@
+#include "runtime/camera/sim_camera.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <random>
+#include <thread>
+
+#include "runtime/common/error.h"
+#include "runtime/scene/table_mesh.h"
+
+namespace kg {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+// SplitMix64 (Steele, Lea & Flood 2014): a small, fast generator that meets
+// UniformRandomBitGenerator. One stream per image row, seeded from (seed,
+// frame, row), makes a frame independent of how rows are split over threads.
+class SplitMix64 {
+ public:
+  using result_type = std::uint64_t;
+  explicit SplitMix64(std::uint64_t state) : state_(state) {}
+  static constexpr result_type min() { return 0; }
+  static constexpr result_type max() { return std::numeric_limits<result_type>::max(); }
+  result_type operator()() {
+    std::uint64_t z = (state_ += 0x9E3779B97F4A7C15ull);
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+    return z ^ (z >> 31);
+  }
+
+ private:
+  std::uint64_t state_;
+};
+
+std::uint64_t RowSeed(unsigned seed, std::int64_t frame, int row) {
+  SplitMix64 mix(static_cast<std::uint64_t>(seed) * 0x100000001B3ull ^
+                 static_cast<std::uint64_t>(frame) << 20 ^ static_cast<std::uint64_t>(row));
+  mix();
+  return mix();
+}
+
+}  // namespace
+
+bool SimCameraOptions::IsValid(std::string* error) const {
+  auto fail = [error](const std::string& why) {
+    if (error != nullptr) *error = why;
+    return false;
+  };
+  const CameraIntrinsics& k = intrinsics;
+  if (k.width <= 0 || k.height <= 0)
+    return fail("SimCameraOptions.intrinsics: width and height must be > 0");
+  if (!(k.fx > 0) || !(k.fy > 0)) return fail("SimCameraOptions.intrinsics: fx and fy must be > 0");
+  if (!std::isfinite(k.cx) || !std::isfinite(k.cy))
+    return fail("SimCameraOptions.intrinsics: cx, cy must be finite");
+  if (!(min_depth_m > 0) || !(max_depth_m > min_depth_m)) {
+    return fail("SimCameraOptions: need 0 < min_depth_m < max_depth_m");
+  }
+  if (!(max_incidence_deg > 0 && max_incidence_deg < 90)) {
+    return fail("SimCameraOptions.max_incidence_deg must be in (0, 90)");
+  }
+  if (!(frame_rate_hz >= 0)) return fail("SimCameraOptions.frame_rate_hz must be >= 0");
+  if (threads < 0) return fail("SimCameraOptions.threads must be >= 0");
+  return noise.IsValid(error);
+}
+
+SimCamera::SimCamera(const Scene& scene, const SimCameraOptions& options)
+    : options_(options), X_WC_(scene.X_WC), seed_(scene.seed) {
+  std::string why;
+  KG_CHECK_ARG(options_.IsValid(&why), why);
+  if (options_.render_table) {
+    table_mesh_id_ = caster_.AddMesh(TableMesh(scene.table), Pose::Identity());
+    label_of_mesh_.push_back(kTableLabel);
+  }
+  for (size_t i = 0; i < scene.objects.size(); ++i) {
+    const SceneObject& o = scene.objects[i];
+    KG_CHECK_ARG(!o.geometry.mesh.empty(), "object ", i, " ('", o.name,
+                 "') has no mesh: load the scene's geometry from its bundles first");
+    object_mesh_ids_.push_back(caster_.AddMesh(o.geometry.mesh, o.X_WO));
+    label_of_mesh_.push_back(static_cast<int>(i));
+  }
+  caster_.Commit();
+}
+
+void SimCamera::SetObjectPose(int index, const Pose& X_WO) {
+  KG_CHECK_ARG(index >= 0 && index < num_objects(), "object index ", index, " out of range [0, ",
+               num_objects(), ")");
+  caster_.SetPose(object_mesh_ids_[index], X_WO);
+}
+
+void SimCamera::Reseed(unsigned seed) {
+  seed_ = seed;
+  next_frame_ = 0;
+}
+
+void SimCamera::Capture(PointCloud& cloud_C) { CaptureLabelled(cloud_C, scratch_labels_); }
+
+void SimCamera::CaptureLabelled(PointCloud& cloud_C, std::vector<int>& labels) {
+  using Clock = std::chrono::steady_clock;
+  info_ = CaptureInfo{};
+  if (options_.frame_rate_hz > 0 && has_frame_time_) {
+    const auto due =
+        last_frame_time_ + std::chrono::duration_cast<Clock::duration>(
+                               std::chrono::duration<double>(1.0 / options_.frame_rate_hz));
+    const auto before = Clock::now();
+    if (due > before) std::this_thread::sleep_until(due);
+    info_.waited_ms = std::chrono::duration<double, std::milli>(Clock::now() - before).count();
+  }
+  const auto start = Clock::now();
+  last_frame_time_ = start;
+  has_frame_time_ = true;
+  caster_.Commit();
+
+  const CameraIntrinsics& k = options_.intrinsics;
+  cloud_C.width = k.width;
+  cloud_C.height = k.height;
+  cloud_C.points.resize(3, static_cast<Eigen::Index>(k.width) * k.height);
+  cloud_C.normals.resize(3, 0);
+  labels.resize(static_cast<size_t>(k.width) * k.height);
+
+  int threads = options_.threads;
+  if (threads == 0) threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  threads = std::min(threads, k.height);
+  info_.frame_index = next_frame_++;
+  if (threads == 1) {
+    RenderRows(0, 1, cloud_C, &labels);
+  } else {
+    std::vector<std::thread> pool;
+    for (int t = 1; t < threads; ++t) {
+      pool.emplace_back(
+          [this, t, threads, &cloud_C, &labels] { RenderRows(t, threads, cloud_C, &labels); });
+    }
+    RenderRows(0, threads, cloud_C, &labels);
+    for (std::thread& th : pool) th.join();
+  }
+  info_.ray_cast_ms = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+  info_.valid_points =
+      std::count_if(labels.begin(), labels.end(), [](int l) { return l != kNoReturnLabel; });
+}
+
+void SimCamera::RenderRows(int first_row, int row_step, PointCloud& cloud_C,
+                           std::vector<int>* labels) {
+  const CameraIntrinsics& k = options_.intrinsics;
+  const DepthNoiseOptions& noise = options_.noise;
+  const bool lateral = noise.enabled && noise.lateral_sigma_px > 0;
+  const bool axial = noise.enabled && noise.axial_scale > 0;
+  const bool quantise = noise.enabled && noise.quantise;
+  const double cos_max = std::cos(options_.max_incidence_deg * kPi / 180.0);
+  const Eigen::Matrix3f R_WC = X_WC_.linear().cast<float>();
+  const Eigen::Vector3f p_WC = X_WC_.translation().cast<float>();
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+
+  Eigen::Matrix3Xf dirs_W(3, k.width);
+  std::vector<RayHit> hits(k.width);
+  std::normal_distribution<float> lateral_px(0.0f, static_cast<float>(noise.lateral_sigma_px));
+  std::normal_distribution<double> unit_normal(0.0, 1.0);
+
+  for (int v = first_row; v < k.height; v += row_step) {
+    SplitMix64 rng(RowSeed(seed_, info_.frame_index, v));
+    lateral_px.reset();
+    unit_normal.reset();
+    for (int u = 0; u < k.width; ++u) {
+      float du = 0, dv = 0;
+      if (lateral) {
+        du = lateral_px(rng);
+        dv = lateral_px(rng);
+      }
+      const Eigen::Vector3f d_C(static_cast<float>((u + du - k.cx) / k.fx),
+                                static_cast<float>((v + dv - k.cy) / k.fy), 1.0f);
+      dirs_W.col(u) = R_WC * d_C;
+    }
+    // Directions have unit z in the camera frame, so a hit's t is its depth z.
+    caster_.CastFan(p_WC, dirs_W.data(), k.width, hits.data());
+    for (int u = 0; u < k.width; ++u) {
+      const Eigen::Index i = static_cast<Eigen::Index>(v) * k.width + u;
+      const RayHit& h = hits[u];
+      double z = h.t;
+      double cos_incidence = 0;
+      if (h.hit()) cos_incidence = std::abs(h.n_W.dot(dirs_W.col(u))) / dirs_W.col(u).norm();
+      bool ok = h.hit() && cos_incidence >= cos_max;
+      if (ok && axial) {
+        const double theta = std::acos(std::min(1.0, cos_incidence));
+        z += noise.axial_scale * AxialSigma(z, theta) * unit_normal(rng);
+      }
+      if (ok && quantise) z = QuantiseDepth(z, k.fx, noise);
+      ok = ok && z >= options_.min_depth_m && z <= options_.max_depth_m;
+      if (ok) {
+        cloud_C.points.col(i) << static_cast<float>(z * (u - k.cx) / k.fx),
+            static_cast<float>(z * (v - k.cy) / k.fy), static_cast<float>(z);
+        (*labels)[i] = label_of_mesh_[h.mesh];
+      } else {
+        cloud_C.points.col(i).setConstant(nan);
+        (*labels)[i] = kNoReturnLabel;
+      }
+    }
+  }
+}
+
+}  // namespace kg

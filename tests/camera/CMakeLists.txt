@@ -1,0 +1,2 @@
+kg_add_test(ray_caster_test.cc DEPS kg::camera kg::scene)
+kg_add_test(sim_camera_test.cc DEPS kg::camera kg::scene)
