@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <random>
 #include <thread>
 
 #include "runtime/common/error.h"
@@ -14,16 +13,13 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-// SplitMix64 (Steele, Lea & Flood 2014): a small, fast generator that meets
-// UniformRandomBitGenerator. One stream per image row, seeded from (seed,
-// frame, row), makes a frame independent of how rows are split over threads.
+// SplitMix64 (Steele, Lea & Flood 2014): a small, fast 64-bit generator. One
+// stream per image row, seeded from (seed, frame, row), makes a frame
+// independent of how rows are split over threads.
 class SplitMix64 {
  public:
-  using result_type = std::uint64_t;
   explicit SplitMix64(std::uint64_t state) : state_(state) {}
-  static constexpr result_type min() { return 0; }
-  static constexpr result_type max() { return std::numeric_limits<result_type>::max(); }
-  result_type operator()() {
+  std::uint64_t operator()() {
     std::uint64_t z = (state_ += 0x9E3779B97F4A7C15ull);
     z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
     z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
@@ -153,18 +149,15 @@ void SimCamera::RenderRows(int first_row, int row_step, PointCloud& cloud_C,
 
   Eigen::Matrix3Xf dirs_W(3, k.width);
   std::vector<RayHit> hits(k.width);
-  std::normal_distribution<float> lateral_px(0.0f, static_cast<float>(noise.lateral_sigma_px));
-  std::normal_distribution<double> unit_normal(0.0, 1.0);
+  const float lateral_sigma = static_cast<float>(noise.lateral_sigma_px);
 
   for (int v = first_row; v < k.height; v += row_step) {
     SplitMix64 rng(RowSeed(seed_, info_.frame_index, v));
-    lateral_px.reset();
-    unit_normal.reset();
     for (int u = 0; u < k.width; ++u) {
       float du = 0, dv = 0;
       if (lateral) {
-        du = lateral_px(rng);
-        dv = lateral_px(rng);
+        du = lateral_sigma * gaussian_.FromBits(rng());
+        dv = lateral_sigma * gaussian_.FromBits(rng());
       }
       const Eigen::Vector3f d_C(static_cast<float>((u + du - k.cx) / k.fx),
                                 static_cast<float>((v + dv - k.cy) / k.fy), 1.0f);
@@ -176,12 +169,12 @@ void SimCamera::RenderRows(int first_row, int row_step, PointCloud& cloud_C,
       const Eigen::Index i = static_cast<Eigen::Index>(v) * k.width + u;
       const RayHit& h = hits[u];
       double z = h.t;
-      double cos_incidence = 0;
+      float cos_incidence = 0;
       if (h.hit()) cos_incidence = std::abs(h.n_W.dot(dirs_W.col(u))) / dirs_W.col(u).norm();
       bool ok = h.hit() && cos_incidence >= cos_max;
       if (ok && axial) {
-        const double theta = std::acos(std::min(1.0, cos_incidence));
-        z += noise.axial_scale * AxialSigma(z, theta) * unit_normal(rng);
+        const float theta = std::acos(std::min(1.0f, cos_incidence));
+        z += noise.axial_scale * AxialSigma(z, theta) * gaussian_.FromBits(rng());
       }
       if (ok && quantise) z = QuantiseDepth(z, k.fx, noise);
       ok = ok && z >= options_.min_depth_m && z <= options_.max_depth_m;

@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "runtime/camera/depth_noise.h"
+#include "runtime/camera/gaussian_sampler.h"
 #include "runtime/camera/ray_caster.h"
 #include "runtime/hardware/camera.h"
 #include "runtime/scene/scene.h"
@@ -86,6 +87,7 @@ class SimCamera : public Camera {
 
   SimCameraOptions options_;
   RayCaster caster_;
+  GaussianSampler gaussian_;
   int table_mesh_id_ = -1;
   std::vector<int> object_mesh_ids_;  // ray caster id of scene.objects[i]
   std::vector<int> label_of_mesh_;    // pixel label of each ray caster mesh

@@ -1,2 +1,3 @@
+kg_add_test(gaussian_sampler_test.cc DEPS kg::camera)
 kg_add_test(ray_caster_test.cc DEPS kg::camera kg::scene)
 kg_add_test(sim_camera_test.cc DEPS kg::camera kg::scene)
