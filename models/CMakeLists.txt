@@ -1,1 +1,15 @@
-# kg::models -- placeholder until written
+# kg::models -- the shipped kitchenware (procedural surfaces of revolution,
+# the mug's handle, convex pieces for physics) and mesh file import/export
+# (assimp for reading OBJ/PLY/STL, own writers for OBJ/PLY/STL).
+kg_add_library(NAME models
+  SOURCES
+    profile_curve.cc
+    revolution_mesh.cc
+    handle_tube.cc
+    convex_hull.cc
+    convex_pieces.cc
+    kitchenware.cc
+    mesh_import.cc
+    mesh_export.cc
+  PUBLIC_DEPS kg::geometry kg::common Eigen3::Eigen
+  PRIVATE_DEPS assimp::assimp nlohmann_json::nlohmann_json)
