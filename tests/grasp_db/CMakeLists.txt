@@ -1,1 +1,2 @@
 kg_add_test(min_volume_box_test.cc DEPS kg::mvbb)
+kg_add_test(box_decomposition_test.cc DEPS kg::badgr)
