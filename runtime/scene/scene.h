@@ -3,10 +3,9 @@
 // stand. Camera and physics share one scene (the camera renders the meshes
 // at the poses physics holds). Scene files are JSON (see scene_io.h).
 
+#include <Eigen/Core>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "runtime/geometry/collision_geometry.h"
 #include "runtime/geometry/pose.h"
@@ -15,7 +14,7 @@
 namespace kg {
 
 struct SceneObject {
-  std::string name;             // object name, e.g. "mug"; its bundle is <bundle_dir>/<name>.h5
+  std::string name;              // object name, e.g. "mug"; its bundle is <bundle_dir>/<name>.h5
   Pose X_WO = Pose::Identity();  // object pose in the world
   // Filled when the scene is loaded against a bundle folder.
   CollisionGeometry geometry;
