@@ -1,0 +1,114 @@
+#pragma once
+// The pose detector: for one scene (a table-top cluster or a whole cloud)
+// and several PPF models, prepares the scene surflets once, votes and
+// clusters per model, refines the best clusters with point-to-plane ICP,
+// scores them, and returns non-overlapping detections, best first.
+//
+//   Detector detector(models, options);     // models: shared_ptr<const PpfModel>
+//   DetectorWorkspace ws;                   // reuse across frames
+//   DetectionResult r = detector.Detect(cloud_C, &cluster_indices, ws);
+//   if (!r.detections.empty()) use(r.detections[0].object, r.detections[0].X_SO);
+//
+// Poses are in the frame of the input cloud (S): pass a camera-frame cloud
+// to get X_CO, a world-frame cloud to get X_WO (set scene.viewpoint to the
+// camera origin in that frame).
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "runtime/geometry/point_cloud.h"
+#include "runtime/geometry/pose.h"
+#include "runtime/ppf/pose_clustering.h"
+#include "runtime/ppf/point_to_plane_icp.h"
+#include "runtime/ppf/ppf_matcher.h"
+#include "runtime/ppf/ppf_model.h"
+#include "runtime/ppf/scene_surflets.h"
+
+namespace kg {
+
+struct DetectorOptions {
+  ScenePrepOptions scene;               // |S| budget (default 5000), normals, viewpoint
+  PpfVoteOptions vote;                  // |Rs| = 5% of |S|, peaks, seed
+  double cluster_translation_rel = 0.1; // pose clustering gate, x model diameter
+  double cluster_rotation = 0.26;       // pose clustering gate, radians (15 deg)
+  int clusters_refined = 3;             // best clusters per model that are refined and scored
+  bool refine = true;                   // false: report the clustered vote poses (scored, not refined)
+  int icp_iterations = 10;
+  double icp_initial_rel = 0.1;         // ICP gate at the first iteration, x diameter
+  double icp_final_rel = 0.025;         // ICP gate at the last iteration, x diameter
+  int icp_max_points = 400;             // scene points ICP uses (evenly strided)
+  double inlier_distance_rel = 0.03;    // score: scene/model points this close agree, x diameter
+  double min_score = 0.15;              // detections below are dropped
+  double nms_distance_rel = 0.5;        // centres closer than this x the smaller diameter: one object
+  int max_detections = 8;
+  bool IsValid(std::string* error) const;
+};
+
+struct Detection {
+  std::string object;    // model name
+  int model_index = -1;  // index into the detector's models
+  Pose X_SO;             // object pose in the frame of the input cloud
+  double score = 0;      // fitness x coverage, in [0, 1]
+  double fitness = 0;    // fraction of the nearby scene surflets the model explains
+  double coverage = 0;   // fraction of the model surflets facing the viewpoint that the scene confirms
+  double votes = 0;      // votes of the pose cluster
+  bool refined = false;  // ICP ran and converged or reached its iteration limit
+};
+
+// Wall-clock milliseconds of the stages of one Detect call (one core).
+struct DetectionTimings {
+  double prepare_ms = 0;  // subsampling and normals
+  double vote_ms = 0;     // pair features, hash lookups, votes, peaks
+  double cluster_ms = 0;  // yaw collapse and pose clustering
+  double refine_ms = 0;   // ICP and scoring
+  // vote + cluster + refine: the detection proper, scene surflets given.
+  double detection_ms() const { return vote_ms + cluster_ms + refine_ms; }
+};
+
+struct DetectionResult {
+  std::vector<Detection> detections;  // best first, non-overlapping, score >= min_score
+  DetectionTimings timings;
+  ScenePrepSummary scene;             // |S| and how it was obtained
+  PpfVoteStats vote;                  // summed over models
+};
+
+// Every buffer a Detect call needs; reuse one per thread.
+struct DetectorWorkspace {
+  ScenePrepWorkspace prep;
+  SceneSurflets scene;
+  PpfVoteWorkspace vote;
+  std::vector<PoseHypothesis> hypotheses;
+  std::vector<PoseCluster> clusters;
+  std::vector<Detection> candidates;
+  std::vector<int> local;               // scene surflets near a candidate
+  Eigen::Matrix3Xf scene_points;        // (3 x |S|)
+  Eigen::Matrix3Xf icp_points, icp_normals;
+  KdTree3f scene_tree;
+};
+
+class Detector {
+ public:
+  // Throws kg::ArgumentError for no models, a null model or invalid options.
+  Detector(std::vector<std::shared_ptr<const PpfModel>> models, DetectorOptions options = {});
+
+  // Detects in the points of `cloud` listed in `indices` (all when null).
+  DetectionResult Detect(const PointCloud& cloud, const std::vector<int>* indices, DetectorWorkspace& ws) const;
+  // Detects in already prepared scene surflets (ws.scene is not used).
+  DetectionResult Detect(const SceneSurflets& scene, DetectorWorkspace& ws) const;
+
+  const std::vector<std::shared_ptr<const PpfModel>>& models() const { return models_; }
+  const DetectorOptions& options() const { return options_; }
+
+ private:
+  void DetectModel(int m, const SceneSurflets& scene, DetectorWorkspace& ws, DetectionResult* result) const;
+  void Score(const PpfModel& model, int m, const SceneSurflets& scene, DetectorWorkspace& ws,
+             Detection* d) const;
+
+  std::vector<std::shared_ptr<const PpfModel>> models_;
+  DetectorOptions options_;
+  std::vector<Eigen::Vector3f> centres_O_;  // (models) bounding-box centre of each model, object frame
+  std::vector<float> radii_;                // (models) largest surflet distance from that centre, metres
+};
+
+}  // namespace kg

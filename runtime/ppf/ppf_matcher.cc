@@ -1,0 +1,196 @@
+#include "runtime/ppf/ppf_matcher.h"
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+#include <sstream>
+
+#include "runtime/common/error.h"
+
+namespace kg {
+
+bool PpfVoteOptions::IsValid(std::string* error) const {
+  std::ostringstream why;
+  if (!(reference_fraction > 0) || reference_fraction > 1) {
+    why << "reference_fraction must be in (0, 1], got " << reference_fraction;
+  } else if (min_references < 1) {
+    why << "min_references must be >= 1, got " << min_references;
+  } else if (peaks_per_reference < 1 || peaks_per_reference > 16) {
+    why << "peaks_per_reference must be in [1, 16], got " << peaks_per_reference;
+  } else if (!(peak_ratio > 0) || peak_ratio > 1) {
+    why << "peak_ratio must be in (0, 1], got " << peak_ratio;
+  }
+  if (why.tellp() == 0) return true;
+  if (error) *error = why.str();
+  return false;
+}
+
+namespace {
+
+// Neighbour grid over the scene with cells of the model's pair range.
+struct Grid {
+  Eigen::Vector3f lo;
+  float inv_cell = 0;
+  int dims[3] = {1, 1, 1};
+  int Coord(float v, float lo_v, int axis) const {
+    const int c = static_cast<int>((v - lo_v) * inv_cell);
+    return std::clamp(c, 0, dims[axis] - 1);
+  }
+};
+
+Grid SortIntoGrid(const SceneSurflets& scene, float cell, PpfVoteWorkspace& ws) {
+  const int n = scene.size();
+  Grid g;
+  Eigen::Vector3f lo = scene.point(0), hi = lo;
+  for (int i = 1; i < n; ++i) {
+    lo = lo.cwiseMin(scene.point(i));
+    hi = hi.cwiseMax(scene.point(i));
+  }
+  const Eigen::Vector3f ext = hi - lo;
+  // Keep the grid at most ~2^21 cells even for a scene with far outliers.
+  while (true) {
+    double cells = 1;
+    for (int a = 0; a < 3; ++a) cells *= std::floor(ext[a] / cell) + 1;
+    if (cells <= (1 << 21)) break;
+    cell *= 1.5f;
+  }
+  g.lo = lo;
+  g.inv_cell = 1.0f / cell;
+  for (int a = 0; a < 3; ++a) g.dims[a] = static_cast<int>(std::floor(ext[a] / cell)) + 1;
+  const int num_cells = g.dims[0] * g.dims[1] * g.dims[2];
+  ws.cell_start.assign(num_cells + 1, 0);
+  ws.cell_of.resize(n);
+  for (int i = 0; i < n; ++i) {
+    const int cx = g.Coord(scene.x[i], lo.x(), 0), cy = g.Coord(scene.y[i], lo.y(), 1);
+    const int cz = g.Coord(scene.z[i], lo.z(), 2);
+    ws.cell_of[i] = (cz * g.dims[1] + cy) * g.dims[0] + cx;
+    ++ws.cell_start[ws.cell_of[i] + 1];
+  }
+  for (int c = 0; c < num_cells; ++c) ws.cell_start[c + 1] += ws.cell_start[c];
+  for (auto* v : {&ws.x, &ws.y, &ws.z, &ws.nx, &ws.ny, &ws.nz}) v->resize(n);
+  // Scatter in input order; cell_start[c] is advanced while filling, then restored.
+  for (int i = 0; i < n; ++i) {
+    const int pos = ws.cell_start[ws.cell_of[i]]++;
+    ws.x[pos] = scene.x[i], ws.y[pos] = scene.y[i], ws.z[pos] = scene.z[i];
+    ws.nx[pos] = scene.nx[i], ws.ny[pos] = scene.ny[i], ws.nz[pos] = scene.nz[i];
+  }
+  for (int c = num_cells; c > 0; --c) ws.cell_start[c] = ws.cell_start[c - 1];
+  ws.cell_start[0] = 0;
+  return g;
+}
+
+Pose PoseFromVote(const PpfModel& model, const PpfReference& ref, int row, double alpha) {
+  const double c = std::cos(alpha), s = std::sin(alpha);
+  Eigen::Matrix3d Rx;
+  Rx << 1, 0, 0, 0, c, -s, 0, s, c;
+  const Eigen::Matrix3d R_SO = ref.R_gS.cast<double>().transpose() * Rx * model.row_R_gO(row).cast<double>();
+  const Eigen::Vector3d t = ref.p.cast<double>() - R_SO * model.row_p_O(row).cast<double>();
+  return MakePose(R_SO, t);
+}
+
+// Sub-bin alpha of the peak at `bin` by a parabola through its neighbours.
+double PeakAlpha(const std::uint32_t* row_cells, int bin, int num_bins) {
+  const double v0 = row_cells[bin];
+  const double vm = row_cells[(bin + num_bins - 1) % num_bins];
+  const double vp = row_cells[(bin + 1) % num_bins];
+  const double den = vm - 2.0 * v0 + vp;
+  const double offset = den < 0 ? std::clamp(0.5 * (vm - vp) / den, -0.5, 0.5) : 0.0;
+  return (bin + 0.5 + offset) * 2.0 * M_PI / num_bins;
+}
+
+}  // namespace
+
+PpfVoteStats VotePoses(const PpfModel& model, const SceneSurflets& scene, const PpfVoteOptions& options,
+                       PpfVoteWorkspace& ws, std::vector<PoseHypothesis>* out) {
+  std::string why;
+  KG_CHECK_ARG(options.IsValid(&why), "options: ", why);
+  KG_CHECK_ARG(out != nullptr, "out must not be null");
+  PpfVoteStats stats;
+  const int n = scene.size();
+  stats.scene_points = n;
+  if (n < 2) return stats;
+  const PpfQuantisation& q = model.quantisation();
+  const float range = q.distance_step * static_cast<float>(q.num_distance_bins);
+  const Grid g = SortIntoGrid(scene, range, ws);
+
+  // Reference points: a seeded random subset of the sorted positions.
+  const int wanted = std::max(options.min_references, static_cast<int>(std::lround(options.reference_fraction * n)));
+  const int num_refs = std::min(n, wanted);
+  ws.references.resize(n);
+  for (int i = 0; i < n; ++i) ws.references[i] = i;
+  std::mt19937 rng(options.seed);
+  for (int i = 0; i < num_refs; ++i) {
+    std::uniform_int_distribution<int> pick(i, n - 1);
+    std::swap(ws.references[i], ws.references[pick(rng)]);
+  }
+  ws.references.resize(num_refs);
+  std::sort(ws.references.begin(), ws.references.end());
+  stats.reference_points = num_refs;
+
+  const int num_alpha = q.num_alpha_bins;
+  const std::size_t cells = static_cast<std::size_t>(model.num_rows()) * num_alpha;
+  if (ws.accumulator.size() < cells) ws.accumulator.assign(cells, 0);
+  ws.keys.resize(n);
+  ws.phis.resize(n);
+  std::uint32_t* const acc = ws.accumulator.data();
+  const PpfHashTable& table = model.table();
+
+  for (int r : ws.references) {
+    const PpfReference ref =
+        MakeReference(Eigen::Vector3f(ws.x[r], ws.y[r], ws.z[r]), Eigen::Vector3f(ws.nx[r], ws.ny[r], ws.nz[r]));
+    const int cx = g.Coord(ws.x[r], g.lo.x(), 0), cy = g.Coord(ws.y[r], g.lo.y(), 1);
+    const int cz = g.Coord(ws.z[r], g.lo.z(), 2);
+    const int x0 = std::max(cx - 1, 0), x1 = std::min(cx + 1, g.dims[0] - 1);
+    for (int zz = std::max(cz - 1, 0); zz <= std::min(cz + 1, g.dims[2] - 1); ++zz) {
+      for (int yy = std::max(cy - 1, 0); yy <= std::min(cy + 1, g.dims[1] - 1); ++yy) {
+        const int row_cell = (zz * g.dims[1] + yy) * g.dims[0];
+        const int begin = ws.cell_start[row_cell + x0], end = ws.cell_start[row_cell + x1 + 1];
+        if (begin == end) continue;
+        ComputePairFeatures(ref, &ws.x[begin], &ws.y[begin], &ws.z[begin], &ws.nx[begin], &ws.ny[begin],
+                            &ws.nz[begin], end - begin, q, &ws.keys[begin], &ws.phis[begin]);
+        stats.pairs += end - begin;
+        for (int i = begin; i < end; ++i) {
+          const PpfHashTable::Range hit = table.Find(ws.keys[i]);
+          const std::uint16_t phi_s = ws.phis[i];
+          stats.matches += static_cast<std::int64_t>(hit.size());
+          for (const PpfEntry* e = hit.begin; e != hit.end; ++e) {
+            const std::uint32_t diff = static_cast<std::uint16_t>(phi_s - e->phi);
+            acc[e->row * num_alpha + ((diff * static_cast<std::uint32_t>(num_alpha)) >> 16)] += e->weight;
+          }
+        }
+      }
+    }
+    // Peak(s), then clear for the next reference.
+    std::uint32_t best = 0;
+    std::size_t best_cell = 0;
+    for (std::size_t c = 0; c < cells; ++c) {
+      if (acc[c] > best) {
+        best = acc[c];
+        best_cell = c;
+      }
+    }
+    if (best > 0) {
+      ws.peaks.clear();
+      ws.peaks.push_back(static_cast<std::uint32_t>(best_cell));
+      if (options.peaks_per_reference > 1) {
+        const double threshold = options.peak_ratio * best;
+        for (std::size_t c = 0; c < cells; ++c) {
+          if (c != best_cell && acc[c] >= threshold) ws.peaks.push_back(static_cast<std::uint32_t>(c));
+        }
+        const std::size_t k = std::min<std::size_t>(ws.peaks.size(), options.peaks_per_reference);
+        std::partial_sort(ws.peaks.begin() + 1, ws.peaks.begin() + k, ws.peaks.end(),
+                          [&](std::uint32_t a, std::uint32_t b) { return acc[a] > acc[b]; });
+        ws.peaks.resize(k);
+      }
+      for (std::uint32_t cell : ws.peaks) {
+        const int row = static_cast<int>(cell / num_alpha), bin = static_cast<int>(cell % num_alpha);
+        const double alpha = PeakAlpha(acc + static_cast<std::size_t>(row) * num_alpha, bin, num_alpha);
+        out->push_back(PoseHypothesis{PoseFromVote(model, ref, row, alpha), static_cast<double>(acc[cell])});
+      }
+    }
+    std::fill(acc, acc + cells, 0u);
+  }
+  return stats;
+}
+
+}  // namespace kg

@@ -1,0 +1,58 @@
+#pragma once
+// Voting of Drost et al. with the paper's weights: reference points
+// Rs (a fraction of the scene surflets S) are paired with every scene
+// surflet within the model's pair range (a neighbour grid with cells of that
+// size finds them), each pair's key is looked up in the model's hash table,
+// and every matched model pair votes its weight into an accumulator over
+// (model reference row, alpha bin). Each reference point's accumulator
+// peaks become pose hypotheses X_SO.
+//
+// The accumulator and all buffers live in a PpfVoteWorkspace that grows to
+// the largest model and scene seen and is reused: the voting loop does not
+// allocate.
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "runtime/ppf/pose_clustering.h"
+#include "runtime/ppf/ppf_model.h"
+#include "runtime/ppf/scene_surflets.h"
+
+namespace kg {
+
+struct PpfVoteOptions {
+  double reference_fraction = 0.05;  // |Rs| / |S| (the paper: 5%)
+  int min_references = 20;           // but at least this many (all points when |S| is smaller)
+  int peaks_per_reference = 1;       // hypotheses per reference point (1: Drost's single peak)
+  double peak_ratio = 0.8;           // further peaks must reach this fraction of the best one
+  std::uint32_t seed = 1;            // choice of the reference points
+  bool IsValid(std::string* error) const;
+};
+
+// What one vote did (counts, not times).
+struct PpfVoteStats {
+  int scene_points = 0;         // |S|
+  int reference_points = 0;     // |Rs|
+  std::int64_t pairs = 0;       // scene pairs formed (reference x neighbour-grid candidates)
+  std::int64_t matches = 0;     // model entries visited (votes cast)
+};
+
+// Reusable buffers of VotePoses (never shrunk).
+struct PpfVoteWorkspace {
+  std::vector<float> x, y, z, nx, ny, nz;  // (N) scene surflets sorted by grid cell
+  std::vector<int> cell_start;             // (cells + 1) first sorted point of each cell
+  std::vector<int> cell_of;                // (N) cell of each scene surflet (input order)
+  std::vector<int> references;             // (|Rs|) sorted positions of the reference points
+  std::vector<std::uint32_t> keys;         // (N) pair keys of the current reference
+  std::vector<std::uint16_t> phis;         // (N) pair planar angles of the current reference
+  std::vector<std::uint32_t> accumulator;  // (rows x alpha bins), zero between references
+  std::vector<std::uint32_t> peaks;        // cells of the current reference's extra peaks
+};
+
+// Appends hypotheses (object pose in the frame of `scene`) to `out` and
+// returns the counts. Throws kg::ArgumentError for invalid options.
+PpfVoteStats VotePoses(const PpfModel& model, const SceneSurflets& scene, const PpfVoteOptions& options,
+                       PpfVoteWorkspace& ws, std::vector<PoseHypothesis>* out);
+
+}  // namespace kg

@@ -1,0 +1,210 @@
+#include "runtime/ppf/scene_surflets.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include <Eigen/Eigenvalues>
+
+#include "runtime/common/error.h"
+
+namespace kg {
+
+void SceneSurflets::clear() {
+  x.clear(), y.clear(), z.clear();
+  nx.clear(), ny.clear(), nz.clear();
+}
+
+void SceneSurflets::push_back(const Eigen::Vector3f& p, const Eigen::Vector3f& n) {
+  x.push_back(p.x()), y.push_back(p.y()), z.push_back(p.z());
+  nx.push_back(n.x()), ny.push_back(n.y()), nz.push_back(n.z());
+}
+
+bool ScenePrepOptions::IsValid(std::string* error) const {
+  std::ostringstream why;
+  if (max_points < 1) why << "max_points must be >= 1, got " << max_points;
+  else if (!(normal_radius > 0)) why << "normal_radius must be positive, got " << normal_radius;
+  else if (organised_window < 1 || organised_window > 15) why << "organised_window must be in [1, 15], got " << organised_window;
+  else if (min_normal_neighbours < 3) why << "min_normal_neighbours must be >= 3, got " << min_normal_neighbours;
+  else if (!viewpoint.allFinite()) why << "viewpoint must be finite";
+  if (why.tellp() == 0) return true;
+  if (error) *error = why.str();
+  return false;
+}
+
+namespace {
+
+// Voxel keys of the valid points at `step`; returns the number of distinct voxels.
+std::size_t CountVoxels(const PointCloud& cloud, const std::vector<int>& valid, const Eigen::Vector3f& lo, float step,
+                        std::vector<std::uint64_t>* keys) {
+  keys->resize(valid.size());
+  const float inv = 1.0f / step;
+  for (std::size_t k = 0; k < valid.size(); ++k) {
+    const Eigen::Vector3f c = (cloud.points.col(valid[k]) - lo) * inv;
+    const std::uint64_t ix = static_cast<std::uint64_t>(c.x()) & 0x1FFFFF;
+    const std::uint64_t iy = static_cast<std::uint64_t>(c.y()) & 0x1FFFFF;
+    const std::uint64_t iz = static_cast<std::uint64_t>(c.z()) & 0x1FFFFF;
+    (*keys)[k] = ix | (iy << 21) | (iz << 42);
+  }
+  std::vector<std::uint64_t> sorted = *keys;
+  std::sort(sorted.begin(), sorted.end());
+  return static_cast<std::size_t>(std::unique(sorted.begin(), sorted.end()) - sorted.begin());
+}
+
+// Keeps, per voxel, the point nearest to the voxel centre.
+void Subsample(const PointCloud& cloud, const std::vector<int>& valid, const Eigen::Vector3f& lo, float step,
+               const std::vector<std::uint64_t>& keys, std::vector<int>* kept) {
+  struct Item {
+    std::uint64_t key;
+    float d2;
+    int index;
+  };
+  std::vector<Item> items(valid.size());
+  for (std::size_t k = 0; k < valid.size(); ++k) {
+    const Eigen::Vector3f c = (cloud.points.col(valid[k]) - lo) / step;
+    const Eigen::Vector3f f = c - c.array().floor().matrix() - Eigen::Vector3f::Constant(0.5f);
+    items[k] = {keys[k], f.squaredNorm(), valid[k]};
+  }
+  std::sort(items.begin(), items.end(), [](const Item& a, const Item& b) {
+    return a.key != b.key ? a.key < b.key : (a.d2 != b.d2 ? a.d2 < b.d2 : a.index < b.index);
+  });
+  kept->clear();
+  for (std::size_t k = 0; k < items.size(); ++k) {
+    if (k == 0 || items[k].key != items[k - 1].key) kept->push_back(items[k].index);
+  }
+  std::sort(kept->begin(), kept->end());
+}
+
+// Unit normal of the neighbourhood (smallest principal direction), or false.
+bool PcaNormal(const PointCloud& cloud, const std::vector<int>& nbrs, Eigen::Vector3f* n) {
+  Eigen::Vector3f mean = Eigen::Vector3f::Zero();
+  for (int j : nbrs) mean += cloud.points.col(j);
+  mean /= static_cast<float>(nbrs.size());
+  Eigen::Matrix3f cov = Eigen::Matrix3f::Zero();
+  for (int j : nbrs) {
+    const Eigen::Vector3f d = cloud.points.col(j) - mean;
+    cov.noalias() += d * d.transpose();
+  }
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3f> eig;
+  eig.computeDirect(cov);
+  const Eigen::Vector3f v = eig.eigenvectors().col(0);
+  if (!v.allFinite() || v.norm() < 0.5f) return false;
+  *n = v.normalized();
+  return true;
+}
+
+}  // namespace
+
+ScenePrepSummary PrepareSceneSurflets(const PointCloud& cloud, const std::vector<int>* indices,
+                                      const ScenePrepOptions& options, ScenePrepWorkspace& ws, SceneSurflets* out) {
+  std::string why;
+  KG_CHECK_ARG(options.IsValid(&why), "options: ", why);
+  KG_CHECK_ARG(out != nullptr, "out must not be null");
+  KG_CHECK_ARG(cloud.width * cloud.height == cloud.size() || !cloud.organised(), "organised cloud of ", cloud.width,
+               " x ", cloud.height, " pixels has ", cloud.size(), " points");
+  ScenePrepSummary summary;
+  out->clear();
+  ws.valid.clear();
+  const Eigen::Index n = cloud.size();
+  if (indices) {
+    for (int i : *indices) {
+      KG_CHECK_ARG(i >= 0 && i < n, "index ", i, " out of range [0, ", n, ")");
+      if (cloud.valid(i)) ws.valid.push_back(i);
+    }
+  } else {
+    for (Eigen::Index i = 0; i < n; ++i) {
+      if (cloud.valid(i)) ws.valid.push_back(static_cast<int>(i));
+    }
+  }
+  summary.input_points = static_cast<int>(ws.valid.size());
+  if (ws.valid.empty()) return summary;
+
+  // Subsample to the budget: voxel step adjusted until the voxel count fits.
+  if (static_cast<int>(ws.valid.size()) <= options.max_points) {
+    ws.kept = ws.valid;
+  } else {
+    Eigen::Vector3f lo = cloud.points.col(ws.valid[0]), hi = lo;
+    for (int i : ws.valid) {
+      lo = lo.cwiseMin(cloud.points.col(i));
+      hi = hi.cwiseMax(cloud.points.col(i));
+    }
+    const Eigen::Vector3f ext = (hi - lo).cwiseMax(1e-6f);
+    // A surface of area ~ the two largest box faces, sampled at max_points voxels.
+    float area = std::max({ext.x() * ext.y(), ext.y() * ext.z(), ext.x() * ext.z()});
+    float step = std::sqrt(area / static_cast<float>(options.max_points));
+    float best_step = 0;
+    std::size_t best_count = 0;
+    for (int iter = 0; iter < 8; ++iter) {
+      const std::size_t count = CountVoxels(cloud, ws.valid, lo, step, &ws.voxel_keys);
+      const double ratio = static_cast<double>(count) / options.max_points;
+      if (count <= static_cast<std::size_t>(options.max_points) && count > best_count) {
+        best_count = count;
+        best_step = step;
+      }
+      if (ratio <= 1.0 && ratio > 0.93) break;
+      step *= static_cast<float>(std::sqrt(ratio) * (ratio > 1.0 ? 1.01 : 0.99));
+    }
+    if (best_count == 0) {  // never fitted: grow until it does
+      best_step = step;
+      while (CountVoxels(cloud, ws.valid, lo, best_step, &ws.voxel_keys) > static_cast<std::size_t>(options.max_points)) {
+        best_step *= 1.1f;
+      }
+    }
+    CountVoxels(cloud, ws.valid, lo, best_step, &ws.voxel_keys);
+    Subsample(cloud, ws.valid, lo, best_step, ws.voxel_keys, &ws.kept);
+    summary.voxel_step = best_step;
+  }
+
+  const auto orient = [&](const Eigen::Vector3f& p, Eigen::Vector3f nrm) {
+    return nrm.dot(options.viewpoint - p) < 0 ? Eigen::Vector3f(-nrm) : nrm;
+  };
+  if (cloud.has_normals()) {
+    summary.used_cloud_normals = true;
+    for (int i : ws.kept) {
+      const Eigen::Vector3f nrm = cloud.normals.col(i);
+      const float len = nrm.norm();
+      if (!std::isfinite(len) || len < 0.5f) continue;
+      out->push_back(cloud.points.col(i), orient(cloud.points.col(i), nrm / len));
+    }
+  } else if (cloud.organised()) {
+    const float r2 = static_cast<float>(options.normal_radius * options.normal_radius);
+    const int w = options.organised_window;
+    for (int i : ws.kept) {
+      const Eigen::Vector3f p = cloud.points.col(i);
+      const int u = i % cloud.width, v = i / cloud.width;
+      ws.neighbours.clear();
+      for (int dv = -w; dv <= w; ++dv) {
+        const int vv = v + dv;
+        if (vv < 0 || vv >= cloud.height) continue;
+        for (int du = -w; du <= w; ++du) {
+          const int uu = u + du;
+          if (uu < 0 || uu >= cloud.width) continue;
+          const int j = vv * cloud.width + uu;
+          if (cloud.valid(j) && (cloud.points.col(j) - p).squaredNorm() <= r2) ws.neighbours.push_back(j);
+        }
+      }
+      Eigen::Vector3f nrm;
+      if (static_cast<int>(ws.neighbours.size()) < options.min_normal_neighbours) continue;
+      if (!PcaNormal(cloud, ws.neighbours, &nrm)) continue;
+      out->push_back(p, orient(p, nrm));
+    }
+  } else {
+    ws.valid_points.resize(3, static_cast<Eigen::Index>(ws.valid.size()));
+    for (std::size_t k = 0; k < ws.valid.size(); ++k) ws.valid_points.col(k) = cloud.points.col(ws.valid[k]);
+    ws.tree = KdTree3f(ws.valid_points);
+    for (int i : ws.kept) {
+      const Eigen::Vector3f p = cloud.points.col(i);
+      ws.neighbours.clear();
+      ws.tree.Radius(p, static_cast<float>(options.normal_radius), &ws.neighbours);
+      if (static_cast<int>(ws.neighbours.size()) < options.min_normal_neighbours) continue;
+      for (int& j : ws.neighbours) j = ws.valid[j];
+      Eigen::Vector3f nrm;
+      if (!PcaNormal(cloud, ws.neighbours, &nrm)) continue;
+      out->push_back(p, orient(p, nrm));
+    }
+  }
+  summary.kept_points = out->size();
+  return summary;
+}
+
+}  // namespace kg

@@ -1,0 +1,89 @@
+#include "tests/ppf/test_shapes.h"
+
+#include <cmath>
+#include <random>
+
+namespace kg::testing {
+
+TriangleMesh MakeCylinder(double radius, double height, int segments) {
+  TriangleMesh m;
+  m.vertices.resize(3, 2 * segments + 2);
+  for (int i = 0; i < segments; ++i) {
+    const double a = 2.0 * M_PI * i / segments;
+    m.vertices.col(i) << radius * std::cos(a), radius * std::sin(a), 0.0;
+    m.vertices.col(segments + i) << radius * std::cos(a), radius * std::sin(a), height;
+  }
+  const int bottom = 2 * segments, top = 2 * segments + 1;
+  m.vertices.col(bottom) << 0, 0, 0;
+  m.vertices.col(top) << 0, 0, height;
+  m.faces.resize(3, 4 * segments);
+  for (int i = 0; i < segments; ++i) {
+    const int j = (i + 1) % segments;
+    m.faces.col(4 * i + 0) << i, j, segments + j;
+    m.faces.col(4 * i + 1) << i, segments + j, segments + i;
+    m.faces.col(4 * i + 2) << bottom, j, i;
+    m.faces.col(4 * i + 3) << top, segments + i, segments + j;
+  }
+  return m;
+}
+
+TriangleMesh MakeIrregularTetrahedron() {
+  TriangleMesh m;
+  m.vertices.resize(3, 4);
+  m.vertices.col(0) << 0.00, 0.00, 0.00;
+  m.vertices.col(1) << 0.11, 0.01, 0.00;
+  m.vertices.col(2) << 0.03, 0.08, 0.00;
+  m.vertices.col(3) << 0.05, 0.02, 0.07;
+  m.faces.resize(3, 4);
+  m.faces.col(0) << 0, 2, 1;
+  m.faces.col(1) << 0, 1, 3;
+  m.faces.col(2) << 1, 2, 3;
+  m.faces.col(3) << 2, 0, 3;
+  return m;
+}
+
+namespace {
+
+// Moller-Trumbore: does the segment from `o` towards `target` hit face f before it?
+bool Occluded(const TriangleMesh& mesh, const Eigen::Vector3d& o, const Eigen::Vector3d& target) {
+  const Eigen::Vector3d dir = target - o;
+  for (Eigen::Index f = 0; f < mesh.num_faces(); ++f) {
+    const Eigen::Vector3d a = mesh.corner(f, 0), e1 = mesh.corner(f, 1) - a, e2 = mesh.corner(f, 2) - a;
+    const Eigen::Vector3d h = dir.cross(e2);
+    const double det = e1.dot(h);
+    if (std::abs(det) < 1e-14) continue;
+    const Eigen::Vector3d s = o - a;
+    const double u = s.dot(h) / det;
+    if (u < 0 || u > 1) continue;
+    const Eigen::Vector3d qv = s.cross(e1);
+    const double v = dir.dot(qv) / det;
+    if (v < 0 || u + v > 1) continue;
+    const double t = e2.dot(qv) / det;
+    if (t > 1e-6 && t < 1.0 - 1e-6) return true;
+  }
+  return false;
+}
+
+}  // namespace
+
+Surflets VisibleSurflets(const TriangleMesh& mesh, const Eigen::Vector3d& eye_O, const Pose& X_SO, int samples,
+                         unsigned seed) {
+  std::mt19937 rng(seed);
+  const Surflets dense = SampleSurface(mesh, samples, rng);
+  Surflets out;
+  out.resize(dense.size());
+  Eigen::Index k = 0;
+  for (Eigen::Index i = 0; i < dense.size(); ++i) {
+    const Eigen::Vector3d p = dense.points.col(i), n = dense.normals.col(i);
+    if (n.dot(eye_O - p) <= 0) continue;
+    if (Occluded(mesh, eye_O, p + 1e-7 * n)) continue;
+    out.points.col(k) = X_SO * p;
+    out.normals.col(k) = X_SO.linear() * n;
+    ++k;
+  }
+  out.points.conservativeResize(3, k);
+  out.normals.conservativeResize(3, k);
+  return out;
+}
+
+}  // namespace kg::testing
