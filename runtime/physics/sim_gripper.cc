@@ -1,0 +1,82 @@
+#include "runtime/physics/sim_gripper.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <mujoco/mujoco.h>
+
+#include "runtime/common/error.h"
+#include "runtime/physics/world_mjcf.h"
+
+namespace kg {
+namespace {
+constexpr double kStoppedSpeed = 0.005;  // m/s
+constexpr double kShortOfTarget = 0.001;  // m
+constexpr double kClosedWidth = 0.001;  // m
+constexpr double kWindup = 1.5;  // reference lead, in travels of saturated force
+}  // namespace
+
+SimGripper::SimGripper(const mjModel* m, mjData* d, const Wsg50Geometry& geometry, SimGripperGains gains)
+    : m_(m), d_(d), geometry_(geometry), gains_(gains),
+      target_width_(geometry.max_opening), force_limit_(geometry.max_force) {
+  for (const Finger f : {Finger::kA, Finger::kB}) {
+    const int i = static_cast<int>(f);
+    const int j = mj_name2id(m, mjOBJ_JOINT, FingerJointName(f).c_str());
+    const int a = mj_name2id(m, mjOBJ_ACTUATOR, FingerActuatorName(f).c_str());
+    KG_CHECK_ARG(j >= 0 && a >= 0, "the model has no joint/motor for finger ", FingerJointName(f));
+    qpos_[i] = m->jnt_qposadr[j];
+    dof_[i] = m->jnt_dofadr[j];
+    actuator_[i] = a;
+  }
+}
+
+void SimGripper::Move(double width, double force_limit) {
+  KG_CHECK_ARG(width >= 0.0 && width <= geometry_.max_opening, "width must be in [0, ", geometry_.max_opening,
+               "] m, got ", width);
+  KG_CHECK_ARG(force_limit > 0.0 && force_limit <= geometry_.max_force, "force_limit must be in (0, ",
+               geometry_.max_force, "] N, got ", force_limit);
+  target_width_ = width;
+  force_limit_ = force_limit;
+}
+
+double SimGripper::travel(Finger f) const { return d_->qpos[qpos_[static_cast<int>(f)]]; }
+double SimGripper::travel_rate(Finger f) const { return d_->qvel[dof_[static_cast<int>(f)]]; }
+
+double SimGripper::width() const { return geometry_.max_opening - travel(Finger::kA) - travel(Finger::kB); }
+
+bool SimGripper::holding() const {
+  const double w = width();
+  const bool stopped = std::abs(travel_rate(Finger::kA)) < kStoppedSpeed &&
+                       std::abs(travel_rate(Finger::kB)) < kStoppedSpeed;
+  const bool pressing = force_[0] >= 0.99 * force_limit_ && force_[1] >= 0.99 * force_limit_;
+  return stopped && pressing && w > kClosedWidth && w > target_width_ + kShortOfTarget;
+}
+
+void SimGripper::Reset(double width) {
+  KG_CHECK_ARG(width >= 0.0 && width <= geometry_.max_opening, "width must be in [0, ", geometry_.max_opening,
+               "] m, got ", width);
+  for (int i = 0; i < 2; ++i) {
+    d_->qpos[qpos_[i]] = 0.5 * (geometry_.max_opening - width);
+    d_->qvel[dof_[i]] = 0.0;
+    reference_[i] = d_->qpos[qpos_[i]];
+  }
+  target_width_ = width;
+}
+
+void SimGripper::ApplyControl() {
+  const double target_travel = 0.5 * (geometry_.max_opening - target_width_);
+  const double max_change = gains_.speed * m_->opt.timestep;
+  for (int i = 0; i < 2; ++i) {
+    reference_[i] += std::clamp(target_travel - reference_[i], -max_change, max_change);
+    // Anti-windup: a blocked finger's reference stays just beyond the travel
+    // at which the force saturates, so it reopens at once.
+    const double lead = kWindup * force_limit_ / gains_.kp;
+    reference_[i] = std::clamp(reference_[i], d_->qpos[qpos_[i]] - lead, d_->qpos[qpos_[i]] + lead);
+    const double f = gains_.kp * (reference_[i] - d_->qpos[qpos_[i]]) - gains_.kd * d_->qvel[dof_[i]];
+    force_[i] = std::clamp(f, -force_limit_, force_limit_);
+    d_->ctrl[actuator_[i]] = force_[i];
+    d_->qfrc_applied[dof_[i]] = d_->qfrc_bias[dof_[i]];
+  }
+}
+
+}  // namespace kg
