@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <queue>
-#include <random>
 
 #include "runtime/common/error.h"
 
@@ -34,10 +33,10 @@ bool BoxDecompositionOptions::IsValid(std::string* error) const {
   return cut.IsValid(error) && box.IsValid(error);
 }
 
-BoxDecomposition DecomposeIntoBoxes(const TriangleMesh& mesh_O, const BoxDecompositionOptions& options) {
+BoxDecomposition DecomposeIntoBoxes(const TriangleMesh& mesh_O, const BoxDecompositionOptions& options,
+                                    std::mt19937& rng) {
   std::string why;
   KG_CHECK_ARG(options.IsValid(&why), "invalid options: ", why);
-  std::mt19937 rng(options.seed);
   return DecomposePoints(SampleSurface(mesh_O, options.num_points, rng).points, options);
 }
 

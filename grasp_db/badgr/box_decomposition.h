@@ -16,7 +16,7 @@
 // side keeps at least min_points points; otherwise the next projection's cut
 // is tried, and a box with no accepted cut is final.
 
-#include <cstdint>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -35,7 +35,6 @@ struct BoxDecompositionOptions {
   int min_points = 5;            // each side of a split keeps at least this many points (> 4)
   ProjectionCutOptions cut;      // rasterising and cut search (grid_cells = 50 per shortest side)
   int max_boxes = 12;            // stop splitting at this many boxes
-  std::uint32_t seed = 1;        // seed of the surface sampling
   MinVolumeBoxOptions box;       // fitting of every box
 
   bool IsValid(std::string* error) const;
@@ -51,9 +50,11 @@ struct BoxDecomposition {
   double total_volume = 0.0;       // cubic metres, sum over the final boxes
 };
 
-// Samples `mesh_O` (seeded) and decomposes the samples. Throws
-// kg::ArgumentError for an empty mesh or invalid options.
-BoxDecomposition DecomposeIntoBoxes(const TriangleMesh& mesh_O, const BoxDecompositionOptions& options);
+// Samples `mesh_O` (num_points, uniformly by area, drawing from `rng`) and
+// decomposes the samples. Throws kg::ArgumentError for an empty mesh or
+// invalid options.
+BoxDecomposition DecomposeIntoBoxes(const TriangleMesh& mesh_O, const BoxDecompositionOptions& options,
+                                    std::mt19937& rng);
 
 // Decomposes given points (3 x N, N >= 1, object frame).
 BoxDecomposition DecomposePoints(const Eigen::Matrix3Xd& points_O, const BoxDecompositionOptions& options);

@@ -11,9 +11,15 @@
 namespace kg {
 namespace {
 
+BoxDecomposition Decompose(const TriangleMesh& mesh, const BoxDecompositionOptions& options = {},
+                           unsigned seed = 1) {
+  std::mt19937 rng(seed);
+  return DecomposeIntoBoxes(mesh, options, rng);
+}
+
 TEST(BoxDecomposition, ABoxIsOneBox) {
   const TriangleMesh box = testing::BoxMesh(Eigen::Vector3d(0.01, 0.0, 0.04), Eigen::Vector3d(0.03, 0.02, 0.04));
-  const BoxDecomposition d = DecomposeIntoBoxes(box, {});
+  const BoxDecomposition d = Decompose(box);
   ASSERT_EQ(d.boxes.size(), 1u);
   EXPECT_NEAR(d.boxes[0].volume(), 8 * 0.03 * 0.02 * 0.04, 0.02 * 8 * 0.03 * 0.02 * 0.04);
 }
@@ -21,7 +27,7 @@ TEST(BoxDecomposition, ABoxIsOneBox) {
 TEST(BoxDecomposition, AnLShapeIsTwoBoxes) {
   const double arm = 0.10, t = 0.025, depth = 0.03;
   const TriangleMesh l = testing::LShapeMesh(arm, t, depth);
-  const BoxDecomposition d = DecomposeIntoBoxes(l, {});
+  const BoxDecomposition d = Decompose(l);
   ASSERT_EQ(d.boxes.size(), 2u);
   EXPECT_EQ(d.splits_accepted, 1);
   // Together the two boxes approximate the L's volume, well below its bounding box.
@@ -45,9 +51,7 @@ TEST(BoxDecomposition, AnLShapeIsTwoBoxes) {
 
 TEST(BoxDecomposition, DeterministicForASeed) {
   const TriangleMesh l = testing::LShapeMesh(0.1, 0.02, 0.03);
-  BoxDecompositionOptions o;
-  o.seed = 5;
-  const BoxDecomposition a = DecomposeIntoBoxes(l, o), b = DecomposeIntoBoxes(l, o);
+  const BoxDecomposition a = Decompose(l, {}, 5), b = Decompose(l, {}, 5);
   ASSERT_EQ(a.boxes.size(), b.boxes.size());
   for (size_t i = 0; i < a.boxes.size(); ++i) {
     EXPECT_TRUE(a.boxes[i].X_FB.isApprox(b.boxes[i].X_FB, 0.0));
@@ -59,21 +63,21 @@ TEST(BoxDecomposition, GainOptionControlsSplitting) {
   const TriangleMesh l = testing::LShapeMesh(0.1, 0.025, 0.03);
   BoxDecompositionOptions o;
   o.max_gain = 0.3;  // demands a 70% volume reduction, which no cut of the L gives
-  EXPECT_EQ(DecomposeIntoBoxes(l, o).boxes.size(), 1u);
+  EXPECT_EQ(Decompose(l, o).boxes.size(), 1u);
   o.max_gain = 0.99;
   o.min_points = 3000;  // more than either side can keep
-  EXPECT_EQ(DecomposeIntoBoxes(l, o).boxes.size(), 1u);
+  EXPECT_EQ(Decompose(l, o).boxes.size(), 1u);
 }
 
 TEST(BoxDecomposition, RejectsBadOptions) {
   const TriangleMesh box = testing::BoxMesh(Eigen::Vector3d::Zero(), Eigen::Vector3d::Constant(0.01));
   BoxDecompositionOptions o;
   o.max_gain = 1.5;
-  EXPECT_THROW(DecomposeIntoBoxes(box, o), ArgumentError);
+  EXPECT_THROW(Decompose(box, o), ArgumentError);
   o = {};
   o.cut.grid_cells = 1;
-  EXPECT_THROW(DecomposeIntoBoxes(box, o), ArgumentError);
-  EXPECT_THROW(DecomposeIntoBoxes(TriangleMesh{}, {}), ArgumentError);
+  EXPECT_THROW(Decompose(box, o), ArgumentError);
+  EXPECT_THROW(Decompose(TriangleMesh{}), ArgumentError);
 }
 
 }  // namespace

@@ -1,0 +1,59 @@
+#include "grasp_db/hypotheses/gripper_collision_checker.h"
+
+#include <string>
+#include <vector>
+
+#include <fcl/geometry/bvh/BVH_model.h>
+#include <fcl/geometry/shape/box.h>
+#include <fcl/math/bv/OBBRSS.h>
+#include <fcl/narrowphase/collision.h>
+
+#include "runtime/common/error.h"
+
+namespace kg {
+
+struct GripperCollisionChecker::Impl {
+  fcl::BVHModel<fcl::OBBRSSd> mesh;
+  fcl::CollisionRequestd request;  // boolean query: first contact, no contact details
+};
+
+GripperCollisionChecker::GripperCollisionChecker(const TriangleMesh& mesh_O, const ObjectRayCaster& rays,
+                                                 const Wsg50Geometry& gripper)
+    : impl_(std::make_unique<Impl>()), rays_(rays), gripper_(gripper) {
+  std::string why;
+  KG_CHECK_ARG(gripper.IsValid(&why), "invalid gripper: ", why);
+  KG_CHECK_ARG(!mesh_O.empty(), "mesh has no faces");
+  std::vector<fcl::Vector3d> vertices(mesh_O.num_vertices());
+  for (Eigen::Index i = 0; i < mesh_O.num_vertices(); ++i) vertices[i] = mesh_O.vertices.col(i);
+  std::vector<fcl::Triangle> triangles(mesh_O.num_faces());
+  for (Eigen::Index f = 0; f < mesh_O.num_faces(); ++f) {
+    triangles[f] = fcl::Triangle(mesh_O.faces(0, f), mesh_O.faces(1, f), mesh_O.faces(2, f));
+  }
+  impl_->mesh.beginModel(static_cast<int>(triangles.size()), static_cast<int>(vertices.size()));
+  impl_->mesh.addSubModel(vertices, triangles);
+  impl_->mesh.endModel();
+  impl_->mesh.computeLocalAABB();
+  impl_->request.num_max_contacts = 1;
+  impl_->request.enable_contact = false;
+  impl_->request.gjk_solver_type = fcl::GJKSolverType::GST_INDEP;
+}
+
+GripperCollisionChecker::~GripperCollisionChecker() = default;
+
+bool GripperCollisionChecker::Collides(const OrientedBox& box_O) const {
+  const fcl::Boxd shape(2.0 * box_O.half_extents);
+  fcl::CollisionResultd result;
+  fcl::collide(&shape, box_O.X_FB, &impl_->mesh, fcl::Transform3d::Identity(), impl_->request, result);
+  if (result.isCollision()) return true;
+  return rays_.IsInside(box_O.center());
+}
+
+GripperCollision GripperCollisionChecker::Check(const Pose& X_OG, double opening, double sweep) const {
+  GripperCollision c;
+  c.palm = Collides(gripper_.PalmBox(sweep).Transformed(X_OG));
+  c.finger_a = Collides(gripper_.FingerBox(Finger::kA, opening, sweep).Transformed(X_OG));
+  c.finger_b = Collides(gripper_.FingerBox(Finger::kB, opening, sweep).Transformed(X_OG));
+  return c;
+}
+
+}  // namespace kg
