@@ -1,0 +1,41 @@
+#pragma once
+// Point cloud files: PCD and PLY, read and written with PCL's io (PCL types
+// stay inside point_cloud_file.cc). The format follows the file extension
+// (.pcd or .ply, any case). Files hold x y z, plus normal_x normal_y normal_z
+// when the cloud has normals; organised clouds keep width x height (PCD
+// always; PLY through PCL's obj_info num_cols / num_rows and range grid).
+// Missing returns are NaN, as in kg::PointCloud (a PLY file stores only the
+// valid points; their normals come back NaN). ASCII files keep about 7
+// significant digits.
+
+#include <filesystem>
+#include <optional>
+#include <string_view>
+
+#include "runtime/geometry/point_cloud.h"
+
+namespace kg {
+
+// Length unit of the coordinates in a file (kg::PointCloud is always metres).
+enum class LengthUnit { kMetres, kMillimetres };
+
+// "m" or "mm".
+std::optional<LengthUnit> ParseLengthUnit(std::string_view text);
+
+struct CloudWriteOptions {
+  LengthUnit unit = LengthUnit::kMetres;  // coordinates written in this unit
+  bool binary = true;                     // false: ASCII PCD / PLY
+};
+
+// Writes `cloud` (metres) atomically: a temporary file next to `path`, then a
+// rename. Throws kg::InputError naming the file for an unknown extension, an
+// empty cloud or a failed write (the target is then left untouched).
+void WritePointCloud(const std::filesystem::path& path, const PointCloud& cloud,
+                     const CloudWriteOptions& options = {});
+
+// Reads a cloud and converts it to metres. Throws kg::InputError naming the
+// file when it is missing, unreadable or malformed, has an unknown extension,
+// lacks an x, y or z field, holds no points or has infinite coordinates.
+PointCloud ReadPointCloud(const std::filesystem::path& path, LengthUnit unit = LengthUnit::kMetres);
+
+}  // namespace kg

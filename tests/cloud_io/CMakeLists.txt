@@ -1,0 +1,1 @@
+kg_add_test(point_cloud_file_test.cc DEPS kg::cloud_io)
