@@ -1,0 +1,102 @@
+// kgrasp models -o DIR [--objects a,b] [--bundles DIR]: generate the shipped
+// kitchenware, write each mesh and its convex pieces (OBJ), and optionally one
+// model bundle per object with its /collision section.
+
+#include <filesystem>
+#include <iomanip>
+#include <iostream>
+#include <memory>
+#include <sstream>
+
+#include "cli/command_registry.h"
+#include "models/kitchenware.h"
+#include "models/mesh_export.h"
+#include "runtime/bundle/bundle_writer.h"
+#include "runtime/bundle/mesh_section.h"
+#include "runtime/common/error.h"
+
+namespace kg::cli {
+namespace {
+
+struct Options {
+  std::string output;
+  std::vector<std::string> objects;
+  std::string bundles;
+};
+
+void MakeFolder(const std::string& dir) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec || !std::filesystem::is_directory(dir)) {
+    throw InputError(dir + ": cannot create the output folder" + (ec ? ": " + ec.message() : ""));
+  }
+}
+
+void WriteBundle(const KitchenObject& obj, const std::filesystem::path& path) {
+  BundleMeta meta;
+  meta.name = obj.name;
+  meta.symmetry = obj.symmetry;
+  meta.seed = 0;  // the generator draws no random numbers
+  meta.source_hash = obj.spec_hash;
+  meta.build_params = obj.spec_json;
+  BundleWriter writer(path, meta);
+  h5::Group collision = writer.CreateSection("collision");
+  WriteCollisionGeometry(collision, obj.collision());
+  writer.Commit();
+}
+
+int Run(const Options& opt) {
+  const std::vector<std::string> names = opt.objects.empty() ? KitchenwareNames() : opt.objects;
+  // Build every object first, so an unknown name fails before anything is written.
+  std::vector<KitchenObject> objects;
+  for (size_t k = 0; k < names.size(); ++k) {
+    std::cerr << "\r[" << k + 1 << "/" << names.size() << "] building " << names[k] << "        " << std::flush;
+    objects.push_back(MakeKitchenObject(names[k]));
+  }
+  std::cerr << "\n";
+  MakeFolder(opt.output);
+  if (!opt.bundles.empty()) MakeFolder(opt.bundles);
+
+  std::cout << std::left << std::setw(12) << "object" << std::right << std::setw(10) << "triangles"
+            << std::setw(11) << "watertight" << std::setw(12) << "volume cm3" << std::setw(13) << "analytic cm3"
+            << std::setw(9) << "error %" << std::setw(8) << "pieces" << std::setw(10) << "symmetry" << "\n";
+  for (const KitchenObject& obj : objects) {
+    const std::filesystem::path dir(opt.output);
+    WriteMeshFile(dir / (obj.name + ".obj"), obj.mesh, MeshFileFormat::kObj);
+    std::vector<std::string> piece_names;
+    for (size_t p = 0; p < obj.convex_pieces.size(); ++p) {
+      std::ostringstream n;
+      n << obj.name << "_piece_" << std::setw(2) << std::setfill('0') << p;
+      piece_names.push_back(n.str());
+    }
+    WriteObjGroups(dir / (obj.name + "_pieces.obj"), obj.convex_pieces, piece_names);
+    if (!opt.bundles.empty()) WriteBundle(obj, std::filesystem::path(opt.bundles) / (obj.name + ".h5"));
+
+    const MeshTopology t = AnalyzeTopology(obj.mesh);
+    const double volume = SignedVolume(obj.mesh);
+    std::cout << std::left << std::setw(12) << obj.name << std::right << std::setw(10) << t.triangles
+              << std::setw(11) << (t.watertight() ? "yes" : "NO") << std::fixed << std::setprecision(2)
+              << std::setw(12) << volume * 1e6 << std::setw(13) << obj.analytic_volume * 1e6 << std::setw(9)
+              << 100.0 * (volume - obj.analytic_volume) / obj.analytic_volume << std::setw(8)
+              << obj.convex_pieces.size() << std::setw(10) << ToString(obj.symmetry) << "\n";
+    std::cout.unsetf(std::ios::fixed);
+  }
+  std::cout << "meshes and convex pieces (OBJ, metres) in " << opt.output << "\n";
+  if (!opt.bundles.empty()) std::cout << "bundles (.h5, /meta and /collision) in " << opt.bundles << "\n";
+  return 0;
+}
+
+const Registrar kReg(
+    "models",
+    "Generate the shipped kitchenware (mug, wine_glass, soda_can, tapered_cup, bowl, plate): "
+    "closed meshes and convex pieces as OBJ, optionally one model bundle each",
+    [](CLI::App& app) -> RunFn {
+      auto opt = std::make_shared<Options>();
+      app.add_option("-o,--output", opt->output, "folder for <name>.obj and <name>_pieces.obj")->required();
+      app.add_option("--objects", opt->objects, "comma-separated subset (default: all)")->delimiter(',');
+      app.add_option("--bundles", opt->bundles, "also write <name>.h5 model bundles (meta + collision) here");
+      return [opt] { return Run(*opt); };
+    });
+
+}  // namespace
+}  // namespace kg::cli
