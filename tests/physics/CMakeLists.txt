@@ -1,0 +1,3 @@
+kg_add_test(sim_world_test.cc DEPS kg::physics kg::models)
+kg_add_test(grasp_trial_test.cc DEPS kg::physics kg::models)
+kg_add_test(mug_cavity_test.cc DEPS kg::physics kg::models)
