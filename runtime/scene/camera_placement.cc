@@ -20,12 +20,16 @@ Pose LookAt(const Eigen::Vector3d& eye_W, const Eigen::Vector3d& target_W) {
   return MakePose(R, eye_W);
 }
 
-Pose DefaultCameraPose(const Table& table, const Pose& X_WB) {
-  const Eigen::Vector2d base = X_WB.translation().head<2>();
-  Eigen::Vector2d d = table.centre - base;
+Eigen::Vector2d TableDirection(const Table& table, const Pose& X_WB) {
+  Eigen::Vector2d d = table.centre - X_WB.translation().head<2>();
   if (d.norm() < 1e-6) d = X_WB.linear().col(0).head<2>();
   if (d.norm() < 1e-6) d = Eigen::Vector2d::UnitX();
-  d.normalize();
+  return d.normalized();
+}
+
+Pose DefaultCameraPose(const Table& table, const Pose& X_WB) {
+  const Eigen::Vector2d base = X_WB.translation().head<2>();
+  const Eigen::Vector2d d = TableDirection(table, X_WB);
   const Eigen::Vector2d target = base + 0.55 * d;
   const Eigen::Vector2d eye = target - 0.55 * d;
   return LookAt(Eigen::Vector3d(eye.x(), eye.y(), table.height + 0.8),

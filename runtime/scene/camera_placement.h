@@ -14,10 +14,15 @@ namespace kg {
 // direction is vertical (use an explicit pose then).
 Pose LookAt(const Eigen::Vector3d& eye_W, const Eigen::Vector3d& target_W);
 
+// The horizontal unit vector (x, y; world frame) from the arm base towards
+// the table centre, or the base's x axis when the two coincide: "forward" for
+// the default camera and the random scene's reach region.
+Eigen::Vector2d TableDirection(const Table& table, const Pose& X_WB);
+
 // The default camera: on the arm's side of the table, looking down at the
 // centre of the arm's reach region on the table top from about 1 m, as in the
-// paper's setup (an Xtion on a mount beside the arm). With d the horizontal
-// unit vector from the arm base towards the table centre, the target is
+// paper's setup (an Xtion on a mount beside the arm). With d =
+// TableDirection(table, X_WB), the target is
 // base + 0.55 d on the table top and the eye is 0.55 m behind the target
 // along d (over the base) and 0.8 m above the table top: a 0.97 m view
 // distance, 34 deg from vertical.

@@ -16,6 +16,9 @@ bool RandomSceneOptions::IsValid(std::string* error) const {
   if (!(reach_min_m >= 0 && reach_max_m > reach_min_m)) {
     return fail("RandomSceneOptions: need 0 <= reach_min_m < reach_max_m");
   }
+  if (!(max_bearing_rad > 0 && max_bearing_rad <= 3.141592653589793)) {
+    return fail("RandomSceneOptions.max_bearing_rad must be in (0, pi]");
+  }
   if (!(table_margin_m >= 0)) return fail("RandomSceneOptions.table_margin_m must be >= 0");
   if (!(clearance_m >= 0)) return fail("RandomSceneOptions.clearance_m must be >= 0");
   if (!(yaw_max >= yaw_min)) return fail("RandomSceneOptions: need yaw_min <= yaw_max");
@@ -31,7 +34,7 @@ Scene GenerateRandomScene(const std::vector<SceneObject>& objects,
   std::mt19937 rng(options.seed);
   std::uniform_real_distribution<double> r2(options.reach_min_m * options.reach_min_m,
                                             options.reach_max_m * options.reach_max_m);
-  std::uniform_real_distribution<double> bearing(-3.141592653589793, 3.141592653589793);
+  std::uniform_real_distribution<double> bearing(-options.max_bearing_rad, options.max_bearing_rad);
   std::uniform_real_distribution<double> yaw(options.yaw_min, options.yaw_max);
 
   Scene scene;
@@ -40,6 +43,8 @@ Scene GenerateRandomScene(const std::vector<SceneObject>& objects,
   scene.X_WC = DefaultCameraPose(options.table, options.X_WB);
   scene.seed = options.seed;
   const Eigen::Vector2d base = options.X_WB.translation().head<2>();
+  const Eigen::Vector2d forward = TableDirection(options.table, options.X_WB);
+  const double forward_angle = std::atan2(forward.y(), forward.x());
   const Eigen::Vector2d half = 0.5 * options.table.size;
   std::vector<double> radii;  // footprint radius of each placed object
 
@@ -53,7 +58,7 @@ Scene GenerateRandomScene(const std::vector<SceneObject>& objects,
                  " m) does not fit on the table");
     bool placed = false;
     for (int attempt = 0; attempt < options.max_attempts && !placed; ++attempt) {
-      const double r = std::sqrt(r2(rng)), phi = bearing(rng), psi = yaw(rng);
+      const double r = std::sqrt(r2(rng)), phi = forward_angle + bearing(rng), psi = yaw(rng);
       const Eigen::Vector2d p = base + r * Eigen::Vector2d(std::cos(phi), std::sin(phi));
       if (((p - options.table.centre).cwiseAbs() - room).maxCoeff() > 0) continue;
       bool clear = true;

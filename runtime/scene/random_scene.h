@@ -4,9 +4,11 @@
 //
 // Each object's footprint is the disc (about its z axis) holding its mesh's
 // vertices, so any yaw fits the same disc. Positions are drawn uniformly over
-// the reach region: the annulus reach_min_m <= |p_xy - base_xy| <= reach_max_m
-// around the arm base, intersected with the table top shrunk so that the whole
-// footprint stays table_margin_m inside the edges. Footprints keep
+// the reach region: the sector of the annulus reach_min_m <= |p_xy - base_xy|
+// <= reach_max_m around the arm base within max_bearing_rad of
+// TableDirection(table, X_WB) (so that the default camera sees the objects),
+// intersected with the table top shrunk so that the whole footprint stays
+// table_margin_m inside the edges. Footprints keep
 // clearance_m apart. Objects are placed in the order given, each by up to
 // max_attempts draws.
 
@@ -20,19 +22,21 @@
 namespace kg {
 
 struct RandomSceneOptions {
-  Table table;                          // the table the objects stand on
-  Pose X_WB = Pose::Identity();         // arm base in the world; centre of the reach region
-  double reach_min_m = 0.35;            // inner radius of the reach annulus, metres (xy)
-  double reach_max_m = 0.75;            // outer radius, metres (xy)
-  double table_margin_m = 0.03;         // footprint distance from the table edges, metres
-  double clearance_m = 0.02;            // gap between two footprints, metres
+  Table table;                   // the table the objects stand on
+  Pose X_WB = Pose::Identity();  // arm base in the world; centre of the reach region
+  double reach_min_m = 0.35;     // inner radius of the reach annulus, metres (xy)
+  double reach_max_m = 0.75;     // outer radius, metres (xy)
+  double max_bearing_rad = 0.5;  // half-angle of the sector about the table direction, radians
+  double table_margin_m = 0.03;  // footprint distance from the table edges, metres
+  double clearance_m = 0.02;     // gap between two footprints, metres
   double yaw_min = -3.141592653589793;  // yaw range about world z, radians
   double yaw_max = 3.141592653589793;
   int max_attempts = 2000;  // draws per object before giving up
   unsigned seed = 0;        // seeds the placement and becomes scene.seed
 
   // False (with a reason in *error when non-null) for an empty or inverted
-  // reach annulus, negative margins, an inverted yaw range or max_attempts < 1.
+  // reach annulus, a bearing outside (0, pi], negative margins, an inverted yaw range or
+  // max_attempts < 1.
   bool IsValid(std::string* error) const;
 };
 

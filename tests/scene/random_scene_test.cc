@@ -2,7 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "runtime/common/error.h"
+#include "runtime/hardware/camera.h"
 #include "runtime/scene/camera_placement.h"
 #include "runtime/scene/table_mesh.h"
 
@@ -52,6 +55,15 @@ TEST(RandomSceneTest, PlacementsRespectReachTableAndClearance) {
       const double reach = p.norm();
       EXPECT_GE(reach, opt.reach_min_m);
       EXPECT_LE(reach, opt.reach_max_m);
+      // Within the sector about the table direction (+x here).
+      EXPECT_LE(std::abs(std::atan2(p.y(), p.x())), opt.max_bearing_rad + 1e-12);
+      // In the default camera's view: the footprint centre, 5 cm up, projects into the image.
+      const CameraIntrinsics k;
+      const Eigen::Vector3d c_C =
+          scene.X_WC.inverse() * Eigen::Vector3d(p.x(), p.y(), opt.table.height + 0.05);
+      ASSERT_GT(c_C.z(), 0.5);
+      const double u = k.fx * c_C.x() / c_C.z() + k.cx, v = k.fy * c_C.y() / c_C.z() + k.cy;
+      EXPECT_TRUE(u > 0 && u < k.width && v > 0 && v < k.height) << u << ", " << v;
       // Every vertex inside the table top, margin kept.
       const Eigen::Vector2d half = 0.5 * opt.table.size;
       for (Eigen::Index v = 0; v < m_W.num_vertices(); ++v) {
@@ -108,6 +120,9 @@ TEST(RandomSceneTest, FailsClearlyWhenCrowdedOrInvalid) {
   }
   opt = Options(1);
   opt.reach_max_m = 0.1;
+  EXPECT_THROW(GenerateRandomScene(Objects(), opt), ArgumentError);
+  opt = Options(1);
+  opt.max_bearing_rad = 0;
   EXPECT_THROW(GenerateRandomScene(Objects(), opt), ArgumentError);
   std::vector<SceneObject> empty(1);
   EXPECT_THROW(GenerateRandomScene(empty, Options(1)), ArgumentError);
