@@ -7,6 +7,8 @@
 #include <numeric>
 #include <sstream>
 
+#include <Eigen/Geometry>
+
 #include "learn/ppf/surflet_sampling.h"
 #include "runtime/common/error.h"
 
@@ -51,30 +53,34 @@ namespace {
 
 struct Pair {
   std::uint32_t key;
-  std::uint16_t ref;
+  std::uint16_t row;
   std::uint16_t target;
   std::uint16_t phi;
 };
 
-// What the redundancy test needs of a surflet, in double.
-struct SurfletGeometry {
+// What the redundancy test needs of a row reference, in double.
+struct RowGeometry {
   Eigen::Vector3d p;
   Eigen::Matrix3d R_gO;
-  double rho, z, norm;
+  double rho, z;
 };
 
 class RedundancyTest {
  public:
-  RedundancyTest(const std::vector<SurfletGeometry>& geo, double d_th, double alpha_th)
+  RedundancyTest(const std::vector<RowGeometry>& geo, double d_th, double alpha_th)
       : geo_(geo), d_th_(d_th), cos_tilt_(std::cos(alpha_th)), tilt_chord_(2.0 * std::sin(0.5 * alpha_th)) {}
 
   // True when pair b is a rotation about z of pair a (within the thresholds).
+  // The translation of the aligning transform X is measured in a frame on
+  // the z axis at the height of a's reference, c = (0, 0, z_a): t = X(c) - c,
+  // so the test does not depend on where along the axis the origin sits.
   bool operator()(const Pair& a, const Pair& b) const {
-    const SurfletGeometry& A = geo_[a.ref];
-    const SurfletGeometry& B = geo_[b.ref];
-    // Necessary condition (exact): a rotation within the tilt bound moves the
-    // (rho, z) of A's reference by at most tilt_chord |p_A|.
-    const double bound = d_th_ + tilt_chord_ * A.norm;
+    const RowGeometry& A = geo_[a.row];
+    const RowGeometry& B = geo_[b.row];
+    // Necessary condition (exact): X maps A's reference onto B's, so with
+    // |t| < d_th and a tilt below alpha_th the (rho, z) of the references
+    // differ by less than d_th + tilt_chord |p_A - c| (= d_th + tilt_chord rho_A).
+    const double bound = d_th_ + tilt_chord_ * A.rho;
     const double drho = B.rho - A.rho, dz = B.z - A.z;
     if (drho * drho + dz * dz >= bound * bound) return false;
     const double alpha = PhiRadians(static_cast<std::uint16_t>(b.phi - a.phi));
@@ -83,11 +89,13 @@ class RedundancyTest {
     Rx << 1, 0, 0, 0, c, -s, 0, s, c;
     const Eigen::Matrix3d R = B.R_gO.transpose() * Rx * A.R_gO;
     if (R(2, 2) < cos_tilt_) return false;
-    return (B.p - R * A.p).squaredNorm() < d_th_ * d_th_;
+    // X(p) = R (p - p_A) + p_B, so X(c) - c = R (c - p_A) + p_B - c.
+    const Eigen::Vector3d centre(0.0, 0.0, A.z);
+    return (R * (centre - A.p) + B.p - centre).squaredNorm() < d_th_ * d_th_;
   }
 
  private:
-  const std::vector<SurfletGeometry>& geo_;
+  const std::vector<RowGeometry>& geo_;
   double d_th_, cos_tilt_, tilt_chord_;
 };
 
@@ -127,53 +135,83 @@ PpfBuildResult BuildPpfModelFromSurflets(const Surflets& surflets, const Surflet
     data.refine_normals.col(i) = refine.normals.col(i).normalized().cast<float>();
   }
 
-  // Every ordered pair with a valid key.
+  // Accumulator rows. Drost mode: one per surflet. Symmetric mode: every
+  // surflet rotated about z onto the x-z meridian (a pair and its z-rotation
+  // are the same pair for the object), then references closer than d_th / 2
+  // with normals within alpha_th / 2 share a row.
+  const double d_th = options.d_th_rel * diameter;
+  const bool symmetric = mode == PpfMode::kSymmetric;
+  std::vector<Eigen::Matrix3f> Q(n, Eigen::Matrix3f::Identity());  // R_canonical_O per surflet
+  std::vector<int> row_of(n);
+  std::vector<Eigen::Vector3f> row_p, row_n;
+  if (symmetric) {
+    const float d_row = static_cast<float>(0.5 * d_th);
+    const float cos_row = static_cast<float>(std::cos(0.5 * options.alpha_th));
+    for (int i = 0; i < n; ++i) {
+      const float theta = std::atan2(data.points(1, i), data.points(0, i));
+      Q[i] = Eigen::AngleAxisf(-theta, Eigen::Vector3f::UnitZ()).toRotationMatrix();
+      const Eigen::Vector3f p = Q[i] * data.points.col(i), nn = Q[i] * data.normals.col(i);
+      int row = -1;
+      for (std::size_t k = 0; k < row_p.size() && row < 0; ++k) {
+        if ((row_p[k] - p).norm() < d_row && row_n[k].dot(nn) > cos_row) row = static_cast<int>(k);
+      }
+      if (row < 0) {
+        row = static_cast<int>(row_p.size());
+        row_p.push_back(p);
+        row_n.push_back(nn.normalized());
+      }
+      row_of[i] = row;
+    }
+  } else {
+    for (int i = 0; i < n; ++i) {
+      row_of[i] = i;
+      row_p.push_back(data.points.col(i));
+      row_n.push_back(data.normals.col(i));
+    }
+  }
+  const int num_rows = static_cast<int>(row_p.size());
+  std::vector<PpfReference> row_refs(num_rows);
+  for (int k = 0; k < num_rows; ++k) row_refs[k] = MakeReference(row_p[k], row_n[k]);
+
+  // Every ordered pair with a valid key. The key is that of the sampled
+  // pair; the planar angle is measured from the pair's row reference.
   std::vector<PpfReference> refs(n);
   for (int i = 0; i < n; ++i) refs[i] = MakeReference(data.points.col(i), data.normals.col(i));
   std::vector<Pair> pairs;
   pairs.reserve(static_cast<std::size_t>(n) * (n - 1));
   for (int r = 0; r < n; ++r) {
+    const PpfReference& row_ref = row_refs[row_of[r]];
     for (int t = 0; t < n; ++t) {
       if (t == r) continue;
       const PpfPairFeature f = ComputePairFeature(refs[r], data.points.col(t), data.normals.col(t), q);
       if (f.key == kInvalidPpfKey) continue;
-      pairs.push_back(Pair{f.key, static_cast<std::uint16_t>(r), static_cast<std::uint16_t>(t), f.phi});
+      const std::uint16_t phi =
+          symmetric ? ComputePairFeature(row_ref, Q[r] * data.points.col(t), Q[r] * data.normals.col(t), q).phi : f.phi;
+      pairs.push_back(Pair{f.key, static_cast<std::uint16_t>(row_of[r]), static_cast<std::uint16_t>(t), phi});
     }
   }
   data.stats.pairs_total = static_cast<std::int64_t>(pairs.size());
   data.stats.sampling_step = options.sampling_step_rel * diameter;
   data.stats.refine_step = options.refine_step_rel * diameter;
-
-  // Visit order: by key, then by the reference's azimuth about z.
-  std::vector<int> azimuth_rank(n);
-  {
-    std::vector<int> order(n);
-    std::iota(order.begin(), order.end(), 0);
-    std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
-      return std::atan2(data.points(1, a), data.points(0, a)) < std::atan2(data.points(1, b), data.points(0, b));
-    });
-    for (int k = 0; k < n; ++k) azimuth_rank[order[k]] = k;
-  }
-  std::sort(pairs.begin(), pairs.end(), [&](const Pair& a, const Pair& b) {
+  std::sort(pairs.begin(), pairs.end(), [](const Pair& a, const Pair& b) {
     if (a.key != b.key) return a.key < b.key;
-    if (a.ref != b.ref) return azimuth_rank[a.ref] < azimuth_rank[b.ref];
-    return a.target < b.target;
+    if (a.row != b.row) return a.row < b.row;
+    return a.phi != b.phi ? a.phi < b.phi : a.target < b.target;
   });
 
   // Entries per key; in symmetric mode only the representatives, weighted.
   struct Kept {
-    std::uint16_t ref;
+    std::uint16_t row;
     std::uint16_t phi;
     std::uint32_t weight;
   };
   std::vector<Kept> kept;
   std::vector<std::uint32_t> keys, offsets{0};
-  std::vector<SurfletGeometry> geo(n);
-  for (int i = 0; i < n; ++i) {
-    const Eigen::Vector3d p = data.points.col(i).cast<double>();
-    geo[i] = SurfletGeometry{p, refs[i].R_gS.cast<double>(), std::hypot(p.x(), p.y()), p.z(), p.norm()};
+  std::vector<RowGeometry> geo(num_rows);
+  for (int k = 0; k < num_rows; ++k) {
+    const Eigen::Vector3d p = row_p[k].cast<double>();
+    geo[k] = RowGeometry{p, row_refs[k].R_gS.cast<double>(), std::hypot(p.x(), p.y()), p.z()};
   }
-  const double d_th = options.d_th_rel * diameter;
   const RedundancyTest redundant(geo, d_th, options.alpha_th);
   std::vector<Pair> reps;
   std::vector<std::uint32_t> rep_weight;
@@ -184,7 +222,7 @@ PpfBuildResult BuildPpfModelFromSurflets(const Surflets& surflets, const Surflet
     rep_weight.clear();
     for (std::size_t i = begin; i < end; ++i) {
       bool merged = false;
-      if (mode == PpfMode::kSymmetric) {
+      if (symmetric) {
         for (std::size_t k = 0; k < reps.size(); ++k) {
           if (rep_weight[k] < 65535 && redundant(reps[k], pairs[i])) {
             ++rep_weight[k];
@@ -198,36 +236,47 @@ PpfBuildResult BuildPpfModelFromSurflets(const Surflets& surflets, const Surflet
         rep_weight.push_back(1);
       }
     }
-    for (std::size_t k = 0; k < reps.size(); ++k) kept.push_back(Kept{reps[k].ref, reps[k].phi, rep_weight[k]});
+    // Stored in order of phi, so that consecutive votes of one lookup go to
+    // different accumulator rows (no chains of increments of one cell).
+    const std::size_t first = kept.size();
+    for (std::size_t k = 0; k < reps.size(); ++k) kept.push_back(Kept{reps[k].row, reps[k].phi, rep_weight[k]});
+    std::sort(kept.begin() + first, kept.end(), [](const Kept& a, const Kept& b) {
+      return a.phi != b.phi ? a.phi < b.phi : a.row < b.row;
+    });
     keys.push_back(pairs[begin].key);
     offsets.push_back(static_cast<std::uint32_t>(kept.size()));
     begin = end;
   }
 
-  // Accumulator rows: the distinct reference surflets of the kept pairs.
-  std::vector<int> row_of(n, -1);
-  for (const Kept& k : kept) row_of[k.ref] = 0;
-  for (int i = 0; i < n; ++i) {
-    if (row_of[i] < 0) continue;
-    row_of[i] = static_cast<int>(data.row_surflets.size());
-    data.row_surflets.push_back(static_cast<std::uint32_t>(i));
+  // Rows that some entry uses, renumbered.
+  std::vector<int> used(num_rows, -1);
+  for (const Kept& k : kept) used[k.row] = 0;
+  int num_used = 0;
+  for (int k = 0; k < num_rows; ++k) {
+    if (used[k] >= 0) used[k] = num_used++;
+  }
+  data.row_points.resize(3, num_used);
+  data.row_normals.resize(3, num_used);
+  for (int k = 0; k < num_rows; ++k) {
+    if (used[k] < 0) continue;
+    data.row_points.col(used[k]) = row_p[k];
+    data.row_normals.col(used[k]) = row_n[k];
   }
   data.entries.reserve(kept.size());
   for (const Kept& k : kept) {
-    data.entries.push_back(PpfEntry{static_cast<std::uint32_t>(row_of[k.ref]), k.phi,
-                                    static_cast<std::uint16_t>(k.weight)});
+    data.entries.push_back(PpfEntry{static_cast<std::uint32_t>(used[k.row]), k.phi, static_cast<std::uint16_t>(k.weight)});
   }
   data.keys = std::move(keys);
   data.offsets = std::move(offsets);
   data.stats.pairs_stored = static_cast<std::int64_t>(data.entries.size());
-  data.stats.d_th = mode == PpfMode::kSymmetric ? d_th : 0.0;
-  data.stats.alpha_th = mode == PpfMode::kSymmetric ? options.alpha_th : 0.0;
+  data.stats.d_th = symmetric ? d_th : 0.0;
+  data.stats.alpha_th = symmetric ? options.alpha_th : 0.0;
 
   PpfBuildSummary summary;
   summary.mode = mode;
   summary.diameter = diameter;
   summary.surflets = n;
-  summary.rows = static_cast<int>(data.row_surflets.size());
+  summary.rows = static_cast<int>(data.row_points.cols());
   summary.keys = static_cast<int>(data.keys.size());
   summary.pairs_total = data.stats.pairs_total;
   summary.pairs_stored = data.stats.pairs_stored;
@@ -239,7 +288,7 @@ PpfBuildResult BuildPpfModelFromSurflets(const Surflets& surflets, const Surflet
   summary.quantisation = quant;
   if (mode == PpfMode::kSymmetric) {
     char th[128];
-    std::snprintf(th, sizeof(th), ", d_th %.2f mm (%.3f diam), alpha_th %.1f deg", 1000.0 * d_th, options.d_th_rel,
+    std::snprintf(th, sizeof(th), ", d_th %.2f mm (%.3f diam), alpha_th %.1f deg", 1000.0 * data.stats.d_th, options.d_th_rel,
                   options.alpha_th * 180.0 / M_PI);
     summary.quantisation += th;
   }

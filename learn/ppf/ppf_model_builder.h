@@ -8,12 +8,18 @@
 // under that key: the rigid transform X that aligns a kept pair A with the
 // new pair B (X = T_gB^-1 Rx(phi_B - phi_A) T_gA, mapping A's reference
 // surflet onto B's and A's target into B's half-plane) is a rotation about
-// the object z axis when |translation(X)| < d_th and the roll and pitch of
-// its rotation (XYZ Euler; measured as the tilt of X's z axis) are below
-// alpha_th. Then B is redundant: it is discarded and A's weight grows by 1.
-// Pairs are visited in order of the reference surflet's azimuth about z, so
-// the kept pairs' references gather near one meridian and the accumulator
-// has few rows.
+// the object z axis when its translation is below d_th and the roll and
+// pitch of its rotation (XYZ Euler; measured as the tilt of X's z axis) are
+// below alpha_th. The translation is taken in a frame on the z axis at the
+// height of A's reference (X(c) - c, c = (0, 0, z_A)): a rotation about z has
+// none wherever the origin sits on the axis, and a near-rotation is not
+// penalised for the object's height. Then B is redundant: it is discarded and A's weight grows by 1.
+// Before the test every pair is rotated about z so that its reference lies
+// on the x-z meridian (for a symmetric object a pair and its z-rotation are
+// interchangeable), and references closer than d_th / 2 with normals within
+// alpha_th / 2 share one accumulator row: the kept pairs then refer to a few
+// meridian references instead of every surflet, which keeps the accumulator
+// small (a few KB) and the vote pose within d_th / 2 of the sampled pair's.
 
 #include <optional>
 #include <random>

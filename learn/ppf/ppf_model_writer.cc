@@ -34,7 +34,8 @@ void WritePpfModel(h5::Group& g, const PpfModel& model) {
   g.SetAttr("pairs_discarded_fraction", s.discarded_fraction());
   g.WriteMatrix<float>("points", Rows(model.points()));
   g.WriteMatrix<float>("normals", Rows(model.normals()));
-  g.WriteVector<std::int32_t>("row_surflets", ToInt32(model.row_surflets()));
+  g.WriteMatrix<float>("row_points", Rows(model.row_points()));
+  g.WriteMatrix<float>("row_normals", Rows(model.row_normals()));
   const PpfHashTable& table = model.table();
   g.WriteVector<std::int32_t>("keys", ToInt32(table.keys()));
   g.WriteVector<std::int32_t>("offsets", ToInt32(table.offsets()));

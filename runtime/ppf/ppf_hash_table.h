@@ -16,7 +16,7 @@ namespace kg {
 
 // One stored model pair, as the voting loop reads it.
 struct PpfEntry {
-  std::uint32_t row;     // accumulator row: index into PpfModel::row_surflets()
+  std::uint32_t row;     // accumulator row: column of PpfModel::row_points()
   std::uint16_t phi;     // quantised planar angle of the model pair (see ppf_feature.h)
   std::uint16_t weight;  // model pairs this entry stands for (1 unless symmetry-pruned)
 };

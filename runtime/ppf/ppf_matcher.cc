@@ -129,7 +129,12 @@ PpfVoteStats VotePoses(const PpfModel& model, const SceneSurflets& scene, const 
 
   const int num_alpha = q.num_alpha_bins;
   const std::size_t cells = static_cast<std::size_t>(model.num_rows()) * num_alpha;
-  if (ws.accumulator.size() < cells) ws.accumulator.assign(cells, 0);
+  // A small accumulator (symmetric models: a few dozen rows) takes many
+  // votes per cell, and increments of one cell in quick succession stall on
+  // each other: consecutive targets then vote into different copies (banks),
+  // summed before the peak search. Large accumulators use one bank.
+  const int banks = cells * sizeof(std::uint32_t) <= 8192 ? 4 : 1;
+  if (ws.accumulator.size() < banks * cells) ws.accumulator.assign(banks * cells, 0);
   ws.keys.resize(n);
   ws.phis.resize(n);
   std::uint32_t* const acc = ws.accumulator.data();
@@ -153,14 +158,20 @@ PpfVoteStats VotePoses(const PpfModel& model, const SceneSurflets& scene, const 
           const PpfHashTable::Range hit = table.Find(ws.keys[i]);
           const std::uint16_t phi_s = ws.phis[i];
           stats.matches += static_cast<std::int64_t>(hit.size());
+          std::uint32_t* const bank = acc + (i & (banks - 1)) * cells;
           for (const PpfEntry* e = hit.begin; e != hit.end; ++e) {
             const std::uint32_t diff = static_cast<std::uint16_t>(phi_s - e->phi);
-            acc[e->row * num_alpha + ((diff * static_cast<std::uint32_t>(num_alpha)) >> 16)] += e->weight;
+            bank[e->row * num_alpha + ((diff * static_cast<std::uint32_t>(num_alpha)) >> 16)] += e->weight;
           }
         }
       }
     }
-    // Peak(s), then clear for the next reference.
+    // Fold the banks, find the peak(s), clear for the next reference.
+    for (int b = 1; b < banks; ++b) {
+      std::uint32_t* const bank = acc + b * cells;
+      for (std::size_t c = 0; c < cells; ++c) acc[c] += bank[c];
+      std::fill(bank, bank + cells, 0u);
+    }
     std::uint32_t best = 0;
     std::size_t best_cell = 0;
     for (std::size_t c = 0; c < cells; ++c) {

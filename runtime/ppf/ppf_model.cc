@@ -41,23 +41,15 @@ PpfModel::PpfModel(PpfModelData data) : data_(std::move(data)) {
   CheckSurflets(data_.refine_points, data_.refine_normals, "refine");
   const Eigen::Index n = data_.points.cols();
   KG_CHECK_ARG(n <= 65535, "at most 65535 model surflets, got ", n);
-  KG_CHECK_ARG(!data_.row_surflets.empty(), "row_surflets must not be empty");
-  for (std::size_t r = 0; r < data_.row_surflets.size(); ++r) {
-    KG_CHECK_ARG(data_.row_surflets[r] < n, "row_surflets[", r, "] = ", data_.row_surflets[r],
-                 " is not a surflet index (N = ", n, ")");
-  }
+  CheckSurflets(data_.row_points, data_.row_normals, "row");
   for (std::size_t e = 0; e < data_.entries.size(); ++e) {
-    KG_CHECK_ARG(data_.entries[e].row < data_.row_surflets.size(), "entries[", e, "].row = ", data_.entries[e].row,
-                 " is not an accumulator row (R = ", data_.row_surflets.size(), ")");
+    KG_CHECK_ARG(data_.entries[e].row < data_.row_points.cols(), "entries[", e, "].row = ", data_.entries[e].row,
+                 " is not an accumulator row (R = ", data_.row_points.cols(), ")");
     KG_CHECK_ARG(data_.entries[e].weight >= 1, "entries[", e, "].weight must be >= 1");
   }
   table_ = PpfHashTable(data_.keys, data_.offsets, data_.entries, data_.quantisation.key_space());
-  row_R_gO_.reserve(data_.row_surflets.size());
-  row_p_O_.reserve(data_.row_surflets.size());
-  for (std::uint32_t s : data_.row_surflets) {
-    row_R_gO_.push_back(AlignNormalToX(data_.normals.col(s)));
-    row_p_O_.push_back(data_.points.col(s));
-  }
+  row_R_gO_.reserve(data_.row_normals.cols());
+  for (Eigen::Index r = 0; r < data_.row_normals.cols(); ++r) row_R_gO_.push_back(AlignNormalToX(data_.row_normals.col(r)));
   refine_tree_ = KdTree3f(data_.refine_points);
 }
 

@@ -50,10 +50,12 @@ struct PpfModelData {
   PpfQuantisation quantisation;
   Eigen::Matrix3Xf points;             // (3 x N) model surflets, object frame, metres
   Eigen::Matrix3Xf normals;            // (3 x N) unit outward normals, object frame
-  std::vector<std::uint32_t> row_surflets;  // (R) surflet index of each accumulator row
+  Eigen::Matrix3Xf row_points;         // (3 x R) reference point of each accumulator row, object frame
+  Eigen::Matrix3Xf row_normals;        // (3 x R) its unit normal (Drost mode: the surflets themselves;
+                                       // symmetric mode: surflets rotated about z onto the x-z meridian)
   std::vector<std::uint32_t> keys;     // (K) sorted unique keys
   std::vector<std::uint32_t> offsets;  // (K + 1) entries of keys[s] are [offsets[s], offsets[s + 1])
-  std::vector<PpfEntry> entries;       // (E) stored pairs; entry.row indexes row_surflets
+  std::vector<PpfEntry> entries;       // (E) stored pairs; entry.row indexes the rows
   Eigen::Matrix3Xf refine_points;      // (3 x M) dense surflets for ICP and scoring, object frame, metres
   Eigen::Matrix3Xf refine_normals;     // (3 x M) unit outward normals
   PpfModelStats stats;
@@ -73,25 +75,25 @@ class PpfModel {
   const PpfQuantisation& quantisation() const { return data_.quantisation; }
   const Eigen::Matrix3Xf& points() const { return data_.points; }
   const Eigen::Matrix3Xf& normals() const { return data_.normals; }
-  const std::vector<std::uint32_t>& row_surflets() const { return data_.row_surflets; }
+  const Eigen::Matrix3Xf& row_points() const { return data_.row_points; }
+  const Eigen::Matrix3Xf& row_normals() const { return data_.row_normals; }
   const PpfHashTable& table() const { return table_; }
   const Eigen::Matrix3Xf& refine_points() const { return data_.refine_points; }
   const Eigen::Matrix3Xf& refine_normals() const { return data_.refine_normals; }
   const KdTree3f& refine_tree() const { return refine_tree_; }
   const PpfModelStats& stats() const { return data_.stats; }
   Eigen::Index num_surflets() const { return data_.points.cols(); }
-  int num_rows() const { return static_cast<int>(data_.row_surflets.size()); }
+  int num_rows() const { return static_cast<int>(data_.row_points.cols()); }
 
-  // Local frame of accumulator row r: R_gO (rows n, b1, b2) and the point
-  // p_O of its surflet, so that T_gO(p) = R_gO (p - p_O).
+  // Local frame of accumulator row r: R_gO (rows n, b1, b2) and its
+  // reference point p_O, so that T_gO(p) = R_gO (p - p_O).
   const Eigen::Matrix3f& row_R_gO(int r) const { return row_R_gO_[r]; }
-  const Eigen::Vector3f& row_p_O(int r) const { return row_p_O_[r]; }
+  Eigen::Vector3f row_p_O(int r) const { return data_.row_points.col(r); }
 
  private:
   PpfModelData data_;
   PpfHashTable table_;
   std::vector<Eigen::Matrix3f> row_R_gO_;  // (R)
-  std::vector<Eigen::Vector3f> row_p_O_;   // (R)
   KdTree3f refine_tree_;
 };
 

@@ -63,7 +63,8 @@ PpfModel ReadPpfModel(const h5::Group& g) {
 
   d.points = ReadSurfletMatrix(g, "points", -1);
   d.normals = ReadSurfletMatrix(g, "normals", d.points.cols());
-  d.row_surflets = ReadIndexVector(g, "row_surflets", -1);
+  d.row_points = ReadSurfletMatrix(g, "row_points", -1);
+  d.row_normals = ReadSurfletMatrix(g, "row_normals", d.row_points.cols());
   d.keys = ReadIndexVector(g, "keys", -1);
   d.offsets = ReadIndexVector(g, "offsets", static_cast<std::int64_t>(d.keys.size()) + 1);
   const Eigen::MatrixXi entries = g.ReadMatrix<std::int32_t>("entries", -1, 3);

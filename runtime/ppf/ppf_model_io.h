@@ -7,7 +7,7 @@
 //   @num_distance_bins, @num_angle_bins, @num_alpha_bins, @pairs_total  int64
 //   @pairs_stored int64, @pairs_discarded_fraction float64 (both informative)
 //   points, normals                (N x 3) float32, object frame, metres / unit
-//   row_surflets                   (R) int32, surflet of each accumulator row
+//   row_points, row_normals        (R x 3) float32, reference of each accumulator row
 //   keys                           (K) int32, sorted unique
 //   offsets                        (K + 1) int32
 //   entries                        (E x 3) int32: row, quantised phi (0..65535), weight

@@ -5,13 +5,13 @@
 
 namespace kg::testing {
 
-TriangleMesh MakeCylinder(double radius, double height, int segments) {
+TriangleMesh MakeFrustum(double r0, double r1, double height, int segments) {
   TriangleMesh m;
   m.vertices.resize(3, 2 * segments + 2);
   for (int i = 0; i < segments; ++i) {
     const double a = 2.0 * M_PI * i / segments;
-    m.vertices.col(i) << radius * std::cos(a), radius * std::sin(a), 0.0;
-    m.vertices.col(segments + i) << radius * std::cos(a), radius * std::sin(a), height;
+    m.vertices.col(i) << r0 * std::cos(a), r0 * std::sin(a), 0.0;
+    m.vertices.col(segments + i) << r1 * std::cos(a), r1 * std::sin(a), height;
   }
   const int bottom = 2 * segments, top = 2 * segments + 1;
   m.vertices.col(bottom) << 0, 0, 0;

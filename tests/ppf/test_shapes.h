@@ -7,8 +7,9 @@
 
 namespace kg::testing {
 
-// A capped cylinder about z from z = 0 to `height`, outward faces.
-TriangleMesh MakeCylinder(double radius, double height, int segments = 64);
+// A capped cone frustum about z from z = 0 (radius r0) to `height` (radius
+// r1), outward faces. With r0 != r1 it has no symmetry but the one about z.
+TriangleMesh MakeFrustum(double r0, double r1, double height, int segments = 64);
 
 // An irregular tetrahedron of about 10 cm (no rotational symmetry).
 TriangleMesh MakeIrregularTetrahedron();
