@@ -3,7 +3,6 @@
 
 #include <iostream>
 #include <memory>
-
 #include <nlohmann/json.hpp>
 
 #include "cli/command_registry.h"
@@ -41,7 +40,7 @@ int Run(const Options& opt) {
     j["unused_vertices"] = t.unused_vertices;
     j["components"] = t.components;
     j["source_meshes"] = r.source_meshes;
-    j["merged_vertices"] = r.merged_vertices;
+    j["corners_read"] = r.corners_read;
     j["dropped_primitives"] = r.dropped_primitives;
     j["bounding_box_min_m"] = {lo.x(), lo.y(), lo.z()};
     j["bounding_box_max_m"] = {hi.x(), hi.y(), hi.z()};
@@ -54,35 +53,37 @@ int Run(const Options& opt) {
   }
   std::cout << r.file << " (" << r.format << ", read in " << ToString(r.units) << ")\n"
             << "  triangles          " << t.triangles << "\n"
-            << "  vertices           " << t.vertices << " (" << r.merged_vertices << " duplicates merged)\n"
+            << "  vertices           " << t.vertices << " (merged from " << r.corners_read
+            << " as read)\n"
             << "  watertight         " << (t.watertight() ? "yes" : "no") << "\n"
             << "  boundary edges     " << t.boundary_edges << "\n"
             << "  non-manifold edges " << t.non_manifold_edges << "\n"
             << "  misoriented edges  " << t.misoriented_edges << "\n"
             << "  degenerate faces   " << t.degenerate_faces << "\n"
             << "  components         " << t.components << "\n"
-            << "  bounding box (m)   [" << lo.x() << ", " << lo.y() << ", " << lo.z() << "] .. [" << hi.x() << ", "
-            << hi.y() << ", " << hi.z() << "]\n"
+            << "  bounding box (m)   [" << lo.x() << ", " << lo.y() << ", " << lo.z() << "] .. ["
+            << hi.x() << ", " << hi.y() << ", " << hi.z() << "]\n"
             << "  diagonal           " << r.bounding_diagonal << " m\n"
-            << "  volume             " << r.signed_volume * 1e6 << " cm3" << (t.watertight() ? "" : " (not closed)")
-            << "\n"
+            << "  volume             " << r.signed_volume * 1e6 << " cm3"
+            << (t.watertight() ? "" : " (not closed)") << "\n"
             << "  surface area       " << r.surface_area * 1e4 << " cm2\n";
   for (const std::string& w : r.warnings) std::cout << "  warning: " << w << "\n";
   return 0;
 }
 
-const Registrar kReg("mesh info",
-                     "Import a mesh file (OBJ, PLY, STL) and report triangles, watertightness, non-manifold "
-                     "edges, degenerate faces and bounding box; exits non-zero on an unreadable file",
-                     [](CLI::App& app) -> RunFn {
-                       auto opt = std::make_shared<Options>();
-                       app.add_option("file", opt->file, "mesh file (.obj, .ply, .stl)")->required();
-                       app.add_option("--units", opt->units, "unit of the file's coordinates")
-                           ->check(CLI::IsMember({"m", "mm"}))
-                           ->capture_default_str();
-                       app.add_flag("--json", opt->json, "print JSON instead of text");
-                       return [opt] { return Run(*opt); };
-                     });
+const Registrar kReg(
+    "mesh info",
+    "Import a mesh file (OBJ, PLY, STL) and report triangles, watertightness, non-manifold "
+    "edges, degenerate faces and bounding box; exits non-zero on an unreadable file",
+    [](CLI::App& app) -> RunFn {
+      auto opt = std::make_shared<Options>();
+      app.add_option("file", opt->file, "mesh file (.obj, .ply, .stl)")->required();
+      app.add_option("--units", opt->units, "unit of the file's coordinates")
+          ->check(CLI::IsMember({"m", "mm"}))
+          ->capture_default_str();
+      app.add_flag("--json", opt->json, "print JSON instead of text");
+      return [opt] { return Run(*opt); };
+    });
 
 }  // namespace
 }  // namespace kg::cli

@@ -2,6 +2,7 @@
 // kitchenware, write each mesh and its convex pieces (OBJ), and optionally one
 // model bundle per object with its /collision section.
 
+#include <algorithm>
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
@@ -46,11 +47,17 @@ void WriteBundle(const KitchenObject& obj, const std::filesystem::path& path) {
 }
 
 int Run(const Options& opt) {
-  const std::vector<std::string> names = opt.objects.empty() ? KitchenwareNames() : opt.objects;
-  // Build every object first, so an unknown name fails before anything is written.
+  const std::vector<std::string> known = KitchenwareNames();
+  const std::vector<std::string> names = opt.objects.empty() ? known : opt.objects;
+  for (const std::string& n : names) {
+    if (std::find(known.begin(), known.end(), n) == known.end())
+      MakeKitchenObject(n);  // throws, listing the names
+  }
+  // Build every object before writing, so a failure leaves no partial output.
   std::vector<KitchenObject> objects;
   for (size_t k = 0; k < names.size(); ++k) {
-    std::cerr << "\r[" << k + 1 << "/" << names.size() << "] building " << names[k] << "        " << std::flush;
+    std::cerr << "\r[" << k + 1 << "/" << names.size() << "] building " << names[k] << "        "
+              << std::flush;
     objects.push_back(MakeKitchenObject(names[k]));
   }
   std::cerr << "\n";
@@ -58,8 +65,10 @@ int Run(const Options& opt) {
   if (!opt.bundles.empty()) MakeFolder(opt.bundles);
 
   std::cout << std::left << std::setw(12) << "object" << std::right << std::setw(10) << "triangles"
-            << std::setw(11) << "watertight" << std::setw(12) << "volume cm3" << std::setw(13) << "analytic cm3"
-            << std::setw(9) << "error %" << std::setw(8) << "pieces" << std::setw(10) << "symmetry" << "\n";
+            << std::setw(11) << "watertight" << std::setw(12) << "volume cm3" << std::setw(13)
+            << "analytic cm3" << std::setw(9) << "error %" << std::setw(8) << "pieces"
+            << std::setw(10) << "symmetry"
+            << "\n";
   for (const KitchenObject& obj : objects) {
     const std::filesystem::path dir(opt.output);
     WriteMeshFile(dir / (obj.name + ".obj"), obj.mesh, MeshFileFormat::kObj);
@@ -70,19 +79,22 @@ int Run(const Options& opt) {
       piece_names.push_back(n.str());
     }
     WriteObjGroups(dir / (obj.name + "_pieces.obj"), obj.convex_pieces, piece_names);
-    if (!opt.bundles.empty()) WriteBundle(obj, std::filesystem::path(opt.bundles) / (obj.name + ".h5"));
+    if (!opt.bundles.empty())
+      WriteBundle(obj, std::filesystem::path(opt.bundles) / (obj.name + ".h5"));
 
     const MeshTopology t = AnalyzeTopology(obj.mesh);
     const double volume = SignedVolume(obj.mesh);
-    std::cout << std::left << std::setw(12) << obj.name << std::right << std::setw(10) << t.triangles
-              << std::setw(11) << (t.watertight() ? "yes" : "NO") << std::fixed << std::setprecision(2)
-              << std::setw(12) << volume * 1e6 << std::setw(13) << obj.analytic_volume * 1e6 << std::setw(9)
+    std::cout << std::left << std::setw(12) << obj.name << std::right << std::setw(10)
+              << t.triangles << std::setw(11) << (t.watertight() ? "yes" : "NO") << std::fixed
+              << std::setprecision(2) << std::setw(12) << volume * 1e6 << std::setw(13)
+              << obj.analytic_volume * 1e6 << std::setw(9)
               << 100.0 * (volume - obj.analytic_volume) / obj.analytic_volume << std::setw(8)
               << obj.convex_pieces.size() << std::setw(10) << ToString(obj.symmetry) << "\n";
     std::cout.unsetf(std::ios::fixed);
   }
   std::cout << "meshes and convex pieces (OBJ, metres) in " << opt.output << "\n";
-  if (!opt.bundles.empty()) std::cout << "bundles (.h5, /meta and /collision) in " << opt.bundles << "\n";
+  if (!opt.bundles.empty())
+    std::cout << "bundles (.h5, /meta and /collision) in " << opt.bundles << "\n";
   return 0;
 }
 
@@ -92,9 +104,12 @@ const Registrar kReg(
     "closed meshes and convex pieces as OBJ, optionally one model bundle each",
     [](CLI::App& app) -> RunFn {
       auto opt = std::make_shared<Options>();
-      app.add_option("-o,--output", opt->output, "folder for <name>.obj and <name>_pieces.obj")->required();
-      app.add_option("--objects", opt->objects, "comma-separated subset (default: all)")->delimiter(',');
-      app.add_option("--bundles", opt->bundles, "also write <name>.h5 model bundles (meta + collision) here");
+      app.add_option("-o,--output", opt->output, "folder for <name>.obj and <name>_pieces.obj")
+          ->required();
+      app.add_option("--objects", opt->objects, "comma-separated subset (default: all)")
+          ->delimiter(',');
+      app.add_option("--bundles", opt->bundles,
+                     "also write <name>.h5 model bundles (meta + collision) here");
       return [opt] { return Run(*opt); };
     });
 

@@ -101,7 +101,8 @@ class HullBuilder {
     }
     TriangleMesh mesh;
     mesh.vertices.resize(3, static_cast<Eigen::Index>(order.size()));
-    for (size_t k = 0; k < order.size(); ++k) mesh.vertices.col(static_cast<Eigen::Index>(k)) = p_.col(order[k]);
+    for (size_t k = 0; k < order.size(); ++k)
+      mesh.vertices.col(static_cast<Eigen::Index>(k)) = p_.col(order[k]);
     mesh.faces.resize(3, static_cast<Eigen::Index>(tris.size()));
     for (size_t k = 0; k < tris.size(); ++k) {
       mesh.faces.col(static_cast<Eigen::Index>(k)) << tris[k][0], tris[k][1], tris[k][2];
@@ -151,7 +152,8 @@ TriangleMesh ConvexHull(const Eigen::Matrix3Xd& points) {
   const auto [i2, d2] = farthest([&](const Eigen::Vector3d& q) { return ab.cross(q - a).norm(); });
   KG_CHECK_ARG(d2 > eps, "points are collinear");
   const Eigen::Vector3d nrm = ab.cross(points.col(i2) - a).normalized();
-  const auto [i3, d3] = farthest([&](const Eigen::Vector3d& q) { return std::abs(nrm.dot(q - a)); });
+  const auto [i3, d3] =
+      farthest([&](const Eigen::Vector3d& q) { return std::abs(nrm.dot(q - a)); });
   KG_CHECK_ARG(d3 > eps, "points are coplanar");
 
   HullBuilder hull(points, eps);

@@ -34,7 +34,8 @@ std::vector<TriangleMesh> RevolvedCellPieces(const Eigen::Matrix2Xd& cell_rz, in
   std::vector<TriangleMesh> pieces;
   if (cell_rz.row(0).minCoeff() == 0.0) {
     std::vector<Eigen::Vector3d> pts;
-    for (int j = 0; j < num_wedges; ++j) AppendTurned(cell_rz, 2.0 * M_PI * j / num_wedges, j == 0, &pts);
+    for (int j = 0; j < num_wedges; ++j)
+      AppendTurned(cell_rz, 2.0 * M_PI * j / num_wedges, j == 0, &pts);
     pieces.push_back(HullOf(pts));
     return pieces;
   }
@@ -47,7 +48,8 @@ std::vector<TriangleMesh> RevolvedCellPieces(const Eigen::Matrix2Xd& cell_rz, in
   return pieces;
 }
 
-std::vector<TriangleMesh> TubePieces(const TriangleMesh& mesh, const std::vector<std::vector<int>>& rings,
+std::vector<TriangleMesh> TubePieces(const TriangleMesh& mesh,
+                                     const std::vector<std::vector<int>>& rings,
                                      int rings_per_piece) {
   KG_CHECK_ARG(rings.size() >= 2, "a tube needs at least 2 rings, got ", rings.size());
   KG_CHECK_ARG(rings_per_piece >= 1, "rings_per_piece must be >= 1, got ", rings_per_piece);

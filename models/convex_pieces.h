@@ -3,9 +3,8 @@
 // pieces of a solid of revolution cut from convex cells of its profile, and
 // pieces of a swept tube. Cavities stay open because no piece spans them.
 
-#include <vector>
-
 #include <Eigen/Core>
+#include <vector>
 
 #include "runtime/geometry/triangle_mesh.h"
 
@@ -25,7 +24,8 @@ std::vector<TriangleMesh> RevolvedCellPieces(const Eigen::Matrix2Xd& cell_rz, in
 // k g .. (k + 1) g (g = `rings_per_piece` segments; the last piece may be
 // shorter). `rings` index `mesh.vertices`. Throws kg::ArgumentError on bad
 // indices, fewer than 2 rings or rings_per_piece < 1.
-std::vector<TriangleMesh> TubePieces(const TriangleMesh& mesh, const std::vector<std::vector<int>>& rings,
+std::vector<TriangleMesh> TubePieces(const TriangleMesh& mesh,
+                                     const std::vector<std::vector<int>>& rings,
                                      int rings_per_piece);
 
 }  // namespace kg

@@ -71,15 +71,15 @@ HandleTube AddHandleTube(const HandleTubeSpec& spec, RevolutionMesh* body) {
     KG_CHECK_ARG(std::abs(r_of(spec.lower_row + k) - R) < 1e-12 &&
                      std::abs(r_of(spec.upper_row + k) - R) < 1e-12,
                  "handle rows must lie on one vertical wall of radius ", R);
-    KG_CHECK_ARG(std::abs((z_of(spec.lower_row + k) - z_low) + (z_of(spec.upper_row - k) - z_up)) <
-                     1e-12,
-                 "row spacing around the two attachments must mirror each other");
+    KG_CHECK_ARG(
+        std::abs((z_of(spec.lower_row + k) - z_low) + (z_of(spec.upper_row - k) - z_up)) < 1e-12,
+        "row spacing around the two attachments must mirror each other");
   }
   const double a = spec.reach, b = 0.5 * (z_up - z_low), z_c = 0.5 * (z_up + z_low);
   const double h = z_of(spec.lower_row + spec.half_rows) - z_low;
   const double s = R * std::sin(2.0 * M_PI * spec.half_columns / body->num_angles);
-  KG_CHECK_ARG(h < std::min(a * a / b, b * b / a),
-               "handle section half-height ", h, " m exceeds the centre line's curvature radius");
+  KG_CHECK_ARG(h < std::min(a * a / b, b * b / a), "handle section half-height ", h,
+               " m exceeds the centre line's curvature radius");
 
   const std::vector<LoopVertex> loop = BlockLoop(spec.lower_row, spec.half_rows, spec.half_columns);
   const int n_ring = static_cast<int>(loop.size());
@@ -101,7 +101,8 @@ HandleTube AddHandleTube(const HandleTubeSpec& spec, RevolutionMesh* body) {
   for (int k = 1; k < spec.segments; ++k) {
     const double t = M_PI * k / spec.segments;
     const Eigen::Vector3d p(R + a * std::sin(t), 0.0, z_c - b * std::cos(t));
-    const Eigen::Vector3d tangent = Eigen::Vector3d(a * std::cos(t), 0.0, b * std::sin(t)).normalized();
+    const Eigen::Vector3d tangent =
+        Eigen::Vector3d(a * std::cos(t), 0.0, b * std::sin(t)).normalized();
     const Eigen::Vector3d normal(-tangent.z(), 0.0, tangent.x());
     for (int m = 0; m < n_ring; ++m) {
       mesh.vertices.col(next) = p + uv[m].x() * Eigen::Vector3d::UnitY() + uv[m].y() * normal;
@@ -122,7 +123,8 @@ HandleTube AddHandleTube(const HandleTubeSpec& spec, RevolutionMesh* body) {
   }
 
   // Sliver between the cylinder r = R and the plane x = R over the section, per end.
-  const double sliver = 2.0 * h * (2.0 * s * R - (s * std::sqrt(R * R - s * s) + R * R * std::asin(s / R)));
+  const double sliver =
+      2.0 * h * (2.0 * s * R - (s * std::sqrt(R * R - s * s) + R * R * std::asin(s / R)));
   out.analytic_volume = (2.0 * s) * (2.0 * h) * HalfEllipseLength(a, b) + 2.0 * sliver;
   return out;
 }

@@ -3,9 +3,8 @@
 #include <cmath>
 #include <functional>
 #include <iomanip>
-#include <sstream>
-
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "models/convex_pieces.h"
 #include "models/handle_tube.h"
@@ -17,15 +16,15 @@
 namespace kg {
 namespace {
 
-using nlohmann::json;
 using Eigen::Vector2d;
+using nlohmann::json;
 
 // Bumped whenever a generator changes the geometry it produces for the same spec.
 constexpr int kGeneratorVersion = 1;
 
 // Sampling of every profile; recorded in each spec.
-constexpr double kMaxStep = 0.008;      // metres
-constexpr double kMaxArcAngle = 0.08;   // radians
+constexpr double kMaxStep = 0.008;     // metres
+constexpr double kMaxArcAngle = 0.08;  // radians
 
 ProfileSampling Sampling() {
   ProfileSampling s;
@@ -48,7 +47,8 @@ struct CellSpec {
 
 void AddCellPieces(const std::vector<CellSpec>& cells, KitchenObject* obj) {
   for (const CellSpec& c : cells) {
-    for (TriangleMesh& p : RevolvedCellPieces(c.cell_rz, c.wedges)) obj->convex_pieces.push_back(std::move(p));
+    for (TriangleMesh& p : RevolvedCellPieces(c.cell_rz, c.wedges))
+      obj->convex_pieces.push_back(std::move(p));
   }
 }
 
@@ -75,6 +75,31 @@ KitchenObject Revolved(const std::string& name, const ProfileCurve& curve, int n
 }
 
 // Millimetres as short text: 0.0025 -> "2.5", 0.082 -> "82".
+// Removes vertices no face uses (the grid vertices inside the handle holes).
+void DropUnusedVertices(TriangleMesh* mesh) {
+  std::vector<int> new_index(mesh->num_vertices(), -1);
+  int next = 0;
+  for (Eigen::Index f = 0; f < mesh->num_faces(); ++f) {
+    for (int k = 0; k < 3; ++k) {
+      int& n = new_index[mesh->faces(k, f)];
+      if (n < 0) n = next++;
+    }
+  }
+  // Keep the original order of the vertices that stay.
+  next = 0;
+  for (int& n : new_index) {
+    if (n >= 0) n = next++;
+  }
+  Eigen::Matrix3Xd vertices(3, next);
+  for (Eigen::Index i = 0; i < mesh->num_vertices(); ++i) {
+    if (new_index[i] >= 0) vertices.col(new_index[i]) = mesh->vertices.col(i);
+  }
+  for (Eigen::Index f = 0; f < mesh->num_faces(); ++f) {
+    for (int k = 0; k < 3; ++k) mesh->faces(k, f) = new_index[mesh->faces(k, f)];
+  }
+  mesh->vertices = std::move(vertices);
+}
+
 std::string Mm(double metres) {
   std::ostringstream out;
   out << std::setprecision(4) << metres * 1000.0;
@@ -106,7 +131,8 @@ KitchenObject MakeMug() {
   handle.half_columns = 2;
   handle.reach = reach;
   handle.segments = handle_segments;
-  RevolutionMesh body = BuildRevolutionMesh(poly.points_rz, num_angles, HandleHoleQuads(handle, num_angles));
+  RevolutionMesh body =
+      BuildRevolutionMesh(poly.points_rz, num_angles, HandleHoleQuads(handle, num_angles));
   const HandleTube tube = AddHandleTube(handle, &body);
 
   KitchenObject obj;
@@ -117,7 +143,8 @@ KitchenObject MakeMug() {
   obj.symmetry = Symmetry::kContinuousZ;
   obj.symmetry_note =
       "declared symmetric about z for detection (the paper's treatment of kitchenware): the handle "
-      "(+x side, about 10% of the surface) breaks the symmetry, so a detected mug's yaw is arbitrary "
+      "(+x side, about 10% of the surface) breaks the symmetry, so a detected mug's yaw is "
+      "arbitrary "
       "and nothing downstream knows where its handle is";
   obj.description = "ceramic mug with a strap handle, " + Mm(2 * R) + " mm across, " + Mm(H) +
                     " mm tall, " + Mm(wall) + " mm wall";
@@ -127,12 +154,21 @@ KitchenObject MakeMug() {
   for (TriangleMesh& p : TubePieces(obj.mesh, tube.rings, handle_rings_per_piece)) {
     obj.convex_pieces.push_back(std::move(p));
   }
+  DropUnusedVertices(&obj.mesh);
   obj.cavity_probes = {{0.0, 0.0, 0.5 * (bottom + H)}, {R - wall - 0.002, 0.0, 0.5 * (bottom + H)}};
-  Finish({{"outer_radius", R}, {"height", H}, {"wall", wall}, {"bottom", bottom},
-          {"handle_z_low", z_low}, {"handle_z_up", z_up}, {"handle_half_height", half_height},
-          {"handle_half_columns", handle.half_columns}, {"handle_reach", reach},
-          {"handle_segments", handle_segments}, {"handle_rings_per_piece", handle_rings_per_piece},
-          {"num_angles", num_angles}, {"wedges", wedges}},
+  Finish({{"outer_radius", R},
+          {"height", H},
+          {"wall", wall},
+          {"bottom", bottom},
+          {"handle_z_low", z_low},
+          {"handle_z_up", z_up},
+          {"handle_half_height", half_height},
+          {"handle_half_columns", handle.half_columns},
+          {"handle_reach", reach},
+          {"handle_segments", handle_segments},
+          {"handle_rings_per_piece", handle_rings_per_piece},
+          {"num_angles", num_angles},
+          {"wedges", wedges}},
          &obj);
   return obj;
 }
@@ -146,7 +182,9 @@ KitchenObject MakeWineGlass() {
   const int num_angles = 64, wedges = 16, axis_wedges = 24, bands = 4;
   const double phi_join = std::asin(stem_r / A);
   const Vector2d centre(0.0, zc);
-  const auto outer = [&](double phi) { return Vector2d(A * std::sin(phi), zc - B * std::cos(phi)); };
+  const auto outer = [&](double phi) {
+    return Vector2d(A * std::sin(phi), zc - B * std::cos(phi));
+  };
   const auto inner = [&](double phi) {
     return Vector2d((A - wall) * std::sin(phi), zc - (B - wall) * std::cos(phi));
   };
@@ -160,9 +198,11 @@ KitchenObject MakeWineGlass() {
   curve.ArcTo(centre, A - wall, B - wall, phi_rim, 0.0);
 
   std::vector<CellSpec> cells = {
-      {Cell({{0, 0}, {foot_r, 0}, {foot_r, foot_edge}, {stem_r, foot_top}, {0, foot_top}}), axis_wedges},
+      {Cell({{0, 0}, {foot_r, 0}, {foot_r, foot_edge}, {stem_r, foot_top}, {0, foot_top}}),
+       axis_wedges},
       {Cell({{0, foot_top}, {stem_r, foot_top}, {stem_r, z_join}, {0, z_join}}), axis_wedges},
-      {Cell({{0, z_join}, {stem_r, z_join}, outer(phi_base), inner(phi_base), inner(0.0)}), axis_wedges}};
+      {Cell({{0, z_join}, {stem_r, z_join}, outer(phi_base), inner(phi_base), inner(0.0)}),
+       axis_wedges}};
   for (int k = 0; k < bands; ++k) {
     const double p0 = phi_base + (phi_rim - phi_base) * k / bands;
     const double p1 = phi_base + (phi_rim - phi_base) * (k + 1) / bands;
@@ -170,13 +210,23 @@ KitchenObject MakeWineGlass() {
   }
   KitchenObject obj = Revolved("wine_glass", curve, num_angles, cells);
   obj.symmetry_note = "exact surface of revolution";
-  obj.description = "wine glass, bowl " + Mm(2 * A) + " mm across, rim " + Mm(2 * outer(phi_rim).x()) +
-                    " mm, " + Mm(outer(phi_rim).y()) + " mm tall, " + Mm(wall) +
-                    " mm wall";
+  obj.description = "wine glass, bowl " + Mm(2 * A) + " mm across, rim " +
+                    Mm(2 * outer(phi_rim).x()) + " mm, " + Mm(outer(phi_rim).y()) + " mm tall, " +
+                    Mm(wall) + " mm wall";
   obj.cavity_probes = {{0.0, 0.0, 0.5 * (inner(0.0).y() + inner(phi_rim).y())}};
-  Finish({{"foot_radius", foot_r}, {"foot_edge", foot_edge}, {"foot_top", foot_top}, {"stem_radius", stem_r},
-          {"bowl_centre_z", zc}, {"bowl_a", A}, {"bowl_b", B}, {"wall", wall}, {"phi_rim", phi_rim},
-          {"phi_base", phi_base}, {"bands", bands}, {"num_angles", num_angles}, {"wedges", wedges},
+  Finish({{"foot_radius", foot_r},
+          {"foot_edge", foot_edge},
+          {"foot_top", foot_top},
+          {"stem_radius", stem_r},
+          {"bowl_centre_z", zc},
+          {"bowl_a", A},
+          {"bowl_b", B},
+          {"wall", wall},
+          {"phi_rim", phi_rim},
+          {"phi_base", phi_base},
+          {"bands", bands},
+          {"num_angles", num_angles},
+          {"wedges", wedges},
           {"axis_wedges", axis_wedges}},
          &obj);
   return obj;
@@ -191,14 +241,20 @@ KitchenObject MakeSodaCan() {
   ProfileCurve curve(0.0);
   curve.LineTo({bottom_r, 0.0}).LineTo({R, chamfer_z}).LineTo({R, shoulder_z}).LineTo({top_r, H});
   curve.LineTo({0.0, H});
-  KitchenObject obj = Revolved(
-      "soda_can", curve, num_angles,
-      {{Cell({{0, 0}, {bottom_r, 0}, {R, chamfer_z}, {R, shoulder_z}, {top_r, H}, {0, H}}), axis_wedges}});
+  KitchenObject obj =
+      Revolved("soda_can", curve, num_angles,
+               {{Cell({{0, 0}, {bottom_r, 0}, {R, chamfer_z}, {R, shoulder_z}, {top_r, H}, {0, H}}),
+                 axis_wedges}});
   obj.symmetry_note = "exact surface of revolution";
-  obj.description = "330 ml soda can (closed), " + Mm(2 * R) + " mm across, " + Mm(H) +
-                    " mm tall";
-  Finish({{"radius", R}, {"bottom_radius", bottom_r}, {"chamfer_z", chamfer_z}, {"shoulder_z", shoulder_z},
-          {"top_radius", top_r}, {"height", H}, {"num_angles", num_angles}, {"axis_wedges", axis_wedges}},
+  obj.description = "330 ml soda can (closed), " + Mm(2 * R) + " mm across, " + Mm(H) + " mm tall";
+  Finish({{"radius", R},
+          {"bottom_radius", bottom_r},
+          {"chamfer_z", chamfer_z},
+          {"shoulder_z", shoulder_z},
+          {"top_radius", top_r},
+          {"height", H},
+          {"num_angles", num_angles},
+          {"axis_wedges", axis_wedges}},
          &obj);
   return obj;
 }
@@ -210,18 +266,27 @@ KitchenObject MakeTaperedCup() {
   const int num_angles = 64, wedges = 24;
   const double r_at_bottom = Rb + (Rt - Rb) * bottom / H;  // outer radius at z = bottom
   ProfileCurve curve(0.0);
-  curve.LineTo({Rb, 0.0}).LineTo({Rt, H}).LineTo({Rt - wall, H}).LineTo({r_at_bottom - wall, bottom});
+  curve.LineTo({Rb, 0.0})
+      .LineTo({Rt, H})
+      .LineTo({Rt - wall, H})
+      .LineTo({r_at_bottom - wall, bottom});
   curve.LineTo({0.0, bottom});
-  KitchenObject obj =
-      Revolved("tapered_cup", curve, num_angles,
-               {{Cell({{0, 0}, {Rb, 0}, {r_at_bottom, bottom}, {0, bottom}}), wedges},
-                {Cell({{r_at_bottom - wall, bottom}, {r_at_bottom, bottom}, {Rt, H}, {Rt - wall, H}}), wedges}});
+  KitchenObject obj = Revolved(
+      "tapered_cup", curve, num_angles,
+      {{Cell({{0, 0}, {Rb, 0}, {r_at_bottom, bottom}, {0, bottom}}), wedges},
+       {Cell({{r_at_bottom - wall, bottom}, {r_at_bottom, bottom}, {Rt, H}, {Rt - wall, H}}),
+        wedges}});
   obj.symmetry_note = "exact surface of revolution";
-  obj.description = "tapered cup, " + Mm(2 * Rb) + " mm across the bottom, " + Mm(2 * Rt) + " mm across the rim, " +
-                    Mm(H) + " mm tall";
+  obj.description = "tapered cup, " + Mm(2 * Rb) + " mm across the bottom, " + Mm(2 * Rt) +
+                    " mm across the rim, " + Mm(H) + " mm tall";
   obj.cavity_probes = {{0.0, 0.0, 0.5 * (bottom + H)}};
-  Finish({{"bottom_radius", Rb}, {"rim_radius", Rt}, {"height", H}, {"wall", wall}, {"bottom", bottom},
-          {"num_angles", num_angles}, {"wedges", wedges}},
+  Finish({{"bottom_radius", Rb},
+          {"rim_radius", Rt},
+          {"height", H},
+          {"wall", wall},
+          {"bottom", bottom},
+          {"num_angles", num_angles},
+          {"wedges", wedges}},
          &obj);
   return obj;
 }
@@ -235,8 +300,12 @@ KitchenObject MakeBowl() {
   const double Bo = H / std::cos(phi_foot), Bi = Bo - wall;
   const double phi_floor = std::acos((H - bottom) / Bi);
   const Vector2d centre(0.0, H);
-  const auto outer = [&](double phi) { return Vector2d(A * std::sin(phi), H - Bo * std::cos(phi)); };
-  const auto inner = [&](double phi) { return Vector2d((A - wall) * std::sin(phi), H - Bi * std::cos(phi)); };
+  const auto outer = [&](double phi) {
+    return Vector2d(A * std::sin(phi), H - Bo * std::cos(phi));
+  };
+  const auto inner = [&](double phi) {
+    return Vector2d((A - wall) * std::sin(phi), H - Bi * std::cos(phi));
+  };
 
   ProfileCurve curve(0.0);
   curve.LineTo({foot_r, 0.0});
@@ -245,19 +314,30 @@ KitchenObject MakeBowl() {
   curve.ArcTo(centre, A - wall, Bi, M_PI / 2, phi_floor);
   curve.LineTo({0.0, bottom});
 
-  std::vector<CellSpec> cells = {{Cell({{0, 0}, {foot_r, 0}, inner(phi_floor), {0, bottom}}), axis_wedges}};
+  std::vector<CellSpec> cells = {
+      {Cell({{0, 0}, {foot_r, 0}, inner(phi_floor), {0, bottom}}), axis_wedges}};
   for (int k = 0; k < bands; ++k) {
     const double f = static_cast<double>(k) / bands, g = static_cast<double>(k + 1) / bands;
-    const double o0 = phi_foot + (M_PI / 2 - phi_foot) * f, o1 = phi_foot + (M_PI / 2 - phi_foot) * g;
-    const double i0 = phi_floor + (M_PI / 2 - phi_floor) * f, i1 = phi_floor + (M_PI / 2 - phi_floor) * g;
+    const double o0 = phi_foot + (M_PI / 2 - phi_foot) * f,
+                 o1 = phi_foot + (M_PI / 2 - phi_foot) * g;
+    const double i0 = phi_floor + (M_PI / 2 - phi_floor) * f,
+                 i1 = phi_floor + (M_PI / 2 - phi_floor) * g;
     cells.push_back({Cell({outer(o0), outer(o1), inner(i1), inner(i0)}), wedges});
   }
   KitchenObject obj = Revolved("bowl", curve, num_angles, cells);
   obj.symmetry_note = "exact surface of revolution";
-  obj.description = "bowl, " + Mm(2 * A) + " mm across, " + Mm(H) + " mm tall, " + Mm(wall) + " mm wall";
+  obj.description =
+      "bowl, " + Mm(2 * A) + " mm across, " + Mm(H) + " mm tall, " + Mm(wall) + " mm wall";
   obj.cavity_probes = {{0.0, 0.0, 0.5 * (bottom + H)}};
-  Finish({{"radius", A}, {"height", H}, {"wall", wall}, {"bottom", bottom}, {"foot_radius", foot_r},
-          {"bands", bands}, {"num_angles", num_angles}, {"wedges", wedges}, {"axis_wedges", axis_wedges}},
+  Finish({{"radius", A},
+          {"height", H},
+          {"wall", wall},
+          {"bottom", bottom},
+          {"foot_radius", foot_r},
+          {"bands", bands},
+          {"num_angles", num_angles},
+          {"wedges", wedges},
+          {"axis_wedges", axis_wedges}},
          &obj);
   return obj;
 }
@@ -265,20 +345,32 @@ KitchenObject MakeBowl() {
 // Dinner plate: 260 mm across, 21 mm tall, flat well 140 mm across (6 mm
 // thick), sloped rim 6 mm thick (vertically).
 KitchenObject MakePlate() {
-  const double R = 0.13, well_r = 0.07, well_top = 0.006, rim_inner_r = 0.12, rim_top = 0.021, edge_low = 0.018;
+  const double R = 0.13, well_r = 0.07, well_top = 0.006, rim_inner_r = 0.12, rim_top = 0.021,
+               edge_low = 0.018;
   const int num_angles = 96, wedges = 24, axis_wedges = 32;
   ProfileCurve curve(0.0);
-  curve.LineTo({well_r, 0.0}).LineTo({R, edge_low}).LineTo({R, rim_top}).LineTo({rim_inner_r, rim_top});
+  curve.LineTo({well_r, 0.0})
+      .LineTo({R, edge_low})
+      .LineTo({R, rim_top})
+      .LineTo({rim_inner_r, rim_top});
   curve.LineTo({well_r, well_top}).LineTo({0.0, well_top});
   KitchenObject obj = Revolved(
       "plate", curve, num_angles,
       {{Cell({{0, 0}, {well_r, 0}, {well_r, well_top}, {0, well_top}}), axis_wedges},
-       {Cell({{well_r, 0}, {R, edge_low}, {R, rim_top}, {rim_inner_r, rim_top}, {well_r, well_top}}), wedges}});
+       {Cell(
+            {{well_r, 0}, {R, edge_low}, {R, rim_top}, {rim_inner_r, rim_top}, {well_r, well_top}}),
+        wedges}});
   obj.symmetry_note = "exact surface of revolution";
   obj.description = "dinner plate, " + Mm(2 * R) + " mm across, " + Mm(rim_top) + " mm tall";
   obj.cavity_probes = {{0.0, 0.0, 0.5 * (well_top + rim_top)}};
-  Finish({{"radius", R}, {"well_radius", well_r}, {"well_top", well_top}, {"rim_inner_radius", rim_inner_r},
-          {"rim_top", rim_top}, {"edge_low", edge_low}, {"num_angles", num_angles}, {"wedges", wedges},
+  Finish({{"radius", R},
+          {"well_radius", well_r},
+          {"well_top", well_top},
+          {"rim_inner_radius", rim_inner_r},
+          {"rim_top", rim_top},
+          {"edge_low", edge_low},
+          {"num_angles", num_angles},
+          {"wedges", wedges},
           {"axis_wedges", axis_wedges}},
          &obj);
   return obj;
@@ -286,8 +378,9 @@ KitchenObject MakePlate() {
 
 const std::vector<std::pair<std::string, std::function<KitchenObject()>>>& Catalogue() {
   static const std::vector<std::pair<std::string, std::function<KitchenObject()>>> kCatalogue = {
-      {"mug", MakeMug},           {"wine_glass", MakeWineGlass}, {"soda_can", MakeSodaCan},
-      {"tapered_cup", MakeTaperedCup}, {"bowl", MakeBowl},          {"plate", MakePlate}};
+      {"mug", MakeMug},          {"wine_glass", MakeWineGlass},
+      {"soda_can", MakeSodaCan}, {"tapered_cup", MakeTaperedCup},
+      {"bowl", MakeBowl},        {"plate", MakePlate}};
   return kCatalogue;
 }
 

@@ -15,10 +15,9 @@
 // may be planned at the handle's side (the handle's top is 19 mm below the
 // rim). See KitchenObject::symmetry_note.
 
+#include <Eigen/Core>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "runtime/geometry/collision_geometry.h"
 #include "runtime/geometry/symmetry.h"
@@ -27,9 +26,9 @@
 namespace kg {
 
 struct KitchenObject {
-  std::string name;          // "mug", "wine_glass", ...
-  std::string description;   // one line, with the main sizes
-  TriangleMesh mesh;         // closed outward surface, object frame O, metres
+  std::string name;                         // "mug", "wine_glass", ...
+  std::string description;                  // one line, with the main sizes
+  TriangleMesh mesh;                        // closed outward surface, object frame O, metres
   std::vector<TriangleMesh> convex_pieces;  // convex solids, O, metres; their union
                                             // approximates the solid, cavities open
   Symmetry symmetry = Symmetry::kContinuousZ;

@@ -16,7 +16,8 @@ namespace {
 
 std::string LowerExtension(const std::filesystem::path& path) {
   std::string ext = path.extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return std::tolower(c); });
   return ext;
 }
 
@@ -53,11 +54,12 @@ void PutLe(std::ostream& out, T value) {
 
 void WriteObjBody(std::ostream& out, const TriangleMesh& mesh, Eigen::Index index_offset) {
   for (Eigen::Index i = 0; i < mesh.num_vertices(); ++i) {
-    out << "v " << mesh.vertices(0, i) << ' ' << mesh.vertices(1, i) << ' ' << mesh.vertices(2, i) << '\n';
+    out << "v " << mesh.vertices(0, i) << ' ' << mesh.vertices(1, i) << ' ' << mesh.vertices(2, i)
+        << '\n';
   }
   for (Eigen::Index f = 0; f < mesh.num_faces(); ++f) {
-    out << "f " << mesh.faces(0, f) + index_offset + 1 << ' ' << mesh.faces(1, f) + index_offset + 1 << ' '
-        << mesh.faces(2, f) + index_offset + 1 << '\n';
+    out << "f " << mesh.faces(0, f) + index_offset + 1 << ' ' << mesh.faces(1, f) + index_offset + 1
+        << ' ' << mesh.faces(2, f) + index_offset + 1 << '\n';
   }
 }
 
@@ -72,7 +74,8 @@ void WritePly(std::ostream& out, const TriangleMesh& mesh, bool binary) {
     if (binary) {
       for (int k = 0; k < 3; ++k) PutLe<double>(out, mesh.vertices(k, i));
     } else {
-      out << mesh.vertices(0, i) << ' ' << mesh.vertices(1, i) << ' ' << mesh.vertices(2, i) << '\n';
+      out << mesh.vertices(0, i) << ' ' << mesh.vertices(1, i) << ' ' << mesh.vertices(2, i)
+          << '\n';
     }
   }
   for (Eigen::Index f = 0; f < mesh.num_faces(); ++f) {
@@ -112,7 +115,8 @@ MeshFileFormat MeshFileFormatFor(const std::filesystem::path& path) {
                       " (use .obj, .ply or .stl)");
 }
 
-void WriteMeshFile(const std::filesystem::path& path, const TriangleMesh& mesh, MeshFileFormat format) {
+void WriteMeshFile(const std::filesystem::path& path, const TriangleMesh& mesh,
+                   MeshFileFormat format) {
   WriteAtomically(path, [&](std::ostream& out) {
     out << std::setprecision(17);
     switch (format) {
@@ -120,17 +124,23 @@ void WriteMeshFile(const std::filesystem::path& path, const TriangleMesh& mesh, 
         out << "# kgrasp mesh, metres\n";
         WriteObjBody(out, mesh, 0);
         break;
-      case MeshFileFormat::kPlyAscii: WritePly(out, mesh, false); break;
-      case MeshFileFormat::kPlyBinary: WritePly(out, mesh, true); break;
-      case MeshFileFormat::kStl: WriteStl(out, mesh); break;
+      case MeshFileFormat::kPlyAscii:
+        WritePly(out, mesh, false);
+        break;
+      case MeshFileFormat::kPlyBinary:
+        WritePly(out, mesh, true);
+        break;
+      case MeshFileFormat::kStl:
+        WriteStl(out, mesh);
+        break;
     }
   });
 }
 
 void WriteObjGroups(const std::filesystem::path& path, const std::vector<TriangleMesh>& meshes,
                     const std::vector<std::string>& names) {
-  KG_CHECK_ARG(names.size() == meshes.size(), "need one name per mesh: ", names.size(), " names for ",
-               meshes.size(), " meshes");
+  KG_CHECK_ARG(names.size() == meshes.size(), "need one name per mesh: ", names.size(),
+               " names for ", meshes.size(), " meshes");
   WriteAtomically(path, [&](std::ostream& out) {
     out << std::setprecision(17) << "# kgrasp meshes, metres\n";
     Eigen::Index offset = 0;

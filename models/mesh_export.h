@@ -21,7 +21,8 @@ MeshFileFormat MeshFileFormatFor(const std::filesystem::path& path);
 // full double precision (17 significant digits; binary PLY stores float64);
 // STL stores float32 corners per face, as the format requires. Throws
 // kg::InputError naming the file when it cannot be written.
-void WriteMeshFile(const std::filesystem::path& path, const TriangleMesh& mesh, MeshFileFormat format);
+void WriteMeshFile(const std::filesystem::path& path, const TriangleMesh& mesh,
+                   MeshFileFormat format);
 
 // Writes several meshes into one OBJ file, one object ("o <name>") each.
 // `names` must have one entry per mesh.

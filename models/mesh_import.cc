@@ -1,17 +1,17 @@
 #include "models/mesh_import.h"
 
+#include <assimp/config.h>
+#include <assimp/postprocess.h>
+#include <assimp/scene.h>
+
 #include <algorithm>
 #include <array>
+#include <assimp/Importer.hpp>
 #include <cctype>
 #include <cstring>
 #include <fstream>
 #include <map>
 #include <sstream>
-
-#include <assimp/Importer.hpp>
-#include <assimp/config.h>
-#include <assimp/postprocess.h>
-#include <assimp/scene.h>
 
 #include "runtime/common/error.h"
 
@@ -20,7 +20,8 @@ namespace {
 
 std::string LowerExtension(const std::filesystem::path& path) {
   std::string ext = path.extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return std::tolower(c); });
   return ext;
 }
 
@@ -53,7 +54,31 @@ void CollectNode(const aiScene& scene, const aiNode& node, const aiMatrix4x4& pa
       }
     }
   }
-  for (unsigned k = 0; k < node.mNumChildren; ++k) CollectNode(scene, *node.mChildren[k], X, scale, out);
+  for (unsigned k = 0; k < node.mNumChildren; ++k)
+    CollectNode(scene, *node.mChildren[k], X, scale, out);
+}
+
+// A binary STL is 84 bytes plus 50 per triangle; an ASCII one starts with
+// "solid". Catches truncated binary files with a precise message.
+void CheckBinaryStlSize(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  char head[84] = {};
+  in.read(head, sizeof(head));
+  const std::streamsize got = in.gcount();
+  if (got >= 5 && std::string(head, 5) == "solid") return;
+  const std::uintmax_t size = std::filesystem::file_size(path);
+  if (got < 84) {
+    throw InputError(path.string() + ": binary STL is " + std::to_string(size) +
+                     " bytes, shorter than its 84-byte header");
+  }
+  std::uint32_t n = 0;
+  std::memcpy(&n, head + 80, 4);
+  const std::uintmax_t expected = 84 + 50 * static_cast<std::uintmax_t>(n);
+  if (size < expected) {
+    throw InputError(path.string() + ": binary STL is truncated: its header promises " +
+                     std::to_string(n) + " triangles (" + std::to_string(expected) +
+                     " bytes), the file has " + std::to_string(size) + " bytes");
+  }
 }
 
 }  // namespace
@@ -80,31 +105,40 @@ ImportedMesh ImportMesh(const std::filesystem::path& path, const MeshImportOptio
   const std::string name = path.string();
   const std::string ext = LowerExtension(path);
   if (ext != ".obj" && ext != ".ply" && ext != ".stl") {
-    throw InputError(name + ": unsupported mesh format '" + ext + "' (expected .obj, .ply or .stl)");
+    throw InputError(name + ": unsupported mesh format '" + ext +
+                     "' (expected .obj, .ply or .stl)");
   }
   std::error_code ec;
   if (!std::filesystem::exists(path, ec)) throw InputError(name + ": mesh file not found");
   if (!std::filesystem::is_regular_file(path, ec)) throw InputError(name + ": not a regular file");
-  if (!std::ifstream(path, std::ios::binary)) throw InputError(name + ": cannot open the file for reading");
+  if (!std::ifstream(path, std::ios::binary))
+    throw InputError(name + ": cannot open the file for reading");
   if (std::filesystem::file_size(path, ec) == 0) throw InputError(name + ": the file is empty");
+
+  if (ext == ".stl") CheckBinaryStlSize(path);
 
   Assimp::Importer importer;
   // Positions only, so that JoinIdenticalVertices merges every repeated corner
   // (STL stores a normal per face, which would keep corners apart).
-  importer.SetPropertyInteger(AI_CONFIG_PP_RVC_FLAGS,
-                              aiComponent_NORMALS | aiComponent_TANGENTS_AND_BITANGENTS | aiComponent_COLORS |
-                                  aiComponent_TEXCOORDS | aiComponent_BONEWEIGHTS | aiComponent_ANIMATIONS |
-                                  aiComponent_TEXTURES | aiComponent_LIGHTS | aiComponent_CAMERAS |
-                                  aiComponent_MATERIALS);
+  importer.SetPropertyInteger(
+      AI_CONFIG_PP_RVC_FLAGS,
+      aiComponent_NORMALS | aiComponent_TANGENTS_AND_BITANGENTS | aiComponent_COLORS |
+          aiComponent_TEXCOORDS | aiComponent_BONEWEIGHTS | aiComponent_ANIMATIONS |
+          aiComponent_TEXTURES | aiComponent_LIGHTS | aiComponent_CAMERAS | aiComponent_MATERIALS);
   const aiScene* scene = nullptr;
-  std::int64_t file_vertices = 0;
+  std::int64_t corners_read = 0;
   try {
-    scene = importer.ReadFile(name, aiProcess_RemoveComponent | aiProcess_Triangulate |
-                                        aiProcess_ValidateDataStructure);
+    scene = importer.ReadFile(name, aiProcess_RemoveComponent | aiProcess_Triangulate);
+    if (scene != nullptr && scene->mNumMeshes == 0)
+      throw InputError(name + ": the file holds no triangles");
+    if (scene != nullptr) scene = importer.ApplyPostProcessing(aiProcess_ValidateDataStructure);
     if (scene != nullptr) {
-      for (unsigned k = 0; k < scene->mNumMeshes; ++k) file_vertices += scene->mMeshes[k]->mNumVertices;
+      for (unsigned k = 0; k < scene->mNumMeshes; ++k)
+        corners_read += scene->mMeshes[k]->mNumVertices;
       scene = importer.ApplyPostProcessing(aiProcess_JoinIdenticalVertices);
     }
+  } catch (const InputError&) {
+    throw;
   } catch (const std::exception& e) {
     throw InputError(name + ": cannot parse the mesh: " + e.what());
   }
@@ -113,14 +147,16 @@ ImportedMesh ImportMesh(const std::filesystem::path& path, const MeshImportOptio
     if (why.empty()) why = "unknown assimp error";
     throw InputError(name + ": cannot parse the mesh: " + why);
   }
-  if (scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE) throw InputError(name + ": the file is incomplete");
+  if (scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE)
+    throw InputError(name + ": the file is incomplete");
 
   const double scale = options.units == MeshUnits::kMillimetres ? 1e-3 : 1.0;
   Collected c;
   CollectNode(*scene, *scene->mRootNode, aiMatrix4x4(), scale, &c);
   if (c.corners.empty()) {
-    throw InputError(name + ": the file holds no triangles" +
-                     (c.dropped ? " (only " + std::to_string(c.dropped) + " points or lines)" : std::string()));
+    throw InputError(
+        name + ": the file holds no triangles" +
+        (c.dropped ? " (only " + std::to_string(c.dropped) + " points or lines)" : std::string()));
   }
 
   // Merge identical positions across the file's meshes (bit-exact).
@@ -140,7 +176,8 @@ ImportedMesh ImportMesh(const std::filesystem::path& path, const MeshImportOptio
     out.mesh.faces(static_cast<Eigen::Index>(k % 3), static_cast<Eigen::Index>(k / 3)) = it->second;
   }
   out.mesh.vertices.resize(3, static_cast<Eigen::Index>(unique.size()));
-  for (size_t k = 0; k < unique.size(); ++k) out.mesh.vertices.col(static_cast<Eigen::Index>(k)) = unique[k];
+  for (size_t k = 0; k < unique.size(); ++k)
+    out.mesh.vertices.col(static_cast<Eigen::Index>(k)) = unique[k];
 
   MeshImportReport& r = out.report;
   r.file = name;
@@ -149,7 +186,7 @@ ImportedMesh ImportMesh(const std::filesystem::path& path, const MeshImportOptio
   r.topology = AnalyzeTopology(out.mesh);
   r.source_meshes = scene->mNumMeshes;
   r.dropped_primitives = c.dropped;
-  r.merged_vertices = file_vertices - r.topology.vertices;
+  r.corners_read = corners_read;
   r.bounding_box = BoundingBox(out.mesh);
   r.bounding_diagonal = BoundingDiagonal(out.mesh);
   r.signed_volume = SignedVolume(out.mesh);
@@ -158,18 +195,21 @@ ImportedMesh ImportMesh(const std::filesystem::path& path, const MeshImportOptio
   if (r.bounding_diagonal > options.max_plausible_size) {
     r.warnings.push_back("bounding diagonal " + Metres(r.bounding_diagonal) + " is above " +
                          Metres(options.max_plausible_size) +
-                         (options.units == MeshUnits::kMetres ? ": the file looks like it is in millimetres (--units mm)"
-                                                              : ": check the units"));
+                         (options.units == MeshUnits::kMetres
+                              ? ": the file looks like it is in millimetres (--units mm)"
+                              : ": check the units"));
   } else if (r.bounding_diagonal < options.min_plausible_size) {
     r.warnings.push_back("bounding diagonal " + Metres(r.bounding_diagonal) + " is below " +
                          Metres(options.min_plausible_size) +
-                         (options.units == MeshUnits::kMillimetres ? ": the file looks like it is in metres (--units m)"
-                                                                   : ": check the units"));
+                         (options.units == MeshUnits::kMillimetres
+                              ? ": the file looks like it is in metres (--units m)"
+                              : ": check the units"));
   }
   if (!r.topology.watertight()) {
-    r.warnings.push_back("not watertight: " + std::to_string(r.topology.boundary_edges) + " boundary, " +
-                         std::to_string(r.topology.non_manifold_edges) + " non-manifold and " +
-                         std::to_string(r.topology.misoriented_edges) + " misoriented edges");
+    r.warnings.push_back("not watertight: " + std::to_string(r.topology.boundary_edges) +
+                         " boundary, " + std::to_string(r.topology.non_manifold_edges) +
+                         " non-manifold and " + std::to_string(r.topology.misoriented_edges) +
+                         " misoriented edges");
   }
   if (r.topology.degenerate_faces > 0) {
     r.warnings.push_back(std::to_string(r.topology.degenerate_faces) + " degenerate faces");

@@ -9,11 +9,10 @@
 // every corner, come out connected. Nothing is repaired: holes, non-manifold
 // edges and degenerate faces are counted, not fixed.
 
+#include <Eigen/Geometry>
 #include <filesystem>
 #include <string>
 #include <vector>
-
-#include <Eigen/Geometry>
 
 #include "runtime/geometry/triangle_mesh.h"
 
@@ -37,17 +36,17 @@ struct MeshImportOptions {
 
 struct MeshImportReport {
   std::string file;
-  std::string format;            // "obj", "ply" or "stl"
+  std::string format;  // "obj", "ply" or "stl"
   MeshUnits units = MeshUnits::kMetres;
-  MeshTopology topology;         // after merging identical vertices
-  std::int64_t source_meshes = 0;        // meshes in the file
-  std::int64_t dropped_primitives = 0;   // points and lines (not triangles) skipped
-  std::int64_t merged_vertices = 0;      // vertices removed by merging
-  Eigen::AlignedBox3d bounding_box;      // metres, file frame
-  double bounding_diagonal = 0.0;        // metres
-  double signed_volume = 0.0;            // cubic metres (meaningful when watertight)
-  double surface_area = 0.0;             // square metres
-  std::vector<std::string> warnings;     // e.g. the unit looks wrong; never printed by the library
+  MeshTopology topology;                // after merging identical vertices
+  std::int64_t source_meshes = 0;       // meshes in the file
+  std::int64_t dropped_primitives = 0;  // points and lines (not triangles) skipped
+  std::int64_t corners_read = 0;        // vertices as assimp read them, before merging
+  Eigen::AlignedBox3d bounding_box;     // metres, file frame
+  double bounding_diagonal = 0.0;       // metres
+  double signed_volume = 0.0;           // cubic metres (meaningful when watertight)
+  double surface_area = 0.0;            // square metres
+  std::vector<std::string> warnings;    // e.g. the unit looks wrong; never printed by the library
 };
 
 struct ImportedMesh {
@@ -57,7 +56,8 @@ struct ImportedMesh {
 
 // Reads `path`. Throws kg::InputError naming the file for: a missing or
 // unreadable file, an unsupported extension, an empty file, a file assimp
-// cannot parse (with assimp's reason), or one without any triangle.
+// cannot parse (with assimp's reason), a binary STL shorter than its header
+// says, or a file without any triangle.
 ImportedMesh ImportMesh(const std::filesystem::path& path, const MeshImportOptions& options = {});
 
 }  // namespace kg

@@ -28,7 +28,8 @@ ProfileCurve::ProfileCurve(double z0) : end_(0.0, z0) {}
 ProfileCurve& ProfileCurve::LineTo(const Eigen::Vector2d& p_rz) {
   KG_CHECK_ARG(p_rz.allFinite() && p_rz.x() >= 0.0, "point must be finite with r >= 0, got (",
                p_rz.x(), ", ", p_rz.y(), ")");
-  KG_CHECK_ARG((p_rz - end_).norm() > 1e-12, "zero-length line at (", p_rz.x(), ", ", p_rz.y(), ")");
+  KG_CHECK_ARG((p_rz - end_).norm() > 1e-12, "zero-length line at (", p_rz.x(), ", ", p_rz.y(),
+               ")");
   Segment s;
   s.p0 = end_;
   s.p1 = p_rz;
@@ -60,8 +61,8 @@ ProfileCurve& ProfileCurve::ArcTo(const Eigen::Vector2d& centre_rz, double a, do
 
 void ProfileCurve::CheckClosed() const {
   KG_CHECK_ARG(!segments_.empty(), "profile has no segments");
-  KG_CHECK_ARG(std::abs(end_.x()) < 1e-12, "profile must end on the axis (r = 0), ends at r = ",
-               end_.x());
+  KG_CHECK_ARG(std::abs(end_.x()) < 1e-12,
+               "profile must end on the axis (r = 0), ends at r = ", end_.x());
 }
 
 double ProfileCurve::RevolvedVolume() const {
@@ -109,8 +110,10 @@ ProfilePolyline ProfileCurve::Sample(const ProfileSampling& sampling) const {
   for (const Segment& s : segments_) {
     out.segment_start.push_back(static_cast<int>(pts.size()) - 1);
     if (!s.arc) {
-      const int n = std::max(1, static_cast<int>(std::ceil((s.p1 - s.p0).norm() / sampling.max_step)));
-      for (int k = 1; k <= n; ++k) pts.push_back(s.p0 + (s.p1 - s.p0) * (static_cast<double>(k) / n));
+      const int n =
+          std::max(1, static_cast<int>(std::ceil((s.p1 - s.p0).norm() / sampling.max_step)));
+      for (int k = 1; k <= n; ++k)
+        pts.push_back(s.p0 + (s.p1 - s.p0) * (static_cast<double>(k) / n));
     } else {
       const double sweep = std::abs(s.phi1 - s.phi0);
       const double length_bound = std::max(s.a, s.b) * sweep;

@@ -6,24 +6,23 @@
 // its left (counter-clockwise in the (r, z) plane), e.g. for a can:
 // (0, 0) -> (R, 0) -> (R, H) -> (0, H).
 
+#include <Eigen/Core>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
 
 namespace kg {
 
 // How finely a ProfileCurve is turned into a polyline.
 struct ProfileSampling {
-  double max_step = 0.008;       // metres, longest polyline piece (lines and arcs)
-  double max_arc_angle = 0.08;   // radians of ellipse parameter per arc piece
+  double max_step = 0.008;      // metres, longest polyline piece (lines and arcs)
+  double max_arc_angle = 0.08;  // radians of ellipse parameter per arc piece
   bool IsValid(std::string* error) const;
 };
 
 // A sampled profile: the polyline and where each curve segment starts in it.
 struct ProfilePolyline {
-  Eigen::Matrix2Xd points_rz;          // (2 x M+1), metres; first and last have r = 0
-  std::vector<int> segment_start;      // (S + 1) index of each segment's first point; last = M
+  Eigen::Matrix2Xd points_rz;      // (2 x M+1), metres; first and last have r = 0
+  std::vector<int> segment_start;  // (S + 1) index of each segment's first point; last = M
 };
 
 class ProfileCurve {
@@ -36,7 +35,8 @@ class ProfileCurve {
   // Elliptic arc p(phi) = centre + (a sin(phi), -b cos(phi)), phi from phi0 to
   // phi1 (radians; either direction). The arc must start at the current end
   // (within 1e-9 m): throws kg::ArgumentError otherwise, or when a, b <= 0.
-  ProfileCurve& ArcTo(const Eigen::Vector2d& centre_rz, double a, double b, double phi0, double phi1);
+  ProfileCurve& ArcTo(const Eigen::Vector2d& centre_rz, double a, double b, double phi0,
+                      double phi1);
 
   // Current end point (metres).
   const Eigen::Vector2d& end() const { return end_; }
@@ -55,8 +55,8 @@ class ProfileCurve {
  private:
   struct Segment {
     bool arc = false;
-    Eigen::Vector2d p0 = Eigen::Vector2d::Zero();  // start point
-    Eigen::Vector2d p1 = Eigen::Vector2d::Zero();  // end point
+    Eigen::Vector2d p0 = Eigen::Vector2d::Zero();      // start point
+    Eigen::Vector2d p1 = Eigen::Vector2d::Zero();      // end point
     Eigen::Vector2d centre = Eigen::Vector2d::Zero();  // arcs only
     double a = 0.0, b = 0.0, phi0 = 0.0, phi1 = 0.0;
     Eigen::Vector2d At(double phi) const;

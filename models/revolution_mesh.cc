@@ -30,8 +30,8 @@ RevolutionMesh BuildRevolutionMesh(const Eigen::Matrix2Xd& profile_rz, int num_a
   }
   std::set<std::pair<int, int>> skip;
   for (const GridQuad& q : omitted) {
-    KG_CHECK_ARG(q.i >= 0 && q.i + 1 < n_points && q.j >= 0 && q.j < num_angles,
-                 "omitted quad (", q.i, ", ", q.j, ") is outside the grid");
+    KG_CHECK_ARG(q.i >= 0 && q.i + 1 < n_points && q.j >= 0 && q.j < num_angles, "omitted quad (",
+                 q.i, ", ", q.j, ") is outside the grid");
     skip.insert({q.i, q.j});
   }
 
@@ -45,8 +45,8 @@ RevolutionMesh BuildRevolutionMesh(const Eigen::Matrix2Xd& profile_rz, int num_a
   for (int i = 1; i + 1 < n_points; ++i) {
     for (int j = 0; j < num_angles; ++j) {
       const double theta = 2.0 * M_PI * j / num_angles;
-      out.mesh.vertices.col(out.VertexIndex(i, j))
-          << profile_rz(0, i) * std::cos(theta), profile_rz(0, i) * std::sin(theta), profile_rz(1, i);
+      out.mesh.vertices.col(out.VertexIndex(i, j)) << profile_rz(0, i) * std::cos(theta),
+          profile_rz(0, i) * std::sin(theta), profile_rz(1, i);
     }
   }
 
@@ -69,7 +69,8 @@ RevolutionMesh BuildRevolutionMesh(const Eigen::Matrix2Xd& profile_rz, int num_a
     }
   }
   out.mesh.faces.resize(3, static_cast<Eigen::Index>(faces.size()));
-  for (size_t f = 0; f < faces.size(); ++f) out.mesh.faces.col(static_cast<Eigen::Index>(f)) = faces[f];
+  for (size_t f = 0; f < faces.size(); ++f)
+    out.mesh.faces.col(static_cast<Eigen::Index>(f)) = faces[f];
   return out;
 }
 

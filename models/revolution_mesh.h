@@ -8,9 +8,8 @@
 // become single pole vertices. Quad (i, j) spans profile points i..i+1 and
 // angles j..j+1; it is two triangles, or one next to a pole.
 
-#include <vector>
-
 #include <Eigen/Core>
+#include <vector>
 
 #include "runtime/geometry/triangle_mesh.h"
 

@@ -1,0 +1,128 @@
+// `kgrasp models` and `kgrasp mesh info`, run as a user would: bundles
+// round-trip bit-exact, bad input fails with a clear message and a non-zero
+// exit code.
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "models/kitchenware.h"
+#include "models/mesh_export.h"
+#include "models/mesh_import.h"
+#include "runtime/bundle/bundle_reader.h"
+#include "runtime/bundle/mesh_section.h"
+#include "tests/testing/test_paths.h"
+
+namespace kg {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct RunResult {
+  int exit_code = -1;
+  std::string output;  // stdout and stderr
+};
+
+RunResult RunCli(const std::string& args) {
+  RunResult r;
+  const std::string cmd = std::string(KG_CLI) + " " + args + " 2>&1";
+  FILE* pipe = popen(cmd.c_str(), "r");
+  if (pipe == nullptr) return r;
+  char buf[4096];
+  for (size_t n; (n = fread(buf, 1, sizeof(buf), pipe)) > 0;) r.output.append(buf, n);
+  const int status = pclose(pipe);
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+class ModelsCli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    ASSERT_TRUE(fs::exists(KG_CLI)) << "build the kgrasp target first: " << KG_CLI;
+  }
+};
+
+TEST_F(ModelsCli, BundlesRoundTripBitExact) {
+  const fs::path dir = testing::FreshTempDir("models_cli");
+  const RunResult run = RunCli("models -o " + (dir / "meshes").string() +
+                               " --objects mug,wine_glass --bundles " + (dir / "bundles").string());
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_NE(run.output.find("wine_glass"), std::string::npos) << run.output;
+  for (const std::string name : {"mug", "wine_glass"}) {
+    const KitchenObject obj = MakeKitchenObject(name);
+    const BundleReader reader(dir / "bundles" / (name + ".h5"));
+    EXPECT_EQ(reader.meta().name, name);
+    EXPECT_EQ(reader.meta().symmetry, obj.symmetry);
+    EXPECT_EQ(reader.meta().source_hash, obj.spec_hash);
+    EXPECT_EQ(reader.meta().build_params, obj.spec_json);
+    const CollisionGeometry g = ReadCollisionGeometry(reader.Section("collision"));
+    EXPECT_EQ(g.mesh.vertices, obj.mesh.vertices);  // exact equality of every double
+    EXPECT_EQ(g.mesh.faces, obj.mesh.faces);
+    ASSERT_EQ(g.convex_pieces.size(), obj.convex_pieces.size());
+    for (size_t k = 0; k < g.convex_pieces.size(); ++k) {
+      EXPECT_EQ(g.convex_pieces[k].vertices, obj.convex_pieces[k].vertices) << "piece " << k;
+      EXPECT_EQ(g.convex_pieces[k].faces, obj.convex_pieces[k].faces) << "piece " << k;
+    }
+    // The OBJ files load back as the same closed mesh and pieces.
+    const ImportedMesh mesh = ImportMesh(dir / "meshes" / (name + ".obj"));
+    EXPECT_TRUE(mesh.report.topology.watertight());
+    EXPECT_EQ(mesh.report.topology.triangles, obj.mesh.num_faces());
+    const ImportedMesh pieces = ImportMesh(dir / "meshes" / (name + "_pieces.obj"));
+    EXPECT_EQ(pieces.report.source_meshes, static_cast<std::int64_t>(obj.convex_pieces.size()));
+  }
+  EXPECT_FALSE(fs::exists(dir / "bundles" / "soda_can.h5"));
+}
+
+TEST_F(ModelsCli, UnknownObjectFailsWithoutWriting) {
+  const fs::path dir = testing::FreshTempDir("models_cli_bad");
+  const RunResult run = RunCli("models -o " + (dir / "out").string() + " --objects mug,teapot");
+  EXPECT_NE(run.exit_code, 0);
+  EXPECT_NE(run.output.find("teapot"), std::string::npos) << run.output;
+  EXPECT_NE(run.output.find("wine_glass"), std::string::npos)
+      << run.output;  // lists the valid names
+  EXPECT_FALSE(fs::exists(dir / "out"));
+}
+
+TEST_F(ModelsCli, MeshInfoReportsAGoodFile) {
+  const fs::path dir = testing::FreshTempDir("mesh_info_good");
+  WriteMeshFile(dir / "bowl_mm.stl", Scaled(MakeKitchenObject("bowl").mesh, 1000.0),
+                MeshFileFormat::kStl);
+  const RunResult mm = RunCli("mesh info " + (dir / "bowl_mm.stl").string() + " --units mm --json");
+  ASSERT_EQ(mm.exit_code, 0) << mm.output;
+  const nlohmann::json j = nlohmann::json::parse(mm.output);
+  EXPECT_TRUE(j["watertight"].get<bool>());
+  EXPECT_EQ(j["triangles"].get<std::int64_t>(), MakeKitchenObject("bowl").mesh.num_faces());
+  EXPECT_EQ(j["non_manifold_edges"].get<std::int64_t>(), 0);
+  EXPECT_NEAR(j["bounding_box_max_m"][2].get<double>(), 0.065, 1e-6);
+  EXPECT_TRUE(j["warnings"].empty());
+  // Read in the wrong unit: still exit 0, with the warning in the report.
+  const RunResult m = RunCli("mesh info " + (dir / "bowl_mm.stl").string());
+  EXPECT_EQ(m.exit_code, 0) << m.output;
+  EXPECT_NE(m.output.find("warning:"), std::string::npos) << m.output;
+  EXPECT_NE(m.output.find("millimetres"), std::string::npos) << m.output;
+}
+
+TEST_F(ModelsCli, MeshInfoFailsOnCorruptEmptyAndMissingFiles) {
+  const fs::path dir = testing::FreshTempDir("mesh_info_bad");
+  std::string stl(80, ' ');
+  const std::uint32_t n = 12;
+  stl.append(reinterpret_cast<const char*>(&n), 4).append(100, '\0');
+  std::ofstream(dir / "corrupt.stl", std::ios::binary) << stl;
+  std::ofstream(dir / "empty.ply").close();
+  const std::vector<std::pair<fs::path, std::string>> cases = {{dir / "corrupt.stl", "truncated"},
+                                                               {dir / "empty.ply", "empty"},
+                                                               {dir / "missing.obj", "not found"}};
+  for (const auto& [file, what] : cases) {
+    const RunResult r = RunCli("mesh info " + file.string());
+    EXPECT_EQ(r.exit_code, 1) << r.output;
+    EXPECT_NE(r.output.find("error"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find(file.string()), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find(what), std::string::npos) << r.output;
+  }
+  EXPECT_NE(RunCli("mesh info " + (dir / "corrupt.stl").string() + " --units inch").exit_code, 0);
+}
+
+}  // namespace
+}  // namespace kg
