@@ -151,15 +151,16 @@ int Run(const Options& opt) {
 
   PointCloud cloud;
   std::vector<int> labels;
-  std::vector<double> ms;
+  std::vector<double> ms, cpu_ms;
   for (int f = 0; f < opt.frames; ++f) {
     camera.CaptureLabelled(cloud, labels);
     ms.push_back(camera.last_capture().ray_cast_ms);
+    cpu_ms.push_back(camera.last_capture().cpu_ms);
     if (opt.frames > 1) std::cerr << "\rframe " << f + 1 << "/" << opt.frames << std::flush;
   }
   if (opt.frames > 1) std::cerr << "\n";
-  std::vector<double> sorted = ms;
-  std::sort(sorted.begin(), sorted.end());
+  std::sort(ms.begin(), ms.end());
+  std::sort(cpu_ms.begin(), cpu_ms.end());
 
   if (!opt.save_scene.empty()) WriteSceneFile(scene, opt.save_scene);
   if (!opt.png.empty()) SaveFigure(opt.png, cloud, labels, scene);
@@ -190,8 +191,9 @@ int Run(const Options& opt) {
     std::cout << "  object " << i << "   " << scene.objects[i].name << " at (" << q.x() << ", "
               << q.y() << ", " << q.z() << "): " << per_object[i] << " points\n";
   }
-  std::cout << std::setprecision(2) << "frame time   median " << sorted[sorted.size() / 2]
-            << " ms, min " << sorted.front() << " ms over " << opt.frames << " frame(s), "
+  std::cout << std::setprecision(2) << "frame time   median " << ms[ms.size() / 2]
+            << " ms wall (min " << ms.front() << "), " << cpu_ms[cpu_ms.size() / 2]
+            << " ms CPU (min " << cpu_ms.front() << ") over " << opt.frames << " frame(s), "
             << camera_options.threads << " thread(s)\n";
   if (!opt.save_scene.empty()) std::cout << "wrote        " << opt.save_scene << "\n";
   if (!opt.png.empty()) std::cout << "wrote        " << opt.png << "\n";

@@ -20,6 +20,7 @@
 //     step is z^2 / (8 f b): 2.9 mm at 1 m, 11.7 mm at 2 m.
 // Missing returns (grazing angle, range) are sensor limits, in SimCameraOptions.
 
+#include <cmath>
 #include <string>
 
 namespace kg {
@@ -38,11 +39,20 @@ struct DepthNoiseOptions {
 };
 
 // sigma_z above without axial_scale: depth z (metres, > 0) and incidence
-// angle theta (radians, in [0, pi/2)). Metres.
-double AxialSigma(double z, double theta);
+// angle theta (radians, in [0, pi/2)). Metres. Inline: the camera calls it
+// per pixel.
+inline double AxialSigma(double z, double theta) {
+  const double dz = z - 0.4;
+  const double a = theta / (1.5707963267948966 - theta);
+  return 0.0012 + 0.0019 * dz * dz + 0.0001 / std::sqrt(z) * a * a;
+}
 
 // The depth z (metres, > 0) after disparity quantisation with focal length
-// fx (pixels): fx b / (round(fx b / (z s)) s), s = options.subpixel.
-double QuantiseDepth(double z, double fx, const DepthNoiseOptions& options);
+// fx (pixels): fx b / (round(fx b / (z s)) s), s = options.subpixel (ties
+// to even).
+inline double QuantiseDepth(double z, double fx, const DepthNoiseOptions& options) {
+  const double k = fx * options.baseline_m / options.subpixel;
+  return k / std::nearbyint(k / z);
+}
 
 }  // namespace kg

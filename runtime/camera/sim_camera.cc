@@ -1,5 +1,7 @@
 #include "runtime/camera/sim_camera.h"
 
+#include <time.h>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -29,6 +31,13 @@ class SplitMix64 {
  private:
   std::uint64_t state_;
 };
+
+// CPU time of the calling thread, milliseconds.
+double ThreadCpuMs() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return 1e3 * static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_nsec);
+}
 
 std::uint64_t RowSeed(unsigned seed, std::int64_t frame, int row) {
   SplitMix64 mix(static_cast<std::uint64_t>(seed) * 0x100000001B3ull ^
@@ -65,6 +74,11 @@ SimCamera::SimCamera(const Scene& scene, const SimCameraOptions& options)
     : options_(options), X_WC_(scene.X_WC), seed_(scene.seed) {
   std::string why;
   KG_CHECK_ARG(options_.IsValid(&why), why);
+  const CameraIntrinsics& k = options_.intrinsics;
+  ray_x_.resize(k.width);
+  ray_y_.resize(k.height);
+  for (int u = 0; u < k.width; ++u) ray_x_[u] = static_cast<float>((u - k.cx) / k.fx);
+  for (int v = 0; v < k.height; ++v) ray_y_[v] = static_cast<float>((v - k.cy) / k.fy);
   if (options_.render_table) {
     table_mesh_id_ = caster_.AddMesh(TableMesh(scene.table), Pose::Identity());
     label_of_mesh_.push_back(kTableLabel);
@@ -120,74 +134,84 @@ void SimCamera::CaptureLabelled(PointCloud& cloud_C, std::vector<int>& labels) {
   threads = std::min(threads, k.height);
   info_.frame_index = next_frame_++;
   if (threads == 1) {
-    RenderRows(0, 1, cloud_C, &labels);
+    info_.cpu_ms = RenderRows(0, 1, cloud_C, &labels);
   } else {
+    std::vector<double> cpu_ms(threads, 0.0);
     std::vector<std::thread> pool;
     for (int t = 1; t < threads; ++t) {
-      pool.emplace_back(
-          [this, t, threads, &cloud_C, &labels] { RenderRows(t, threads, cloud_C, &labels); });
+      pool.emplace_back([this, t, threads, &cloud_C, &labels, &cpu_ms] {
+        cpu_ms[t] = RenderRows(t, threads, cloud_C, &labels);
+      });
     }
-    RenderRows(0, threads, cloud_C, &labels);
+    cpu_ms[0] = RenderRows(0, threads, cloud_C, &labels);
     for (std::thread& th : pool) th.join();
+    for (double ms : cpu_ms) info_.cpu_ms += ms;
   }
   info_.ray_cast_ms = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
   info_.valid_points =
       std::count_if(labels.begin(), labels.end(), [](int l) { return l != kNoReturnLabel; });
 }
 
-void SimCamera::RenderRows(int first_row, int row_step, PointCloud& cloud_C,
-                           std::vector<int>* labels) {
+double SimCamera::RenderRows(int first_row, int row_step, PointCloud& cloud_C,
+                             std::vector<int>* labels) {
+  const double cpu_start = ThreadCpuMs();
   const CameraIntrinsics& k = options_.intrinsics;
   const DepthNoiseOptions& noise = options_.noise;
   const bool lateral = noise.enabled && noise.lateral_sigma_px > 0;
   const bool axial = noise.enabled && noise.axial_scale > 0;
   const bool quantise = noise.enabled && noise.quantise;
-  const double cos_max = std::cos(options_.max_incidence_deg * kPi / 180.0);
+  const float cos_max = static_cast<float>(std::cos(options_.max_incidence_deg * kPi / 180.0));
+  const float min_z = static_cast<float>(options_.min_depth_m);
+  const float max_z = static_cast<float>(options_.max_depth_m);
+  const float axial_scale = static_cast<float>(noise.axial_scale);
+  const float lateral_x = static_cast<float>(noise.lateral_sigma_px / k.fx);
+  const float lateral_y = static_cast<float>(noise.lateral_sigma_px / k.fy);
   const Eigen::Matrix3f R_WC = X_WC_.linear().cast<float>();
   const Eigen::Vector3f p_WC = X_WC_.translation().cast<float>();
   const float nan = std::numeric_limits<float>::quiet_NaN();
 
   Eigen::Matrix3Xf dirs_W(3, k.width);
   std::vector<RayHit> hits(k.width);
-  const float lateral_sigma = static_cast<float>(noise.lateral_sigma_px);
-
   for (int v = first_row; v < k.height; v += row_step) {
     SplitMix64 rng(RowSeed(seed_, info_.frame_index, v));
+    const float y = ray_y_[v];
     for (int u = 0; u < k.width; ++u) {
-      float du = 0, dv = 0;
+      Eigen::Vector3f d_C(ray_x_[u], y, 1.0f);
       if (lateral) {
-        du = lateral_sigma * gaussian_.FromBits(rng());
-        dv = lateral_sigma * gaussian_.FromBits(rng());
+        d_C.x() += lateral_x * gaussian_.FromBits(rng());
+        d_C.y() += lateral_y * gaussian_.FromBits(rng());
       }
-      const Eigen::Vector3f d_C(static_cast<float>((u + du - k.cx) / k.fx),
-                                static_cast<float>((v + dv - k.cy) / k.fy), 1.0f);
       dirs_W.col(u) = R_WC * d_C;
     }
     // Directions have unit z in the camera frame, so a hit's t is its depth z.
     caster_.CastFan(p_WC, dirs_W.data(), k.width, hits.data());
-    for (int u = 0; u < k.width; ++u) {
-      const Eigen::Index i = static_cast<Eigen::Index>(v) * k.width + u;
+    float* out = cloud_C.points.data() + 3 * static_cast<Eigen::Index>(v) * k.width;
+    int* label = labels->data() + static_cast<size_t>(v) * k.width;
+    for (int u = 0; u < k.width; ++u, out += 3) {
       const RayHit& h = hits[u];
-      double z = h.t;
-      float cos_incidence = 0;
-      if (h.hit()) cos_incidence = std::abs(h.n_W.dot(dirs_W.col(u))) / dirs_W.col(u).norm();
-      bool ok = h.hit() && cos_incidence >= cos_max;
-      if (ok && axial) {
-        const float theta = std::acos(std::min(1.0f, cos_incidence));
-        z += noise.axial_scale * AxialSigma(z, theta) * gaussian_.FromBits(rng());
-      }
-      if (ok && quantise) z = QuantiseDepth(z, k.fx, noise);
-      ok = ok && z >= options_.min_depth_m && z <= options_.max_depth_m;
+      float z = h.t;
+      bool ok = h.hit();
       if (ok) {
-        cloud_C.points.col(i) << static_cast<float>(z * (u - k.cx) / k.fx),
-            static_cast<float>(z * (v - k.cy) / k.fy), static_cast<float>(z);
-        (*labels)[i] = label_of_mesh_[h.mesh];
+        const float cos_incidence = std::abs(h.n_W.dot(dirs_W.col(u))) / dirs_W.col(u).norm();
+        ok = cos_incidence >= cos_max;
+        if (ok && axial) {
+          const float theta = std::acos(std::min(1.0f, cos_incidence));
+          z += axial_scale * static_cast<float>(AxialSigma(z, theta)) * gaussian_.FromBits(rng());
+        }
+      }
+      if (ok && quantise) z = static_cast<float>(QuantiseDepth(z, k.fx, noise));
+      if (ok && z >= min_z && z <= max_z) {
+        out[0] = z * ray_x_[u];
+        out[1] = z * y;
+        out[2] = z;
+        label[u] = label_of_mesh_[h.mesh];
       } else {
-        cloud_C.points.col(i).setConstant(nan);
-        (*labels)[i] = kNoReturnLabel;
+        out[0] = out[1] = out[2] = nan;
+        label[u] = kNoReturnLabel;
       }
     }
   }
+  return ThreadCpuMs() - cpu_start;
 }
 
 }  // namespace kg

@@ -45,6 +45,7 @@ struct SimCameraOptions {
 struct CaptureInfo {
   std::int64_t frame_index = -1;  // 0 for the first frame since construction or Reseed()
   double ray_cast_ms = 0;         // wall time of ray casting and noise, milliseconds
+  double cpu_ms = 0;              // CPU time of the same, summed over the threads, milliseconds
   double waited_ms = 0;           // time spent waiting for the frame slot, milliseconds
   std::int64_t valid_points = 0;  // pixels with a return
 };
@@ -83,7 +84,9 @@ class SimCamera : public Camera {
   const CaptureInfo& last_capture() const { return info_; }
 
  private:
-  void RenderRows(int first_row, int row_step, PointCloud& cloud_C, std::vector<int>* labels);
+  // Renders rows first_row, first_row + row_step, ...; returns the CPU time
+  // this thread spent, milliseconds.
+  double RenderRows(int first_row, int row_step, PointCloud& cloud_C, std::vector<int>* labels);
 
   SimCameraOptions options_;
   RayCaster caster_;
@@ -91,7 +94,10 @@ class SimCamera : public Camera {
   int table_mesh_id_ = -1;
   std::vector<int> object_mesh_ids_;  // ray caster id of scene.objects[i]
   std::vector<int> label_of_mesh_;    // pixel label of each ray caster mesh
-  std::vector<int> scratch_labels_;   // labels of Capture(), which does not return them
+  std::vector<int> scratch_labels_;
+  std::vector<float> ray_x_;  // (width) (u - cx) / fx: x of pixel column u's ray at z = 1
+  std::vector<float>
+      ray_y_;  // (height) (v - cy) / fy   // labels of Capture(), which does not return them
   Pose X_WC_;
   unsigned seed_ = 0;
   std::int64_t next_frame_ = 0;

@@ -69,6 +69,8 @@ TEST_P(PlaneDistanceTest, ExactDepthWithNoiseOff) {
   ASSERT_EQ(cloud.size(), 640 * 480);
   EXPECT_EQ(CountValid(cloud), cloud.size());
   EXPECT_EQ(camera.last_capture().valid_points, cloud.size());
+  EXPECT_GT(camera.last_capture().cpu_ms, 0);
+  EXPECT_GT(camera.last_capture().ray_cast_ms, 0);
   for (int v = 0; v < k.height; v += 7) {
     for (int u = 0; u < k.width; u += 5) {
       const Eigen::Vector3f p = cloud.points.col(v * k.width + u);
