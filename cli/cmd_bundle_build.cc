@@ -1,0 +1,66 @@
+// kgrasp bundle build --object NAME|--mesh FILE [--units m|mm] [--symmetry z|none]
+//   [--name NAME] [--demos DIR] [--seed S] [--force] -o BUNDLE.h5
+// Builds one object's model bundle (PPF model, grasps, reaching dynamics,
+// collision pieces); skipped when the bundle is up to date with its sources.
+
+#include <iostream>
+#include <memory>
+
+#include "cli/command_registry.h"
+#include "learn/bundle_compiler/bundle_compiler.h"
+#include "runtime/common/error.h"
+
+namespace kg::cli {
+namespace {
+
+struct Options {
+  std::string object;
+  std::string mesh;
+  std::string units = "m";
+  std::string symmetry;
+  std::string name;
+  std::string demos = "demos";
+  std::string output;
+  unsigned seed = 1;
+  bool force = false;
+};
+
+int Run(const Options& opt) {
+  if (opt.object.empty() == opt.mesh.empty()) throw ArgumentError("give exactly one of --object and --mesh");
+  BundleSource src = opt.object.empty() ? BundleSource::MeshFile(opt.mesh, ParseMeshUnits(opt.units), opt.demos)
+                                        : BundleSource::Kitchenware(opt.object, opt.demos);
+  src.name = opt.name;
+  if (!opt.symmetry.empty()) src.symmetry = ParseSymmetry(opt.symmetry);
+  BundleCompilerOptions options;
+  options.seed = opt.seed;
+  options.force = opt.force;
+  const BundleBuildSummary s = CompileBundle(src, options, opt.output, [](const std::string& stage, double f) {
+    std::cerr << "\r  building: " << stage << " " << static_cast<int>(100.0 * f) << "%            " << std::flush;
+  });
+  std::cerr << "\r" << std::string(60, ' ') << "\r";
+  std::cout << s.BriefReport() << "\n" << (s.cached ? "kept " : "wrote ") << opt.output << "\n";
+  return 0;
+}
+
+const Registrar kReg(
+    "bundle build",
+    "Build one object's model bundle: PPF model, grasp database, reaching dynamics and collision pieces "
+    "(skipped when the bundle is up to date with its sources)",
+    [](CLI::App& app) -> RunFn {
+      auto opt = std::make_shared<Options>();
+      app.add_option("--object", opt->object, "a shipped object (mug, wine_glass, soda_can, tapered_cup, bowl, plate)");
+      app.add_option("--mesh", opt->mesh, "a closed mesh file (.obj, .ply, .stl)");
+      app.add_option("--units", opt->units, "unit of the mesh file's coordinates")->check(CLI::IsMember({"m", "mm"}));
+      app.add_option("--symmetry", opt->symmetry, "z (symmetric about the object z axis) or none; default: the "
+                                                  "object's own, none for a mesh")
+          ->check(CLI::IsMember({"z", "none"}));
+      app.add_option("--name", opt->name, "object name in the bundle (default: the object, or the mesh file's stem)");
+      app.add_option("--demos", opt->demos, "folder of reach demonstration CSVs")->capture_default_str();
+      app.add_option("--seed", opt->seed, "seed of every random choice")->capture_default_str();
+      app.add_flag("--force", opt->force, "rebuild even when the bundle is up to date");
+      app.add_option("-o,--output", opt->output, "bundle file to write (.h5)")->required();
+      return [opt] { return Run(*opt); };
+    });
+
+}  // namespace
+}  // namespace kg::cli

@@ -1,0 +1,7 @@
+# The bundle compiler: PPF model, grasp database, reaching dynamics and
+# collision geometry of one object built into one model bundle, cached by
+# source hash; and the voxel convex decomposition for imported meshes.
+kg_add_library(NAME bundle_compiler
+  SOURCES voxel_convex_pieces.cc bundle_compiler.cc
+  PUBLIC_DEPS kg::learn_ppf kg::graspdb kg::models kg::bundle kg::geometry
+  PRIVATE_DEPS kg::grasp kg::common nlohmann_json::nlohmann_json)

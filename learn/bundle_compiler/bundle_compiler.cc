@@ -1,0 +1,249 @@
+#include "learn/bundle_compiler/bundle_compiler.h"
+
+#include <algorithm>
+#include <chrono>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "grasp_db/build/grasp_set_writer.h"
+#include "learn/ppf/ppf_model_writer.h"
+#include "models/kitchenware.h"
+#include "runtime/bundle/bundle_reader.h"
+#include "runtime/bundle/bundle_writer.h"
+#include "runtime/bundle/mesh_section.h"
+#include "runtime/common/error.h"
+#include "runtime/common/hash.h"
+#include "runtime/grasp/grasp_set_reader.h"
+
+namespace kg {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double Seconds(Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double>(b - a).count(); }
+
+// The object as the builders need it.
+struct LoadedSource {
+  std::string name;
+  Symmetry symmetry = Symmetry::kNone;
+  TriangleMesh mesh;                      // object frame, metres
+  std::vector<TriangleMesh> convex_pieces;  // empty for a mesh file: decomposed later
+  std::string source_json;                // what the object is (part of the hash)
+};
+
+LoadedSource LoadSource(const BundleSource& src) {
+  LoadedSource out;
+  nlohmann::json j;
+  if (!src.object.empty()) {
+    KitchenObject obj = MakeKitchenObject(src.object);
+    out.name = src.name.empty() ? obj.name : src.name;
+    out.symmetry = src.symmetry.value_or(obj.symmetry);
+    out.mesh = std::move(obj.mesh);
+    out.convex_pieces = std::move(obj.convex_pieces);
+    j = {{"kind", "kitchenware"}, {"object", src.object}, {"spec_hash", obj.spec_hash}};
+  } else {
+    MeshImportOptions import;
+    import.units = src.units;
+    ImportedMesh imported = ImportMesh(src.mesh, import);
+    if (!imported.report.topology.watertight()) {
+      std::ostringstream why;
+      why << src.mesh.string() << ": the mesh is not closed (" << imported.report.topology.boundary_edges
+          << " boundary, " << imported.report.topology.non_manifold_edges << " non-manifold, "
+          << imported.report.topology.misoriented_edges
+          << " misoriented edges); a bundle needs a closed, outward-oriented surface";
+      throw InputError(why.str());
+    }
+    out.name = src.name.empty() ? src.mesh.stem().string() : src.name;
+    out.symmetry = src.symmetry.value_or(Symmetry::kNone);
+    out.mesh = std::move(imported.mesh);
+    j = {{"kind", "mesh"}, {"file", src.mesh.filename().string()}, {"file_hash", HashFile(src.mesh)},
+         {"units", ToString(src.units)}};
+  }
+  j["symmetry"] = std::string(ToString(out.symmetry));
+  j["name"] = out.name;
+  out.source_json = j.dump();
+  return out;
+}
+
+nlohmann::json PpfOptionsJson(const PpfBuildOptions& o) {
+  nlohmann::json j = {{"sampling_step_rel", o.sampling_step_rel}, {"distance_step_rel", o.distance_step_rel},
+                      {"num_angle_bins", o.num_angle_bins},       {"num_alpha_bins", o.num_alpha_bins},
+                      {"refine_step_rel", o.refine_step_rel},     {"normal_angle", o.normal_angle},
+                      {"d_th_rel", o.d_th_rel},                   {"alpha_th", o.alpha_th}};
+  j["mode"] = o.mode ? std::string(ToString(*o.mode)) : std::string("auto");
+  return j;
+}
+
+std::string HashOf(const LoadedSource& loaded, const BundleCompilerOptions& options) {
+  std::uint64_t h = Fnv1a64(kToolVersion);
+  h = Fnv1a64(std::to_string(kBundleSchemaVersion), h);
+  h = Fnv1a64(loaded.source_json, h);
+  h = Fnv1a64(options.ToJson(), h);
+  return ToHex64(h);
+}
+
+// True when `path` holds a readable bundle of `name` with `hash` and every section.
+bool UpToDate(const std::filesystem::path& path, const std::string& name, const std::string& hash) {
+  if (!std::filesystem::is_regular_file(path)) return false;
+  try {
+    const BundleReader reader(path);
+    if (reader.meta().name != name || reader.meta().source_hash != hash) return false;
+    for (const char* s : {"ppf", kGraspSectionName, "collision"}) {
+      if (!reader.HasSection(s)) return false;
+    }
+    return true;
+  } catch (const InputError&) {
+    return false;
+  }
+}
+
+}  // namespace
+
+BundleSource BundleSource::Kitchenware(const std::string& object, const std::filesystem::path& demos) {
+  BundleSource s;
+  s.object = object;
+  s.demos = demos;
+  return s;
+}
+
+BundleSource BundleSource::MeshFile(const std::filesystem::path& mesh, MeshUnits units,
+                                    const std::filesystem::path& demos) {
+  BundleSource s;
+  s.mesh = mesh;
+  s.units = units;
+  s.demos = demos;
+  return s;
+}
+
+bool BundleSource::IsValid(std::string* error) const {
+  auto fail = [&](const char* why) {
+    if (error) *error = why;
+    return false;
+  };
+  if (object.empty() == mesh.empty()) return fail("give exactly one of a shipped object name and a mesh file");
+  return true;
+}
+
+bool BundleCompilerOptions::IsValid(std::string* error) const {
+  std::string why;
+  if (!ppf.IsValid(&why)) {
+    if (error) *error = "ppf: " + why;
+    return false;
+  }
+  if (!grasps.IsValid(&why)) {
+    if (error) *error = "grasps: " + why;
+    return false;
+  }
+  if (!collision.IsValid(&why)) {
+    if (error) *error = "collision: " + why;
+    return false;
+  }
+  return true;
+}
+
+std::string BundleCompilerOptions::ToJson() const {
+  nlohmann::json j;
+  j["seed"] = seed;
+  j["ppf"] = PpfOptionsJson(ppf);
+  j["grasps"] = nlohmann::json::parse(grasps.ToJson());
+  j["collision"] = {{"cells_along_longest", collision.cells_along_longest}, {"max_pieces", collision.max_pieces}};
+  return j.dump();
+}
+
+std::string BundleBuildSummary::BriefReport() const {
+  std::ostringstream s;
+  s.precision(3);
+  if (cached) {
+    s << name << ": up to date (source hash " << source_hash << "), nothing rebuilt";
+    return s.str();
+  }
+  s << name << " (symmetry " << ToString(symmetry) << ", " << triangles << " triangles, " << convex_pieces
+    << " convex pieces), source hash " << source_hash << "\n"
+    << "  ppf     " << ppf.BriefReport() << "\n"
+    << "  grasps  " << grasps.kept << " kept of " << grasps.hypotheses << " hypotheses (" << grasps.force_closure
+    << " force closure), " << grasps.total_s << " s\n"
+    << "  time    " << total_s << " s (ppf " << ppf_s << ", grasps " << grasps_s << ", collision " << collision_s
+    << ")";
+  return s.str();
+}
+
+std::string BundleSourceHash(const BundleSource& source, const BundleCompilerOptions& options) {
+  std::string why;
+  KG_CHECK_ARG(source.IsValid(&why), why);
+  return HashOf(LoadSource(source), options);
+}
+
+BundleBuildSummary CompileBundle(const BundleSource& source, const BundleCompilerOptions& options,
+                                 const std::filesystem::path& output, const BundleProgress& progress) {
+  std::string why;
+  KG_CHECK_ARG(source.IsValid(&why), why);
+  KG_CHECK_ARG(options.IsValid(&why), "invalid options: ", why);
+  auto report = [&](const std::string& stage, double f) {
+    if (progress) progress(stage, f);
+  };
+  const auto t0 = Clock::now();
+  report("source", 0.0);
+  LoadedSource loaded = LoadSource(source);
+  BundleBuildSummary sum;
+  sum.name = loaded.name;
+  sum.symmetry = loaded.symmetry;
+  sum.triangles = static_cast<int>(loaded.mesh.num_faces());
+  sum.source_hash = HashOf(loaded, options);
+  if (!options.force && UpToDate(output, loaded.name, sum.source_hash)) {
+    sum.cached = true;
+    sum.total_s = Seconds(t0, Clock::now());
+    return sum;
+  }
+
+  report("ppf", 0.0);
+  auto t = Clock::now();
+  PpfBuildOptions ppf_options = options.ppf;
+  ppf_options.seed = options.seed;
+  const PpfBuildResult ppf = BuildPpfModel(loaded.mesh, loaded.symmetry, loaded.name, ppf_options);
+  sum.ppf = ppf.summary;
+  sum.ppf_s = Seconds(t, Clock::now());
+
+  report("grasps", 0.0);
+  t = Clock::now();
+  GraspDatabaseOptions grasp_options = options.grasps;
+  grasp_options.seed = options.seed;
+  const GraspDatabase grasps = BuildGraspDatabase(loaded.mesh, loaded.name, grasp_options,
+                                                  [&](const std::string& stage, double f) { report("grasps " + stage, f); });
+  if (grasps.grasps.empty()) throw InputError(loaded.name + ": the grasp database kept no grasp");
+  sum.grasps = grasps.summary;
+  sum.grasps_s = Seconds(t, Clock::now());
+
+  report("collision", 0.0);
+  t = Clock::now();
+  CollisionGeometry collision{loaded.mesh, loaded.convex_pieces};
+  if (collision.convex_pieces.empty()) {
+    collision.convex_pieces = VoxelConvexPieces(loaded.mesh, loaded.name, options.collision).pieces;
+  }
+  sum.convex_pieces = static_cast<int>(collision.convex_pieces.size());
+  sum.collision_s = Seconds(t, Clock::now());
+
+  report("write", 0.0);
+  BundleMeta meta;
+  meta.name = loaded.name;
+  meta.symmetry = loaded.symmetry;
+  meta.seed = options.seed;
+  meta.source_hash = sum.source_hash;
+  nlohmann::json params = nlohmann::json::parse(options.ToJson());
+  params["source"] = nlohmann::json::parse(loaded.source_json);
+  meta.build_params = params.dump();
+  BundleWriter writer(output, meta);
+  {  // Sections are closed before the commit renames the file.
+    h5::Group ppf_group = writer.CreateSection("ppf");
+    WritePpfModel(ppf_group, ppf.model);
+    h5::Group grasp_group = writer.CreateSection(kGraspSectionName);
+    WriteGraspSet(grasp_group, grasps.grasps);
+    h5::Group collision_group = writer.CreateSection("collision");
+    WriteCollisionGeometry(collision_group, collision);
+  }
+  writer.Commit();
+  sum.total_s = Seconds(t0, Clock::now());
+  return sum;
+}
+
+}  // namespace kg
