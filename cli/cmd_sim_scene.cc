@@ -167,6 +167,7 @@ int Run(const Options& opt) {
   if (!opt.pcd.empty()) {
     CloudWriteOptions write;
     write.unit = *unit;
+    write.X_WS = scene.X_WC;
     WritePointCloud(opt.pcd, cloud, write);
   }
 
@@ -212,7 +213,8 @@ const Registrar kReg(
           ->capture_default_str();
       app.add_option("--png", opt->png, "write the depth picture here");
       app.add_option("--pcd", opt->pcd,
-                     "write the organised cloud here (.pcd or .ply, camera frame)");
+                     "write the organised cloud here (.pcd or .ply, camera frame; PCD VIEWPOINT = "
+                     "camera pose)");
       app.add_option("--units", opt->units, "units of the cloud file: m or mm")
           ->capture_default_str();
       app.add_option("--save-scene", opt->save_scene, "write the scene (JSON) here");

@@ -34,10 +34,14 @@ Format FormatOf(const std::filesystem::path& path) {
 
 float Scale(LengthUnit unit) { return unit == LengthUnit::kMillimetres ? 1000.0f : 1.0f; }
 
-// Fills a PCL cloud of PointT from `cloud`, coordinates times `scale`.
+// Fills a PCL cloud of PointT from `cloud`, coordinates times `scale`, with
+// the viewpoint X_WS.
 template <typename PointT>
-pcl::PointCloud<PointT> ToPcl(const PointCloud& cloud, float scale) {
+pcl::PointCloud<PointT> ToPcl(const PointCloud& cloud, float scale, const Pose& X_WS) {
   pcl::PointCloud<PointT> out;
+  const Eigen::Vector3f origin = X_WS.translation().cast<float>() * scale;
+  out.sensor_origin_ = Eigen::Vector4f(origin.x(), origin.y(), origin.z(), 0.0f);
+  out.sensor_orientation_ = Eigen::Quaternionf(X_WS.linear().cast<float>()).normalized();
   out.resize(static_cast<size_t>(cloud.size()));
   out.width = static_cast<std::uint32_t>(cloud.organised() ? cloud.width : cloud.size());
   out.height = static_cast<std::uint32_t>(cloud.organised() ? cloud.height : 1);
@@ -91,8 +95,10 @@ void WritePointCloud(const std::filesystem::path& path, const PointCloud& cloud,
   int status = 0;
   try {
     status = cloud.has_normals()
-                 ? Save(tmp.string(), ToPcl<pcl::PointNormal>(cloud, scale), format, options.binary)
-                 : Save(tmp.string(), ToPcl<pcl::PointXYZ>(cloud, scale), format, options.binary);
+                 ? Save(tmp.string(), ToPcl<pcl::PointNormal>(cloud, scale, options.X_WS), format,
+                        options.binary)
+                 : Save(tmp.string(), ToPcl<pcl::PointXYZ>(cloud, scale, options.X_WS), format,
+                        options.binary);
   } catch (const std::exception&) {
     status = -1;
   }
@@ -108,20 +114,20 @@ void WritePointCloud(const std::filesystem::path& path, const PointCloud& cloud,
   }
 }
 
-PointCloud ReadPointCloud(const std::filesystem::path& path, LengthUnit unit) {
+PointCloud ReadPointCloud(const std::filesystem::path& path, LengthUnit unit, Pose* X_WS) {
   const Format format = FormatOf(path);
   if (!std::filesystem::is_regular_file(path)) {
     throw InputError(path.string() + ": no such point cloud file");
   }
   pcl::PCLPointCloud2 blob;
+  Eigen::Vector4f origin = Eigen::Vector4f::Zero();
+  Eigen::Quaternionf orientation = Eigen::Quaternionf::Identity();
   int status = -1;
   try {
     if (format == Format::kPcd) {
       // PCL 1.13's PCDReader::read crashes on a header without fields or
       // points (e.g. a text file): check the header first.
       pcl::PCDReader reader;
-      Eigen::Vector4f origin;
-      Eigen::Quaternionf orientation;
       int version = 0, data_type = 0;
       unsigned int data_start = 0;
       if (reader.readHeader(path.string(), blob, origin, orientation, version, data_type,
@@ -129,7 +135,7 @@ PointCloud ReadPointCloud(const std::filesystem::path& path, LengthUnit unit) {
           blob.fields.empty() || static_cast<size_t>(blob.width) * blob.height == 0) {
         throw InputError(path.string() + ": not a PCD file with fields and points (bad header)");
       }
-      status = reader.read(path.string(), blob);
+      status = reader.read(path.string(), blob, origin, orientation, version);
     } else {
       status = pcl::io::loadPLYFile(path.string(), blob);
     }
@@ -155,6 +161,13 @@ PointCloud ReadPointCloud(const std::filesystem::path& path, LengthUnit unit) {
   out.width = static_cast<int>(blob.width);
   out.height = static_cast<int>(blob.height);
   const float inv = 1.0f / Scale(unit);
+  if (X_WS != nullptr) {
+    if (!origin.allFinite() || !orientation.coeffs().allFinite() || orientation.norm() < 1e-6f) {
+      throw InputError(path.string() + ": VIEWPOINT is not a valid pose");
+    }
+    *X_WS = MakePose(orientation.normalized().toRotationMatrix().cast<double>(),
+                     (origin.head<3>() * inv).cast<double>());
+  }
   auto copy = [&](const auto& pcl_cloud) {
     if (pcl_cloud.size() != n) {
       throw InputError(path.string() + ": header says " + std::to_string(n) + " points, read " +

@@ -13,6 +13,7 @@
 #include <string_view>
 
 #include "runtime/geometry/point_cloud.h"
+#include "runtime/geometry/pose.h"
 
 namespace kg {
 
@@ -25,6 +26,10 @@ std::optional<LengthUnit> ParseLengthUnit(std::string_view text);
 struct CloudWriteOptions {
   LengthUnit unit = LengthUnit::kMetres;  // coordinates written in this unit
   bool binary = true;                     // false: ASCII PCD / PLY
+  // Pose of the points' frame S (e.g. the camera's optical frame) in the
+  // world, stored as the PCD VIEWPOINT (translation in `unit`, float
+  // precision); PLY files do not store it.
+  Pose X_WS = Pose::Identity();
 };
 
 // Writes `cloud` (metres) atomically: a temporary file next to `path`, then a
@@ -36,6 +41,8 @@ void WritePointCloud(const std::filesystem::path& path, const PointCloud& cloud,
 // Reads a cloud and converts it to metres. Throws kg::InputError naming the
 // file when it is missing, unreadable or malformed, has an unknown extension,
 // lacks an x, y or z field, holds no points or has infinite coordinates.
-PointCloud ReadPointCloud(const std::filesystem::path& path, LengthUnit unit = LengthUnit::kMetres);
+// When X_WS is non-null it receives the PCD VIEWPOINT (identity for PLY).
+PointCloud ReadPointCloud(const std::filesystem::path& path, LengthUnit unit = LengthUnit::kMetres,
+                          Pose* X_WS = nullptr);
 
 }  // namespace kg

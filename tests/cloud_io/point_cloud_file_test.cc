@@ -99,6 +99,22 @@ TEST(PointCloudFileTest, MillimetreFiles) {
   EXPECT_FALSE(ParseLengthUnit("cm").has_value());
 }
 
+TEST(PointCloudFileTest, PcdKeepsTheSensorPose) {
+  const auto dir = testing::FreshTempDir("cloud_io_pose");
+  CloudWriteOptions options;
+  options.unit = LengthUnit::kMillimetres;
+  options.X_WS =
+      MakePose(AxisAngle(Eigen::Vector3d(1, -2, 0.5), 2.2), Eigen::Vector3d(0.1, -0.2, 1.5));
+  WritePointCloud(dir / "c.pcd", Organised(false), options);
+  Pose X_WS = Pose::Identity();
+  ReadPointCloud(dir / "c.pcd", LengthUnit::kMillimetres, &X_WS);
+  EXPECT_LT((X_WS.translation() - options.X_WS.translation()).norm(), 1e-6);
+  EXPECT_LT(RotationAngle(X_WS.linear(), options.X_WS.linear()), 1e-5);  // 7 digits in the header
+  WritePointCloud(dir / "c.ply", Organised(false), options);
+  ReadPointCloud(dir / "c.ply", LengthUnit::kMillimetres, &X_WS);
+  EXPECT_TRUE(X_WS.isApprox(Pose::Identity()));
+}
+
 TEST(PointCloudFileTest, ReadErrorsNameTheFile) {
   const auto dir = testing::FreshTempDir("cloud_io_errors");
   EXPECT_NE(ReadError(dir / "none.pcd").find("none.pcd: no such point cloud file"),
