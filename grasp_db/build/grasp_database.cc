@@ -35,7 +35,7 @@ std::string GraspDatabaseOptions::ToJson() const {
                      {"depths", hypotheses.depths},
                      {"offsets", hypotheses.offsets},
                      {"offset_spread", hypotheses.offset_spread},
-                     {"rim_opening", hypotheses.rim_opening}};
+                     {"rim_openings", hypotheses.rim_openings}};
   j["check"] = {{"standoff", check.standoff}, {"shift_rule", check.shift_rule}, {"shift_step", check.shift_step}};
   j["quality"] = {{"friction", quality.friction},
                   {"noise_samples", quality.noise_samples},

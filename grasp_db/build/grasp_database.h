@@ -21,7 +21,7 @@ namespace kg {
 
 struct GraspDatabaseOptions {
   BoxDecompositionOptions boxes;   // BADGr: 3000 samples, gain 0.99, > 4 points per side
-  HypothesisOptions hypotheses;    // 5 mm clearance, depths 10/25 mm, 3 offsets, 40 mm rims
+  HypothesisOptions hypotheses;    // 5 mm clearance, depths 5/15/30 mm, 3 offsets, 15/40 mm rims
   HypothesisCheckOptions check;    // 60 mm standoff, shift rule on in 2 mm steps
   GraspQualityOptions quality;     // mu = 0.5, 16 noise poses of 3 mm / 0.05 rad
   Wsg50Geometry gripper;           // datasheet values and stated assumptions

@@ -47,7 +47,9 @@ bool HypothesisOptions::IsValid(std::string* error) const {
   }
   if (offsets < 1 || offsets % 2 == 0) return fail("offsets must be odd and >= 1");
   if (!(offset_spread >= 0.0 && offset_spread <= 1.0)) return fail("offset_spread must be in [0, 1]");
-  if (!(rim_opening >= 0.0)) return fail("rim_opening must be >= 0");
+  for (double w : rim_openings) {
+    if (!(w > 0.0)) return fail("rim_openings must be positive");
+  }
   if (!(hidden_fraction > 0.0 && hidden_fraction <= 1.0)) return fail("hidden_fraction must be in (0, 1]");
   return true;
 }
@@ -80,10 +82,11 @@ HypothesisSet GenerateHypotheses(const std::vector<OrientedBox>& boxes_O, const 
         const double full = 2.0 * h[m] + 2.0 * options.clearance;
         // (centre offset along x_G, opening, rim?) of the finger placements.
         std::vector<std::tuple<double, double, bool>> placements = {{0.0, full, false}};
-        if (options.rim_opening > 0.0 && options.rim_opening < full) {
-          const double c = h[m] + options.clearance - 0.5 * options.rim_opening;
-          placements.emplace_back(c, options.rim_opening, true);
-          placements.emplace_back(-c, options.rim_opening, true);
+        for (double w : options.rim_openings) {
+          if (w >= full) continue;  // the centred placement already spans the box
+          const double c = h[m] + options.clearance - 0.5 * w;
+          placements.emplace_back(c, w, true);
+          placements.emplace_back(-c, w, true);
         }
         for (const auto& [shift_x, opening, rim] : placements) {
           for (double depth : options.depths) {

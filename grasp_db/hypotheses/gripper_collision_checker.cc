@@ -5,7 +5,7 @@
 
 #include <fcl/geometry/bvh/BVH_model.h>
 #include <fcl/geometry/shape/box.h>
-#include <fcl/math/bv/OBBRSS.h>
+#include <fcl/math/bv/OBB.h>
 #include <fcl/narrowphase/collision.h>
 
 #include "runtime/common/error.h"
@@ -13,7 +13,8 @@
 namespace kg {
 
 struct GripperCollisionChecker::Impl {
-  fcl::BVHModel<fcl::OBBRSSd> mesh;
+  fcl::BVHModel<fcl::OBBd> mesh;  // OBB: builds twice as fast as OBBRSS, collides as fast
+  Eigen::AlignedBox3d bounds_O;    // the mesh's axis-aligned bounds
   fcl::CollisionRequestd request;  // boolean query: first contact, no contact details
 };
 
@@ -35,12 +36,17 @@ GripperCollisionChecker::GripperCollisionChecker(const TriangleMesh& mesh_O, con
   impl_->mesh.computeLocalAABB();
   impl_->request.num_max_contacts = 1;
   impl_->request.enable_contact = false;
-  impl_->request.gjk_solver_type = fcl::GJKSolverType::GST_INDEP;
+  impl_->request.gjk_solver_type = fcl::GJKSolverType::GST_LIBCCD;
+  impl_->bounds_O = BoundingBox(mesh_O);
 }
 
 GripperCollisionChecker::~GripperCollisionChecker() = default;
 
 bool GripperCollisionChecker::Collides(const OrientedBox& box_O) const {
+  // A box whose bounds miss the mesh's bounds can neither touch nor be inside it.
+  const Eigen::Vector3d reach = box_O.X_FB.linear().cwiseAbs() * box_O.half_extents;
+  const Eigen::AlignedBox3d bounds(box_O.center() - reach, box_O.center() + reach);
+  if (!bounds.intersects(impl_->bounds_O)) return false;
   const fcl::Boxd shape(2.0 * box_O.half_extents);
   fcl::CollisionResultd result;
   fcl::collide(&shape, box_O.X_FB, &impl_->mesh, fcl::Transform3d::Identity(), impl_->request, result);
@@ -50,10 +56,18 @@ bool GripperCollisionChecker::Collides(const OrientedBox& box_O) const {
 
 GripperCollision GripperCollisionChecker::Check(const Pose& X_OG, double opening, double sweep) const {
   GripperCollision c;
-  c.palm = Collides(gripper_.PalmBox(sweep).Transformed(X_OG));
-  c.finger_a = Collides(gripper_.FingerBox(Finger::kA, opening, sweep).Transformed(X_OG));
-  c.finger_b = Collides(gripper_.FingerBox(Finger::kB, opening, sweep).Transformed(X_OG));
+  c.palm = PalmCollides(X_OG, sweep);
+  c.finger_a = FingerCollides(X_OG, Finger::kA, opening, sweep);
+  c.finger_b = FingerCollides(X_OG, Finger::kB, opening, sweep);
   return c;
+}
+
+bool GripperCollisionChecker::PalmCollides(const Pose& X_OG, double sweep) const {
+  return Collides(gripper_.PalmBox(sweep).Transformed(X_OG));
+}
+
+bool GripperCollisionChecker::FingerCollides(const Pose& X_OG, Finger f, double opening, double sweep) const {
+  return Collides(gripper_.FingerBox(f, opening, sweep).Transformed(X_OG));
 }
 
 }  // namespace kg

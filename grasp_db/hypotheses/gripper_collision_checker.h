@@ -1,7 +1,8 @@
 #pragma once
 // Collision checks of the WSG 50 model against an object mesh with FCL.
 //
-// FCL's collide() tests surfaces only: a box entirely inside the object
+// The mesh goes into FCL's OBB hierarchy; boxes are tested with FCL's
+// libccd solver. FCL's collide() tests surfaces only: a box entirely inside the object
 // reports no contact. So a box that does not touch the surface is also tested
 // for lying inside: its centre is tested with the object's ray caster (one
 // point decides, because a box that crosses no triangle is wholly inside or
@@ -27,7 +28,7 @@ struct GripperCollision {
 
 class GripperCollisionChecker {
  public:
-  // Builds FCL's OBBRSS hierarchy over `mesh_O` (object frame, metres; a
+  // Builds FCL's OBB hierarchy over `mesh_O` (object frame, metres; a
   // closed surface). `rays` is the same object's ray caster, used for the
   // inside test; it must outlive the checker. Throws kg::ArgumentError for an
   // empty mesh or an invalid gripper.
@@ -45,6 +46,9 @@ class GripperCollisionChecker {
   // apart, each part swept back along -z_G by `sweep` metres (the volume it
   // passes through when approaching from the pre-grasp pose).
   GripperCollision Check(const Pose& X_OG, double opening, double sweep) const;
+  // The parts one at a time (same conventions as Check).
+  bool PalmCollides(const Pose& X_OG, double sweep) const;
+  bool FingerCollides(const Pose& X_OG, Finger f, double opening, double sweep) const;
 
  private:
   struct Impl;

@@ -62,18 +62,19 @@ HypothesisCheck CheckHypothesis(const GraspHypothesis& hyp, const GripperCollisi
   const auto gap = CloseFinger(rays, gripper, hyp.X_OG, hyp.opening, free_finger, hyp.opening, options.pad);
   const double max_shift = gap ? std::min(gap->travel, hyp.opening) : hyp.opening;
   const Eigen::Vector3d x_O = hyp.X_OG.linear().col(0);
+  const Finger hit_finger = c.finger_a ? Finger::kA : Finger::kB;
   for (double s = options.shift_step; s <= max_shift + 1e-12; s += options.shift_step) {
     Pose X = hyp.X_OG;
     X.translation() += direction * s * x_O;
-    const GripperCollision cs = checker.Check(X, hyp.opening, options.standoff);
     ++out.placements;
-    if (!cs.any()) {
-      out.verdict = HypothesisVerdict::kKeptShifted;
-      out.X_OG = X;
-      out.shift = direction * s;
-      return out;
-    }
-    if (free_finger == Finger::kA ? cs.finger_a : cs.finger_b) break;  // the free finger now hits too
+    // The colliding finger first: most shifts fail there, and cheaply.
+    if (checker.FingerCollides(X, hit_finger, hyp.opening, options.standoff)) continue;
+    if (checker.FingerCollides(X, free_finger, hyp.opening, options.standoff)) break;  // now the free one hits
+    if (checker.PalmCollides(X, options.standoff)) continue;
+    out.verdict = HypothesisVerdict::kKeptShifted;
+    out.X_OG = X;
+    out.shift = direction * s;
+    return out;
   }
   return out;
 }

@@ -38,7 +38,7 @@ struct HypothesisCheck {
   HypothesisVerdict verdict = HypothesisVerdict::kTooWide;
   Pose X_OG = Pose::Identity();  // the hypothesis's pose, shifted when verdict is kKeptShifted
   double shift = 0.0;            // signed metres along x_G that the rule moved the gripper
-  int placements = 0;            // gripper placements tested with FCL (3 boxes each)
+  int placements = 0;            // gripper placements tested (up to 3 FCL box queries each)
   bool kept() const { return verdict == HypothesisVerdict::kKept || verdict == HypothesisVerdict::kKeptShifted; }
 };
 

@@ -51,9 +51,10 @@ bool ObjectRayCaster::IsInside(const Eigen::Vector3d& p_O) const {
   static const Eigen::Vector3d kDirs[3] = {Eigen::Vector3d(0.5773, 0.5774, 0.5774).normalized(),
                                            Eigen::Vector3d(-0.8017, 0.2673, 0.5345).normalized(),
                                            Eigen::Vector3d(0.1543, -0.9258, 0.3443).normalized()};
-  int votes = 0;
-  for (const auto& d : kDirs) votes += CrossingNumber(p_O, d) > 0 ? 1 : 0;
-  return votes >= 2;
+  const bool first = CrossingNumber(p_O, kDirs[0]) > 0;
+  const bool second = CrossingNumber(p_O, kDirs[1]) > 0;
+  if (first == second) return first;
+  return CrossingNumber(p_O, kDirs[2]) > 0;
 }
 
 }  // namespace kg

@@ -16,10 +16,8 @@ AntipodalTest TestAntipodal(const ContactPair& c, double friction) {
   KG_CHECK_ARG(friction > 0.0 && std::isfinite(friction), "friction must be positive, got ", friction);
   AntipodalTest t;
   t.cone = std::atan(friction);
-  const Eigen::Vector3d line = c.b.p_O - c.a.p_O;
-  if (line.norm() < 1e-9) return t;
-  t.angle_a = AngleBetween(line, -c.a.n_O);
-  t.angle_b = AngleBetween(-line, -c.b.n_O);
+  t.angle_a = AngleBetween(c.squeeze_O, -c.a.n_O);
+  t.angle_b = AngleBetween(-c.squeeze_O, -c.b.n_O);
   t.force_closure = t.angle_a < t.cone && t.angle_b < t.cone;
   return t;
 }

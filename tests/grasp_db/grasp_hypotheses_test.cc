@@ -130,7 +130,7 @@ TEST(GenerateHypotheses, OnePerFaceAxisPlacementDepthAndOffset) {
   box.X_FB = MakePose(AxisAngle(Eigen::Vector3d(1, 2, 3), 0.7), Eigen::Vector3d(0.1, 0.0, 0.05));
   box.half_extents = Eigen::Vector3d(0.03, 0.02, 0.01);
   HypothesisOptions o;
-  o.rim_opening = 0.0;
+  o.rim_openings.clear();
   const HypothesisSet s = GenerateHypotheses({box}, o);
   EXPECT_EQ(s.exposed_faces, 6);
   ASSERT_EQ(s.hypotheses.size(), 6u * 2 * o.depths.size() * o.offsets);
@@ -151,7 +151,7 @@ TEST(GenerateHypotheses, OnePerFaceAxisPlacementDepthAndOffset) {
     // The grasp centre lies within the box.
     EXPECT_TRUE(box.Contains(h.X_OG.translation(), 1e-12));
   }
-  o.rim_opening = 0.03;
+  o.rim_openings = {0.03};
   const HypothesisSet with_rims = GenerateHypotheses({box}, o);
   EXPECT_GT(with_rims.hypotheses.size(), s.hypotheses.size());
 }
@@ -163,7 +163,9 @@ TEST(GenerateHypotheses, SkipsFacesHiddenByAnotherBox) {
   const HypothesisSet s = GenerateHypotheses({a, b}, {});
   EXPECT_EQ(s.hidden_faces, 2);
   EXPECT_EQ(s.exposed_faces, 10);
-  EXPECT_THROW(GenerateHypotheses({a}, HypothesisOptions{0.005, {}, 3, 0.5, 0.04, 0.5}), ArgumentError);
+  HypothesisOptions no_depths;
+  no_depths.depths.clear();
+  EXPECT_THROW(GenerateHypotheses({a}, no_depths), ArgumentError);
 }
 
 }  // namespace
