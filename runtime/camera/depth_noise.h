@@ -21,6 +21,7 @@
 // Missing returns (grazing angle, range) are sensor limits, in SimCameraOptions.
 
 #include <cmath>
+#include <cstdint>
 #include <string>
 
 namespace kg {
@@ -47,12 +48,19 @@ inline double AxialSigma(double z, double theta) {
   return 0.0012 + 0.0019 * dz * dz + 0.0001 / std::sqrt(z) * a * a;
 }
 
-// The depth z (metres, > 0) after disparity quantisation with focal length
-// fx (pixels): fx b / (round(fx b / (z s)) s), s = options.subpixel (ties
-// to even).
-inline double QuantiseDepth(double z, double fx, const DepthNoiseOptions& options) {
-  const double k = fx * options.baseline_m / options.subpixel;
-  return k / std::nearbyint(k / z);
+// K = fx b / s (fx in pixels, s = options.subpixel): depth z quantises to
+// K / round(K / z).
+inline double DisparityScale(double fx, const DepthNoiseOptions& options) {
+  return fx * options.baseline_m / options.subpixel;
+}
+
+// The depth z (metres, > 0) after disparity quantisation, K from
+// DisparityScale: K / round(K / z), ties away from zero.
+inline double QuantiseDepth(double z, double disparity_scale) {
+  const double steps = disparity_scale / z;  // disparity in subpixel steps
+  const double rounded =
+      steps < 1e15 ? static_cast<double>(static_cast<std::int64_t>(steps + 0.5)) : steps;
+  return disparity_scale / rounded;
 }
 
 }  // namespace kg

@@ -164,6 +164,7 @@ double SimCamera::RenderRows(int first_row, int row_step, PointCloud& cloud_C,
   const float min_z = static_cast<float>(options_.min_depth_m);
   const float max_z = static_cast<float>(options_.max_depth_m);
   const float axial_scale = static_cast<float>(noise.axial_scale);
+  const double disparity_scale = DisparityScale(k.fx, noise);
   const float lateral_x = static_cast<float>(noise.lateral_sigma_px / k.fx);
   const float lateral_y = static_cast<float>(noise.lateral_sigma_px / k.fy);
   const Eigen::Matrix3f R_WC = X_WC_.linear().cast<float>();
@@ -199,7 +200,7 @@ double SimCamera::RenderRows(int first_row, int row_step, PointCloud& cloud_C,
           z += axial_scale * static_cast<float>(AxialSigma(z, theta)) * gaussian_.FromBits(rng());
         }
       }
-      if (ok && quantise) z = static_cast<float>(QuantiseDepth(z, k.fx, noise));
+      if (ok && quantise) z = static_cast<float>(QuantiseDepth(z, disparity_scale));
       if (ok && z >= min_z && z <= max_z) {
         out[0] = z * ray_x_[u];
         out[1] = z * y;
