@@ -12,7 +12,8 @@ std::filesystem::path SourceDir();
 std::filesystem::path SharedDir();
 // The LASA data folder, or an empty path when it is absent.
 std::filesystem::path LasaDirOrEmpty();
-// A new empty folder under the system temp dir, unique to this test.
+// A new empty folder under the system temp dir, unique to this test; removed
+// when the test binary exits unless the environment sets KG_KEEP_TEST_DIRS.
 std::filesystem::path FreshTempDir(const std::string& tag);
 
 }  // namespace kg::testing
