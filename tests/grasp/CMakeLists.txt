@@ -1,0 +1,1 @@
+kg_add_test(grasp_set_test.cc DEPS kg::grasp kg::graspdb kg_hdf5)
