@@ -1,0 +1,81 @@
+#pragma once
+// The LASA handwriting benchmark (../shared/data/lasa, see its README): per
+// shape, SEDS is trained on demos 0-3 and tested on demos 4-6, using every
+// 2nd sample; figures are velocity RMSE and edot (train and test), the DTW
+// distance of rollouts from the 20th subsampled point (Euler, dt 0.01 s, at
+// most 3000 steps), training seconds, the stability verification and whether
+// rollouts from all 7 demo starts end near the target. The dataset's licence
+// forbids copying it: it is read in place.
+
+#include <filesystem>
+#include <functional>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "learn/demos_io/demo_set.h"
+#include "learn/seds/seds_learner.h"
+#include "runtime/dynamics/stability_verification.h"
+
+namespace kg {
+
+struct LasaBenchmarkOptions {
+  std::filesystem::path data_dir;      // folder with the 30 <Shape>.csv files
+  SedsOptions seds;                    // learner settings (K by BIC by default)
+  std::vector<std::string> shapes;     // shape names to run; empty: every *.csv but anchors
+  int threads = 2;                     // shapes trained concurrently (>= 1)
+  double convergence_tolerance = 0.1;  // dataset units: a demo-start rollout must end this close
+  double rollout_max_time = 100.0;     // s, limit of the convergence rollouts (dt 0.01 s)
+  VerificationOptions verification;    // checks (a)-(d) per model
+
+  bool IsValid(std::string* error) const;
+};
+
+struct LasaShapeResult {
+  std::string name;
+  bool single_pattern = true;  // false for the Multi_Models_* shapes
+  int num_components = 0;
+  double rmse_train = 0, rmse_test = 0;  // dataset units / s
+  double edot_train = 0, edot_test = 0;
+  double dtw_train = 0, dtw_test = 0;  // mean over the demos of each set
+  double train_seconds = 0;            // wall time of LearnSeds (EM, BIC, L-BFGS)
+  bool verified = false;               // checks (a)-(d) passed
+  int starts_converged = 0;            // of the 7 demo starts
+  double max_final_distance = 0;       // dataset units, worst of the 7 demo-start rollouts
+  SedsSummary summary;
+  SedsModel model;
+  std::vector<Demo> demos;  // all 7, for pictures
+  std::string verification_text;
+};
+
+struct LasaSummary {
+  int shapes = 0;
+  double mean_rmse_train = 0, mean_rmse_test = 0, median_rmse_test = 0;
+  double mean_edot_train = 0, mean_edot_test = 0, median_edot_test = 0;
+  double mean_dtw_test = 0;
+  double mean_k = 0;
+  double verified_fraction = 0;   // models passing (a)-(d)
+  double converged_fraction = 0;  // demo-start rollouts ending within the tolerance
+  double median_train_s = 0, max_train_s = 0;
+};
+
+struct LasaBenchmarkResult {
+  std::vector<LasaShapeResult> shapes;  // in the order of the shape names
+  LasaSummary single_pattern;           // over the single-pattern shapes
+  LasaSummary all;                      // over every shape run
+  double total_seconds = 0;             // wall time of the whole run
+};
+
+// progress(done, total, name) is called after each shape (from worker threads,
+// serialised). Throws kg::InputError for a missing folder or bad files.
+LasaBenchmarkResult RunLasaBenchmark(
+    const LasaBenchmarkOptions& options,
+    const std::function<void(int, int, const std::string&)>& progress = nullptr);
+
+LasaSummary Summarise(const std::vector<const LasaShapeResult*>& shapes);
+
+// anchors_seds.csv: shape -> column -> value.
+std::map<std::string, std::map<std::string, double>> ReadLasaAnchors(
+    const std::filesystem::path& file);
+
+}  // namespace kg

@@ -1,0 +1,270 @@
+#include "learn/seds/seds_learner.h"
+
+#include <time.h>
+
+#include <Eigen/Dense>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <nlopt.hpp>
+#include <sstream>
+
+#include "learn/gmm/gmm_em.h"
+#include "learn/seds/seds_objective.h"
+#include "runtime/common/error.h"
+
+namespace kg {
+
+bool SedsOptions::IsValid(std::string* error) const {
+  std::string why;
+  if (num_components < 0)
+    why = "num_components must be >= 0 (0: choose by BIC)";
+  else if (num_components == 0 && (bic_k_min < 1 || bic_k_max < bic_k_min)) {
+    why = "need 1 <= bic_k_min <= bic_k_max";
+  } else if (!(relative_margin > 0))
+    why = "relative_margin must be > 0";
+  else if (max_train_points < 2)
+    why = "max_train_points must be >= 2";
+  else if (max_evaluations < 1)
+    why = "max_evaluations must be >= 1";
+  else if (!(relative_tolerance >= 0))
+    why = "relative_tolerance must be >= 0";
+  else if (lbfgs_memory < 1)
+    why = "lbfgs_memory must be >= 1";
+  else if (em_restarts < 1)
+    why = "em_restarts must be >= 1";
+  else if (!(em_regularization > 0))
+    why = "em_regularization must be > 0";
+  if (error) *error = why;
+  return why.empty();
+}
+
+std::string SedsSummary::BriefReport() const {
+  std::ostringstream out;
+  out.precision(4);
+  out << "SEDS: K = " << num_components << ", " << train_points << " training points (stride "
+      << stride << "), cost " << initial_cost << " -> " << final_cost << " in " << evaluations
+      << " evaluations (" << termination << "), EM " << em_seconds << " s, L-BFGS "
+      << optimisation_seconds << " s, total " << total_seconds << " s (CPU " << cpu_seconds
+      << " s)";
+  return out.str();
+}
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double Seconds(Clock::time_point a, Clock::time_point b) {
+  return std::chrono::duration<double>(b - a).count();
+}
+
+double ThreadCpuSeconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return ts.tv_sec + 1e-9 * ts.tv_nsec;
+}
+
+struct NloptData {
+  SedsObjectiveFunction* objective;
+  int evaluations = 0;
+  double best = std::numeric_limits<double>::infinity();
+  std::vector<double> best_theta;
+};
+
+double NloptCallback(unsigned n, const double* x, double* grad, void* data) {
+  auto* d = static_cast<NloptData*>(data);
+  const double J = d->objective->Evaluate(x, grad);
+  ++d->evaluations;
+  if (J < d->best && std::isfinite(J)) {
+    d->best = J;
+    d->best_theta.assign(x, x + n);
+  }
+  return std::isfinite(J) ? J : std::numeric_limits<double>::max();
+}
+
+const char* ResultText(nlopt::result r) {
+  switch (r) {
+    case nlopt::SUCCESS:
+      return "success";
+    case nlopt::STOPVAL_REACHED:
+      return "stopval reached";
+    case nlopt::FTOL_REACHED:
+      return "relative tolerance reached";
+    case nlopt::XTOL_REACHED:
+      return "parameter tolerance reached";
+    case nlopt::MAXEVAL_REACHED:
+      return "evaluation limit";
+    case nlopt::MAXTIME_REACHED:
+      return "time limit";
+    default:
+      return "stopped";
+  }
+}
+
+}  // namespace
+
+SedsParameters InitialSedsParameters(const Eigen::MatrixXd& X, const Eigen::MatrixXd& Xdot,
+                                     const GaussianMixture& joint, double eps,
+                                     SedsObjective objective) {
+  const int D = static_cast<int>(X.rows());
+  const int N = static_cast<int>(X.cols());
+  const int K = joint.num_components();
+  KG_CHECK_ARG(joint.dim() == 2 * D, "joint mixture has dimension ", joint.dim(), ", expected ",
+               2 * D);
+  // Joint posteriors of the EM mixture weight the per-component regressions.
+  Eigen::MatrixXd logp(K, N);
+  Eigen::MatrixXd Z(2 * D, N);
+  Z << X, Xdot;
+  for (int k = 0; k < K; ++k) {
+    const Eigen::LLT<Eigen::MatrixXd> llt(joint.covariances[k]);
+    const Eigen::MatrixXd L = llt.matrixL();
+    const Eigen::MatrixXd E =
+        L.triangularView<Eigen::Lower>().solve(Z.colwise() - joint.means.col(k));
+    logp.row(k) = (std::log(joint.priors(k)) - L.diagonal().array().log().sum()) -
+                  0.5 * E.colwise().squaredNorm().array();
+  }
+  Eigen::MatrixXd R(K, N);
+  for (int n = 0; n < N; ++n) {
+    const double m = logp.col(n).maxCoeff();
+    R.col(n) = (logp.col(n).array() - m).exp();
+    R.col(n) /= R.col(n).sum();
+  }
+  SedsParameters p;
+  p.logits = joint.priors.array().log();
+  p.means = joint.means.topRows(D);
+  const double ridge = 1e-6 * X.squaredNorm() / N;
+  for (int k = 0; k < K; ++k) {
+    const Eigen::MatrixXd S = joint.covariances[k].topLeftCorner(D, D);
+    p.L.push_back(S.llt().matrixL());
+    // Weighted least squares through the target: xdot ~ A_k x.
+    const Eigen::MatrixXd Xw = X * R.row(k).asDiagonal();
+    const Eigen::MatrixXd XX = Xw * X.transpose() + ridge * Eigen::MatrixXd::Identity(D, D);
+    const Eigen::MatrixXd VX = Xdot * Xw.transpose();
+    const Eigen::MatrixXd A = XX.ldlt().solve(VX.transpose()).transpose();
+    Eigen::MatrixXd B, C;
+    StableFactors(A, eps, 0.05, &B, &C);
+    p.B.push_back(B);
+    p.C.push_back(C);
+    if (objective == SedsObjective::kLikelihood) {
+      const Eigen::MatrixXd As = StableMatrix(B, C, eps);
+      const Eigen::MatrixXd U = Xdot - As * X;
+      const double w = std::max(R.row(k).sum(), 1e-12);
+      Eigen::MatrixXd Sc = (U * R.row(k).asDiagonal() * U.transpose()) / w;
+      Sc.diagonal().array() += 1e-4 * (Xdot.squaredNorm() / N / D);
+      p.M.push_back(Sc.llt().matrixL());
+    }
+  }
+  return p;
+}
+
+SedsResult LearnSeds(const std::vector<Demo>& demos, const Eigen::VectorXd& target,
+                     const SedsOptions& options) {
+  const auto t0 = Clock::now();
+  const double cpu0 = ThreadCpuSeconds();
+  std::string error;
+  KG_CHECK_ARG(options.IsValid(&error), "options: ", error);
+  KG_CHECK_ARG(!demos.empty(), "no demonstrations");
+  const int D = static_cast<int>(demos.front().x.rows());
+  KG_CHECK_ARG(D >= 1 && D <= 6, "dimension ", D, " outside [1, 6]");
+  KG_CHECK_ARG(target.size() == D, "target has size ", target.size(), ", expected ", D);
+  int total = 0;
+  for (const auto& d : demos) total += static_cast<int>(d.x.cols());
+  SedsResult result;
+  SedsSummary& s = result.summary;
+  s.stride = std::max(1, (total + options.max_train_points - 1) / options.max_train_points);
+  Eigen::MatrixXd X, Xdot;
+  StackSamples(demos, s.stride, &X, &Xdot);
+  X.colwise() -= target;
+  s.train_points = static_cast<int>(X.cols());
+  KG_CHECK_ARG(s.train_points > 2 * D + 1, "too few training points: ", s.train_points);
+
+  // One isotropic scale for positions and one for velocities keep the split
+  // of A into symmetric and skew parts (hence stability) unchanged.
+  const double sx = std::sqrt(X.squaredNorm() / X.cols() / D);
+  const double sv = std::sqrt(Xdot.squaredNorm() / Xdot.cols() / D);
+  KG_CHECK_ARG(sx > 0 && sv > 0, "demonstrations do not move");
+  const Eigen::MatrixXd Xn = X / sx;
+  const Eigen::MatrixXd Vn = Xdot / sv;
+  const double eps = options.relative_margin;
+
+  EmOptions em;
+  em.restarts = options.em_restarts;
+  em.regularization = options.em_regularization;
+  em.seed = options.seed;
+  Eigen::MatrixXd joint_data(2 * D, X.cols());
+  joint_data << Xn, Vn;
+  EmResult em_fit;
+  if (options.num_components > 0) {
+    em.num_components = options.num_components;
+    em_fit = FitGmmEm(joint_data, em);
+  } else {
+    BicSelection sel = SelectGmmByBic(joint_data, options.bic_k_min, options.bic_k_max, em);
+    s.bic_k = sel.k_values;
+    s.bic = sel.bic_values;
+    em_fit = std::move(sel.best);
+  }
+  const int K = em_fit.gmm.num_components();
+  s.num_components = K;
+  const auto t1 = Clock::now();
+  s.em_seconds = Seconds(t0, t1);
+
+  const SedsParameters init = InitialSedsParameters(Xn, Vn, em_fit.gmm, eps, options.objective);
+  SedsLayout layout;
+  layout.dim = D;
+  layout.num_components = K;
+  layout.objective = options.objective;
+  layout.optimize_gating = options.optimize_gating;
+  SedsObjectiveFunction objective(Xn, Vn, layout, eps, init);
+  std::vector<double> theta(objective.num_parameters());
+  PackSedsParameters(init, layout, theta.data());
+  s.initial_cost = objective.Evaluate(theta.data(), nullptr);
+
+  nlopt::opt opt(nlopt::LD_LBFGS, static_cast<unsigned>(theta.size()));
+  NloptData data;
+  data.objective = &objective;
+  opt.set_min_objective(NloptCallback, &data);
+  opt.set_maxeval(options.max_evaluations);
+  opt.set_ftol_rel(options.relative_tolerance);
+  opt.set_vector_storage(options.lbfgs_memory);
+  double fval = 0;
+  try {
+    s.termination = ResultText(opt.optimize(theta, fval));
+  } catch (const nlopt::roundoff_limited&) {
+    s.termination = "roundoff limited";
+  } catch (const std::runtime_error& e) {
+    s.termination = std::string("stopped: ") + e.what();
+  }
+  if (!data.best_theta.empty()) theta = data.best_theta;
+  s.final_cost = std::isfinite(data.best) ? data.best : s.initial_cost;
+  s.evaluations = data.evaluations;
+  const auto t2 = Clock::now();
+  s.optimisation_seconds = Seconds(t1, t2);
+
+  // Back to data units: mu = sx mu', S = sx^2 S', A = (sv / sx) A'.
+  const SedsParameters p = UnpackSedsParameters(theta.data(), layout, init);
+  SedsModel& m = result.model;
+  const Eigen::VectorXd logits = p.logits.array() - p.logits.maxCoeff();
+  m.gating.priors = logits.array().exp();
+  m.gating.priors /= m.gating.priors.sum();
+  m.gating.means = (sx * p.means).colwise() + target;
+  const double rate = sv / sx;
+  for (int k = 0; k < K; ++k) {
+    m.gating.covariances.push_back(sx * sx * p.L[k] * p.L[k].transpose());
+    m.A.push_back(rate * StableMatrix(p.B[k], p.C[k], eps));
+  }
+  m.target = target;
+  m.margin = eps * rate;
+  m.objective = options.objective == SedsObjective::kMse ? "mse" : "likelihood";
+  Eigen::MatrixXd all = demos.front().x;
+  m.data_min = m.data_max = all.col(0);
+  m.demo_starts.resize(D, static_cast<int>(demos.size()));
+  for (size_t i = 0; i < demos.size(); ++i) {
+    m.data_min = m.data_min.cwiseMin(demos[i].x.rowwise().minCoeff());
+    m.data_max = m.data_max.cwiseMax(demos[i].x.rowwise().maxCoeff());
+    m.demo_starts.col(static_cast<int>(i)) = demos[i].x.col(0);
+  }
+  s.total_seconds = Seconds(t0, Clock::now());
+  s.cpu_seconds = ThreadCpuSeconds() - cpu0;
+  return result;
+}
+
+}  // namespace kg

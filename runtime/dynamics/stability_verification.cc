@@ -1,0 +1,212 @@
+#include "runtime/dynamics/stability_verification.h"
+
+#include <Eigen/SVD>
+#include <algorithm>
+#include <cmath>
+#include <random>
+#include <sstream>
+
+#include "runtime/common/error.h"
+#include "runtime/dynamics/ds_rollout.h"
+#include "runtime/dynamics/seds_ds.h"
+
+namespace kg {
+
+bool VerificationOptions::IsValid(std::string* error) const {
+  std::string why;
+  if (grid_points < 1 || random_points < 0 || near_points < 0 || random_starts < 0) {
+    why = "point counts must be >= 0 (grid_points >= 1)";
+  } else if (!(range_factor >= 1)) {
+    why = "range_factor must be >= 1";
+  } else if (dt < 0 || max_time < 0 || tolerance < 0) {
+    why = "dt, max_time and tolerance must be >= 0";
+  } else if (dt > 0 && max_time < dt) {
+    why = "max_time must be >= dt";
+  }
+  if (error) *error = why;
+  return why.empty();
+}
+
+bool VerificationReport::passed() const {
+  if (checks.empty()) return false;
+  for (const auto& c : checks) {
+    if (!c.passed) return false;
+  }
+  return true;
+}
+
+std::string VerificationReport::Text() const {
+  std::ostringstream out;
+  for (const auto& c : checks) {
+    out << "(" << c.id << ") " << (c.passed ? "PASS" : "FAIL") << "  " << c.name << "\n"
+        << "      " << c.detail << "\n";
+  }
+  out << (passed() ? "verdict: stable (all checks passed)" : "verdict: NOT VERIFIED") << "\n";
+  return out.str();
+}
+
+namespace {
+
+VerificationCheck MakeCheck(std::string id, std::string name) {
+  VerificationCheck c;
+  c.id = std::move(id);
+  c.name = std::move(name);
+  return c;
+}
+
+std::string Fmt(double v) {
+  std::ostringstream s;
+  s.precision(4);
+  s << v;
+  return s.str();
+}
+
+}  // namespace
+
+VerificationReport VerifyStability(const SedsModel& model, const VerificationOptions& options) {
+  std::string error;
+  KG_CHECK_ARG(options.IsValid(&error), "options: ", error);
+  const SedsDs ds(model, /*require_certified=*/false);
+  const int D = model.dim();
+  const int K = model.num_components();
+  const Eigen::VectorXd& target = model.target;
+  VerificationReport report;
+
+  // (a) eigenvalues of the symmetric parts.
+  {
+    VerificationCheck c =
+        MakeCheck("a", "every A_k + A_k^T has its largest eigenvalue below -margin");
+    int worst_k = 0;
+    report.max_eigenvalue = -std::numeric_limits<double>::infinity();
+    for (int k = 0; k < K; ++k) {
+      const double lambda = MaxEigenvalueOfSymmetricPart(model.A[k]);
+      if (lambda > report.max_eigenvalue) {
+        report.max_eigenvalue = lambda;
+        worst_k = k;
+      }
+    }
+    c.passed = report.max_eigenvalue < -model.margin;
+    c.detail = "max eigenvalue " + Fmt(report.max_eigenvalue) + " 1/s (component " +
+               std::to_string(worst_k) + ", K = " + std::to_string(K) + "), margin " +
+               Fmt(model.margin) + " 1/s";
+    report.checks.push_back(c);
+  }
+
+  // Scales: the box holding the data and the target.
+  Eigen::VectorXd lo = model.data_min.cwiseMin(target);
+  Eigen::VectorXd hi = model.data_max.cwiseMax(target);
+  const double extent = std::max((hi - lo).maxCoeff(), 1e-12);
+  Eigen::VectorXd half = (0.5 * (hi - lo)).cwiseMax(0.05 * extent);
+  const Eigen::VectorXd centre = 0.5 * (lo + hi);
+  double max_gain = 0;
+  for (const auto& A : model.A) {
+    max_gain = std::max(max_gain, Eigen::JacobiSVD<Eigen::MatrixXd>(A).singularValues()(0));
+  }
+
+  // (b) f(x*) = 0.
+  {
+    VerificationCheck c = MakeCheck("b", "f(x*) = 0");
+    const Eigen::VectorXd f = ds.Velocity(target);
+    const double bound = 1e-12 * std::max(1.0, max_gain * extent);
+    c.passed = f.norm() <= bound;
+    c.detail = "|f(x*)| = " + Fmt(f.norm()) + " (bound " + Fmt(bound) + ")";
+    report.checks.push_back(c);
+  }
+
+  // (c) Lyapunov derivative on a grid, random points and points near x*.
+  {
+    std::mt19937_64 rng(options.seed);
+    std::uniform_real_distribution<double> unit(-1.0, 1.0);
+    const Eigen::VectorXd big_half = options.range_factor * half;
+    double worst = -std::numeric_limits<double>::infinity();
+    int violations = 0;
+    int points = 0;
+    Eigen::VectorXd x(D), f(D);
+    auto check = [&](const Eigen::VectorXd& p) {
+      const Eigen::VectorXd e = p - target;
+      const double e2 = e.squaredNorm();
+      if (!(e2 > 0)) return;
+      ds.Velocity(p.data(), f.data());
+      const double vdot = 2.0 * e.dot(f);
+      worst = std::max(worst, e.dot(f) / e2);
+      if (!(vdot < 0)) ++violations;
+      ++points;
+    };
+    const int per_axis =
+        std::max(3, static_cast<int>(std::floor(std::pow(options.grid_points, 1.0 / D) + 1e-9)));
+    std::vector<int> idx(D, 0);
+    for (bool done = false; !done;) {
+      for (int i = 0; i < D; ++i) {
+        x(i) = centre(i) + big_half(i) * (-1.0 + 2.0 * idx[i] / (per_axis - 1));
+      }
+      check(x);
+      int i = 0;
+      while (i < D && ++idx[i] == per_axis) idx[i++] = 0;
+      done = i == D;
+    }
+    for (int n = 0; n < options.random_points; ++n) {
+      for (int i = 0; i < D; ++i) x(i) = centre(i) + big_half(i) * unit(rng);
+      check(x);
+    }
+    std::normal_distribution<double> normal;
+    std::uniform_real_distribution<double> log_radius(std::log(1e-6), 0.0);
+    for (int n = 0; n < options.near_points; ++n) {
+      Eigen::VectorXd dir(D);
+      for (int i = 0; i < D; ++i) dir(i) = normal(rng);
+      x = target + dir.normalized() * extent * std::exp(log_radius(rng));
+      check(x);
+    }
+    report.worst_lyapunov = worst;
+    report.lyapunov_points = points;
+    VerificationCheck c = MakeCheck("c", "2 (x-x*)^T f(x) < 0 on a grid and random points out to " +
+                                             Fmt(options.range_factor) + "x the data range");
+    c.passed = violations == 0 && points > 0;
+    c.detail = std::to_string(points) + " points (" + std::to_string(per_axis) + "^" +
+               std::to_string(D) + " grid), " + std::to_string(violations) +
+               " violations, max (x-x*)^T f / |x-x*|^2 = " + Fmt(worst) + " 1/s";
+    report.checks.push_back(c);
+  }
+
+  // (d) rollouts from demo starts and random starts.
+  {
+    RolloutOptions ro;
+    ro.dt = options.dt > 0 ? options.dt : std::min(0.01, 0.1 / std::max(max_gain, 1e-12));
+    ro.max_time = std::max(options.max_time, ro.dt);
+    ro.tolerance = options.tolerance > 0 ? options.tolerance : 1e-3 * extent;
+    ro.record_every = 1 << 30;
+    std::vector<Eigen::VectorXd> starts;
+    for (int m = 0; m < model.demo_starts.cols(); ++m)
+      starts.emplace_back(model.demo_starts.col(m));
+    std::mt19937_64 rng(options.seed + 1);
+    std::uniform_real_distribution<double> unit(-1.0, 1.0);
+    for (int n = 0; n < options.random_starts; ++n) {
+      Eigen::VectorXd x(D);
+      for (int i = 0; i < D; ++i) x(i) = centre(i) + 1.5 * half(i) * unit(rng);
+      starts.push_back(x);
+    }
+    double worst_time = 0;
+    for (const auto& x0 : starts) {
+      const Rollout r = RolloutDs(ds, x0, ro);
+      ++report.rollouts;
+      if (r.converged) {
+        ++report.rollouts_converged;
+        worst_time = std::max(worst_time, r.duration);
+      }
+      report.max_final_distance =
+          std::max(report.max_final_distance, std::isfinite(r.final_distance)
+                                                  ? r.final_distance
+                                                  : std::numeric_limits<double>::infinity());
+    }
+    VerificationCheck c =
+        MakeCheck("d", "rollouts from the demo starts and random starts converge");
+    c.passed = report.rollouts_converged == report.rollouts;
+    c.detail = std::to_string(report.rollouts_converged) + "/" + std::to_string(report.rollouts) +
+               " converged to |x-x*| < " + Fmt(ro.tolerance) + " within " + Fmt(ro.max_time) +
+               " s (dt " + Fmt(ro.dt) + " s, slowest " + Fmt(worst_time) +
+               " s), worst final distance " + Fmt(report.max_final_distance);
+    report.checks.push_back(c);
+  }
+  return report;
+}
+
+}  // namespace kg

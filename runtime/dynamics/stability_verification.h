@@ -1,0 +1,61 @@
+#pragma once
+// Verifies that a learned SEDS model is globally asymptotically stable at its
+// target, with four checks:
+//   (a) every A_k + A_k^T has its largest eigenvalue below -margin;
+//   (b) f(x*) = 0;
+//   (c) the Lyapunov derivative 2 (x - x*)^T f(x) < 0 on a dense grid and on
+//       random points of a box `range_factor` times the data range, and on
+//       random points close to x* (where the sign is decided by tiny values);
+//   (d) rollouts from the demo starts and from random starts in the data box
+//       converge to x*.
+// (a) alone implies global asymptotic stability (V = |x - x*|^2 gives
+// Vdot <= -2 margin |x - x*|^2); (b)-(d) test the evaluated model as shipped.
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "runtime/dynamics/seds_model.h"
+
+namespace kg {
+
+struct VerificationOptions {
+  int grid_points = 40000;     // dense grid of check (c): about this many points in all
+  int random_points = 20000;   // random points of check (c), uniform in the box
+  int near_points = 2000;      // random points within 1e-6 .. 1 x the data range of x*
+  double range_factor = 10.0;  // the box of check (c): the data box scaled about its centre
+  int random_starts = 20;      // random rollout starts of check (d), in the data box x 1.5
+  double dt = 0.0;             // s, rollout step; 0: min(0.01, 0.1 / max_k |A_k|_2)
+  double max_time = 100.0;     // s, rollout time limit
+  double tolerance = 0.0;      // model units, convergence radius; 0: 1e-3 x the data range
+  std::uint64_t seed = 1;      // random points and starts
+
+  bool IsValid(std::string* error) const;
+};
+
+struct VerificationCheck {
+  std::string id;    // "a", "b", "c" or "d"
+  std::string name;  // one line: what was checked
+  bool passed = false;
+  std::string detail;  // the figures behind the verdict
+};
+
+struct VerificationReport {
+  std::vector<VerificationCheck> checks;  // (a), (b), (c), (d) in this order
+  double max_eigenvalue = 0;              // 1/s, max over k of eigmax(A_k + A_k^T)
+  double worst_lyapunov = 0;              // 1/s, max over checked x of (x-x*)^T f(x) / |x-x*|^2
+  int lyapunov_points = 0;                // points checked in (c)
+  int rollouts = 0;                       // rollouts run in (d)
+  int rollouts_converged = 0;
+  double max_final_distance = 0;  // model units, worst rollout end point
+
+  bool passed() const;
+  // Multi-line human-readable report, one line per check.
+  std::string Text() const;
+};
+
+// Throws kg::ArgumentError for invalid options or an invalid model (a model
+// failing (a) is reported, not thrown).
+VerificationReport VerifyStability(const SedsModel& model, const VerificationOptions& options);
+
+}  // namespace kg
