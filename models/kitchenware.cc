@@ -74,25 +74,21 @@ KitchenObject Revolved(const std::string& name, const ProfileCurve& curve, int n
   return obj;
 }
 
-// Millimetres as short text: 0.0025 -> "2.5", 0.082 -> "82".
-// Removes vertices no face uses (the grid vertices inside the handle holes).
+// Removes vertices no face uses (the grid vertices inside the handle holes),
+// keeping the order of the others.
 void DropUnusedVertices(TriangleMesh* mesh) {
+  std::vector<char> used(mesh->num_vertices(), 0);
+  for (Eigen::Index f = 0; f < mesh->num_faces(); ++f) {
+    for (int k = 0; k < 3; ++k) used[mesh->faces(k, f)] = 1;
+  }
   std::vector<int> new_index(mesh->num_vertices(), -1);
   int next = 0;
-  for (Eigen::Index f = 0; f < mesh->num_faces(); ++f) {
-    for (int k = 0; k < 3; ++k) {
-      int& n = new_index[mesh->faces(k, f)];
-      if (n < 0) n = next++;
-    }
-  }
-  // Keep the original order of the vertices that stay.
-  next = 0;
-  for (int& n : new_index) {
-    if (n >= 0) n = next++;
+  for (size_t i = 0; i < used.size(); ++i) {
+    if (used[i]) new_index[i] = next++;
   }
   Eigen::Matrix3Xd vertices(3, next);
   for (Eigen::Index i = 0; i < mesh->num_vertices(); ++i) {
-    if (new_index[i] >= 0) vertices.col(new_index[i]) = mesh->vertices.col(i);
+    if (used[i]) vertices.col(new_index[i]) = mesh->vertices.col(i);
   }
   for (Eigen::Index f = 0; f < mesh->num_faces(); ++f) {
     for (int k = 0; k < 3; ++k) mesh->faces(k, f) = new_index[mesh->faces(k, f)];
@@ -100,6 +96,7 @@ void DropUnusedVertices(TriangleMesh* mesh) {
   mesh->vertices = std::move(vertices);
 }
 
+// Millimetres as short text: 0.0025 -> "2.5", 0.082 -> "82".
 std::string Mm(double metres) {
   std::ostringstream out;
   out << std::setprecision(4) << metres * 1000.0;
@@ -142,10 +139,9 @@ KitchenObject MakeMug() {
   obj.nominal_diameter = 2.0 * R;
   obj.symmetry = Symmetry::kContinuousZ;
   obj.symmetry_note =
-      "declared symmetric about z for detection (the paper's treatment of kitchenware): the handle "
-      "(+x side, about 10% of the surface) breaks the symmetry, so a detected mug's yaw is "
-      "arbitrary "
-      "and nothing downstream knows where its handle is";
+      "declared symmetric about z to use the detector for symmetric objects: the handle (+x "
+      "side, 6% of the surface) breaks the symmetry, so a detected mug's yaw is arbitrary and "
+      "nothing downstream knows where its handle is";
   obj.description = "ceramic mug with a strap handle, " + Mm(2 * R) + " mm across, " + Mm(H) +
                     " mm tall, " + Mm(wall) + " mm wall";
   AddCellPieces({{Cell({{0, 0}, {R, 0}, {R, bottom}, {0, bottom}}), wedges},

@@ -8,14 +8,16 @@
 //
 // The mug and its handle: the handle sits on the +x side (theta = 0) and is
 // part of the one closed surface (genus 1). The mug is declared symmetric
-// about z (Symmetry::kContinuousZ), as the paper treats kitchenware: the body
-// of revolution is about 90 % of the surface, so pose detection with the
-// symmetry extension recovers position and axis, and its yaw is arbitrary.
+// about z (Symmetry::kContinuousZ) so that it gets the paper's detector for
+// rotationally symmetric objects (redundant surflet pairs discarded, yaw
+// collapsed before clustering): the body of revolution is 94 % of its
+// surface, so detection recovers the position and the axis, and the yaw comes
+// out arbitrary. The grasps the runtime prefers approach from above (most
+// opposite the table normal) and close on the rim, where yaw matters little.
 // Known limitation: nothing downstream knows where the handle is, so a grasp
-// may be planned at the handle's side (the handle's top is 19 mm below the
+// may be planned on the handle's side (the handle's top is 19 mm below the
 // rim). See KitchenObject::symmetry_note.
 
-#include <Eigen/Core>
 #include <string>
 #include <vector>
 
