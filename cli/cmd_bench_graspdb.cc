@@ -9,7 +9,6 @@
 #include <fstream>
 #include <iostream>
 #include <memory>
-
 #include <nlohmann/json.hpp>
 
 #include "cli/command_registry.h"
@@ -62,7 +61,8 @@ void DrawBench(const std::vector<Entry>& entries, const std::string& png) {
     fc.push_back(entries[i].summary.force_closure);
   }
   auto label = [&](viz::Panel& p, const std::vector<double>& y) {
-    for (size_t i = 0; i < entries.size(); ++i) p.Text(x[i] - 0.35, y[i], entries[i].object, viz::kBlack, 10);
+    for (size_t i = 0; i < entries.size(); ++i)
+      p.Text(x[i] - 0.35, y[i], entries[i].object, viz::kBlack, 10);
   };
   viz::Panel& a = fig.panel(0, 0);
   a.SetTitle("build seconds (incl. FCL hierarchy)");
@@ -98,28 +98,30 @@ int Run(const Options& opt) {
     const KitchenObject obj = MakeKitchenObject(name);
     std::vector<GraspDatabase> runs;
     for (int r = 0; r < opt.repeats; ++r) {
-      std::cerr << "\r[bench graspdb] " << name << " run " << r + 1 << "/" << opt.repeats << "        " << std::flush;
+      std::cerr << "\r[bench graspdb] " << name << " run " << r + 1 << "/" << opt.repeats
+                << "        " << std::flush;
       runs.push_back(BuildGraspDatabase(obj.mesh, name, GraspDatabaseOptions{}));
     }
     std::sort(runs.begin(), runs.end(),
               [](const auto& a, const auto& b) { return a.summary.total_s < b.summary.total_s; });
     const GraspDatabase& median = runs[runs.size() / 2];
     Entry e{name, median.summary};
-    for (const Grasp& g : median.grasps.grasps()) e.top_down_fc += g.force_closure && g.approach_O().z() < -0.95;
+    for (const Grasp& g : median.grasps.grasps())
+      e.top_down_fc += g.force_closure && g.approach_O().z() < -0.95;
     e.best_score = median.grasps.empty() ? 0.0 : median.grasps[0].score;
     entries.push_back(e);
   }
   std::cerr << "\n";
 
-  std::printf("%-12s %6s %8s %8s %8s %6s %6s %6s %6s %9s %10s %8s\n", "object", "tris", "build_s", "bvh_s",
-              "check_s", "boxes", "hyps", "kept", "fc", "fc_frac", "checks/s", "topdown");
+  std::printf("%-12s %6s %8s %8s %8s %6s %6s %6s %6s %9s %10s %8s\n", "object", "tris", "build_s",
+              "bvh_s", "check_s", "boxes", "hyps", "kept", "fc", "fc_frac", "checks/s", "topdown");
   nlohmann::json list = nlohmann::json::array();
   bool all_build = true, all_checks = true;
   for (const Entry& e : entries) {
     const GraspDatabaseSummary& s = e.summary;
-    std::printf("%-12s %6d %8.3f %8.3f %8.4f %6d %6d %6d %6d %9.2f %10.0f %8d\n", e.object.c_str(), s.triangles,
-                s.total_s, s.bvh_s, s.check_s, s.boxes, s.hypotheses, s.kept, s.force_closure,
-                s.force_closure_fraction(), s.hypotheses_per_s(), e.top_down_fc);
+    std::printf("%-12s %6d %8.3f %8.3f %8.4f %6d %6d %6d %6d %9.2f %10.0f %8d\n", e.object.c_str(),
+                s.triangles, s.total_s, s.bvh_s, s.check_s, s.boxes, s.hypotheses, s.kept,
+                s.force_closure, s.force_closure_fraction(), s.hypotheses_per_s(), e.top_down_fc);
     all_build = all_build && s.total_s < kBuildGoalS;
     all_checks = all_checks && s.hypotheses_per_s() >= kChecksGoal;
     list.push_back({{"object", e.object},
@@ -145,40 +147,46 @@ int Run(const Options& opt) {
                     {"top_down_force_closure", e.top_down_fc},
                     {"best_score", e.best_score}});
   }
-  std::printf("goals: build < %.0f s for every object: %s; >= %.0e hypotheses/s for every object: %s\n", kBuildGoalS,
-              all_build ? "met" : "NOT met", kChecksGoal, all_checks ? "met" : "NOT met");
-  const nlohmann::json out = {{"benchmark", "graspdb"},
-                              {"repeats", opt.repeats},
-                              {"statistic", "median build time over repeats"},
-                              {"options", nlohmann::json::parse(GraspDatabaseOptions{}.ToJson())},
-                              {"goals", {{"build_s_below", kBuildGoalS}, {"checks_per_s_at_least", kChecksGoal}}},
-                              {"build_goal_met", all_build},
-                              {"checks_goal_met", all_checks},
-                              {"objects", list}};
+  std::printf(
+      "goals: build < %.0f s for every object: %s; >= %.0e hypotheses/s for every object: %s\n",
+      kBuildGoalS, all_build ? "met" : "NOT met", kChecksGoal, all_checks ? "met" : "NOT met");
+  const nlohmann::json out = {
+      {"benchmark", "graspdb"},
+      {"repeats", opt.repeats},
+      {"statistic", "median build time over repeats"},
+      {"options", nlohmann::json::parse(GraspDatabaseOptions{}.ToJson())},
+      {"goals", {{"build_s_below", kBuildGoalS}, {"checks_per_s_at_least", kChecksGoal}}},
+      {"build_goal_met", all_build},
+      {"checks_goal_met", all_checks},
+      {"objects", list}};
   if (!opt.json.empty()) WriteAtomically(opt.json, out.dump(2) + "\n");
   const std::string png =
-      !opt.png.empty() ? opt.png
-                       : (opt.json.empty() ? "" : std::filesystem::path(opt.json).replace_extension(".png").string());
+      !opt.png.empty()
+          ? opt.png
+          : (opt.json.empty() ? ""
+                              : std::filesystem::path(opt.json).replace_extension(".png").string());
   if (!png.empty()) {
     DrawBench(entries, png + ".tmp");
     std::filesystem::rename(png + ".tmp", png);
   }
-  if (!opt.json.empty()) std::printf("wrote %s%s%s\n", opt.json.c_str(), png.empty() ? "" : " and ", png.c_str());
+  if (!opt.json.empty())
+    std::printf("wrote %s%s%s\n", opt.json.c_str(), png.empty() ? "" : " and ", png.c_str());
   return 0;
 }
 
-const Registrar kReg("bench graspdb",
-                     "Grasp database of every shipped object: build time, checks/s, kept grasps, force closure",
-                     [](CLI::App& app) -> RunFn {
-                       auto opt = std::make_shared<Options>();
-                       app.add_option("--json", opt->json, "write the figures as JSON here");
-                       app.add_option("--png", opt->png, "write the bar charts here (default: JSON path .png)");
-                       app.add_option("--objects", opt->objects, "comma-separated subset (default: all)")
-                           ->delimiter(',');
-                       app.add_option("--repeats", opt->repeats, "runs per object; the median build is reported")
-                           ->capture_default_str();
-                       return [opt] { return Run(*opt); };
-                     });
+const Registrar kReg(
+    "bench graspdb",
+    "Grasp database of every shipped object: build time, checks/s, kept grasps, force closure",
+    [](CLI::App& app) -> RunFn {
+      auto opt = std::make_shared<Options>();
+      app.add_option("--json", opt->json, "write the figures as JSON here");
+      app.add_option("--png", opt->png, "write the bar charts here (default: JSON path .png)");
+      app.add_option("--objects", opt->objects, "comma-separated subset (default: all)")
+          ->delimiter(',');
+      app.add_option("--repeats", opt->repeats, "runs per object; the median build is reported")
+          ->capture_default_str();
+      return [opt] { return Run(*opt); };
+    });
 
 }  // namespace
 }  // namespace kg::cli

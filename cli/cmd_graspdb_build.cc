@@ -55,7 +55,8 @@ Source LoadSource(const Options& opt) {
   MeshImportOptions io;
   io.units = ParseMeshUnits(opt.units);
   ImportedMesh im = ImportMesh(opt.mesh, io);
-  for (const std::string& w : im.report.warnings) std::cerr << "kgrasp: warning: " << opt.mesh << ": " << w << "\n";
+  for (const std::string& w : im.report.warnings)
+    std::cerr << "kgrasp: warning: " << opt.mesh << ": " << w << "\n";
   s.mesh = std::move(im.mesh);
   s.meta.name = opt.name.empty() ? std::filesystem::path(opt.mesh).stem().string() : opt.name;
   const auto sym = ParseSymmetry(opt.symmetry);
@@ -67,17 +68,24 @@ Source LoadSource(const Options& opt) {
 }
 
 int Run(const Options& opt) {
-  if (opt.mesh.empty() == opt.object.empty()) throw ArgumentError("give exactly one of --mesh FILE or --object NAME");
+  if (opt.mesh.empty() == opt.object.empty())
+    throw ArgumentError("give exactly one of --mesh FILE or --object NAME");
   if (opt.top < 0) throw ArgumentError("--top must be >= 0");
+  const std::filesystem::path out_dir = std::filesystem::path(opt.output).parent_path();
+  if (!out_dir.empty() && !std::filesystem::is_directory(out_dir)) {
+    throw InputError(opt.output + ": output folder '" + out_dir.string() + "' does not exist");
+  }
   Source src = LoadSource(opt);
 
   GraspDatabaseOptions options;
   options.seed = opt.seed;
   options.quality.friction = opt.friction;
   options.check.shift_rule = !opt.no_shift_rule;
-  const GraspDatabase db = BuildGraspDatabase(src.mesh, src.label, options, [](const std::string& stage, double f) {
-    std::cerr << "\r[graspdb] " << stage << " " << static_cast<int>(100 * f) << "%      " << std::flush;
-  });
+  const GraspDatabase db =
+      BuildGraspDatabase(src.mesh, src.label, options, [](const std::string& stage, double f) {
+        std::cerr << "\r[graspdb] " << stage << " " << static_cast<int>(100 * f) << "%      "
+                  << std::flush;
+      });
   std::cerr << "\r[graspdb] done                \n";
 
   src.meta.seed = opt.seed;
@@ -91,42 +99,54 @@ int Run(const Options& opt) {
     writer.Commit();
   }
   const std::string png =
-      opt.png.empty() ? std::filesystem::path(opt.output).replace_extension("").string() + "_grasps.png" : opt.png;
+      opt.png.empty()
+          ? std::filesystem::path(opt.output).replace_extension("").string() + "_grasps.png"
+          : opt.png;
   const std::string tmp_png = png + ".tmp";
   DrawGraspFigure(db.decomposition, db.grasps, options.gripper, opt.top,
                   src.meta.name + ": " + std::to_string(db.summary.boxes) + " boxes, " +
-                      std::to_string(db.summary.kept) + " grasps (best " + std::to_string(opt.top) + " drawn)",
+                      std::to_string(db.summary.kept) + " grasps (best " + std::to_string(opt.top) +
+                      " drawn)",
                   tmp_png);
   std::filesystem::rename(tmp_png, png);
 
   const GraspDatabaseSummary& s = db.summary;
-  std::printf("%s: %d triangles\n%s\n", src.meta.name.c_str(), s.triangles, s.BriefReport().c_str());
+  std::printf("%s: %d triangles\n%s\n", src.meta.name.c_str(), s.triangles,
+              s.BriefReport().c_str());
   if (!db.grasps.empty()) {
     const Grasp& g = db.grasps[0];
-    std::printf("best grasp: score %.3f, approach (%.2f %.2f %.2f), opening %.1f mm, width %.1f mm, %s\n", g.score,
-                g.approach_O().x(), g.approach_O().y(), g.approach_O().z(), 1e3 * g.opening, 1e3 * g.width,
-                g.force_closure ? "force closure" : "not force closure");
+    std::printf(
+        "best grasp: score %.3f, approach (%.2f %.2f %.2f), opening %.1f mm, width %.1f mm, %s\n",
+        g.score, g.approach_O().x(), g.approach_O().y(), g.approach_O().z(), 1e3 * g.opening,
+        1e3 * g.width, g.force_closure ? "force closure" : "not force closure");
   }
   std::printf("wrote %s (/grasps) and %s\n", opt.output.c_str(), png.c_str());
   return 0;
 }
 
 const Registrar kReg(
-    "graspdb build", "Build an object's grasp database (BADGr boxes, WSG 50, FCL) into a bundle's /grasps section",
+    "graspdb build",
+    "Build an object's grasp database (BADGr boxes, WSG 50, FCL) into a bundle's /grasps section",
     [](CLI::App& app) -> RunFn {
       auto opt = std::make_shared<Options>();
-      app.add_option("--mesh", opt->mesh, "closed mesh file (.obj, .ply, .stl), object frame: z = symmetry axis");
-      app.add_option("--object", opt->object, "shipped kitchenware name (mug, wine_glass, soda_can, ...)");
+      app.add_option("--mesh", opt->mesh,
+                     "closed mesh file (.obj, .ply, .stl), object frame: z = symmetry axis");
+      app.add_option("--object", opt->object,
+                     "shipped kitchenware name (mug, wine_glass, soda_can, ...)");
       app.add_option("--units", opt->units, "unit of the mesh file's coordinates")
           ->check(CLI::IsMember({"m", "mm"}))
           ->capture_default_str();
       app.add_option("--name", opt->name, "object name for --mesh (default: the file's stem)");
-      app.add_option("--symmetry", opt->symmetry, "symmetry of a --mesh object: z or none")->capture_default_str();
+      app.add_option("--symmetry", opt->symmetry, "symmetry of a --mesh object: z or none")
+          ->capture_default_str();
       app.add_option("-o,--output", opt->output, "bundle to write (.h5)")->required();
       app.add_option("--png", opt->png, "figure to write (default: <output>_grasps.png)");
-      app.add_option("--seed", opt->seed, "seed of the surface sampling and pose noise")->capture_default_str();
-      app.add_option("--friction", opt->friction, "Coulomb friction of the antipodal test")->capture_default_str();
-      app.add_flag("--no-shift-rule", opt->no_shift_rule, "drop one-sided collisions instead of shifting");
+      app.add_option("--seed", opt->seed, "seed of the surface sampling and pose noise")
+          ->capture_default_str();
+      app.add_option("--friction", opt->friction, "Coulomb friction of the antipodal test")
+          ->capture_default_str();
+      app.add_flag("--no-shift-rule", opt->no_shift_rule,
+                   "drop one-sided collisions instead of shifting");
       app.add_option("--top", opt->top, "best grasps drawn in the figure")->capture_default_str();
       return [opt] { return Run(*opt); };
     });

@@ -33,14 +33,15 @@ bool BoxDecompositionOptions::IsValid(std::string* error) const {
   return cut.IsValid(error) && box.IsValid(error);
 }
 
-BoxDecomposition DecomposeIntoBoxes(const TriangleMesh& mesh_O, const BoxDecompositionOptions& options,
-                                    std::mt19937& rng) {
+BoxDecomposition DecomposeIntoBoxes(const TriangleMesh& mesh_O,
+                                    const BoxDecompositionOptions& options, std::mt19937& rng) {
   std::string why;
   KG_CHECK_ARG(options.IsValid(&why), "invalid options: ", why);
   return DecomposePoints(SampleSurface(mesh_O, options.num_points, rng).points, options);
 }
 
-BoxDecomposition DecomposePoints(const Eigen::Matrix3Xd& points_O, const BoxDecompositionOptions& options) {
+BoxDecomposition DecomposePoints(const Eigen::Matrix3Xd& points_O,
+                                 const BoxDecompositionOptions& options) {
   std::string why;
   KG_CHECK_ARG(options.IsValid(&why), "invalid options: ", why);
   KG_CHECK_ARG(points_O.cols() >= 1 && points_O.allFinite(), "need at least one finite point");
@@ -74,11 +75,14 @@ BoxDecomposition DecomposePoints(const Eigen::Matrix3Xd& points_O, const BoxDeco
     for (int k = 0; k < 3; ++k) {
       if (auto c = FindProjectionCut(q_B, box.half_extents, k, options.cut)) cuts.push_back(*c);
     }
-    std::stable_sort(cuts.begin(), cuts.end(), [](const auto& a, const auto& b) { return a.cost < b.cost; });
+    std::stable_sort(cuts.begin(), cuts.end(),
+                     [](const auto& a, const auto& b) { return a.cost < b.cost; });
     for (const ProjectionCut& cut : cuts) {
       std::vector<int> left, right;
-      for (size_t n = 0; n < idx.size(); ++n) (cut.SignedDistance(q_B.col(n)) < 0.0 ? left : right).push_back(idx[n]);
-      if (static_cast<int>(left.size()) < options.min_points || static_cast<int>(right.size()) < options.min_points) {
+      for (size_t n = 0; n < idx.size(); ++n)
+        (cut.SignedDistance(q_B.col(n)) < 0.0 ? left : right).push_back(idx[n]);
+      if (static_cast<int>(left.size()) < options.min_points ||
+          static_cast<int>(right.size()) < options.min_points) {
         continue;
       }
       ++out.splits_tried;

@@ -16,11 +16,10 @@
 // side keeps at least min_points points; otherwise the next projection's cut
 // is tried, and a box with no accepted cut is final.
 
+#include <Eigen/Core>
 #include <random>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "grasp_db/badgr/projection_cut.h"
 #include "grasp_db/mvbb/min_volume_box.h"
@@ -30,12 +29,12 @@
 namespace kg {
 
 struct BoxDecompositionOptions {
-  int num_points = 3000;         // surface samples of the mesh
-  double max_gain = 0.99;        // accept a split when volume after / before < max_gain
-  int min_points = 5;            // each side of a split keeps at least this many points (> 4)
-  ProjectionCutOptions cut;      // rasterising and cut search (grid_cells = 50 per shortest side)
-  int max_boxes = 12;            // stop splitting at this many boxes
-  MinVolumeBoxOptions box;       // fitting of every box
+  int num_points = 3000;     // surface samples of the mesh
+  double max_gain = 0.99;    // accept a split when volume after / before < max_gain
+  int min_points = 5;        // each side of a split keeps at least this many points (> 4)
+  ProjectionCutOptions cut;  // rasterising and cut search (grid_cells = 50 per shortest side)
+  int max_boxes = 12;        // stop splitting at this many boxes
+  MinVolumeBoxOptions box;   // fitting of every box
 
   bool IsValid(std::string* error) const;
 };
@@ -46,17 +45,18 @@ struct BoxDecomposition {
   std::vector<int> point_box;      // (N) index of the box each sample ended in
   int splits_tried = 0;            // candidate cuts whose two sides were fitted
   int splits_accepted = 0;
-  double root_volume = 0.0;        // cubic metres, the single box around all samples
-  double total_volume = 0.0;       // cubic metres, sum over the final boxes
+  double root_volume = 0.0;   // cubic metres, the single box around all samples
+  double total_volume = 0.0;  // cubic metres, sum over the final boxes
 };
 
 // Samples `mesh_O` (num_points, uniformly by area, drawing from `rng`) and
 // decomposes the samples. Throws kg::ArgumentError for an empty mesh or
 // invalid options.
-BoxDecomposition DecomposeIntoBoxes(const TriangleMesh& mesh_O, const BoxDecompositionOptions& options,
-                                    std::mt19937& rng);
+BoxDecomposition DecomposeIntoBoxes(const TriangleMesh& mesh_O,
+                                    const BoxDecompositionOptions& options, std::mt19937& rng);
 
 // Decomposes given points (3 x N, N >= 1, object frame).
-BoxDecomposition DecomposePoints(const Eigen::Matrix3Xd& points_O, const BoxDecompositionOptions& options);
+BoxDecomposition DecomposePoints(const Eigen::Matrix3Xd& points_O,
+                                 const BoxDecompositionOptions& options);
 
 }  // namespace kg

@@ -27,8 +27,12 @@ class Raster {
   int nx() const { return nx_; }
   int ny() const { return ny_; }
   double cell() const { return cell_; }
-  int Cx(double x) const { return std::clamp(static_cast<int>(std::floor((x + hx_) / cell_)), 0, nx_ - 1); }
-  int Cy(double y) const { return std::clamp(static_cast<int>(std::floor((y + hy_) / cell_)), 0, ny_ - 1); }
+  int Cx(double x) const {
+    return std::clamp(static_cast<int>(std::floor((x + hx_) / cell_)), 0, nx_ - 1);
+  }
+  int Cy(double y) const {
+    return std::clamp(static_cast<int>(std::floor((y + hy_) / cell_)), 0, ny_ - 1);
+  }
   bool Occupied(int ix, int iy) const {
     return ix >= 0 && iy >= 0 && ix < nx_ && iy < ny_ && occ_[Index(ix, iy)] != 0;
   }
@@ -50,7 +54,8 @@ class Raster {
     for (int ix = 0; ix < nx_; ++ix) {
       for (int iy = 0; iy < ny_; ++iy) {
         if (!Occupied(ix, iy)) continue;
-        if (!Occupied(ix - 1, iy) || !Occupied(ix + 1, iy) || !Occupied(ix, iy - 1) || !Occupied(ix, iy + 1)) {
+        if (!Occupied(ix - 1, iy) || !Occupied(ix + 1, iy) || !Occupied(ix, iy - 1) ||
+            !Occupied(ix, iy + 1)) {
           out.push_back(Centre(ix, iy));
         }
       }
@@ -124,8 +129,9 @@ double ProjectionCut::SignedDistance(const Eigen::Vector3d& q_B) const {
   return normal.dot(Eigen::Vector2d(q_B[i], q_B[j]) - point);
 }
 
-std::optional<ProjectionCut> FindProjectionCut(const Eigen::Matrix3Xd& points_B, const Eigen::Vector3d& half_extents,
-                                               int k, const ProjectionCutOptions& options) {
+std::optional<ProjectionCut> FindProjectionCut(const Eigen::Matrix3Xd& points_B,
+                                               const Eigen::Vector3d& half_extents, int k,
+                                               const ProjectionCutOptions& options) {
   KG_CHECK_ARG(k >= 0 && k < 3, "axis k must be 0, 1 or 2, got ", k);
   const int i = (k + 1) % 3, j = (k + 2) % 3;
   const double hx = half_extents[i], hy = half_extents[j];
@@ -136,7 +142,8 @@ std::optional<ProjectionCut> FindProjectionCut(const Eigen::Matrix3Xd& points_B,
                                 longest / options.max_grid_cells, spacing_cell});
 
   std::vector<Eigen::Vector2d> projected(points_B.cols());
-  for (Eigen::Index n = 0; n < points_B.cols(); ++n) projected[n] = Eigen::Vector2d(points_B(i, n), points_B(j, n));
+  for (Eigen::Index n = 0; n < points_B.cols(); ++n)
+    projected[n] = Eigen::Vector2d(points_B(i, n), points_B(j, n));
   const Raster raster(projected, hx, hy, cell);
   const std::vector<Eigen::Vector2d> boundary = raster.BoundaryCells();
   const std::vector<Eigen::Vector2d> hull = ConvexHullOfSorted(boundary);
@@ -153,7 +160,8 @@ std::optional<ProjectionCut> FindProjectionCut(const Eigen::Matrix3Xd& points_B,
     const Eigen::Vector2d a = hull[e], b = hull[(e + 1) % h];
     const double len = (b - a).norm();
     ends.push_back({a, e});
-    for (double s = end_spacing; s < len; s += end_spacing) ends.push_back({a + (s / len) * (b - a), e});
+    for (double s = end_spacing; s < len; s += end_spacing)
+      ends.push_back({a + (s / len) * (b - a), e});
     if (len < 3.0 * cell) continue;
     const int samples = static_cast<int>(std::ceil(len / cell));
     int empty = 0;
@@ -162,7 +170,8 @@ std::optional<ProjectionCut> FindProjectionCut(const Eigen::Matrix3Xd& points_B,
     }
     if (empty < options.bridge_empty_fraction * (samples - 1)) continue;
     for (int s = 0; s < options.points_per_bridge; ++s) {
-      bridge_ends.push_back({a + (static_cast<double>(s) / (options.points_per_bridge - 1)) * (b - a), e});
+      bridge_ends.push_back(
+          {a + (static_cast<double>(s) / (options.points_per_bridge - 1)) * (b - a), e});
     }
   }
   if (bridge_ends.empty()) return std::nullopt;
@@ -188,7 +197,8 @@ std::optional<ProjectionCut> FindProjectionCut(const Eigen::Matrix3Xd& points_B,
         }
       }
       if (left.size() < 3 || right.size() < 3) continue;
-      const double cost = PolygonArea(ConvexHullOfSorted(left)) + PolygonArea(ConvexHullOfSorted(right)) - hull_area;
+      const double cost = PolygonArea(ConvexHullOfSorted(left)) +
+                          PolygonArea(ConvexHullOfSorted(right)) - hull_area;
       if (cost < 0.0 && (!best || cost < best->cost)) {
         best = ProjectionCut{k, b.p, n, cost, hull_area};
       }

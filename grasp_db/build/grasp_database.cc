@@ -1,10 +1,9 @@
 #include "grasp_db/build/grasp_database.h"
 
 #include <chrono>
+#include <nlohmann/json.hpp>
 #include <random>
 #include <sstream>
-
-#include <nlohmann/json.hpp>
 
 #include "grasp_db/build/grasp_mesh_check.h"
 #include "runtime/common/error.h"
@@ -14,13 +13,15 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-double Seconds(Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double>(b - a).count(); }
+double Seconds(Clock::time_point a, Clock::time_point b) {
+  return std::chrono::duration<double>(b - a).count();
+}
 
 }  // namespace
 
 bool GraspDatabaseOptions::IsValid(std::string* error) const {
-  return boxes.IsValid(error) && hypotheses.IsValid(error) && check.IsValid(error) && quality.IsValid(error) &&
-         gripper.IsValid(error);
+  return boxes.IsValid(error) && hypotheses.IsValid(error) && check.IsValid(error) &&
+         quality.IsValid(error) && gripper.IsValid(error);
 }
 
 std::string GraspDatabaseOptions::ToJson() const {
@@ -36,18 +37,21 @@ std::string GraspDatabaseOptions::ToJson() const {
                      {"offsets", hypotheses.offsets},
                      {"offset_spread", hypotheses.offset_spread},
                      {"rim_openings", hypotheses.rim_openings}};
-  j["check"] = {{"standoff", check.standoff}, {"shift_rule", check.shift_rule}, {"shift_step", check.shift_step}};
+  j["check"] = {{"standoff", check.standoff},
+                {"shift_rule", check.shift_rule},
+                {"shift_step", check.shift_step}};
   j["quality"] = {{"friction", quality.friction},
                   {"noise_samples", quality.noise_samples},
                   {"sigma_position", quality.sigma_position},
                   {"sigma_angle", quality.sigma_angle}};
-  j["gripper"] = {{"model", "wsg50"},
-                  {"max_opening", gripper.max_opening},
-                  {"finger_length", gripper.finger_length},
-                  {"finger_width", gripper.finger_width},
-                  {"finger_thickness", gripper.finger_thickness},
-                  {"pad_length", gripper.pad_length},
-                  {"palm_size", {gripper.palm_size.x(), gripper.palm_size.y(), gripper.palm_size.z()}}};
+  j["gripper"] = {
+      {"model", "wsg50"},
+      {"max_opening", gripper.max_opening},
+      {"finger_length", gripper.finger_length},
+      {"finger_width", gripper.finger_width},
+      {"finger_thickness", gripper.finger_thickness},
+      {"pad_length", gripper.pad_length},
+      {"palm_size", {gripper.palm_size.x(), gripper.palm_size.y(), gripper.palm_size.z()}}};
   return j.dump();
 }
 
@@ -56,15 +60,17 @@ std::string GraspDatabaseSummary::BriefReport() const {
   s.precision(3);
   s << "boxes " << boxes << ", hypotheses " << hypotheses << ", kept " << kept << " (" << shifted
     << " by the shift rule), force closure " << force_closure << "\n"
-    << "dropped: too wide " << too_wide << ", palm " << palm_collides << ", both fingers " << both_fingers
-    << ", one finger " << one_finger << ", no contact " << no_contact << "\n"
-    << "time " << total_s << " s (decompose " << decompose_s << ", hierarchies " << bvh_s << ", checks " << check_s
-    << ", quality " << quality_s << "), " << static_cast<long long>(hypotheses_per_s()) << " hypotheses/s";
+    << "dropped: too wide " << too_wide << ", palm " << palm_collides << ", both fingers "
+    << both_fingers << ", one finger " << one_finger << ", no contact " << no_contact << "\n"
+    << "time " << total_s << " s (decompose " << decompose_s << ", hierarchies " << bvh_s
+    << ", checks " << check_s << ", quality " << quality_s << "), "
+    << static_cast<long long>(hypotheses_per_s()) << " hypotheses/s";
   return s.str();
 }
 
 GraspDatabase BuildGraspDatabase(const TriangleMesh& mesh_O, const std::string& name,
-                                 const GraspDatabaseOptions& options, const GraspDatabaseProgress& progress) {
+                                 const GraspDatabaseOptions& options,
+                                 const GraspDatabaseProgress& progress) {
   std::string why;
   KG_CHECK_ARG(options.IsValid(&why), "invalid options: ", why);
   CheckGraspMesh(mesh_O, name);
@@ -95,12 +101,23 @@ GraspDatabase BuildGraspDatabase(const TriangleMesh& mesh_O, const std::string& 
     const HypothesisCheck c = CheckHypothesis(h, checker, rays, options.check);
     sum.placements += c.placements;
     switch (c.verdict) {
-      case HypothesisVerdict::kKept: break;
-      case HypothesisVerdict::kKeptShifted: ++sum.shifted; break;
-      case HypothesisVerdict::kTooWide: ++sum.too_wide; break;
-      case HypothesisVerdict::kPalmCollides: ++sum.palm_collides; break;
-      case HypothesisVerdict::kBothFingersCollide: ++sum.both_fingers; break;
-      case HypothesisVerdict::kOneFingerCollides: ++sum.one_finger; break;
+      case HypothesisVerdict::kKept:
+        break;
+      case HypothesisVerdict::kKeptShifted:
+        ++sum.shifted;
+        break;
+      case HypothesisVerdict::kTooWide:
+        ++sum.too_wide;
+        break;
+      case HypothesisVerdict::kPalmCollides:
+        ++sum.palm_collides;
+        break;
+      case HypothesisVerdict::kBothFingersCollide:
+        ++sum.both_fingers;
+        break;
+      case HypothesisVerdict::kOneFingerCollides:
+        ++sum.one_finger;
+        break;
     }
     if (c.kept()) kept.emplace_back(&h, c);
     if (i % 64 == 0) report("check", static_cast<double>(i) / hyps.hypotheses.size());
@@ -111,7 +128,8 @@ GraspDatabase BuildGraspDatabase(const TriangleMesh& mesh_O, const std::string& 
   std::vector<Grasp> grasps;
   for (size_t i = 0; i < kept.size(); ++i) {
     const auto& [h, c] = kept[i];
-    const GraspQuality q = EvaluateGrasp(rays, options.gripper, c.X_OG, h->opening, options.quality, rng);
+    const GraspQuality q =
+        EvaluateGrasp(rays, options.gripper, c.X_OG, h->opening, options.quality, rng);
     if (i % 64 == 0) report("quality", static_cast<double>(i) / kept.size());
     if (!q.contacts) {
       ++sum.no_contact;
@@ -139,7 +157,8 @@ GraspDatabase BuildGraspDatabase(const TriangleMesh& mesh_O, const std::string& 
   info.max_opening = options.gripper.max_opening;
   info.friction = options.quality.friction;
   info.score_kind = ScoreDescription(options.quality);
-  GraspDatabase out{GraspSet(std::move(grasps), decomposition.boxes, info), std::move(decomposition), {}};
+  GraspDatabase out{
+      GraspSet(std::move(grasps), decomposition.boxes, info), std::move(decomposition), {}};
   sum.kept = static_cast<int>(out.grasps.size());
   sum.force_closure = static_cast<int>(out.grasps.CountForceClosure());
   sum.decompose_s = Seconds(t0, t1);

@@ -20,12 +20,12 @@
 namespace kg {
 
 struct GraspDatabaseOptions {
-  BoxDecompositionOptions boxes;   // BADGr: 3000 samples, gain 0.99, > 4 points per side
-  HypothesisOptions hypotheses;    // 5 mm clearance, depths 5/15/30 mm, 3 offsets, 15/40 mm rims
-  HypothesisCheckOptions check;    // 60 mm standoff, shift rule on in 2 mm steps
-  GraspQualityOptions quality;     // mu = 0.5, 16 noise poses of 3 mm / 0.05 rad
-  Wsg50Geometry gripper;           // datasheet values and stated assumptions
-  std::uint32_t seed = 1;          // surface sampling and pose noise
+  BoxDecompositionOptions boxes;  // BADGr: 3000 samples, gain 0.99, > 4 points per side
+  HypothesisOptions hypotheses;   // 5 mm clearance, depths 5/15/30 mm, 3 offsets, 15/40 mm rims
+  HypothesisCheckOptions check;   // 60 mm standoff, shift rule on in 2 mm steps
+  GraspQualityOptions quality;    // mu = 0.5, 16 noise poses of 3 mm / 0.05 rad
+  Wsg50Geometry gripper;          // datasheet values and stated assumptions
+  std::uint32_t seed = 1;         // surface sampling and pose noise
 
   bool IsValid(std::string* error) const;
   // The options as a JSON object (for a bundle's build_params).
@@ -35,31 +35,33 @@ struct GraspDatabaseOptions {
 struct GraspDatabaseSummary {
   int triangles = 0;
   int boxes = 0;
-  int hypotheses = 0;      // generated
-  int too_wide = 0;        // dropped: opening beyond the stroke
-  int palm_collides = 0;   // dropped
-  int both_fingers = 0;    // dropped: both fingers collide
-  int one_finger = 0;      // dropped: one finger collides and no shift frees it
-  int shifted = 0;         // rescued by the shift rule (counted in kept)
-  int no_contact = 0;      // dropped: a pad closes on nothing
-  int kept = 0;            // grasps in the set
-  int force_closure = 0;   // kept grasps whose nominal contacts pass the antipodal test
+  int hypotheses = 0;        // generated
+  int too_wide = 0;          // dropped: opening beyond the stroke
+  int palm_collides = 0;     // dropped
+  int both_fingers = 0;      // dropped: both fingers collide
+  int one_finger = 0;        // dropped: one finger collides and no shift frees it
+  int shifted = 0;           // rescued by the shift rule (counted in kept)
+  int no_contact = 0;        // dropped: a pad closes on nothing
+  int kept = 0;              // grasps in the set
+  int force_closure = 0;     // kept grasps whose nominal contacts pass the antipodal test
   long long placements = 0;  // gripper placements checked with FCL (palm + 2 fingers each)
-  double decompose_s = 0;  // sampling and box decomposition
-  double bvh_s = 0;        // FCL and Embree hierarchies
-  double check_s = 0;      // hypothesis checks (FCL, inside test, shift rule)
-  double quality_s = 0;    // contacts, antipodal test, robust score
+  double decompose_s = 0;    // sampling and box decomposition
+  double bvh_s = 0;          // FCL and Embree hierarchies
+  double check_s = 0;        // hypothesis checks (FCL, inside test, shift rule)
+  double quality_s = 0;      // contacts, antipodal test, robust score
   double total_s = 0;
 
   double hypotheses_per_s() const { return check_s > 0 ? hypotheses / check_s : 0.0; }
-  double force_closure_fraction() const { return kept > 0 ? static_cast<double>(force_closure) / kept : 0.0; }
+  double force_closure_fraction() const {
+    return kept > 0 ? static_cast<double>(force_closure) / kept : 0.0;
+  }
   // A few lines: counts per stage and timings.
   std::string BriefReport() const;
 };
 
 struct GraspDatabase {
-  GraspSet grasps;                  // sorted by score, best first
-  BoxDecomposition decomposition;   // boxes (the set's boxes) and the samples
+  GraspSet grasps;                 // sorted by score, best first
+  BoxDecomposition decomposition;  // boxes (the set's boxes) and the samples
   GraspDatabaseSummary summary;
 };
 
@@ -71,6 +73,7 @@ using GraspDatabaseProgress = std::function<void(const std::string& stage, doubl
 // Throws kg::InputError naming `name` for a mesh CheckGraspMesh rejects and
 // kg::ArgumentError for invalid options.
 GraspDatabase BuildGraspDatabase(const TriangleMesh& mesh_O, const std::string& name,
-                                 const GraspDatabaseOptions& options, const GraspDatabaseProgress& progress = {});
+                                 const GraspDatabaseOptions& options,
+                                 const GraspDatabaseProgress& progress = {});
 
 }  // namespace kg

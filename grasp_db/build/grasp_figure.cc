@@ -22,17 +22,20 @@ constexpr View kViews[3] = {{0, 1, "top (x-y)", "x [m]", "y [m]"},
                             {0, 2, "front (x-z)", "x [m]", "z [m]"},
                             {1, 2, "side (y-z)", "y [m]", "z [m]"}};
 
-void DrawBox(viz::Panel& p, const View& view, const OrientedBox& box_O, viz::Color c, double width) {
+void DrawBox(viz::Panel& p, const View& view, const OrientedBox& box_O, viz::Color c,
+             double width) {
   const Eigen::Matrix<double, 3, 8> corners = box_O.Corners();
   for (const auto& e : kEdges) {
-    p.Line({corners(view.u, e[0]), corners(view.u, e[1])}, {corners(view.v, e[0]), corners(view.v, e[1])}, c, width);
+    p.Line({corners(view.u, e[0]), corners(view.u, e[1])},
+           {corners(view.v, e[0]), corners(view.v, e[1])}, c, width);
   }
 }
 
 }  // namespace
 
-void DrawGraspFigure(const BoxDecomposition& d, const GraspSet& grasps, const Wsg50Geometry& gripper, int top,
-                     const std::string& title, const std::filesystem::path& png) {
+void DrawGraspFigure(const BoxDecomposition& d, const GraspSet& grasps,
+                     const Wsg50Geometry& gripper, int top, const std::string& title,
+                     const std::filesystem::path& png) {
   viz::Figure fig(1500, 540, 1, 3);
   fig.SetTitle(title);
   const int shown = std::min<int>(top, static_cast<int>(grasps.size()));
@@ -58,14 +61,15 @@ void DrawGraspFigure(const BoxDecomposition& d, const GraspSet& grasps, const Ws
       const Grasp& grasp = grasps[g];
       viz::Color c = g == 0 ? viz::kBlack : viz::kGrey;
       for (Finger f : {Finger::kA, Finger::kB}) {
-        DrawBox(p, view, gripper.FingerBox(f, grasp.opening).Transformed(grasp.X_OG), c, g == 0 ? 1.6 : 0.8);
+        DrawBox(p, view, gripper.FingerBox(f, grasp.opening).Transformed(grasp.X_OG), c,
+                g == 0 ? 1.6 : 0.8);
       }
       const Eigen::Vector3d from = grasp.X_OP().translation(), to = grasp.X_OG.translation();
-      p.Arrows({from[view.u]}, {from[view.v]}, {to[view.u] - from[view.u]}, {to[view.v] - from[view.v]}, c, 1.0,
-               g == 0 ? 1.6 : 0.8);
+      p.Arrows({from[view.u]}, {from[view.v]}, {to[view.u] - from[view.u]},
+               {to[view.v] - from[view.v]}, c, 1.0, g == 0 ? 1.6 : 0.8);
       p.Scatter({grasp.contact_a_O[view.u], grasp.contact_b_O[view.u]},
-                {grasp.contact_a_O[view.v], grasp.contact_b_O[view.v]}, viz::Color{0.85, 0.1, 0.1, 1}, 3.0,
-                pi == 0 && g == 0 ? "contacts" : "");
+                {grasp.contact_a_O[view.v], grasp.contact_b_O[view.v]},
+                viz::Color{0.85, 0.1, 0.1, 1}, 3.0, pi == 0 && g == 0 ? "contacts" : "");
     }
   }
   fig.Save(png);

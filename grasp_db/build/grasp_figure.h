@@ -15,7 +15,8 @@ namespace kg {
 
 // Draws the `top` best grasps of `grasps` over `decomposition` and writes a
 // PNG. Throws kg::InputError naming the file when it cannot be written.
-void DrawGraspFigure(const BoxDecomposition& decomposition, const GraspSet& grasps, const Wsg50Geometry& gripper,
-                     int top, const std::string& title, const std::filesystem::path& png);
+void DrawGraspFigure(const BoxDecomposition& decomposition, const GraspSet& grasps,
+                     const Wsg50Geometry& gripper, int top, const std::string& title,
+                     const std::filesystem::path& png);
 
 }  // namespace kg

@@ -13,8 +13,8 @@ void CheckGraspMesh(const TriangleMesh& mesh, const std::string& name) {
   for (Eigen::Index f = 0; f < mesh.num_faces(); ++f) {
     for (int k = 0; k < 3; ++k) {
       if (mesh.faces(k, f) < 0 || mesh.faces(k, f) >= mesh.num_vertices()) {
-        fail("face " + std::to_string(f) + " refers to vertex " + std::to_string(mesh.faces(k, f)) + " of " +
-             std::to_string(mesh.num_vertices()));
+        fail("face " + std::to_string(f) + " refers to vertex " + std::to_string(mesh.faces(k, f)) +
+             " of " + std::to_string(mesh.num_vertices()));
       }
     }
   }
@@ -25,7 +25,8 @@ void CheckGraspMesh(const TriangleMesh& mesh, const std::string& name) {
          " boundary edges (holes); grasp checks need a closed surface");
   }
   if (t.misoriented_edges > 0) {
-    fail("faces are inconsistently oriented across " + std::to_string(t.misoriented_edges) + " edges");
+    fail("faces are inconsistently oriented across " + std::to_string(t.misoriented_edges) +
+         " edges");
   }
   if (!(SignedVolume(mesh) > 0.0)) fail("mesh has non-positive volume (faces point inwards?)");
 }

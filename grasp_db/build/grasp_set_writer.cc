@@ -5,7 +5,9 @@
 namespace kg {
 namespace {
 
-void SetRow(Eigen::MatrixXd* m, Eigen::Index i, const Eigen::Vector3d& v) { m->row(i) = v.transpose(); }
+void SetRow(Eigen::MatrixXd* m, Eigen::Index i, const Eigen::Vector3d& v) {
+  m->row(i) = v.transpose();
+}
 
 void SetRotation(Eigen::MatrixXd* m, Eigen::Index i, const Eigen::Matrix3d& R) {
   for (int k = 0; k < 9; ++k) (*m)(i, k) = R(k / 3, k % 3);

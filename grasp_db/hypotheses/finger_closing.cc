@@ -9,12 +9,14 @@ namespace kg {
 
 bool PadRays::IsValid(std::string* error) const {
   if (across >= 1 && along >= 1 && inset >= 0.0 && inset < 0.5 && compliance >= 0.0) return true;
-  if (error) *error = "pad rays need across >= 1, along >= 1, inset in [0, 0.5) and compliance >= 0";
+  if (error)
+    *error = "pad rays need across >= 1, along >= 1, inset in [0, 0.5) and compliance >= 0";
   return false;
 }
 
-std::optional<FingerContact> CloseFinger(const ObjectRayCaster& rays, const Wsg50Geometry& gripper, const Pose& X_OG,
-                                         double opening, Finger f, double max_travel, const PadRays& pad) {
+std::optional<FingerContact> CloseFinger(const ObjectRayCaster& rays, const Wsg50Geometry& gripper,
+                                         const Pose& X_OG, double opening, Finger f,
+                                         double max_travel, const PadRays& pad) {
   std::string why;
   KG_CHECK_ARG(pad.IsValid(&why), why);
   const Eigen::Vector3d dir_O = X_OG.linear() * Wsg50Geometry::ClosingDirection(f);
@@ -49,8 +51,8 @@ std::optional<FingerContact> CloseFinger(const ObjectRayCaster& rays, const Wsg5
   return c;
 }
 
-std::optional<ContactPair> CloseGripper(const ObjectRayCaster& rays, const Wsg50Geometry& gripper, const Pose& X_OG,
-                                        double opening, const PadRays& pad) {
+std::optional<ContactPair> CloseGripper(const ObjectRayCaster& rays, const Wsg50Geometry& gripper,
+                                        const Pose& X_OG, double opening, const PadRays& pad) {
   const auto a = CloseFinger(rays, gripper, X_OG, opening, Finger::kA, opening, pad);
   if (!a) return std::nullopt;
   const auto b = CloseFinger(rays, gripper, X_OG, opening, Finger::kB, opening, pad);

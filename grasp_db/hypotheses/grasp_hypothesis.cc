@@ -8,10 +8,11 @@
 namespace kg {
 namespace {
 
-constexpr int kProbes = 5;             // probe grid per face side for the hidden-face test
+constexpr int kProbes = 5;              // probe grid per face side for the hidden-face test
 constexpr double kProbeOffset = 0.002;  // metres outside the face
 
-bool FaceHidden(const std::vector<OrientedBox>& boxes, int b, int k, double sign, double hidden_fraction) {
+bool FaceHidden(const std::vector<OrientedBox>& boxes, int b, int k, double sign,
+                double hidden_fraction) {
   const OrientedBox& box = boxes[b];
   const int i = (k + 1) % 3, j = (k + 2) % 3;
   int inside = 0;
@@ -46,15 +47,18 @@ bool HypothesisOptions::IsValid(std::string* error) const {
     if (!(d >= 0.0)) return fail("depths must be >= 0");
   }
   if (offsets < 1 || offsets % 2 == 0) return fail("offsets must be odd and >= 1");
-  if (!(offset_spread >= 0.0 && offset_spread <= 1.0)) return fail("offset_spread must be in [0, 1]");
+  if (!(offset_spread >= 0.0 && offset_spread <= 1.0))
+    return fail("offset_spread must be in [0, 1]");
   for (double w : rim_openings) {
     if (!(w > 0.0)) return fail("rim_openings must be positive");
   }
-  if (!(hidden_fraction > 0.0 && hidden_fraction <= 1.0)) return fail("hidden_fraction must be in (0, 1]");
+  if (!(hidden_fraction > 0.0 && hidden_fraction <= 1.0))
+    return fail("hidden_fraction must be in (0, 1]");
   return true;
 }
 
-HypothesisSet GenerateHypotheses(const std::vector<OrientedBox>& boxes_O, const HypothesisOptions& options) {
+HypothesisSet GenerateHypotheses(const std::vector<OrientedBox>& boxes_O,
+                                 const HypothesisOptions& options) {
   std::string why;
   KG_CHECK_ARG(options.IsValid(&why), "invalid options: ", why);
   HypothesisSet out;
@@ -92,9 +96,11 @@ HypothesisSet GenerateHypotheses(const std::vector<OrientedBox>& boxes_O, const 
           for (double depth : options.depths) {
             const double d = std::min(depth, h[k]);
             for (int o = 0; o < options.offsets; ++o) {
-              const double frac = options.offsets == 1 ? 0.0 : 2.0 * o / (options.offsets - 1) - 1.0;
+              const double frac =
+                  options.offsets == 1 ? 0.0 : 2.0 * o / (options.offsets - 1) - 1.0;
               const double offset = frac * options.offset_spread * h[other];
-              const Eigen::Vector3d p = face_centre + d * approach + shift_x * x + offset * R.col(other);
+              const Eigen::Vector3d p =
+                  face_centre + d * approach + shift_x * x + offset * R.col(other);
               out.hypotheses.push_back({MakePose(R_OG, p), opening, b, face, rim});
             }
           }

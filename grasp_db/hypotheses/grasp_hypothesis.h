@@ -24,17 +24,17 @@ struct GraspHypothesis {
 };
 
 struct HypothesisOptions {
-  double clearance = 0.005;                     // metres between each open pad and the box side it straddles
+  double clearance = 0.005;  // metres between each open pad and the box side it straddles
   std::vector<double> depths = {0.005, 0.015, 0.030};  // metres from the face to the grasp centre
                                                        // along the approach, each clamped to half
                                                        // the box's depth
-  int offsets = 3;                              // positions along the other in-face axis (odd)
-  double offset_spread = 0.5;                   // outermost offset as a fraction of that half extent
+  int offsets = 3;             // positions along the other in-face axis (odd)
+  double offset_spread = 0.5;  // outermost offset as a fraction of that half extent
   std::vector<double> rim_openings = {0.015, 0.040};  // metres: openings of the rim hypotheses
                                                       // (fingers astride a face edge); empty = none
-  double hidden_fraction = 0.5;                 // a face is hidden (no hypotheses) when at least this
-                                                // fraction of probe points just outside it lie in
-                                                // other boxes
+  double hidden_fraction = 0.5;  // a face is hidden (no hypotheses) when at least this
+                                 // fraction of probe points just outside it lie in
+                                 // other boxes
   bool IsValid(std::string* error) const;
 };
 
@@ -45,6 +45,7 @@ struct HypothesisSet {
 };
 
 // Hypotheses for `boxes_O` (object frame). Throws kg::ArgumentError for invalid options.
-HypothesisSet GenerateHypotheses(const std::vector<OrientedBox>& boxes_O, const HypothesisOptions& options);
+HypothesisSet GenerateHypotheses(const std::vector<OrientedBox>& boxes_O,
+                                 const HypothesisOptions& options);
 
 }  // namespace kg

@@ -1,24 +1,25 @@
 #include "grasp_db/hypotheses/gripper_collision_checker.h"
 
-#include <string>
-#include <vector>
-
 #include <fcl/geometry/bvh/BVH_model.h>
 #include <fcl/geometry/shape/box.h>
 #include <fcl/math/bv/OBB.h>
 #include <fcl/narrowphase/collision.h>
+
+#include <string>
+#include <vector>
 
 #include "runtime/common/error.h"
 
 namespace kg {
 
 struct GripperCollisionChecker::Impl {
-  fcl::BVHModel<fcl::OBBd> mesh;  // OBB: builds twice as fast as OBBRSS, collides as fast
+  fcl::BVHModel<fcl::OBBd> mesh;   // OBB: builds twice as fast as OBBRSS, collides as fast
   Eigen::AlignedBox3d bounds_O;    // the mesh's axis-aligned bounds
   fcl::CollisionRequestd request;  // boolean query: first contact, no contact details
 };
 
-GripperCollisionChecker::GripperCollisionChecker(const TriangleMesh& mesh_O, const ObjectRayCaster& rays,
+GripperCollisionChecker::GripperCollisionChecker(const TriangleMesh& mesh_O,
+                                                 const ObjectRayCaster& rays,
                                                  const Wsg50Geometry& gripper)
     : impl_(std::make_unique<Impl>()), rays_(rays), gripper_(gripper) {
   std::string why;
@@ -49,12 +50,14 @@ bool GripperCollisionChecker::Collides(const OrientedBox& box_O) const {
   if (!bounds.intersects(impl_->bounds_O)) return false;
   const fcl::Boxd shape(2.0 * box_O.half_extents);
   fcl::CollisionResultd result;
-  fcl::collide(&shape, box_O.X_FB, &impl_->mesh, fcl::Transform3d::Identity(), impl_->request, result);
+  fcl::collide(&shape, box_O.X_FB, &impl_->mesh, fcl::Transform3d::Identity(), impl_->request,
+               result);
   if (result.isCollision()) return true;
   return rays_.IsInside(box_O.center());
 }
 
-GripperCollision GripperCollisionChecker::Check(const Pose& X_OG, double opening, double sweep) const {
+GripperCollision GripperCollisionChecker::Check(const Pose& X_OG, double opening,
+                                                double sweep) const {
   GripperCollision c;
   c.palm = PalmCollides(X_OG, sweep);
   c.finger_a = FingerCollides(X_OG, Finger::kA, opening, sweep);
@@ -66,7 +69,8 @@ bool GripperCollisionChecker::PalmCollides(const Pose& X_OG, double sweep) const
   return Collides(gripper_.PalmBox(sweep).Transformed(X_OG));
 }
 
-bool GripperCollisionChecker::FingerCollides(const Pose& X_OG, Finger f, double opening, double sweep) const {
+bool GripperCollisionChecker::FingerCollides(const Pose& X_OG, Finger f, double opening,
+                                             double sweep) const {
   return Collides(gripper_.FingerBox(f, opening, sweep).Transformed(X_OG));
 }
 

@@ -32,7 +32,8 @@ class GripperCollisionChecker {
   // closed surface). `rays` is the same object's ray caster, used for the
   // inside test; it must outlive the checker. Throws kg::ArgumentError for an
   // empty mesh or an invalid gripper.
-  GripperCollisionChecker(const TriangleMesh& mesh_O, const ObjectRayCaster& rays, const Wsg50Geometry& gripper);
+  GripperCollisionChecker(const TriangleMesh& mesh_O, const ObjectRayCaster& rays,
+                          const Wsg50Geometry& gripper);
   ~GripperCollisionChecker();
   GripperCollisionChecker(const GripperCollisionChecker&) = delete;
   GripperCollisionChecker& operator=(const GripperCollisionChecker&) = delete;

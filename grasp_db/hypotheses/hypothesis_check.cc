@@ -8,12 +8,18 @@ namespace kg {
 
 const char* ToString(HypothesisVerdict v) {
   switch (v) {
-    case HypothesisVerdict::kKept: return "kept";
-    case HypothesisVerdict::kKeptShifted: return "kept_shifted";
-    case HypothesisVerdict::kTooWide: return "too_wide";
-    case HypothesisVerdict::kPalmCollides: return "palm_collides";
-    case HypothesisVerdict::kBothFingersCollide: return "both_fingers_collide";
-    case HypothesisVerdict::kOneFingerCollides: return "one_finger_collides";
+    case HypothesisVerdict::kKept:
+      return "kept";
+    case HypothesisVerdict::kKeptShifted:
+      return "kept_shifted";
+    case HypothesisVerdict::kTooWide:
+      return "too_wide";
+    case HypothesisVerdict::kPalmCollides:
+      return "palm_collides";
+    case HypothesisVerdict::kBothFingersCollide:
+      return "both_fingers_collide";
+    case HypothesisVerdict::kOneFingerCollides:
+      return "one_finger_collides";
   }
   return "unknown";
 }
@@ -29,7 +35,8 @@ bool HypothesisCheckOptions::IsValid(std::string* error) const {
 }
 
 HypothesisCheck CheckHypothesis(const GraspHypothesis& hyp, const GripperCollisionChecker& checker,
-                                const ObjectRayCaster& rays, const HypothesisCheckOptions& options) {
+                                const ObjectRayCaster& rays,
+                                const HypothesisCheckOptions& options) {
   std::string why;
   KG_CHECK_ARG(options.IsValid(&why), "invalid options: ", why);
   const Wsg50Geometry& gripper = checker.gripper();
@@ -59,7 +66,8 @@ HypothesisCheck CheckHypothesis(const GraspHypothesis& hyp, const GripperCollisi
   // Move towards the colliding finger's side: -x_G when A collides, +x_G when B does.
   const Finger free_finger = c.finger_a ? Finger::kB : Finger::kA;
   const double direction = c.finger_a ? -1.0 : 1.0;
-  const auto gap = CloseFinger(rays, gripper, hyp.X_OG, hyp.opening, free_finger, hyp.opening, options.pad);
+  const auto gap =
+      CloseFinger(rays, gripper, hyp.X_OG, hyp.opening, free_finger, hyp.opening, options.pad);
   const double max_shift = gap ? std::min(gap->travel, hyp.opening) : hyp.opening;
   const Eigen::Vector3d x_O = hyp.X_OG.linear().col(0);
   const Finger hit_finger = c.finger_a ? Finger::kA : Finger::kB;
@@ -69,7 +77,8 @@ HypothesisCheck CheckHypothesis(const GraspHypothesis& hyp, const GripperCollisi
     ++out.placements;
     // The colliding finger first: most shifts fail there, and cheaply.
     if (checker.FingerCollides(X, hit_finger, hyp.opening, options.standoff)) continue;
-    if (checker.FingerCollides(X, free_finger, hyp.opening, options.standoff)) break;  // now the free one hits
+    if (checker.FingerCollides(X, free_finger, hyp.opening, options.standoff))
+      break;  // now the free one hits
     if (checker.PalmCollides(X, options.standoff)) continue;
     out.verdict = HypothesisVerdict::kKeptShifted;
     out.X_OG = X;

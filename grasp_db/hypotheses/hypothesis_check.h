@@ -39,10 +39,13 @@ struct HypothesisCheck {
   Pose X_OG = Pose::Identity();  // the hypothesis's pose, shifted when verdict is kKeptShifted
   double shift = 0.0;            // signed metres along x_G that the rule moved the gripper
   int placements = 0;            // gripper placements tested (up to 3 FCL box queries each)
-  bool kept() const { return verdict == HypothesisVerdict::kKept || verdict == HypothesisVerdict::kKeptShifted; }
+  bool kept() const {
+    return verdict == HypothesisVerdict::kKept || verdict == HypothesisVerdict::kKeptShifted;
+  }
 };
 
-HypothesisCheck CheckHypothesis(const GraspHypothesis& hypothesis, const GripperCollisionChecker& checker,
-                                const ObjectRayCaster& rays, const HypothesisCheckOptions& options);
+HypothesisCheck CheckHypothesis(const GraspHypothesis& hypothesis,
+                                const GripperCollisionChecker& checker, const ObjectRayCaster& rays,
+                                const HypothesisCheckOptions& options);
 
 }  // namespace kg

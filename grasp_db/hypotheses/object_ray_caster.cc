@@ -10,7 +10,8 @@ constexpr double kStep = 1e-6;        // metres past a hit before casting again
 
 }  // namespace
 
-ObjectRayCaster::ObjectRayCaster(const TriangleMesh& mesh_O) : caster_(std::make_unique<RayCaster>()) {
+ObjectRayCaster::ObjectRayCaster(const TriangleMesh& mesh_O)
+    : caster_(std::make_unique<RayCaster>()) {
   caster_->AddMesh(mesh_O, Pose::Identity());
   caster_->Commit();
   normals_O_.resize(3, mesh_O.num_faces());
@@ -22,8 +23,8 @@ ObjectRayCaster::ObjectRayCaster(const TriangleMesh& mesh_O) : caster_(std::make
 
 ObjectRayCaster::~ObjectRayCaster() = default;
 
-std::optional<SurfaceHit> ObjectRayCaster::Cast(const Eigen::Vector3d& origin_O, const Eigen::Vector3d& dir_O,
-                                                double max_t) const {
+std::optional<SurfaceHit> ObjectRayCaster::Cast(const Eigen::Vector3d& origin_O,
+                                                const Eigen::Vector3d& dir_O, double max_t) const {
   const RayHit h = caster_->Cast(origin_O.cast<float>(), dir_O.cast<float>(), 0.0f);
   if (!h.hit() || h.t > max_t) return std::nullopt;
   SurfaceHit out;
@@ -33,7 +34,8 @@ std::optional<SurfaceHit> ObjectRayCaster::Cast(const Eigen::Vector3d& origin_O,
   return out;
 }
 
-int ObjectRayCaster::CrossingNumber(const Eigen::Vector3d& origin_O, const Eigen::Vector3d& dir_O) const {
+int ObjectRayCaster::CrossingNumber(const Eigen::Vector3d& origin_O,
+                                    const Eigen::Vector3d& dir_O) const {
   const Eigen::Vector3f o = origin_O.cast<float>(), d = dir_O.cast<float>();
   int count = 0;
   float t_near = 0.0f;

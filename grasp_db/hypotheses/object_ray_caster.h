@@ -3,10 +3,9 @@
 // closing fingers) and an inside test. Built on the camera's Embree ray
 // caster (runtime/camera/ray_caster.h); thread-safe after construction.
 
+#include <Eigen/Core>
 #include <memory>
 #include <optional>
-
-#include <Eigen/Core>
 
 #include "runtime/geometry/triangle_mesh.h"
 
@@ -16,9 +15,9 @@ class RayCaster;
 
 // Where a ray met the surface.
 struct SurfaceHit {
-  double t = 0.0;                                   // metres along the unit direction
-  Eigen::Vector3d p_O = Eigen::Vector3d::Zero();    // hit point, object frame
-  Eigen::Vector3d n_O = Eigen::Vector3d::UnitZ();   // unit outward face normal, object frame
+  double t = 0.0;                                  // metres along the unit direction
+  Eigen::Vector3d p_O = Eigen::Vector3d::Zero();   // hit point, object frame
+  Eigen::Vector3d n_O = Eigen::Vector3d::UnitZ();  // unit outward face normal, object frame
 };
 
 class ObjectRayCaster {
@@ -31,7 +30,8 @@ class ObjectRayCaster {
   ObjectRayCaster& operator=(const ObjectRayCaster&) = delete;
 
   // First hit from origin_O along the unit direction dir_O with t in [0, max_t].
-  std::optional<SurfaceHit> Cast(const Eigen::Vector3d& origin_O, const Eigen::Vector3d& dir_O, double max_t) const;
+  std::optional<SurfaceHit> Cast(const Eigen::Vector3d& origin_O, const Eigen::Vector3d& dir_O,
+                                 double max_t) const;
 
   // Exits minus entries of the surface along the whole ray (a winding number
   // along one ray): 1 inside a closed mesh, 0 outside, and still >= 1 inside

@@ -3,9 +3,8 @@
 // minimum-volume box and by BADGr's cut search. Coordinates are in whatever
 // plane the caller projects onto; units follow the input.
 
-#include <vector>
-
 #include <Eigen/Core>
+#include <vector>
 
 namespace kg {
 

@@ -1,10 +1,9 @@
 #include "grasp_db/mvbb/min_volume_box.h"
 
+#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
 #include <vector>
-
-#include <Eigen/Eigenvalues>
 
 #include "grasp_db/mvbb/convex_hull_2d.h"
 #include "runtime/common/error.h"
@@ -30,14 +29,16 @@ std::vector<Eigen::Vector3d> FibonacciDirections(int n, bool hemisphere) {
 
 // Unit vectors (u, v) completing `a` to a right-handed basis (u, v, a).
 void Complete(const Eigen::Vector3d& a, Eigen::Vector3d* u, Eigen::Vector3d* v) {
-  const Eigen::Vector3d t = std::abs(a.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
+  const Eigen::Vector3d t =
+      std::abs(a.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
   *u = (t - t.dot(a) * a).normalized();
   *v = a.cross(*u);
 }
 
 struct AxisFit {
   double volume = INFINITY;
-  Eigen::Matrix3d R = Eigen::Matrix3d::Identity();  // columns: box axes, column 2 = the searched axis
+  Eigen::Matrix3d R =
+      Eigen::Matrix3d::Identity();  // columns: box axes, column 2 = the searched axis
 };
 
 // The best box with one axis fixed to `a` (unit) over `pts`.
@@ -113,9 +114,10 @@ OrientedBox MinVolumeBox(const Eigen::Matrix3Xd& points_F, const MinVolumeBoxOpt
   KG_CHECK_ARG(points_F.cols() >= 1, "need at least one point");
   KG_CHECK_ARG(points_F.allFinite(), "points must be finite");
 
-  const Eigen::Matrix3Xd search = options.extreme_directions > 0 && points_F.cols() > 2 * options.extreme_directions
-                                      ? ExtremePoints(points_F, options.extreme_directions)
-                                      : points_F;
+  const Eigen::Matrix3Xd search =
+      options.extreme_directions > 0 && points_F.cols() > 2 * options.extreme_directions
+          ? ExtremePoints(points_F, options.extreme_directions)
+          : points_F;
   std::vector<Eigen::Vector2d> scratch;
 
   // Candidate axes: PCA axes and the hemisphere lattice.
@@ -129,7 +131,8 @@ OrientedBox MinVolumeBox(const Eigen::Matrix3Xd& points_F, const MinVolumeBoxOpt
   std::vector<std::pair<double, Eigen::Vector3d>> ranked;
   ranked.reserve(axes.size());
   for (const auto& a : axes) ranked.emplace_back(FitAroundAxis(search, a, &scratch).volume, a);
-  std::stable_sort(ranked.begin(), ranked.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
+  std::stable_sort(ranked.begin(), ranked.end(),
+                   [](const auto& x, const auto& y) { return x.first < y.first; });
 
   // Pattern search on the sphere from the best few candidates.
   AxisFit best;
@@ -145,7 +148,8 @@ OrientedBox MinVolumeBox(const Eigen::Matrix3Xd& points_F, const MinVolumeBoxOpt
       bool moved = false;
       for (int k = 0; k < 8; ++k) {
         const double phi = k * M_PI / 4.0;
-        const Eigen::Vector3d b = (a + std::tan(step) * (std::cos(phi) * t1 + std::sin(phi) * t2)).normalized();
+        const Eigen::Vector3d b =
+            (a + std::tan(step) * (std::cos(phi) * t1 + std::sin(phi) * t2)).normalized();
         const AxisFit f = FitAroundAxis(search, b, &scratch);
         if (f.volume < current.volume) {
           current = f;

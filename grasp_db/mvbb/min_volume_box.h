@@ -14,9 +14,8 @@
 // it came out 0.5-2.6% smaller than the best of 1e5 random rotations
 // (tests/grasp_db/min_volume_box_test.cc asserts at most 5% larger).
 
-#include <string>
-
 #include <Eigen/Core>
+#include <string>
 
 #include "runtime/grasp/oriented_box.h"
 

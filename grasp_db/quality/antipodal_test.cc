@@ -13,7 +13,8 @@ double AntipodalTest::quality() const {
 }
 
 AntipodalTest TestAntipodal(const ContactPair& c, double friction) {
-  KG_CHECK_ARG(friction > 0.0 && std::isfinite(friction), "friction must be positive, got ", friction);
+  KG_CHECK_ARG(friction > 0.0 && std::isfinite(friction), "friction must be positive, got ",
+               friction);
   AntipodalTest t;
   t.cone = std::atan(friction);
   t.angle_a = AngleBetween(c.squeeze_O, -c.a.n_O);

@@ -17,8 +17,9 @@ bool GraspQualityOptions::IsValid(std::string* error) const {
   return pad.IsValid(error);
 }
 
-GraspQuality EvaluateGrasp(const ObjectRayCaster& rays, const Wsg50Geometry& gripper, const Pose& X_OG,
-                           double opening, const GraspQualityOptions& options, std::mt19937& rng) {
+GraspQuality EvaluateGrasp(const ObjectRayCaster& rays, const Wsg50Geometry& gripper,
+                           const Pose& X_OG, double opening, const GraspQualityOptions& options,
+                           std::mt19937& rng) {
   std::string why;
   KG_CHECK_ARG(options.IsValid(&why), "invalid options: ", why);
   GraspQuality q;
@@ -42,8 +43,9 @@ GraspQuality EvaluateGrasp(const ObjectRayCaster& rays, const Wsg50Geometry& gri
 
 std::string ScoreDescription(const GraspQualityOptions& o) {
   std::ostringstream s;
-  s << "mean antipodal quality 1 - max cone angle / atan(mu), mu = " << o.friction << ", over the nominal pose and "
-    << o.noise_samples << " poses with " << o.sigma_position << " m / " << o.sigma_angle << " rad Gaussian noise";
+  s << "mean antipodal quality 1 - max cone angle / atan(mu), mu = " << o.friction
+    << ", over the nominal pose and " << o.noise_samples << " poses with " << o.sigma_position
+    << " m / " << o.sigma_angle << " rad Gaussian noise";
   return s.str();
 }
 

@@ -33,8 +33,9 @@ struct GraspQuality {
 };
 
 // Draws the pose noise from `rng`. Throws kg::ArgumentError for invalid options.
-GraspQuality EvaluateGrasp(const ObjectRayCaster& rays, const Wsg50Geometry& gripper, const Pose& X_OG,
-                           double opening, const GraspQualityOptions& options, std::mt19937& rng);
+GraspQuality EvaluateGrasp(const ObjectRayCaster& rays, const Wsg50Geometry& gripper,
+                           const Pose& X_OG, double opening, const GraspQualityOptions& options,
+                           std::mt19937& rng);
 
 // What `score` measures, in one line (stored with the grasp set).
 std::string ScoreDescription(const GraspQualityOptions& options);

@@ -21,13 +21,15 @@ struct Grasp {
   double width = 0.0;            // metres between the two contacts along x_G (<= opening)
   Eigen::Vector3d contact_a_O = Eigen::Vector3d::Zero();  // where finger A first touches, O, metres
   Eigen::Vector3d contact_b_O = Eigen::Vector3d::Zero();  // where finger B first touches, O, metres
-  Eigen::Vector3d normal_a_O = Eigen::Vector3d::UnitX();  // outward unit surface normal at contact A, O
-  Eigen::Vector3d normal_b_O = Eigen::Vector3d::UnitX();  // outward unit surface normal at contact B, O
-  double score = 0.0;            // quality in [0, 1], higher is better (see the grasp set's score_kind)
-  bool force_closure = false;    // the nominal contacts pass the antipodal test at the set's friction
-  int box = -1;                  // index of the BADGr box the hypothesis came from
-  int face = -1;                 // face of that box: 2k + (0 for +axis k, 1 for -axis k), k = 0..2
-  double shift = 0.0;            // metres the one-fingertip rule moved the gripper along x_G (signed)
+  Eigen::Vector3d normal_a_O =
+      Eigen::Vector3d::UnitX();  // outward unit surface normal at contact A, O
+  Eigen::Vector3d normal_b_O =
+      Eigen::Vector3d::UnitX();  // outward unit surface normal at contact B, O
+  double score = 0.0;  // quality in [0, 1], higher is better (see the grasp set's score_kind)
+  bool force_closure = false;  // the nominal contacts pass the antipodal test at the set's friction
+  int box = -1;                // index of the BADGr box the hypothesis came from
+  int face = -1;               // face of that box: 2k + (0 for +axis k, 1 for -axis k), k = 0..2
+  double shift = 0.0;          // metres the one-fingertip rule moved the gripper along x_G (signed)
 
   // Unit approach direction z_G in O (the gripper moves along it).
   Eigen::Vector3d approach_O() const { return X_OG.linear().col(2); }

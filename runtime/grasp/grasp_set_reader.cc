@@ -58,12 +58,14 @@ GraspSet ReadGraspSet(const h5::Group& s) {
     for (int k = 0; k < 9; ++k) R(k / 3, k % 3) = r(i, k);
     g.X_OG = MakePose(R, Row3(p, i));
     if ((Row3(approach, i) - R.col(2)).norm() > 1e-6) {
-      throw InputError(s.Where("approach") + ": row " + std::to_string(i) + " disagrees with column 2 of R_OG");
+      throw InputError(s.Where("approach") + ": row " + std::to_string(i) +
+                       " disagrees with column 2 of R_OG");
     }
     if (i > 0 && score[i] > score[i - 1]) {
       throw InputError(s.Where("score") + ": not sorted best first at row " + std::to_string(i));
     }
-    if (fc[i] > 1) throw InputError(s.Where("force_closure") + ": row " + std::to_string(i) + " is not 0 or 1");
+    if (fc[i] > 1)
+      throw InputError(s.Where("force_closure") + ": row " + std::to_string(i) + " is not 0 or 1");
     g.standoff = standoff[i];
     g.opening = opening[i];
     g.width = width[i];

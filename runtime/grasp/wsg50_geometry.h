@@ -25,9 +25,8 @@
 // a flat jaw (60 mm long above the housing, 20 mm wide, 10 mm thick, contact
 // on the distal 20 mm).
 
-#include <string>
-
 #include <Eigen/Core>
+#include <string>
 
 #include "runtime/geometry/pose.h"
 #include "runtime/grasp/oriented_box.h"
@@ -46,9 +45,10 @@ struct Wsg50Geometry {
   double finger_thickness = 0.010;  // metres along x_G (assumption)
   double pad_length = 0.020;        // metres: distal part of each finger's inner face that touches
                                     // the object; G's origin is at its middle (assumption)
-  Eigen::Vector3d palm_size{0.146, 0.050, 0.0725};  // metres along x_G, y_G, z_G (datasheet outline)
-  double max_force = 80.0;          // newtons, datasheet grip force
-  double mass = 1.2;                // kilograms, datasheet
+  Eigen::Vector3d palm_size{0.146, 0.050,
+                            0.0725};  // metres along x_G, y_G, z_G (datasheet outline)
+  double max_force = 80.0;            // newtons, datasheet grip force
+  double mass = 1.2;                  // kilograms, datasheet
 
   // False (and a message naming the field) for non-positive sizes, a pad
   // longer than the finger, or fingers that do not fit on the palm at full opening.
@@ -59,7 +59,9 @@ struct Wsg50Geometry {
   // z_G of the palm face the fingers stand on, metres (negative).
   double palm_face_z() const { return tip_z() - finger_length; }
   // x_G of finger f's pad face at `opening` metres: -opening/2 (A) or +opening/2 (B).
-  static double PadFaceX(Finger f, double opening) { return f == Finger::kA ? -0.5 * opening : 0.5 * opening; }
+  static double PadFaceX(Finger f, double opening) {
+    return f == Finger::kA ? -0.5 * opening : 0.5 * opening;
+  }
   // Unit closing direction of finger f in G: +x_G for A, -x_G for B.
   static Eigen::Vector3d ClosingDirection(Finger f) {
     return Eigen::Vector3d(f == Finger::kA ? 1.0 : -1.0, 0.0, 0.0);

@@ -4,9 +4,8 @@
 
 #include "runtime/grasp/grasp_set.h"
 
-#include <hdf5.h>
-
 #include <gtest/gtest.h>
+#include <hdf5.h>
 
 #include "grasp_db/build/grasp_set_writer.h"
 #include "runtime/bundle/bundle_reader.h"
@@ -21,7 +20,8 @@ namespace {
 
 Grasp MakeGrasp(double score, int box) {
   Grasp g;
-  g.X_OG = MakePose(AxisAngle(Eigen::Vector3d(0.3, -1, 2), 0.4 + score), Eigen::Vector3d(0.01, -0.02, 0.05));
+  g.X_OG = MakePose(AxisAngle(Eigen::Vector3d(0.3, -1, 2), 0.4 + score),
+                    Eigen::Vector3d(0.01, -0.02, 0.05));
   g.standoff = 0.06;
   g.opening = 0.08;
   g.width = 0.07;
@@ -94,8 +94,8 @@ TEST(GraspSet, SortsBestFirstAndValidates) {
 
 // Replaces dataset /grasps/<name> of a committed bundle by a (rows x cols)
 // row-major array of `type` (the writer cannot overwrite, so this uses HDF5 directly).
-void ReplaceDataset(const std::string& path, const std::string& name, hid_t type, hsize_t rows, hsize_t cols,
-                    const void* data) {
+void ReplaceDataset(const std::string& path, const std::string& name, hid_t type, hsize_t rows,
+                    hsize_t cols, const void* data) {
   const hid_t f = H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
   ASSERT_GE(f, 0);
   const hid_t g = H5Gopen2(f, "/grasps", H5P_DEFAULT);
@@ -160,16 +160,19 @@ TEST_F(GraspSetBundle, RoundTrips) {
     EXPECT_EQ(back[i].shift, set[i].shift);
   }
   EXPECT_TRUE(back.boxes()[1].X_FB.isApprox(set.boxes()[1].X_FB, 1e-15));
-  const GraspSet empty = ReadGraspSet(BundleReader(Write(GraspSet({}, {}, {}))).Section(kGraspSectionName));
+  const GraspSet empty =
+      ReadGraspSet(BundleReader(Write(GraspSet({}, {}, {}))).Section(kGraspSectionName));
   EXPECT_TRUE(empty.empty());
 }
 
 TEST_F(GraspSetBundle, RejectsCorruptSections) {
   const GraspSet set({MakeGrasp(0.2, 0), MakeGrasp(0.9, 1)}, TwoBoxes(), {});
-  EXPECT_NE(ReadError(Write(set, [](h5::Group& s) { s.SetAttr("gripper", "robotiq"); })).find("unknown gripper"),
+  EXPECT_NE(ReadError(Write(set, [](h5::Group& s) { s.SetAttr("gripper", "robotiq"); }))
+                .find("unknown gripper"),
             std::string::npos);
-  EXPECT_NE(ReadError(Write(set, [](h5::Group& s) { s.SetAttr("count", std::int64_t{3}); })).find("p_OG"),
-            std::string::npos);
+  EXPECT_NE(
+      ReadError(Write(set, [](h5::Group& s) { s.SetAttr("count", std::int64_t{3}); })).find("p_OG"),
+      std::string::npos);
   std::string path = Write(set);
   const double unsorted[2] = {0.1, 0.9};
   ReplaceDataset(path, "score", H5T_NATIVE_DOUBLE, 2, 0, unsorted);
@@ -177,7 +180,8 @@ TEST_F(GraspSetBundle, RejectsCorruptSections) {
   path = Write(set);
   const double zeros[6] = {0, 0, 0, 0, 0, 0};
   ReplaceDataset(path, "approach", H5T_NATIVE_DOUBLE, 2, 3, zeros);
-  EXPECT_NE(ReadError(path).find("disagrees with column 2 of R_OG"), std::string::npos) << ReadError(path);
+  EXPECT_NE(ReadError(path).find("disagrees with column 2 of R_OG"), std::string::npos)
+      << ReadError(path);
   path = Write(set);
   const double wide[2] = {0.08, 0.2};
   ReplaceDataset(path, "opening", H5T_NATIVE_DOUBLE, 2, 0, wide);
@@ -190,7 +194,8 @@ TEST_F(GraspSetBundle, RejectsCorruptSections) {
   const double nan6[6] = {NAN, 0, 0, 0, 0, 0};
   ReplaceDataset(path, "p_OG", H5T_NATIVE_DOUBLE, 2, 3, nan6);
   EXPECT_NE(ReadError(path).find("p_OG"), std::string::npos) << ReadError(path);
-  EXPECT_EQ(ReadError(path).find("expected"), std::string::npos) << "a shape error, not a finiteness error";
+  EXPECT_EQ(ReadError(path).find("expected"), std::string::npos)
+      << "a shape error, not a finiteness error";
 }
 
 }  // namespace

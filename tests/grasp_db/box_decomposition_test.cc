@@ -18,7 +18,8 @@ BoxDecomposition Decompose(const TriangleMesh& mesh, const BoxDecompositionOptio
 }
 
 TEST(BoxDecomposition, ABoxIsOneBox) {
-  const TriangleMesh box = testing::BoxMesh(Eigen::Vector3d(0.01, 0.0, 0.04), Eigen::Vector3d(0.03, 0.02, 0.04));
+  const TriangleMesh box =
+      testing::BoxMesh(Eigen::Vector3d(0.01, 0.0, 0.04), Eigen::Vector3d(0.03, 0.02, 0.04));
   const BoxDecomposition d = Decompose(box);
   ASSERT_EQ(d.boxes.size(), 1u);
   EXPECT_NEAR(d.boxes[0].volume(), 8 * 0.03 * 0.02 * 0.04, 0.02 * 8 * 0.03 * 0.02 * 0.04);
@@ -70,7 +71,8 @@ TEST(BoxDecomposition, GainOptionControlsSplitting) {
 }
 
 TEST(BoxDecomposition, RejectsBadOptions) {
-  const TriangleMesh box = testing::BoxMesh(Eigen::Vector3d::Zero(), Eigen::Vector3d::Constant(0.01));
+  const TriangleMesh box =
+      testing::BoxMesh(Eigen::Vector3d::Zero(), Eigen::Vector3d::Constant(0.01));
   BoxDecompositionOptions o;
   o.max_gain = 1.5;
   EXPECT_THROW(Decompose(box, o), ArgumentError);

@@ -5,9 +5,9 @@
 
 #include "grasp_db/build/grasp_database.h"
 
-#include <cmath>
-
 #include <gtest/gtest.h>
+
+#include <cmath>
 
 #include "models/kitchenware.h"
 #include "runtime/common/error.h"
@@ -17,8 +17,8 @@ namespace kg {
 namespace {
 
 // Separating-axis test of a triangle against a box (Akenine-Moeller's 13 axes).
-bool TriangleOverlapsBox(const OrientedBox& box_O, const Eigen::Vector3d& a_O, const Eigen::Vector3d& b_O,
-                         const Eigen::Vector3d& c_O) {
+bool TriangleOverlapsBox(const OrientedBox& box_O, const Eigen::Vector3d& a_O,
+                         const Eigen::Vector3d& b_O, const Eigen::Vector3d& c_O) {
   const Pose X_BO = box_O.X_FB.inverse();
   const Eigen::Vector3d v[3] = {X_BO * a_O, X_BO * b_O, X_BO * c_O};
   const Eigen::Vector3d& h = box_O.half_extents;
@@ -44,13 +44,14 @@ bool TriangleOverlapsBox(const OrientedBox& box_O, const Eigen::Vector3d& a_O, c
 
 bool BoxHitsMesh(const OrientedBox& box_O, const TriangleMesh& mesh) {
   for (Eigen::Index f = 0; f < mesh.num_faces(); ++f) {
-    if (TriangleOverlapsBox(box_O, mesh.corner(f, 0), mesh.corner(f, 1), mesh.corner(f, 2))) return true;
+    if (TriangleOverlapsBox(box_O, mesh.corner(f, 0), mesh.corner(f, 1), mesh.corner(f, 2)))
+      return true;
   }
   return false;
 }
 
-void ExpectEveryGraspFree(const TriangleMesh& mesh, const GraspDatabase& db, const Wsg50Geometry& gripper,
-                          double standoff) {
+void ExpectEveryGraspFree(const TriangleMesh& mesh, const GraspDatabase& db,
+                          const Wsg50Geometry& gripper, double standoff) {
   for (size_t i = 0; i < db.grasps.size(); ++i) {
     const Grasp& g = db.grasps[i];
     EXPECT_GT(g.opening, 0.0) << "grasp " << i;
@@ -77,13 +78,15 @@ TEST(GraspDatabase, LShapeGraspsAreCollisionFreeAndWithinTheStroke) {
   ASSERT_GT(db.summary.kept, 10);
   EXPECT_GT(db.summary.force_closure, 0);
   EXPECT_EQ(db.summary.kept, static_cast<int>(db.grasps.size()));
-  EXPECT_EQ(db.summary.hypotheses, db.summary.kept + db.summary.too_wide + db.summary.palm_collides +
-                                       db.summary.both_fingers + db.summary.one_finger + db.summary.no_contact);
+  EXPECT_EQ(db.summary.hypotheses, db.summary.kept + db.summary.too_wide +
+                                       db.summary.palm_collides + db.summary.both_fingers +
+                                       db.summary.one_finger + db.summary.no_contact);
   ExpectEveryGraspFree(l, db, o.gripper, o.check.standoff);
   // Contacts lie on the surface (within 2 mm), with outward normals: just
   // behind a contact is inside the L, just in front of it outside.
   for (const Grasp& g : db.grasps.grasps()) {
-    for (const auto& [p, n] : {std::pair{g.contact_a_O, g.normal_a_O}, std::pair{g.contact_b_O, g.normal_b_O}}) {
+    for (const auto& [p, n] :
+         {std::pair{g.contact_a_O, g.normal_a_O}, std::pair{g.contact_b_O, g.normal_b_O}}) {
       EXPECT_GT(WindingNumber(l, p - 0.002 * n), 0.5);
       EXPECT_LT(WindingNumber(l, p + 0.002 * n), 0.5);
     }
@@ -102,14 +105,16 @@ TEST(GraspDatabase, MugGraspsAreCollisionFreeAndItsHandleHasABox) {
   for (const OrientedBox& b : db.grasps.boxes()) largest = std::max(largest, b.volume());
   int handle_boxes = 0;
   for (const OrientedBox& b : db.grasps.boxes()) {
-    if (b.center().x() > radius && std::abs(b.center().y()) < 0.01 && b.volume() < 0.2 * largest) ++handle_boxes;
+    if (b.center().x() > radius && std::abs(b.center().y()) < 0.01 && b.volume() < 0.2 * largest)
+      ++handle_boxes;
   }
   EXPECT_GE(handle_boxes, 1);
   ASSERT_GE(db.summary.kept, 10);
   ExpectEveryGraspFree(mug.mesh, db, o.gripper, o.check.standoff);
   // Top-down grasps (approach -z_O) exist, as a table-top pick needs.
   int top_down = 0;
-  for (const Grasp& g : db.grasps.grasps()) top_down += g.force_closure && g.approach_O().z() < -0.99;
+  for (const Grasp& g : db.grasps.grasps())
+    top_down += g.force_closure && g.approach_O().z() < -0.99;
   EXPECT_GE(top_down, 3);
 }
 
@@ -124,7 +129,8 @@ TEST(GraspDatabase, DeterministicForASeed) {
 }
 
 TEST(GraspDatabase, CorruptMeshesGiveAClearError) {
-  const TriangleMesh box = testing::BoxMesh(Eigen::Vector3d(0, 0, 0.02), Eigen::Vector3d::Constant(0.02));
+  const TriangleMesh box =
+      testing::BoxMesh(Eigen::Vector3d(0, 0, 0.02), Eigen::Vector3d::Constant(0.02));
   auto message = [](const TriangleMesh& m) -> std::string {
     try {
       BuildGraspDatabase(m, "bad.obj", {});
@@ -152,7 +158,8 @@ TEST(GraspDatabase, CorruptMeshesGiveAClearError) {
 }
 
 TEST(GraspDatabase, RejectsInvalidOptions) {
-  const TriangleMesh box = testing::BoxMesh(Eigen::Vector3d(0, 0, 0.02), Eigen::Vector3d::Constant(0.02));
+  const TriangleMesh box =
+      testing::BoxMesh(Eigen::Vector3d(0, 0, 0.02), Eigen::Vector3d::Constant(0.02));
   GraspDatabaseOptions o;
   o.quality.friction = 0.0;
   EXPECT_THROW(BuildGraspDatabase(box, "box", o), ArgumentError);

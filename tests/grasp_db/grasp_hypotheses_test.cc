@@ -14,7 +14,9 @@ namespace kg {
 namespace {
 
 // A 40 x 40 x 40 mm block standing on the origin.
-TriangleMesh Block() { return testing::BoxMesh(Eigen::Vector3d(0, 0, 0.02), Eigen::Vector3d(0.02, 0.02, 0.02)); }
+TriangleMesh Block() {
+  return testing::BoxMesh(Eigen::Vector3d(0, 0, 0.02), Eigen::Vector3d(0.02, 0.02, 0.02));
+}
 
 // Tool pose approaching straight down (-z_O) with the fingers closing along x_O.
 Pose TopDown(const Eigen::Vector3d& p_OG) {
@@ -26,11 +28,14 @@ Pose TopDown(const Eigen::Vector3d& p_OG) {
 }
 
 TEST(ObjectRayCaster, InsideTestCountsOverlappingPartsAsInside) {
-  const TriangleMesh a = testing::BoxMesh(Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(0.02, 0.02, 0.02));
-  const TriangleMesh b = testing::BoxMesh(Eigen::Vector3d(0.03, 0, 0), Eigen::Vector3d(0.02, 0.01, 0.01));
+  const TriangleMesh a =
+      testing::BoxMesh(Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(0.02, 0.02, 0.02));
+  const TriangleMesh b =
+      testing::BoxMesh(Eigen::Vector3d(0.03, 0, 0), Eigen::Vector3d(0.02, 0.01, 0.01));
   const ObjectRayCaster rays(Merge({a, b}));
   EXPECT_TRUE(rays.IsInside(Eigen::Vector3d(-0.01, 0.0, 0.0)));
-  EXPECT_TRUE(rays.IsInside(Eigen::Vector3d(0.015, 0.0, 0.0)));  // in both parts: parity would say outside
+  EXPECT_TRUE(
+      rays.IsInside(Eigen::Vector3d(0.015, 0.0, 0.0)));  // in both parts: parity would say outside
   EXPECT_TRUE(rays.IsInside(Eigen::Vector3d(0.045, 0.0, 0.0)));
   EXPECT_FALSE(rays.IsInside(Eigen::Vector3d(0.045, 0.015, 0.0)));
   EXPECT_FALSE(rays.IsInside(Eigen::Vector3d(0.0, 0.0, 0.05)));
@@ -38,7 +43,8 @@ TEST(ObjectRayCaster, InsideTestCountsOverlappingPartsAsInside) {
   ASSERT_TRUE(hit.has_value());
   EXPECT_NEAR(hit->t, 0.08, 1e-6);
   EXPECT_NEAR(hit->n_O.x(), -1.0, 1e-9);
-  EXPECT_FALSE(rays.Cast(Eigen::Vector3d(-0.1, 0.0, 0.0), Eigen::Vector3d::UnitX(), 0.05).has_value());
+  EXPECT_FALSE(
+      rays.Cast(Eigen::Vector3d(-0.1, 0.0, 0.0), Eigen::Vector3d::UnitX(), 0.05).has_value());
 }
 
 TEST(GripperCollisionChecker, BoxesInsideTheObjectCollide) {
@@ -108,7 +114,8 @@ TEST(HypothesisCheck, ShiftRuleStopsAtTheFreeFingersGap) {
   // A 100 mm wide slab: with a 60 mm opening offset by 45 mm, B is clear of
   // the slab's edge by 10 mm but A is buried 40 mm deep; a 10 mm shift
   // cannot free A, so the hypothesis is dropped.
-  const TriangleMesh slab = testing::BoxMesh(Eigen::Vector3d(0, 0, 0.02), Eigen::Vector3d(0.05, 0.02, 0.02));
+  const TriangleMesh slab =
+      testing::BoxMesh(Eigen::Vector3d(0, 0, 0.02), Eigen::Vector3d(0.05, 0.02, 0.02));
   const ObjectRayCaster rays(slab);
   const GripperCollisionChecker checker(slab, rays, {});
   GraspHypothesis h{TopDown(Eigen::Vector3d(0.03, 0.0, 0.03)), 0.06, 0, 4, false};

@@ -3,10 +3,10 @@
 
 #include "grasp_db/mvbb/min_volume_box.h"
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <random>
-
-#include <gtest/gtest.h>
 
 #include "grasp_db/mvbb/convex_hull_2d.h"
 #include "runtime/common/error.h"
@@ -20,7 +20,8 @@ Eigen::Matrix3d RandomRotation(std::mt19937& rng) {
 }
 
 TEST(ConvexHull2d, SquareWithInteriorAndCollinearPoints) {
-  std::vector<Eigen::Vector2d> pts = {{0, 0}, {1, 0}, {2, 0}, {2, 2}, {0, 2}, {1, 1}, {0.5, 1.5}, {2, 1}};
+  std::vector<Eigen::Vector2d> pts = {{0, 0}, {1, 0}, {2, 0},     {2, 2},
+                                      {0, 2}, {1, 1}, {0.5, 1.5}, {2, 1}};
   const auto hull = ConvexHull(pts);
   ASSERT_EQ(hull.size(), 4u);
   EXPECT_NEAR(PolygonArea(hull), 4.0, 1e-12);
@@ -66,13 +67,16 @@ TEST(MinVolumeBox, WithinFivePercentOfBruteForceOnRandomSets) {
     const Eigen::Vector3d scale(1.0, 0.3 + 0.6 * std::abs(u(rng)), 0.1 + 0.5 * std::abs(u(rng)));
     const Eigen::Matrix3d R = RandomRotation(rng);
     Eigen::Matrix3Xd pts(3, 50);
-    for (int i = 0; i < pts.cols(); ++i) pts.col(i) = R * Eigen::Vector3d(u(rng), u(rng), u(rng)).cwiseProduct(scale);
+    for (int i = 0; i < pts.cols(); ++i)
+      pts.col(i) = R * Eigen::Vector3d(u(rng), u(rng), u(rng)).cwiseProduct(scale);
 
     const OrientedBox box = MinVolumeBox(pts);
-    for (int i = 0; i < pts.cols(); ++i) EXPECT_TRUE(box.Contains(pts.col(i), 1e-9)) << "point " << i;
+    for (int i = 0; i < pts.cols(); ++i)
+      EXPECT_TRUE(box.Contains(pts.col(i), 1e-9)) << "point " << i;
 
     double brute = INFINITY;
-    for (int k = 0; k < 100000; ++k) brute = std::min(brute, VolumeAlongAxes(pts, RandomRotation(rng)));
+    for (int k = 0; k < 100000; ++k)
+      brute = std::min(brute, VolumeAlongAxes(pts, RandomRotation(rng)));
     const double ratio = box.volume() / brute;
     RecordProperty("ratio_" + std::to_string(trial), std::to_string(ratio));
     EXPECT_LE(ratio, 1.05) << "trial " << trial << ": box " << box.volume() << " brute " << brute;

@@ -2,9 +2,8 @@
 // Small closed solids built directly as triangle meshes for the grasp
 // database tests (outward-oriented, watertight).
 
-#include <vector>
-
 #include <Eigen/Core>
+#include <vector>
 
 #include "runtime/geometry/triangle_mesh.h"
 
