@@ -1,8 +1,9 @@
 #include "runtime/ppf/detector.h"
 
 #include <algorithm>
-#include <chrono>
+#include <ctime>
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 #include "runtime/common/error.h"
@@ -13,14 +14,18 @@ bool DetectorOptions::IsValid(std::string* error) const {
   std::string sub;
   std::ostringstream why;
   if (!scene.IsValid(&sub)) why << "scene: " << sub;
+  else if (!(scene_sampling_rel >= 0)) why << "scene_sampling_rel must be >= 0, got " << scene_sampling_rel;
   else if (!vote.IsValid(&sub)) why << "vote: " << sub;
   else if (!(cluster_translation_rel > 0)) why << "cluster_translation_rel must be positive, got " << cluster_translation_rel;
   else if (!(cluster_rotation > 0) || cluster_rotation > M_PI) why << "cluster_rotation must be in (0, pi], got " << cluster_rotation;
-  else if (clusters_refined < 1) why << "clusters_refined must be >= 1, got " << clusters_refined;
+  else if (clusters_scored < 1) why << "clusters_scored must be >= 1, got " << clusters_scored;
+  else if (clusters_refined < 0 || clusters_refined > clusters_scored)
+    why << "clusters_refined must be in [0, clusters_scored], got " << clusters_refined;
   else if (icp_iterations < 1) why << "icp_iterations must be >= 1, got " << icp_iterations;
   else if (!(icp_initial_rel > 0) || !(icp_final_rel > 0) || icp_final_rel > icp_initial_rel)
     why << "need 0 < icp_final_rel <= icp_initial_rel, got " << icp_final_rel << " and " << icp_initial_rel;
   else if (icp_max_points < 12) why << "icp_max_points must be >= 12, got " << icp_max_points;
+  else if (score_points < 10) why << "score_points must be >= 10, got " << score_points;
   else if (!(inlier_distance_rel > 0)) why << "inlier_distance_rel must be positive, got " << inlier_distance_rel;
   else if (min_score < 0 || min_score > 1) why << "min_score must be in [0, 1], got " << min_score;
   else if (!(nms_distance_rel > 0)) why << "nms_distance_rel must be positive, got " << nms_distance_rel;
@@ -32,9 +37,12 @@ bool DetectorOptions::IsValid(std::string* error) const {
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
-double Ms(Clock::time_point a, Clock::time_point b) {
-  return std::chrono::duration<double, std::milli>(b - a).count();
+// CPU time of the calling thread, milliseconds: the detector's cost on one
+// core, unaffected by other processes sharing the machine.
+double ThreadMs() {
+  timespec t;
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return 1e3 * static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_nsec);
 }
 
 }  // namespace
@@ -51,16 +59,21 @@ Detector::Detector(std::vector<std::shared_ptr<const PpfModel>> models, Detector
     centres_O_.push_back(centre);
     radii_.push_back((p.colwise() - centre).colwise().norm().maxCoeff());
   }
+  if (options_.scene_sampling_rel > 0) {
+    double smallest = models_[0]->diameter();
+    for (const auto& m : models_) smallest = std::min(smallest, m->diameter());
+    options_.scene.sampling_step = options_.scene_sampling_rel * smallest;
+  }
 }
 
 DetectionResult Detector::Detect(const PointCloud& cloud, const std::vector<int>* indices,
                                  DetectorWorkspace& ws) const {
-  const auto t0 = Clock::now();
+  const auto t0 = ThreadMs();
   const ScenePrepSummary prep = PrepareSceneSurflets(cloud, indices, options_.scene, ws.prep, &ws.scene);
-  const auto t1 = Clock::now();
+  const auto t1 = ThreadMs();
   DetectionResult result = Detect(ws.scene, ws);
   result.scene = prep;
-  result.timings.prepare_ms = Ms(t0, t1);
+  result.timings.prepare_ms = t1 - t0;
   return result;
 }
 
@@ -69,11 +82,15 @@ DetectionResult Detector::Detect(const SceneSurflets& scene, DetectorWorkspace& 
   result.scene.input_points = result.scene.kept_points = scene.size();
   ws.candidates.clear();
   if (scene.size() < 3) return result;
-  const auto t0 = Clock::now();
+  const auto t0 = ThreadMs();
   ws.scene_points.resize(3, scene.size());
-  for (int i = 0; i < scene.size(); ++i) ws.scene_points.col(i) = scene.point(i);
-  ws.scene_tree = KdTree3f(ws.scene_points);
-  result.timings.refine_ms += Ms(t0, Clock::now());
+  ws.scene_normals.resize(3, scene.size());
+  for (int i = 0; i < scene.size(); ++i) {
+    ws.scene_points.col(i) = scene.point(i);
+    ws.scene_normals.col(i) = scene.normal(i);
+  }
+  ws.scene_tree = KdTree3f(ws.scene_points, ws.scene_normals);
+  result.timings.refine_ms += ThreadMs() - t0;
   for (int m = 0; m < static_cast<int>(models_.size()); ++m) DetectModel(m, scene, ws, &result);
 
   std::stable_sort(ws.candidates.begin(), ws.candidates.end(),
@@ -100,34 +117,43 @@ void Detector::DetectModel(int m, const SceneSurflets& scene, DetectorWorkspace&
                            DetectionResult* result) const {
   const PpfModel& model = *models_[m];
   const double diameter = model.diameter();
-  const auto t0 = Clock::now();
+  const auto t0 = ThreadMs();
   ws.hypotheses.clear();
   const PpfVoteStats vs = VotePoses(model, scene, options_.vote, ws.vote, &ws.hypotheses);
   result->vote.scene_points = vs.scene_points;
   result->vote.reference_points += vs.reference_points;
   result->vote.pairs += vs.pairs;
   result->vote.matches += vs.matches;
-  const auto t1 = Clock::now();
+  const auto t1 = ThreadMs();
   PoseClusteringOptions copt;
   copt.max_translation = options_.cluster_translation_rel * diameter;
   copt.max_rotation = options_.cluster_rotation;
-  copt.max_clusters = options_.clusters_refined;
+  copt.max_clusters = options_.clusters_scored;
   ClusterPoses(ws.hypotheses, model.symmetry(), copt, &ws.clusters);
-  const auto t2 = Clock::now();
+  const auto t2 = ThreadMs();
 
-  IcpOptions icp;
-  icp.max_iterations = options_.icp_iterations;
-  icp.initial_distance = options_.icp_initial_rel * diameter;
-  icp.final_distance = options_.icp_final_rel * diameter;
-  const float search = radii_[m] + static_cast<float>(options_.inlier_distance_rel * diameter);
+  // Score every cluster at its vote pose; refine the best few and score again.
+  ws.scored.clear();
   for (const PoseCluster& c : ws.clusters) {
     Detection d;
     d.object = model.name();
     d.model_index = m;
     d.X_SO = c.X_SO;
     d.votes = c.votes;
-    if (options_.refine) {
-      const Eigen::Vector3f centre = (c.X_SO * centres_O_[m].cast<double>()).cast<float>();
+    Score(model, m, scene, ws, &d);
+    ws.scored.push_back(d);
+  }
+  std::stable_sort(ws.scored.begin(), ws.scored.end(),
+                   [](const Detection& a, const Detection& b) { return a.score > b.score; });
+  IcpOptions icp;
+  icp.max_iterations = options_.icp_iterations;
+  icp.initial_distance = options_.icp_initial_rel * diameter;
+  icp.final_distance = options_.icp_final_rel * diameter;
+  const float search = radii_[m] + static_cast<float>(options_.inlier_distance_rel * diameter);
+  for (std::size_t k = 0; k < ws.scored.size(); ++k) {
+    Detection d = ws.scored[k];
+    if (options_.refine && static_cast<int>(k) < options_.clusters_refined) {
+      const Eigen::Vector3f centre = (d.X_SO * centres_O_[m].cast<double>()).cast<float>();
       ws.local.clear();
       ws.scene_tree.Radius(centre, search, &ws.local);
       const int count = static_cast<int>(ws.local.size());
@@ -135,24 +161,24 @@ void Detector::DetectModel(int m, const SceneSurflets& scene, DetectorWorkspace&
       const int used = (count + stride - 1) / stride;
       ws.icp_points.resize(3, used);
       ws.icp_normals.resize(3, used);
-      for (int k = 0; k < used; ++k) {
-        const int i = ws.local[k * stride];
-        ws.icp_points.col(k) = scene.point(i);
-        ws.icp_normals.col(k) = scene.normal(i);
+      for (int j = 0; j < used; ++j) {
+        const int i = ws.local[j * stride];
+        ws.icp_points.col(j) = scene.point(i);
+        ws.icp_normals.col(j) = scene.normal(i);
       }
-      const IcpResult r = RefinePose(model, ws.icp_points, ws.icp_normals, c.X_SO, icp);
+      const IcpResult r = RefinePose(model, ws.icp_points, ws.icp_normals, d.X_SO, icp);
       if (!r.failed) {
         d.X_SO = model.symmetry() == Symmetry::kContinuousZ ? CollapseYaw(r.X_SO) : r.X_SO;
         d.refined = true;
+        Score(model, m, scene, ws, &d);
       }
     }
-    Score(model, m, scene, ws, &d);
     ws.candidates.push_back(d);
   }
-  const auto t3 = Clock::now();
-  result->timings.vote_ms += Ms(t0, t1);
-  result->timings.cluster_ms += Ms(t1, t2);
-  result->timings.refine_ms += Ms(t2, t3);
+  const auto t3 = ThreadMs();
+  result->timings.vote_ms += t1 - t0;
+  result->timings.cluster_ms += t2 - t1;
+  result->timings.refine_ms += t3 - t2;
 }
 
 void Detector::Score(const PpfModel& model, int m, const SceneSurflets& scene, DetectorWorkspace& ws,
@@ -169,28 +195,68 @@ void Detector::Score(const PpfModel& model, int m, const SceneSurflets& scene, D
   const Eigen::Vector3f centre = R_SO * centres_O_[m] + t_SO;
   ws.local.clear();
   ws.scene_tree.Radius(centre, radii_[m] + eps, &ws.local);
-  int explained = 0;
-  for (int i : ws.local) {
+  const std::size_t stride = std::max<std::size_t>(1, ws.local.size() / options_.score_points);
+  int explained = 0, tested = 0;
+  for (std::size_t k = 0; k < ws.local.size(); k += stride, ++tested) {
+    const int i = ws.local[k];
     const Eigen::Vector3f p_O = R_OS * scene.point(i) + t_OS;
     float d2 = 0;
-    const int j = model.refine_tree().Nearest(p_O, eps2, &d2);
-    if (j >= 0 && (R_OS * scene.normal(i)).dot(model.refine_normals().col(j)) >= min_cos) ++explained;
+    if (model.refine_tree().NearestCompatible(p_O, R_OS * scene.normal(i), min_cos, eps2, &d2) >= 0) ++explained;
   }
-  d->fitness = ws.local.empty() ? 0.0 : static_cast<double>(explained) / ws.local.size();
+  d->fitness = tested > 0 ? static_cast<double>(explained) / tested : 0.0;
 
-  // Coverage: model surflets facing the viewpoint that have a scene surflet.
+  // Coverage: model surflets the viewpoint would see (facing it and not
+  // hidden behind the model itself, by a coarse z-buffer of the surflets)
+  // that a scene surflet confirms. About 2 x score_points surflets are
+  // tested, about half of which face the viewpoint.
   const Eigen::Vector3f& view = options_.scene.viewpoint;
-  int facing = 0, confirmed = 0;
+  const Eigen::Vector3f to_centre = centre - view;
+  const float distance = to_centre.norm();
+  if (!(distance > radii_[m])) {
+    d->coverage = 0;
+    d->score = 0;
+    return;
+  }
+  const Eigen::Vector3f axis = to_centre / distance;
+  const Eigen::Vector3f e1 = axis.unitOrthogonal(), e2 = axis.cross(e1);
+  const float step = static_cast<float>(model.stats().sampling_step);
+  const float cell = 1.5f * step / distance;  // tangent units
+  const int half = static_cast<int>(std::ceil(radii_[m] / (distance - radii_[m]) / cell)) + 2;
+  const int side = 2 * half + 1;
+  ws.zbuffer.assign(static_cast<std::size_t>(side) * side, std::numeric_limits<float>::infinity());
+  const auto pixel = [&](const Eigen::Vector3f& p_S, float* depth) {
+    const Eigen::Vector3f a = p_S - view;
+    *depth = a.dot(axis);
+    if (*depth <= 0) return -1;
+    const int u = half + static_cast<int>(std::floor(a.dot(e1) / *depth / cell + 0.5f));
+    const int v = half + static_cast<int>(std::floor(a.dot(e2) / *depth / cell + 0.5f));
+    return u >= 1 && v >= 1 && u < side - 1 && v < side - 1 ? v * side + u : -1;
+  };
   for (Eigen::Index j = 0; j < model.num_surflets(); ++j) {
+    float depth = 0;
+    const int px = pixel(R_SO * model.points().col(j) + t_SO, &depth);
+    if (px >= 0) ws.zbuffer[px] = std::min(ws.zbuffer[px], depth);
+  }
+  const float tolerance = std::max(eps, 2.0f * step);
+  const Eigen::Index model_stride = std::max<Eigen::Index>(1, model.num_surflets() / (2 * options_.score_points));
+  int visible = 0, confirmed = 0;
+  for (Eigen::Index j = 0; j < model.num_surflets(); j += model_stride) {
     const Eigen::Vector3f p_S = R_SO * model.points().col(j) + t_SO;
     const Eigen::Vector3f n_S = R_SO * model.normals().col(j);
     if (n_S.dot(view - p_S) <= 0) continue;
-    ++facing;
+    float depth = 0;
+    const int px = pixel(p_S, &depth);
+    if (px < 0) continue;
+    float front = std::numeric_limits<float>::infinity();
+    for (int dv = -1; dv <= 1; ++dv) {
+      for (int du = -1; du <= 1; ++du) front = std::min(front, ws.zbuffer[px + dv * side + du]);
+    }
+    if (depth > front + tolerance) continue;
+    ++visible;
     float d2 = 0;
-    const int i = ws.scene_tree.Nearest(p_S, eps2, &d2);
-    if (i >= 0 && scene.normal(i).dot(n_S) >= min_cos) ++confirmed;
+    if (ws.scene_tree.NearestCompatible(p_S, n_S, min_cos, eps2, &d2) >= 0) ++confirmed;
   }
-  d->coverage = facing > 0 ? static_cast<double>(confirmed) / facing : 0.0;
+  d->coverage = visible > 0 ? static_cast<double>(confirmed) / visible : 0.0;
   d->score = d->fitness * d->coverage;
 }
 

@@ -29,15 +29,19 @@ namespace kg {
 
 struct DetectorOptions {
   ScenePrepOptions scene;               // |S| budget (default 5000), normals, viewpoint
+  double scene_sampling_rel = 0.04;     // scene voxel step, x the smallest model diameter (0: keep
+                                        // scene.sampling_step); Drost subsamples like the model
   PpfVoteOptions vote;                  // |Rs| = 5% of |S|, peaks, seed
   double cluster_translation_rel = 0.1; // pose clustering gate, x model diameter
   double cluster_rotation = 0.26;       // pose clustering gate, radians (15 deg)
-  int clusters_refined = 3;             // best clusters per model that are refined and scored
+  int clusters_scored = 4;              // best clusters (by votes) per model scored at their vote pose
+  int clusters_refined = 2;             // of those, the best (by score) refined by ICP and scored again
   bool refine = true;                   // false: report the clustered vote poses (scored, not refined)
-  int icp_iterations = 10;
+  int icp_iterations = 6;
   double icp_initial_rel = 0.1;         // ICP gate at the first iteration, x diameter
   double icp_final_rel = 0.025;         // ICP gate at the last iteration, x diameter
-  int icp_max_points = 400;             // scene points ICP uses (evenly strided)
+  int icp_max_points = 200;             // scene points ICP uses (evenly strided)
+  int score_points = 200;               // points each score term tests (evenly strided)
   double inlier_distance_rel = 0.03;    // score: scene/model points this close agree, x diameter
   double min_score = 0.15;              // detections below are dropped
   double nms_distance_rel = 0.5;        // centres closer than this x the smaller diameter: one object
@@ -51,12 +55,13 @@ struct Detection {
   Pose X_SO;             // object pose in the frame of the input cloud
   double score = 0;      // fitness x coverage, in [0, 1]
   double fitness = 0;    // fraction of the nearby scene surflets the model explains
-  double coverage = 0;   // fraction of the model surflets facing the viewpoint that the scene confirms
+  double coverage = 0;   // fraction of the model surflets the viewpoint would see that the scene confirms
   double votes = 0;      // votes of the pose cluster
   bool refined = false;  // ICP ran and converged or reached its iteration limit
 };
 
-// Wall-clock milliseconds of the stages of one Detect call (one core).
+// Milliseconds of CPU time of the calling thread per stage of one Detect
+// call (the cost on one core, whatever else the machine runs).
 struct DetectionTimings {
   double prepare_ms = 0;  // subsampling and normals
   double vote_ms = 0;     // pair features, hash lookups, votes, peaks
@@ -80,9 +85,12 @@ struct DetectorWorkspace {
   PpfVoteWorkspace vote;
   std::vector<PoseHypothesis> hypotheses;
   std::vector<PoseCluster> clusters;
+  std::vector<Detection> scored;        // one model's clusters, scored at their vote poses
   std::vector<Detection> candidates;
   std::vector<int> local;               // scene surflets near a candidate
   Eigen::Matrix3Xf scene_points;        // (3 x |S|)
+  Eigen::Matrix3Xf scene_normals;       // (3 x |S|)
+  std::vector<float> zbuffer;           // coverage: coarse depth image of a candidate
   Eigen::Matrix3Xf icp_points, icp_normals;
   KdTree3f scene_tree;
 };

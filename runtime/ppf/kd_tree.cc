@@ -7,8 +7,13 @@
 
 namespace kg {
 
-KdTree3f::KdTree3f(const Eigen::Matrix3Xf& points, int leaf_size) {
+KdTree3f::KdTree3f(const Eigen::Matrix3Xf& points, int leaf_size)
+    : KdTree3f(points, Eigen::Matrix3Xf(3, 0), leaf_size) {}
+
+KdTree3f::KdTree3f(const Eigen::Matrix3Xf& points, const Eigen::Matrix3Xf& normals, int leaf_size) {
   KG_CHECK_ARG(leaf_size >= 1, "leaf_size must be >= 1, got ", leaf_size);
+  KG_CHECK_ARG(normals.cols() == 0 || normals.cols() == points.cols(), "normals must have ", points.cols(),
+               " columns or none, got ", normals.cols());
   KG_CHECK_ARG(points.allFinite(), "points must be finite");
   index_.resize(points.cols());
   std::iota(index_.begin(), index_.end(), 0);
@@ -19,6 +24,10 @@ KdTree3f::KdTree3f(const Eigen::Matrix3Xf& points, int leaf_size) {
   Eigen::Matrix3Xf ordered(3, points.cols());
   for (Eigen::Index i = 0; i < points.cols(); ++i) ordered.col(i) = points.col(index_[i]);
   points_ = std::move(ordered);
+  if (normals.cols() > 0) {
+    normals_.resize(3, normals.cols());
+    for (Eigen::Index i = 0; i < normals.cols(); ++i) normals_.col(i) = normals.col(index_[i]);
+  }
 }
 
 int KdTree3f::Build(int begin, int end, int leaf_size) {
@@ -53,29 +62,43 @@ int KdTree3f::Nearest(const Eigen::Vector3f& q, float max_dist2, float* dist2) c
   if (nodes_.empty()) return -1;
   float best2 = max_dist2;
   int best = -1;
-  NearestIn(0, q, &best2, &best);
+  NearestIn<false>(0, q, q, 0.0f, &best2, &best);
   if (best < 0) return -1;
   if (dist2) *dist2 = best2;
   return index_[best];
 }
 
-void KdTree3f::NearestIn(int node, const Eigen::Vector3f& q, float* best2, int* best) const {
+int KdTree3f::NearestCompatible(const Eigen::Vector3f& q, const Eigen::Vector3f& normal, float min_cos,
+                                float max_dist2, float* dist2) const {
+  KG_CHECK_ARG(normals_.cols() == points_.cols(), "the tree has no normals");
+  if (nodes_.empty()) return -1;
+  float best2 = max_dist2;
+  int best = -1;
+  NearestIn<true>(0, q, normal, min_cos, &best2, &best);
+  if (best < 0) return -1;
+  if (dist2) *dist2 = best2;
+  return index_[best];
+}
+
+template <bool kWithNormal>
+void KdTree3f::NearestIn(int node, const Eigen::Vector3f& q, const Eigen::Vector3f& normal, float min_cos,
+                         float* best2, int* best) const {
   const Node& n = nodes_[node];
   if (n.axis < 0) {
     for (int i = n.left; i < n.right; ++i) {
       const float d2 = (points_.col(i) - q).squaredNorm();
-      if (d2 <= *best2) {
-        *best2 = d2;
-        *best = i;
-      }
+      if (d2 > *best2) continue;
+      if (kWithNormal && normals_.col(i).dot(normal) < min_cos) continue;
+      *best2 = d2;
+      *best = i;
     }
     return;
   }
   const float diff = q[n.axis] - n.split;
   const int near = diff < 0 ? n.left : n.right;
   const int far = diff < 0 ? n.right : n.left;
-  NearestIn(near, q, best2, best);
-  if (diff * diff <= *best2) NearestIn(far, q, best2, best);
+  NearestIn<kWithNormal>(near, q, normal, min_cos, best2, best);
+  if (diff * diff <= *best2) NearestIn<kWithNormal>(far, q, normal, min_cos, best2, best);
 }
 
 void KdTree3f::Radius(const Eigen::Vector3f& q, float radius, std::vector<int>* out) const {

@@ -41,6 +41,7 @@ IcpResult RefinePose(const PpfModel& model, const Eigen::Matrix3Xf& p_S, const E
           ? std::pow(options.final_distance / options.initial_distance, 1.0 / (options.max_iterations - 1))
           : 1.0;
   double gate = options.initial_distance;
+  const float min_cos = static_cast<float>(options.min_normal_cos);
   for (int it = 0; it < options.max_iterations; ++it) {
     const Eigen::Matrix3f R = X_OS.linear().cast<float>();
     const Eigen::Vector3f t = X_OS.translation().cast<float>();
@@ -52,10 +53,9 @@ IcpResult RefinePose(const PpfModel& model, const Eigen::Matrix3Xf& p_S, const E
     for (Eigen::Index i = 0; i < p_S.cols(); ++i) {
       const Eigen::Vector3f p = R * p_S.col(i) + t;
       float d2 = 0;
-      const int j = tree.Nearest(p, gate2, &d2);
+      const int j = tree.NearestCompatible(p, R * n_S.col(i), min_cos, gate2, &d2);
       if (j < 0) continue;
       const Eigen::Vector3f n = m_O.col(j);
-      if ((R * n_S.col(i)).dot(n) < options.min_normal_cos) continue;
       const double r = n.dot(p - q_O.col(j));
       const double u = r / gate;
       if (std::abs(u) >= 1.0) continue;

@@ -1,8 +1,8 @@
 #pragma once
 // Point-to-plane ICP (Chen & Medioni) of scene points against a model's
 // dense surflets, Gauss-Newton on SE(3) with Eigen (the runtime does not use
-// Ceres). Correspondences: nearest model point within a shrinking distance,
-// with compatible normals; residuals weighted by Tukey's biweight.
+// Ceres). Correspondences: nearest model point with a compatible normal
+// within a shrinking distance; residuals weighted by Tukey's biweight.
 
 #include <string>
 

@@ -24,7 +24,7 @@ PpfHashTable::PpfHashTable(std::vector<std::uint32_t> keys, std::vector<std::uin
   std::uint32_t rank = 0;
   for (Block& b : blocks_) {
     b.rank = rank;
-    rank += static_cast<std::uint32_t>(__builtin_popcountll(b.bits));
+    rank += PopCount(b.bits);
   }
 }
 

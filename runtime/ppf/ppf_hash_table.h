@@ -45,7 +45,7 @@ class PpfHashTable {
     const Block& b = blocks_[key >> 6];
     const std::uint64_t bit = 1ull << (key & 63);
     if (!(b.bits & bit)) return {};
-    const std::uint32_t slot = b.rank + static_cast<std::uint32_t>(__builtin_popcountll(b.bits & (bit - 1)));
+    const std::uint32_t slot = b.rank + PopCount(b.bits & (bit - 1));
     return {entries_.data() + offsets_[slot], entries_.data() + offsets_[slot + 1]};
   }
 
@@ -57,6 +57,13 @@ class PpfHashTable {
   std::size_t MemoryBytes() const;
 
  private:
+  // Bit count without a libgcc call (the baseline x86-64 target has no popcnt).
+  static std::uint32_t PopCount(std::uint64_t x) {
+    x = x - ((x >> 1) & 0x5555555555555555ull);
+    x = (x & 0x3333333333333333ull) + ((x >> 2) & 0x3333333333333333ull);
+    x = (x + (x >> 4)) & 0x0F0F0F0F0F0F0F0Full;
+    return static_cast<std::uint32_t>((x * 0x0101010101010101ull) >> 56);
+  }
   struct Block {
     std::uint64_t bits = 0;  // presence of keys 64 b .. 64 b + 63
     std::uint32_t rank = 0;  // number of present keys before this block

@@ -27,6 +27,9 @@ bool PpfVoteOptions::IsValid(std::string* error) const {
 
 namespace {
 
+constexpr int kChunk = 128;              // targets looked up (and prefetched) before their votes are cast
+constexpr std::size_t kBankBytes = 40960;  // accumulator copies must fit the L1 data cache together
+
 // Neighbour grid over the scene with cells of the model's pair range.
 struct Grid {
   Eigen::Vector3f lo;
@@ -133,10 +136,12 @@ PpfVoteStats VotePoses(const PpfModel& model, const SceneSurflets& scene, const 
   // votes per cell, and increments of one cell in quick succession stall on
   // each other: consecutive targets then vote into different copies (banks),
   // summed before the peak search. Large accumulators use one bank.
-  const int banks = cells * sizeof(std::uint32_t) <= 8192 ? 4 : 1;
+  const std::size_t bytes = cells * sizeof(std::uint32_t);
+  const int banks = bytes * 4 <= kBankBytes ? 4 : (bytes * 2 <= kBankBytes ? 2 : 1);
   if (ws.accumulator.size() < banks * cells) ws.accumulator.assign(banks * cells, 0);
   ws.keys.resize(n);
   ws.phis.resize(n);
+  ws.hits.resize(kChunk);
   std::uint32_t* const acc = ws.accumulator.data();
   const PpfHashTable& table = model.table();
 
@@ -154,14 +159,24 @@ PpfVoteStats VotePoses(const PpfModel& model, const SceneSurflets& scene, const 
         ComputePairFeatures(ref, &ws.x[begin], &ws.y[begin], &ws.z[begin], &ws.nx[begin], &ws.ny[begin],
                             &ws.nz[begin], end - begin, q, &ws.keys[begin], &ws.phis[begin]);
         stats.pairs += end - begin;
-        for (int i = begin; i < end; ++i) {
-          const PpfHashTable::Range hit = table.Find(ws.keys[i]);
-          const std::uint16_t phi_s = ws.phis[i];
-          stats.matches += static_cast<std::int64_t>(hit.size());
-          std::uint32_t* const bank = acc + (i & (banks - 1)) * cells;
-          for (const PpfEntry* e = hit.begin; e != hit.end; ++e) {
-            const std::uint32_t diff = static_cast<std::uint16_t>(phi_s - e->phi);
-            bank[e->row * num_alpha + ((diff * static_cast<std::uint32_t>(num_alpha)) >> 16)] += e->weight;
+        // In chunks: look every key up and prefetch its entries, then vote,
+        // so that the entry loads (the table exceeds the caches) overlap.
+        for (int chunk = begin; chunk < end; chunk += kChunk) {
+          const int stop = std::min(end, chunk + kChunk);
+          for (int i = chunk; i < stop; ++i) {
+            const PpfHashTable::Range hit = table.Find(ws.keys[i]);
+            ws.hits[i - chunk] = hit;
+            if (!hit.empty()) __builtin_prefetch(hit.begin);
+          }
+          for (int i = chunk; i < stop; ++i) {
+            const PpfHashTable::Range hit = ws.hits[i - chunk];
+            const std::uint16_t phi_s = ws.phis[i];
+            stats.matches += static_cast<std::int64_t>(hit.size());
+            std::uint32_t* const bank = acc + (i & (banks - 1)) * cells;
+            for (const PpfEntry* e = hit.begin; e != hit.end; ++e) {
+              const std::uint32_t diff = static_cast<std::uint16_t>(phi_s - e->phi);
+              bank[e->row * num_alpha + ((diff * static_cast<std::uint32_t>(num_alpha)) >> 16)] += e->weight;
+            }
           }
         }
       }

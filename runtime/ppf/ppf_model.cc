@@ -50,7 +50,7 @@ PpfModel::PpfModel(PpfModelData data) : data_(std::move(data)) {
   table_ = PpfHashTable(data_.keys, data_.offsets, data_.entries, data_.quantisation.key_space());
   row_R_gO_.reserve(data_.row_normals.cols());
   for (Eigen::Index r = 0; r < data_.row_normals.cols(); ++r) row_R_gO_.push_back(AlignNormalToX(data_.row_normals.col(r)));
-  refine_tree_ = KdTree3f(data_.refine_points);
+  refine_tree_ = KdTree3f(data_.refine_points, data_.refine_normals);
 }
 
 }  // namespace kg

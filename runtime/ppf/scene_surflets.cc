@@ -22,7 +22,8 @@ void SceneSurflets::push_back(const Eigen::Vector3f& p, const Eigen::Vector3f& n
 
 bool ScenePrepOptions::IsValid(std::string* error) const {
   std::ostringstream why;
-  if (max_points < 1) why << "max_points must be >= 1, got " << max_points;
+  if (!(sampling_step >= 0) || !std::isfinite(sampling_step)) why << "sampling_step must be >= 0, got " << sampling_step;
+  else if (max_points < 1) why << "max_points must be >= 1, got " << max_points;
   else if (!(normal_radius > 0)) why << "normal_radius must be positive, got " << normal_radius;
   else if (organised_window < 1 || organised_window > 15) why << "organised_window must be in [1, 15], got " << organised_window;
   else if (min_normal_neighbours < 3) why << "min_normal_neighbours must be >= 3, got " << min_normal_neighbours;
@@ -119,8 +120,9 @@ ScenePrepSummary PrepareSceneSurflets(const PointCloud& cloud, const std::vector
   summary.input_points = static_cast<int>(ws.valid.size());
   if (ws.valid.empty()) return summary;
 
-  // Subsample to the budget: voxel step adjusted until the voxel count fits.
-  if (static_cast<int>(ws.valid.size()) <= options.max_points) {
+  // Subsample: voxels of sampling_step, coarser until the budget is met.
+  const auto budget = static_cast<std::size_t>(options.max_points);
+  if (options.sampling_step <= 0 && ws.valid.size() <= budget) {
     ws.kept = ws.valid;
   } else {
     Eigen::Vector3f lo = cloud.points.col(ws.valid[0]), hi = lo;
@@ -128,31 +130,35 @@ ScenePrepSummary PrepareSceneSurflets(const PointCloud& cloud, const std::vector
       lo = lo.cwiseMin(cloud.points.col(i));
       hi = hi.cwiseMax(cloud.points.col(i));
     }
-    const Eigen::Vector3f ext = (hi - lo).cwiseMax(1e-6f);
-    // A surface of area ~ the two largest box faces, sampled at max_points voxels.
-    float area = std::max({ext.x() * ext.y(), ext.y() * ext.z(), ext.x() * ext.z()});
-    float step = std::sqrt(area / static_cast<float>(options.max_points));
-    float best_step = 0;
-    std::size_t best_count = 0;
-    for (int iter = 0; iter < 8; ++iter) {
-      const std::size_t count = CountVoxels(cloud, ws.valid, lo, step, &ws.voxel_keys);
-      const double ratio = static_cast<double>(count) / options.max_points;
-      if (count <= static_cast<std::size_t>(options.max_points) && count > best_count) {
-        best_count = count;
+    float step = static_cast<float>(options.sampling_step);
+    std::size_t count = step > 0 ? CountVoxels(cloud, ws.valid, lo, step, &ws.voxel_keys) : ws.valid.size();
+    if (count > budget) {
+      // A surface's voxel count falls as 1 / step^2: start from the two largest
+      // box faces sampled at the budget, then correct by the count.
+      const Eigen::Vector3f ext = (hi - lo).cwiseMax(1e-6f);
+      const float area = std::max({ext.x() * ext.y(), ext.y() * ext.z(), ext.x() * ext.z()});
+      step = std::max(step, std::sqrt(area / static_cast<float>(budget)));
+      float best_step = 0;
+      std::size_t best_count = 0;
+      for (int iter = 0; iter < 8; ++iter) {
+        count = CountVoxels(cloud, ws.valid, lo, step, &ws.voxel_keys);
+        const double ratio = static_cast<double>(count) / static_cast<double>(budget);
+        if (count <= budget && count > best_count) {
+          best_count = count;
+          best_step = step;
+        }
+        if (ratio <= 1.0 && ratio > 0.93) break;
+        step *= static_cast<float>(std::sqrt(ratio) * (ratio > 1.0 ? 1.01 : 0.99));
+      }
+      if (best_count == 0) {  // never fitted: grow until it does
         best_step = step;
+        while (CountVoxels(cloud, ws.valid, lo, best_step, &ws.voxel_keys) > budget) best_step *= 1.1f;
       }
-      if (ratio <= 1.0 && ratio > 0.93) break;
-      step *= static_cast<float>(std::sqrt(ratio) * (ratio > 1.0 ? 1.01 : 0.99));
+      step = best_step;
+      CountVoxels(cloud, ws.valid, lo, step, &ws.voxel_keys);
     }
-    if (best_count == 0) {  // never fitted: grow until it does
-      best_step = step;
-      while (CountVoxels(cloud, ws.valid, lo, best_step, &ws.voxel_keys) > static_cast<std::size_t>(options.max_points)) {
-        best_step *= 1.1f;
-      }
-    }
-    CountVoxels(cloud, ws.valid, lo, best_step, &ws.voxel_keys);
-    Subsample(cloud, ws.valid, lo, best_step, ws.voxel_keys, &ws.kept);
-    summary.voxel_step = best_step;
+    Subsample(cloud, ws.valid, lo, step, ws.voxel_keys, &ws.kept);
+    summary.voxel_step = step;
   }
 
   const auto orient = [&](const Eigen::Vector3f& p, Eigen::Vector3f nrm) {

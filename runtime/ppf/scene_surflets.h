@@ -1,7 +1,8 @@
 #pragma once
 // Scene surflets as float structure-of-arrays (the layout the matcher's
 // batch feature loop reads), and their preparation from a point cloud:
-// voxel subsampling to a size budget, then normals by PCA over the full
+// voxel subsampling (one point per voxel of a given step, coarser when a
+// size budget demands), then normals by PCA over the full
 // resolution neighbourhood (pixel window for organised clouds, k-d tree
 // radius otherwise), oriented towards the sensor.
 
@@ -28,7 +29,8 @@ struct SceneSurflets {
 };
 
 struct ScenePrepOptions {
-  int max_points = 5000;           // |S| budget: voxel-subsample when there are more valid points
+  double sampling_step = 0;        // metres: voxel size of the subsampling (0: only the budget below)
+  int max_points = 5000;           // |S| budget: a coarser voxel size when the step leaves more
   double normal_radius = 0.008;    // metres: PCA neighbourhood radius
   int organised_window = 3;        // organised clouds: PCA over (2w + 1)^2 pixels, w = this
   int min_normal_neighbours = 5;   // fewer neighbours: the point is dropped
@@ -40,7 +42,7 @@ struct ScenePrepOptions {
 struct ScenePrepSummary {
   int input_points = 0;       // valid (finite) points considered
   int kept_points = 0;        // |S|
-  double voxel_step = 0;      // metres, 0 when no subsampling was needed
+  double voxel_step = 0;      // metres, 0 when every valid point was kept
   bool used_cloud_normals = false;
 };
 

@@ -1,0 +1,58 @@
+#pragma once
+// Table-top segmentation (the paper's ROS service, with PCL inside the .cc):
+// RANSAC fit of the dominant plane, the points above it, and their Euclidean
+// clusters. Organised clouds with NaN for missing returns are fine. A cloud
+// without a table (a single object, a cluster cut out by hand) is reported
+// as such (kNoPlane), so the caller can treat the whole cloud as one cluster.
+
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "runtime/geometry/point_cloud.h"
+
+namespace kg {
+
+struct TableTopOptions {
+  double plane_distance = 0.012;     // metres: RANSAC inlier band around the plane
+  int plane_iterations = 300;        // RANSAC iterations
+  int ransac_points = 20000;         // RANSAC runs on at most this many points (evenly strided)
+  double min_plane_fraction = 0.15;  // a table holds at least this fraction of the valid points
+  double min_plane_size = 0.2;       // metres: and spans at least this along both in-plane axes
+  double min_height = 0.006;         // metres above the plane where objects begin
+  double max_height = 0.6;           // metres above the plane where they end
+  double cluster_tolerance = 0.012;  // metres: Euclidean clustering distance
+  int min_cluster_points = 80;
+  int max_cluster_points = 300000;
+  Eigen::Vector3f viewpoint = Eigen::Vector3f::Zero();  // sensor origin in the cloud frame: "above" faces it
+  bool IsValid(std::string* error) const;
+};
+
+enum class TableTopStatus {
+  kOk,          // a plane and at least one cluster above it
+  kEmptyScene,  // a plane but nothing on it (or no valid points at all)
+  kNoPlane,     // no plane large enough to be a table
+};
+// "ok", "empty scene", "no plane".
+const char* ToString(TableTopStatus status);
+
+struct TableTopResult {
+  TableTopStatus status = TableTopStatus::kEmptyScene;
+  Eigen::Vector3f normal = Eigen::Vector3f::Zero();  // unit plane normal towards the viewpoint (table "up"), cloud frame
+  float offset = 0;                                  // plane: normal . p + offset = 0, metres
+  int valid_points = 0;                              // finite points in the cloud
+  int plane_inliers = 0;                             // points within plane_distance of the plane
+  std::vector<std::vector<int>> clusters;            // indices into the cloud, largest cluster first
+  double plane_ms = 0, cluster_ms = 0;               // wall-clock milliseconds
+};
+
+// Throws kg::ArgumentError for invalid options or an organised cloud whose
+// size is not width x height.
+TableTopResult SegmentTableTop(const PointCloud& cloud, const TableTopOptions& options = {});
+
+// The points of `cloud` listed in `indices`, as an unorganised cloud (with
+// normals when the cloud has them).
+PointCloud ExtractPoints(const PointCloud& cloud, const std::vector<int>& indices);
+
+}  // namespace kg
