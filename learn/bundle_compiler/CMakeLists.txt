@@ -1,7 +1,8 @@
 # The bundle compiler: PPF model, grasp database, reaching dynamics and
 # collision geometry of one object built into one model bundle, cached by
-# source hash; and the voxel convex decomposition for imported meshes.
+# source hash; the yaw-robustness filter of symmetric objects' grasps; and
+# the voxel convex decomposition for imported meshes.
 kg_add_library(NAME bundle_compiler
-  SOURCES voxel_convex_pieces.cc bundle_compiler.cc
+  SOURCES voxel_convex_pieces.cc yaw_robust_grasps.cc bundle_compiler.cc
   PUBLIC_DEPS kg::learn_ppf kg::graspdb kg::models kg::bundle kg::geometry
-  PRIVATE_DEPS kg::grasp kg::common nlohmann_json::nlohmann_json)
+  PRIVATE_DEPS kg::grasp_hypotheses kg::grasp kg::common nlohmann_json::nlohmann_json)

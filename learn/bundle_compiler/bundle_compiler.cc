@@ -135,6 +135,10 @@ bool BundleCompilerOptions::IsValid(std::string* error) const {
     if (error) *error = "grasps: " + why;
     return false;
   }
+  if (!yaw_robust.IsValid(&why)) {
+    if (error) *error = "yaw_robust: " + why;
+    return false;
+  }
   if (!collision.IsValid(&why)) {
     if (error) *error = "collision: " + why;
     return false;
@@ -147,6 +151,7 @@ std::string BundleCompilerOptions::ToJson() const {
   j["seed"] = seed;
   j["ppf"] = PpfOptionsJson(ppf);
   j["grasps"] = nlohmann::json::parse(grasps.ToJson());
+  j["yaw_robust"] = {{"yaws", yaw_robust.yaws}, {"width_tolerance", yaw_robust.width_tolerance}};
   j["collision"] = {{"cells_along_longest", collision.cells_along_longest}, {"max_pieces", collision.max_pieces}};
   return j.dump();
 }
@@ -162,7 +167,8 @@ std::string BundleBuildSummary::BriefReport() const {
     << " convex pieces), source hash " << source_hash << "\n"
     << "  ppf     " << ppf.BriefReport() << "\n"
     << "  grasps  " << grasps.kept << " kept of " << grasps.hypotheses << " hypotheses (" << grasps.force_closure
-    << " force closure), " << grasps.total_s << " s\n"
+    << " force closure), " << grasps_stored << " stored"
+    << (symmetry == Symmetry::kContinuousZ ? " (those that hold at every yaw)" : "") << ", " << grasps_s << " s\n"
     << "  time    " << total_s << " s (ppf " << ppf_s << ", grasps " << grasps_s << ", collision " << collision_s
     << ")";
   return s.str();
@@ -212,6 +218,16 @@ BundleBuildSummary CompileBundle(const BundleSource& source, const BundleCompile
                                                   [&](const std::string& stage, double f) { report("grasps " + stage, f); });
   if (grasps.grasps.empty()) throw InputError(loaded.name + ": the grasp database kept no grasp");
   sum.grasps = grasps.summary;
+  GraspSet stored = grasps.grasps;
+  if (loaded.symmetry == Symmetry::kContinuousZ) {
+    report("grasps yaw", 0.0);
+    stored = KeepYawRobustGrasps(grasps.grasps, loaded.mesh, grasp_options.gripper, options.yaw_robust).grasps;
+    if (stored.empty()) {
+      throw InputError(loaded.name + ": none of the " + std::to_string(grasps.grasps.size()) +
+                       " grasps holds at every yaw about the symmetry axis (declare --symmetry none?)");
+    }
+  }
+  sum.grasps_stored = static_cast<int>(stored.size());
   sum.grasps_s = Seconds(t, Clock::now());
 
   report("collision", 0.0);
@@ -237,7 +253,7 @@ BundleBuildSummary CompileBundle(const BundleSource& source, const BundleCompile
     h5::Group ppf_group = writer.CreateSection("ppf");
     WritePpfModel(ppf_group, ppf.model);
     h5::Group grasp_group = writer.CreateSection(kGraspSectionName);
-    WriteGraspSet(grasp_group, grasps.grasps);
+    WriteGraspSet(grasp_group, stored);
     h5::Group collision_group = writer.CreateSection("collision");
     WriteCollisionGeometry(collision_group, collision);
   }

@@ -2,7 +2,9 @@
 // The bundle compiler: everything the runtime needs of one object, built
 // offline into one model bundle (runtime/bundle): the PPF model (/ppf), the
 // grasp database (/grasps), the reaching dynamics learned from the
-// demonstrations (/cds) and the collision geometry (/collision).
+// demonstrations (/cds) and the collision geometry (/collision). For an
+// object declared symmetric about z the runtime cannot know its yaw, so only
+// the grasps that hold at every yaw are stored (yaw_robust_grasps.h).
 //
 //   BundleSource src = BundleSource::Kitchenware("mug", "demos");
 //   BundleBuildSummary s = CompileBundle(src, {}, "out/bundles/mug.h5");
@@ -24,6 +26,7 @@
 
 #include "grasp_db/build/grasp_database.h"
 #include "learn/bundle_compiler/voxel_convex_pieces.h"
+#include "learn/bundle_compiler/yaw_robust_grasps.h"
 #include "learn/ppf/ppf_model_builder.h"
 #include "models/mesh_import.h"
 #include "runtime/geometry/symmetry.h"
@@ -50,6 +53,7 @@ struct BundleSource {
 struct BundleCompilerOptions {
   PpfBuildOptions ppf;            // Drost/symmetric PPF model (mode follows the symmetry)
   GraspDatabaseOptions grasps;    // BADGr + WSG 50 checks + quality
+  YawRobustOptions yaw_robust;    // z-symmetric objects keep only grasps that hold at every yaw
   VoxelPiecesOptions collision;   // convex pieces of a mesh file (shipped objects bring theirs)
   std::uint32_t seed = 1;         // every random choice: PPF sampling, grasp database, learning
   bool force = false;             // rebuild even when the target is up to date
@@ -68,6 +72,7 @@ struct BundleBuildSummary {
   int convex_pieces = 0;
   PpfBuildSummary ppf;           // filled when built
   GraspDatabaseSummary grasps;   // filled when built
+  int grasps_stored = 0;         // grasps in the bundle (after the yaw-robustness filter)
   int demos = 0;                 // demonstrations used
   double ppf_s = 0, grasps_s = 0, cds_s = 0, collision_s = 0, total_s = 0;  // wall-clock seconds
 

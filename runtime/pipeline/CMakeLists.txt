@@ -1,6 +1,8 @@
-# The grasping pipeline: the model library (bundles only), grasp selection,
-# and the episode state machine over the hardware interfaces.
+# The grasping pipeline over the hardware interfaces: the model library
+# (bundles only), perception (segmentation + PPF detection), grasp
+# selection, reach generators and the episode state machine.
 kg_add_library(NAME pipeline
-  SOURCES object_model.cc model_library.cc grasp_selector.cc
-  PUBLIC_DEPS kg::ppf kg::grasp kg::arm kg::hardware kg::bundle kg::geometry
+  SOURCES object_model.cc model_library.cc scene_perception.cc grasp_selector.cc line_reach.cc
+          episode_result.cc grasp_pipeline.cc
+  PUBLIC_DEPS kg::ppf kg::segmentation kg::grasp kg::arm kg::hardware kg::bundle kg::geometry
   PRIVATE_DEPS kg::common)

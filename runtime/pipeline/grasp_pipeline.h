@@ -1,0 +1,130 @@
+#pragma once
+// The grasping pipeline, one episode at a time, as a small explicit state
+// machine over the hardware interfaces (Camera, Arm, Gripper) and a
+// ControlClock:
+//
+//   perceive -> select -> reach -> close -> lift -> hold -> succeeded
+//   any state -> failed, with exactly one cause:
+//
+//   perceive  capture a frame; segment the table top; detect every cluster
+//             against every model.                 no cluster | no detection
+//   select    grasps of the best detection in W, the paper's rule plus
+//             table, clutter and reachability checks; falls back to the next
+//             detection.                                  no reachable grasp
+//   reach     the reach generator (CDS, or the line baseline) integrated in
+//             the grasp frame at the control rate, each target mapped to
+//             joints by one warm-started, limit-respecting IK solve; a
+//             measured tool pose far from the reference (a push) replaces
+//             the reference, so the motion continues from where the arm is.
+//             IK failure (target not tracked, timeout) | collision before
+//             closing (deflected on the final approach, or stopped short)
+//   close     fingers to zero at the grip force until they stop; the width
+//             they stop at must match the grasp's.          wrong detection
+//   lift      straight up in W by lift_height; the fingers must stay where
+//             they stopped (closing further: the object slid out).     slip
+//   hold      still for hold_time, watched the same way.               slip
+//
+// The grip is judged by the finger width, not only by Gripper::holding():
+// a thin wall (a rim) stops the fingers before the simulated WSG 50's
+// finger controller reaches its force limit, so holding() stays false there.
+//
+// Perception-to-first-motion latency = segmentation + detection + selection
+// (EpisodeResult::perception_ms).
+
+#include <functional>
+#include <memory>
+#include <random>
+#include <string>
+
+#include "runtime/arm/ik_solver.h"
+#include "runtime/hardware/arm.h"
+#include "runtime/hardware/camera.h"
+#include "runtime/hardware/gripper.h"
+#include "runtime/pipeline/control_clock.h"
+#include "runtime/pipeline/episode_result.h"
+#include "runtime/pipeline/reach_generator.h"
+
+namespace kg {
+
+struct PipelineOptions {
+  double control_rate_hz = 1000.0;     // reach, lift and hold loop rate
+  ScenePerceptionOptions perception;   // segmentation, detection, table snapping
+  GraspSelectorOptions selection;      // ranking and feasibility of grasps
+  IkOptions tracking_ik = [] {         // the per-tick IK step: warm-started, no restarts
+    IkOptions o;
+    o.max_restarts = 0;
+    o.max_iterations = 10;
+    return o;
+  }();
+  // Reach.
+  double reach_timeout = 15.0;         // s before the reach is given up (IK failure)
+  double reach_tolerance = 0.002;      // m: reference and measured tool within this of the grasp centre
+  double reach_angle_tolerance = 0.03; // rad: and the measured orientation within this of the grasp's
+  double settle_timeout = 1.0;         // s the measured tool may take to settle on a converged reference
+  double push_threshold = 0.03;        // m measured-to-reference: re-read the state (outside the final approach)
+  double contact_threshold = 0.015;    // m measured-to-reference on the final approach: a collision
+  double ik_error_limit = 0.01;        // m: IK residual above this for ik_error_time is an IK failure
+  double ik_error_time = 0.2;          // s
+  // Gripper.
+  double opening_margin = 0.01;        // m added to the grasp's opening for the approach
+  double grip_force = 40.0;            // N
+  double close_timeout = 2.0;          // s for the fingers to stop
+  double stop_window = 0.1;            // s: the fingers have stopped when the width changed
+  double stop_width_change = 0.0002;   // m: by less than this over stop_window (or holding())
+  double width_tolerance = 0.015;      // m: closed width vs the grasp's contact width
+  double min_closed_width = 0.002;     // m: narrower means the fingers met nothing
+  double slip_width = 0.003;           // m the fingers may close beyond where they stopped before it is a slip
+  // Lift and hold.
+  double lift_height = 0.10;           // m straight up in W
+  double lift_speed = 0.05;            // m/s mean
+  double hold_time = 2.0;              // s
+  int trajectory_decimation = 10;      // record every n-th control tick
+
+  bool IsValid(std::string* error) const;
+};
+
+// Called as each state ends (for live logs).
+using StageCallback = std::function<void(const StageRecord&)>;
+
+class GraspPipeline {
+ public:
+  // `library`: the models (kept by reference: it must outlive the pipeline).
+  // `arm`: the arm's model (tool frame = grasp centre) and `X_WB` its base.
+  // `reach`: the motion generator the reach integrates. Throws
+  // kg::ArgumentError for invalid options, an empty library or a null
+  // generator.
+  GraspPipeline(const ModelLibrary& library, const ArmModel& arm, const Pose& X_WB, const Wsg50Geometry& gripper,
+                std::unique_ptr<ReachGenerator> reach, PipelineOptions options = {});
+
+  // Runs one episode from the hardware's current state. `rng` feeds the IK
+  // restarts of the selection.
+  EpisodeResult Run(Camera& camera, Arm& arm, Gripper& gripper, ControlClock& clock, std::mt19937& rng,
+                    const StageCallback& on_stage = {});
+
+  const PipelineOptions& options() const { return options_; }
+  const ModelLibrary& library() const { return *library_; }
+  const ReachGenerator& reach() const { return *reach_; }
+
+ private:
+  struct Episode;  // per-run state (grasp_pipeline.cc)
+  bool Perceive(Episode& e);
+  bool SelectTarget(Episode& e);
+  bool Reach(Episode& e);
+  bool Close(Episode& e);
+  bool Lift(Episode& e);
+  bool Hold(Episode& e);
+  bool GripLost(const Episode& e) const;
+
+  const ModelLibrary* library_;
+  ArmKinematics kinematics_;
+  Pose X_WB_;
+  Wsg50Geometry gripper_;
+  std::unique_ptr<ReachGenerator> reach_;
+  PipelineOptions options_;
+  ScenePerceiver perceiver_;
+  GraspSelector selector_;
+  IkSolver tracker_;
+  PointCloud cloud_C_;  // the frame buffer, reused
+};
+
+}  // namespace kg
