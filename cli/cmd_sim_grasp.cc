@@ -1,0 +1,170 @@
+// kgrasp sim grasp --scene FILE --object NAME --grasp K: executes grasp K of
+// the object's grasp set kinematically in the MuJoCo world of the scene (IK
+// to the pre-grasp, approach, close, lift 10 cm) and reports whether the
+// object came up with the gripper. --all runs every grasp of the set (each
+// in a fresh world) and counts the successes.
+
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <map>
+#include <memory>
+#include <random>
+
+#include <nlohmann/json.hpp>
+
+#include "cli/command_registry.h"
+#include "runtime/arm/kuka_lwr4.h"
+#include "runtime/bundle/bundle_reader.h"
+#include "runtime/common/error.h"
+#include "runtime/grasp/grasp_set_reader.h"
+#include "runtime/physics/grasp_trial.h"
+#include "runtime/scene/scene_geometry.h"
+#include "runtime/scene/scene_io.h"
+
+namespace kg::cli {
+namespace {
+
+struct Options {
+  std::string scene;
+  std::string object;
+  std::string bundles = "out/bundles";
+  std::string grasps;  // bundle holding /grasps; default <bundles>/<object>.h5
+  int grasp = -1;
+  bool all = false;
+  int limit = 0;
+  double lift = 0.10;
+  double force = 40.0;
+  unsigned seed = 1;
+  std::string json;
+};
+
+nlohmann::json ResultJson(int k, const Grasp& g, const GraspTrialResult& r) {
+  return {{"grasp", k},
+          {"score", g.score},
+          {"outcome", ToString(r.outcome)},
+          {"lifted", r.lifted()},
+          {"reason", r.reason},
+          {"object_rise_m", r.object_rise},
+          {"gripper_rise_m", r.gripper_rise},
+          {"object_shift_m", r.object_shift},
+          {"width_closed_m", r.width_closed},
+          {"width_final_m", r.width_final},
+          {"holding", r.holding},
+          {"finger_contacts", r.finger_contacts},
+          {"table_contact", r.table_contact},
+          {"sim_time_s", r.sim_time},
+          {"wall_time_s", r.wall_time}};
+}
+
+void WriteAtomically(const std::string& path, const std::string& text) {
+  const std::string tmp = path + ".tmp";
+  {
+    std::ofstream out(tmp);
+    out << text;
+    if (!out) throw InputError(path + ": cannot write");
+  }
+  std::filesystem::rename(tmp, path);
+}
+
+int Run(const Options& opt) {
+  if (opt.all == (opt.grasp >= 0)) throw InputError("give exactly one of --grasp K and --all");
+  Scene scene = ReadSceneFile(opt.scene);
+  LoadSceneGeometry(scene, opt.bundles);
+  int object = -1;
+  for (int i = 0; i < static_cast<int>(scene.objects.size()) && object < 0; ++i) {
+    if (scene.objects[i].name == opt.object) object = i;
+  }
+  if (object < 0) {
+    std::string names;
+    for (const SceneObject& o : scene.objects) names += (names.empty() ? "" : ", ") + o.name;
+    throw InputError(opt.scene + ": no object '" + opt.object + "' in the scene (it has: " + names + ")");
+  }
+  const std::filesystem::path grasp_file =
+      opt.grasps.empty() ? std::filesystem::path(opt.bundles) / (opt.object + ".h5") : std::filesystem::path(opt.grasps);
+  const BundleReader reader(grasp_file);
+  const GraspSet set = ReadGraspSet(reader.Section(kGraspSectionName));
+  if (set.empty()) throw InputError(grasp_file.string() + ":/grasps: the grasp set is empty");
+  if (opt.grasp >= static_cast<int>(set.size())) {
+    throw InputError("--grasp " + std::to_string(opt.grasp) + ": the set has " + std::to_string(set.size()) +
+                     " grasps (0.." + std::to_string(set.size() - 1) + ")");
+  }
+
+  const SimWorldOptions world_options;
+  const ArmModel arm = KukaLwr4(world_options.gripper.X_GF().inverse());
+  GraspTrialOptions trial;
+  trial.lift_height = opt.lift;
+  trial.grip_force = opt.force;
+  std::mt19937 rng(opt.seed);
+  int first = opt.grasp, last = opt.grasp;
+  if (opt.all) {
+    first = 0;
+    last = static_cast<int>(set.size()) - 1;
+    if (opt.limit > 0) last = std::min(last, opt.limit - 1);
+  }
+  nlohmann::json results = nlohmann::json::array();
+  std::map<std::string, int> counts;
+  for (int k = first; k <= last; ++k) {
+    SimWorld world(scene, arm, world_options);
+    const GraspTrialResult r = RunGraspTrial(world, object, set[k], trial, rng);
+    ++counts[ToString(r.outcome)];
+    results.push_back(ResultJson(k, set[k], r));
+    if (opt.all) {
+      std::cerr << "\rgrasp " << k + 1 - first << "/" << last + 1 - first << ": " << counts["lifted"] << " lifted"
+                << std::flush;
+    }
+    std::cout << opt.object << " grasp " << k << " (score " << std::setprecision(3) << set[k].score
+              << "): " << ToString(r.outcome) << " -- " << r.reason << "\n";
+  }
+  if (opt.all) std::cerr << "\n";
+  const int tried = last - first + 1;
+  if (opt.all) {
+    std::cout << opt.object << ": " << counts["lifted"] << " of " << tried << " grasps lifted, " << counts["not lifted"]
+              << " not lifted, " << counts["unreachable"] << " unreachable\n";
+  }
+  if (!opt.json.empty()) {
+    nlohmann::json j = {{"scene", opt.scene},
+                        {"object", opt.object},
+                        {"grasp_file", grasp_file.string()},
+                        {"grasps_in_set", set.size()},
+                        {"tried", tried},
+                        {"lifted", counts["lifted"]},
+                        {"not_lifted", counts["not lifted"]},
+                        {"unreachable", counts["unreachable"]},
+                        {"lift_m", opt.lift},
+                        {"grip_force_n", opt.force},
+                        {"seed", opt.seed},
+                        {"results", results}};
+    WriteAtomically(opt.json, j.dump(2) + "\n");
+  }
+  return 0;
+}
+
+const Registrar kReg(
+    "sim grasp",
+    "Execute a grasp of an object's grasp set in the MuJoCo world (IK, approach, close, lift) and report "
+    "whether the object came up",
+    [](CLI::App& app) -> RunFn {
+      auto opt = std::make_shared<Options>();
+      app.add_option("--scene", opt->scene, "scene file (JSON)")->required()->check(CLI::ExistingFile);
+      app.add_option("--object", opt->object, "name of the scene object to grasp (the first of that name)")
+          ->required();
+      app.add_option("--grasp", opt->grasp, "index K into the object's grasp set (best first)")
+          ->check(CLI::NonNegativeNumber);
+      app.add_flag("--all", opt->all, "try every grasp of the set, each in a fresh world, and count successes");
+      app.add_option("--limit", opt->limit, "with --all: only the first N grasps")->check(CLI::PositiveNumber);
+      app.add_option("--bundles", opt->bundles, "folder of <name>.h5 bundles (collision geometry, grasps)")
+          ->capture_default_str();
+      app.add_option("--grasps", opt->grasps, "bundle holding the /grasps section (default <bundles>/<object>.h5)");
+      app.add_option("--lift", opt->lift, "lift height, metres")->capture_default_str()->check(CLI::PositiveNumber);
+      app.add_option("--force", opt->force, "grip force per finger, newtons (WSG 50: up to 80)")
+          ->capture_default_str()
+          ->check(CLI::Range(0.1, 80.0));
+      app.add_option("--seed", opt->seed, "seed of the IK restarts")->capture_default_str();
+      app.add_option("--json", opt->json, "also write the results as JSON");
+      return [opt] { return Run(*opt); };
+    });
+
+}  // namespace
+}  // namespace kg::cli
