@@ -12,6 +12,7 @@
 #include "cli/command_registry.h"
 #include "models/kitchenware.h"
 #include "models/mesh_export.h"
+#include "models/piece_coverage.h"
 #include "runtime/bundle/bundle_writer.h"
 #include "runtime/bundle/mesh_section.h"
 #include "runtime/common/error.h"
@@ -23,6 +24,7 @@ struct Options {
   std::string output;
   std::vector<std::string> objects;
   std::string bundles;
+  int check_pieces = 0;  // Monte Carlo samples for the piece coverage table (0: skip)
 };
 
 void MakeFolder(const std::string& dir) {
@@ -44,6 +46,37 @@ void WriteBundle(const KitchenObject& obj, const std::filesystem::path& path) {
   h5::Group collision = writer.CreateSection("collision");
   WriteCollisionGeometry(collision, obj.collision());
   writer.Commit();
+}
+
+// Monte Carlo coverage of each solid by its convex pieces (seed 1).
+void PrintPieceCoverage(const std::vector<KitchenObject>& objects, int samples) {
+  std::cout << "\nconvex pieces vs solid (" << samples << " Monte Carlo samples, seed 1)\n"
+            << std::left << std::setw(12) << "object" << std::right << std::setw(13)
+            << "union/solid" << std::setw(10) << "+/- 1sd" << std::setw(16) << "union outside %"
+            << std::setw(13) << "uncovered %" << std::setw(15) << "cavities open"
+            << "\n";
+  for (const KitchenObject& obj : objects) {
+    std::cerr << "\rchecking " << obj.name << "        " << std::flush;
+    PieceCoverageOptions options;
+    options.samples = samples;
+    const PieceCoverage c = EstimatePieceCoverage(obj.mesh, obj.convex_pieces, options);
+    bool open = true;
+    for (const Eigen::Vector3d& p : obj.cavity_probes) {
+      open = open && !IsInside(obj.mesh, p) && !InsideAnyConvexPiece(obj.convex_pieces, p);
+    }
+    const double v = obj.analytic_volume;
+    std::cout << std::left << std::setw(12) << obj.name << std::right << std::fixed
+              << std::setprecision(3) << std::setw(13) << c.union_volume / v << std::setw(10)
+              << c.union_standard_error / v << std::setprecision(1) << std::setw(16)
+              << 100.0 * c.union_outside_solid / v << std::setw(13) << 100.0 * c.solid_uncovered / v
+              << std::setw(15)
+              << (obj.cavity_probes.empty() ? "(solid)"
+                  : open                    ? "yes"
+                                            : "NO")
+              << "\n";
+    std::cout.unsetf(std::ios::fixed);
+  }
+  std::cerr << "\n";
 }
 
 int Run(const Options& opt) {
@@ -92,6 +125,7 @@ int Run(const Options& opt) {
               << obj.convex_pieces.size() << std::setw(10) << ToString(obj.symmetry) << "\n";
     std::cout.unsetf(std::ios::fixed);
   }
+  if (opt.check_pieces > 0) PrintPieceCoverage(objects, opt.check_pieces);
   std::cout << "meshes and convex pieces (OBJ, metres) in " << opt.output << "\n";
   if (!opt.bundles.empty())
     std::cout << "bundles (.h5, /meta and /collision) in " << opt.bundles << "\n";
@@ -110,6 +144,10 @@ const Registrar kReg(
           ->delimiter(',');
       app.add_option("--bundles", opt->bundles,
                      "also write <name>.h5 model bundles (meta + collision) here");
+      app.add_option("--check-pieces", opt->check_pieces,
+                     "also estimate how well the convex pieces cover each solid, with this many "
+                     "Monte Carlo samples (slow: samples x triangles)")
+          ->check(CLI::NonNegativeNumber);
       return [opt] { return Run(*opt); };
     });
 

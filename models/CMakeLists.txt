@@ -8,6 +8,7 @@ kg_add_library(NAME models
     handle_tube.cc
     convex_hull.cc
     convex_pieces.cc
+    piece_coverage.cc
     kitchenware.cc
     mesh_import.cc
     mesh_export.cc

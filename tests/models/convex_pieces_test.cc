@@ -9,6 +9,7 @@
 
 #include "models/convex_hull.h"
 #include "models/kitchenware.h"
+#include "models/piece_coverage.h"
 #include "runtime/common/error.h"
 
 namespace kg {
@@ -123,6 +124,30 @@ TEST(ConvexPieces, WedgesOfAnAnnulusTileIt) {
   ASSERT_EQ(disk.size(), 1u);
   EXPECT_NEAR(SignedVolume(disk[0]), 12 * std::sin(2 * M_PI / 24), 1e-12);
   EXPECT_THROW(RevolvedCellPieces(cell, 2), ArgumentError);
+}
+
+TEST(PieceCoverage, MeasuresOverlapAndGaps) {
+  // Solid: the unit cube. Pieces: its lower half, and a box from z = 0.75 to 1.25.
+  const auto box = [](double z0, double z1) {
+    Eigen::Matrix3Xd pts(3, 8);
+    for (int k = 0; k < 8; ++k) pts.col(k) << (k & 1), (k >> 1) & 1, (k >> 2) & 1 ? z1 : z0;
+    return ConvexHull(pts);
+  };
+  const TriangleMesh cube = box(0.0, 1.0);
+  PieceCoverageOptions options;
+  options.samples = 40000;
+  const PieceCoverage c = EstimatePieceCoverage(cube, {box(0.0, 0.5), box(0.75, 1.25)}, options);
+  EXPECT_NEAR(c.box_volume, 1.25, 1e-12);
+  EXPECT_NEAR(c.solid_volume, 1.0, 0.02);
+  EXPECT_NEAR(c.union_volume, 1.0, 0.02);
+  EXPECT_NEAR(c.union_outside_solid, 0.25, 0.02);
+  EXPECT_NEAR(c.solid_uncovered, 0.25, 0.02);
+  EXPECT_GT(c.union_standard_error, 0.0);
+  EXPECT_LT(c.union_standard_error, 0.01);
+  EXPECT_TRUE(InsideAnyConvexPiece({box(0.0, 0.5)}, Eigen::Vector3d(0.5, 0.5, 0.25)));
+  EXPECT_FALSE(InsideAnyConvexPiece({box(0.0, 0.5)}, Eigen::Vector3d(0.5, 0.5, 0.6)));
+  options.samples = 0;
+  EXPECT_THROW(EstimatePieceCoverage(cube, {}, options), ArgumentError);
 }
 
 TEST(ConvexHull, CubeWithInteriorPoints) {
