@@ -47,6 +47,8 @@ nlohmann::json ResultJson(int k, const Grasp& g, const GraspTrialResult& r) {
           {"lifted", r.lifted()},
           {"reason", r.reason},
           {"object_rise_m", r.object_rise},
+          {"origin_rise_m", r.origin_rise},
+          {"tilt_deg", r.tilt * 180.0 / M_PI},
           {"gripper_rise_m", r.gripper_rise},
           {"object_shift_m", r.object_shift},
           {"width_closed_m", r.width_closed},

@@ -183,22 +183,27 @@ GraspTrialResult RunGraspTrial(SimWorld& world, int object, const Grasp& grasp, 
   }
   monitor.StepFor(world, opt.settle_time);
   result.width_closed = gripper.width();
-  const Eigen::Vector3d p_closed = world.ObjectPose(object).translation();
+  const Pose X_WO_closed = world.ObjectPose(object);
+  const Eigen::Vector3d p_closed = X_WO_closed.translation();
   result.object_shift = (p_closed - p_before).norm();
+  const Eigen::Vector3d p_OG = X_WO_closed.inverse() * X_WG.translation();  // grasp centre on the object
   const double tool_z0 = arm.ForwardKinematics(arm.positions()).translation().z();
   FollowPath(world, lift, segment_time, monitor);
   monitor.StepFor(world, opt.hold_time);
   result.table_contact = monitor.table_contact;
 
-  result.object_rise = world.ObjectPose(object).translation().z() - p_closed.z();
+  const Pose X_WO_end = world.ObjectPose(object);
+  result.object_rise = (X_WO_end * p_OG).z() - (X_WO_closed * p_OG).z();
+  result.origin_rise = X_WO_end.translation().z() - p_closed.z();
+  result.tilt = RotationAngle(X_WO_closed.linear(), X_WO_end.linear());
   result.gripper_rise = arm.ForwardKinematics(arm.positions()).translation().z() - tool_z0;
   result.width_final = gripper.width();
   result.holding = gripper.holding();
   result.finger_contacts = world.FingerContacts(object);
   std::ostringstream msg;
   msg.precision(3);
-  msg << std::fixed << "object rose " << result.object_rise << " m with the gripper's " << result.gripper_rise
-      << " m; fingers at " << 1000.0 * result.width_final << " mm, " << result.finger_contacts
+  msg << std::fixed << "object rose " << result.object_rise << " m at the grasp with the gripper's "
+      << result.gripper_rise << " m (tilt " << result.tilt * 180.0 / M_PI << " deg); fingers at " << 1000.0 * result.width_final << " mm, " << result.finger_contacts
       << " finger contacts";
   const bool lifted = result.object_rise >= opt.lifted_fraction * opt.lift_height;
   if (!lifted && result.width_closed <= 0.001) msg << "; the fingers closed on nothing";

@@ -27,7 +27,8 @@ struct GraspTrialOptions {
   double hold_time = 0.5;               // s at the top of the lift before measuring
   double waypoint_spacing = 0.005;      // m between IK waypoints on straight tool paths
   double max_joint_jump = 0.25;         // rad between neighbouring waypoints (more: IK changed branch)
-  double lifted_fraction = 0.9;         // the object must rise by this fraction of lift_height
+  double lifted_fraction = 0.9;         // the object's point at the grasp centre must rise by this
+                                        // fraction of lift_height
   IkOptions ik;                         // solver for the pre-grasp (restarts) and the waypoints
 
   bool IsValid(std::string* error = nullptr) const;
@@ -44,7 +45,10 @@ const char* ToString(GraspOutcome outcome);
 struct GraspTrialResult {
   GraspOutcome outcome = GraspOutcome::kUnreachable;
   std::string reason;                 // one line: what happened
-  double object_rise = 0.0;           // m, object origin z after the lift minus before closing
+  double object_rise = 0.0;           // m, rise of the object's material point at the grasp centre
+                                      // (after the lift minus before it): what decides "lifted"
+  double origin_rise = 0.0;           // m, rise of the object frame's origin (less when it tilts)
+  double tilt = 0.0;                  // rad, rotation of the object over the lift
   double gripper_rise = 0.0;          // m, measured tool origin z over the same interval
   double object_shift = 0.0;          // m, object displacement during approach and closing (pushing)
   double width_closed = 0.0;          // m, finger opening after closing

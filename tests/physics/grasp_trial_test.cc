@@ -53,6 +53,8 @@ TEST(GraspTrialTest, GoodGraspLiftsTheCup) {
   const GraspTrialResult r = RunTrial(CupScene({0.7, 0.0, 0.75}), SideGrasp(0.0));
   EXPECT_EQ(r.outcome, GraspOutcome::kLifted) << r.reason;
   EXPECT_GE(r.object_rise, 0.09) << r.reason;
+  EXPECT_GE(r.origin_rise, 0.09) << r.reason;
+  EXPECT_LT(r.tilt, 0.05);
   EXPECT_NEAR(r.gripper_rise, kLift, 0.005);
   EXPECT_TRUE(r.holding);
   EXPECT_GT(r.finger_contacts, 0);
@@ -66,6 +68,7 @@ TEST(GraspTrialTest, BadGraspMissesAndDoesNotLift) {
   const GraspTrialResult r = RunTrial(CupScene({0.7, 0.0, 0.75}), SideGrasp(0.06));
   EXPECT_EQ(r.outcome, GraspOutcome::kNotLifted) << r.reason;
   EXPECT_LT(r.object_rise, 0.01) << r.reason;
+  EXPECT_LT(r.origin_rise, 0.01) << r.reason;
   EXPECT_NEAR(r.gripper_rise, kLift, 0.005);
   EXPECT_LT(r.width_final, 0.001);
   EXPECT_FALSE(r.holding);
