@@ -155,13 +155,17 @@ std::optional<ProjectionCut> FindProjectionCut(const Eigen::Matrix3Xd& points_B,
   double perimeter = 0.0;
   for (int e = 0; e < h; ++e) perimeter += (hull[(e + 1) % h] - hull[e]).norm();
   const double end_spacing = perimeter / options.candidates_per_hull;
+  // End points: evenly along the perimeter, plus the corners of long edges
+  // (the many short edges of a rasterised curve contribute none).
   std::vector<EndPoint> ends, bridge_ends;
+  double walked = 0.0, next = 0.0;
   for (int e = 0; e < h; ++e) {
     const Eigen::Vector2d a = hull[e], b = hull[(e + 1) % h];
     const double len = (b - a).norm();
-    ends.push_back({a, e});
-    for (double s = end_spacing; s < len; s += end_spacing)
-      ends.push_back({a + (s / len) * (b - a), e});
+    if (len >= 3.0 * cell) ends.push_back({a, e});
+    for (; next < walked + len; next += end_spacing)
+      ends.push_back({a + ((next - walked) / len) * (b - a), e});
+    walked += len;
     if (len < 3.0 * cell) continue;
     const int samples = static_cast<int>(std::ceil(len / cell));
     int empty = 0;

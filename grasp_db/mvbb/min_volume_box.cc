@@ -11,7 +11,8 @@
 namespace kg {
 namespace {
 
-constexpr int kMaxMoves = 400;  // bound on accepted pattern-search moves per start
+constexpr int kMaxMoves = 64;      // bound on accepted pattern-search moves per start
+constexpr double kMinGain = 1e-4;  // a move must shrink the volume by this fraction
 
 // Directions spread over the unit sphere (Fibonacci lattice); `hemisphere`
 // keeps z >= 0 only.
@@ -115,7 +116,7 @@ OrientedBox MinVolumeBox(const Eigen::Matrix3Xd& points_F, const MinVolumeBoxOpt
   KG_CHECK_ARG(points_F.allFinite(), "points must be finite");
 
   const Eigen::Matrix3Xd search =
-      options.extreme_directions > 0 && points_F.cols() > 2 * options.extreme_directions
+      options.extreme_directions > 0 && points_F.cols() > options.extreme_directions
           ? ExtremePoints(points_F, options.extreme_directions)
           : points_F;
   std::vector<Eigen::Vector2d> scratch;
@@ -145,20 +146,25 @@ OrientedBox MinVolumeBox(const Eigen::Matrix3Xd& points_F, const MinVolumeBoxOpt
     for (double step = initial_step; step >= options.min_step && moves < kMaxMoves;) {
       Eigen::Vector3d t1, t2;
       Complete(a, &t1, &t2);
-      bool moved = false;
+      AxisFit best_neighbour;
+      Eigen::Vector3d best_axis = a;
       for (int k = 0; k < 8; ++k) {
         const double phi = k * M_PI / 4.0;
         const Eigen::Vector3d b =
             (a + std::tan(step) * (std::cos(phi) * t1 + std::sin(phi) * t2)).normalized();
         const AxisFit f = FitAroundAxis(search, b, &scratch);
-        if (f.volume < current.volume) {
-          current = f;
-          a = b;
-          moved = true;
-          ++moves;
+        if (f.volume < best_neighbour.volume) {
+          best_neighbour = f;
+          best_axis = b;
         }
       }
-      if (!moved) step *= 0.5;
+      if (best_neighbour.volume < current.volume * (1.0 - kMinGain)) {
+        current = best_neighbour;
+        a = best_axis;
+        ++moves;
+      } else {
+        step *= 0.5;
+      }
     }
     if (current.volume < best.volume) best = current;
   }

@@ -24,7 +24,7 @@ namespace kg {
 struct MinVolumeBoxOptions {
   int directions = 128;          // axis candidates on the hemisphere (besides the 3 PCA axes)
   int refine_starts = 3;         // best candidates refined by the pattern search
-  double min_step = 1e-3;        // radians: the pattern search stops below this step
+  double min_step = 2e-3;        // radians: the pattern search stops below this step
   int extreme_directions = 300;  // directions on the sphere whose extreme points form the
                                  // search set; 0 = search on all points
 
