@@ -49,6 +49,8 @@ nlohmann::json SummaryJson(const LasaSummary& s, double total_s) {
           {"verified_fraction", s.verified_fraction},
           {"converged_fraction", s.converged_fraction},
           {"median_train_s", s.median_train_s},
+          {"median_train_cpu_s", s.median_train_cpu_s},
+          {"max_train_cpu_s", s.max_train_cpu_s},
           {"max_train_s", s.max_train_s},
           {"total_s", total_s}};
 }
@@ -169,16 +171,19 @@ int Run(const Options& opt) {
   std::printf("  verified %.0f%%, demo-start rollouts within %.2g of the target %.0f%%\n",
               100 * s.verified_fraction, bo.convergence_tolerance, 100 * s.converged_fraction);
   std::printf(
-      "All %d shapes: verified %.0f%%, converged %.0f%%, training median %.3f s, max %.3f s; "
-      "benchmark wall time %.1f s (%d threads)\n",
+      "All %d shapes: verified %.0f%%, converged %.0f%%; training per shape: median %.3f s, max "
+      "%.3f s wall (CPU median %.3f s, max %.3f s); benchmark wall time %.1f s (%d threads)\n",
       res.all.shapes, 100 * res.all.verified_fraction, 100 * res.all.converged_fraction,
-      res.all.median_train_s, res.all.max_train_s, res.total_seconds, bo.threads);
+      res.all.median_train_s, res.all.max_train_s, res.all.median_train_cpu_s,
+      res.all.max_train_cpu_s, res.total_seconds, bo.threads);
 
   if (!opt.json.empty()) {
     nlohmann::json j;
     j["summary"] = SummaryJson(s, res.total_seconds);
     j["summary"]["median_train_s"] = res.all.median_train_s;
     j["summary"]["max_train_s"] = res.all.max_train_s;
+    j["summary"]["median_train_cpu_s"] = res.all.median_train_cpu_s;
+    j["summary"]["max_train_cpu_s"] = res.all.max_train_cpu_s;
     j["summary"]["all_shapes"] = SummaryJson(res.all, res.total_seconds);
     j["summary"]["threads"] = bo.threads;
     j["summary"]["objective"] = opt.objective;

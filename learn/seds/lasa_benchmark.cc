@@ -104,8 +104,10 @@ LasaShapeResult RunShape(const std::filesystem::path& file, const LasaBenchmarkO
   StackSamples(test, 1, &X, &V);
   r.rmse_test = VelocityRmse(ds, X, V);
   r.edot_test = EdotError(ds, X, V);
-  r.dtw_train = MeanDtw(ds, train);
-  r.dtw_test = MeanDtw(ds, test);
+  if (options.compute_dtw) {
+    r.dtw_train = MeanDtw(ds, train);
+    r.dtw_test = MeanDtw(ds, test);
+  }
   const VerificationReport report = VerifyStability(r.model, options.verification);
   r.verified = report.passed();
   r.verification_text = report.Text();
@@ -135,7 +137,7 @@ LasaSummary Summarise(const std::vector<const LasaShapeResult*>& shapes) {
   LasaSummary s;
   s.shapes = static_cast<int>(shapes.size());
   if (shapes.empty()) return s;
-  std::vector<double> rmse, edot, train;
+  std::vector<double> rmse, edot, train, cpu;
   int verified = 0, converged = 0, starts = 0;
   for (const auto* r : shapes) {
     s.mean_rmse_train += r->rmse_train;
@@ -147,6 +149,8 @@ LasaSummary Summarise(const std::vector<const LasaShapeResult*>& shapes) {
     rmse.push_back(r->rmse_test);
     edot.push_back(r->edot_test);
     train.push_back(r->train_seconds);
+    cpu.push_back(r->summary.cpu_seconds);
+    s.max_train_cpu_s = std::max(s.max_train_cpu_s, r->summary.cpu_seconds);
     verified += r->verified ? 1 : 0;
     converged += r->starts_converged;
     starts += static_cast<int>(r->demos.size());
@@ -162,6 +166,7 @@ LasaSummary Summarise(const std::vector<const LasaShapeResult*>& shapes) {
   s.median_rmse_test = Median(rmse);
   s.median_edot_test = Median(edot);
   s.median_train_s = Median(train);
+  s.median_train_cpu_s = Median(cpu);
   s.verified_fraction = verified / n;
   s.converged_fraction = starts > 0 ? static_cast<double>(converged) / starts : 0.0;
   return s;

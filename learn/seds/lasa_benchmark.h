@@ -27,6 +27,7 @@ struct LasaBenchmarkOptions {
   double convergence_tolerance = 0.1;  // dataset units: a demo-start rollout must end this close
   double rollout_max_time = 100.0;     // s, limit of the convergence rollouts (dt 0.01 s)
   VerificationOptions verification;    // checks (a)-(d) per model
+  bool compute_dtw = true;             // the DTW figures (the slowest part of the evaluation)
 
   bool IsValid(std::string* error) const;
 };
@@ -56,7 +57,8 @@ struct LasaSummary {
   double mean_k = 0;
   double verified_fraction = 0;   // models passing (a)-(d)
   double converged_fraction = 0;  // demo-start rollouts ending within the tolerance
-  double median_train_s = 0, max_train_s = 0;
+  double median_train_s = 0, max_train_s = 0;          // wall time per shape
+  double median_train_cpu_s = 0, max_train_cpu_s = 0;  // CPU time of the training thread
 };
 
 struct LasaBenchmarkResult {

@@ -65,6 +65,7 @@ double ThreadCpuSeconds() {
 
 struct NloptData {
   SedsObjectiveFunction* objective;
+  const SedsOptions* options = nullptr;
   int evaluations = 0;
   double best = std::numeric_limits<double>::infinity();
   std::vector<double> best_theta;
@@ -74,6 +75,10 @@ double NloptCallback(unsigned n, const double* x, double* grad, void* data) {
   auto* d = static_cast<NloptData*>(data);
   const double J = d->objective->Evaluate(x, grad);
   ++d->evaluations;
+  if (d->options->progress && d->evaluations % 50 == 0) {
+    d->options->progress("L-BFGS " + std::to_string(d->evaluations) + "/" +
+                         std::to_string(d->options->max_evaluations));
+  }
   if (J < d->best && std::isfinite(J)) {
     d->best = J;
     d->best_theta.assign(x, x + n);
@@ -194,13 +199,18 @@ SedsResult LearnSeds(const std::vector<Demo>& demos, const Eigen::VectorXd& targ
   joint_data << Xn, Vn;
   EmResult em_fit;
   if (options.num_components > 0) {
+    if (options.progress) options.progress("EM K = " + std::to_string(options.num_components));
     em.num_components = options.num_components;
     em_fit = FitGmmEm(joint_data, em);
   } else {
-    BicSelection sel = SelectGmmByBic(joint_data, options.bic_k_min, options.bic_k_max, em);
-    s.bic_k = sel.k_values;
-    s.bic = sel.bic_values;
-    em_fit = std::move(sel.best);
+    for (int k = options.bic_k_min; k <= options.bic_k_max; ++k) {
+      if (options.progress) options.progress("EM K = " + std::to_string(k) + " (BIC)");
+      em.num_components = k;
+      EmResult fit = FitGmmEm(joint_data, em);
+      s.bic_k.push_back(k);
+      s.bic.push_back(fit.bic);
+      if (k == options.bic_k_min || fit.bic < em_fit.bic) em_fit = std::move(fit);
+    }
   }
   const int K = em_fit.gmm.num_components();
   s.num_components = K;
@@ -221,6 +231,7 @@ SedsResult LearnSeds(const std::vector<Demo>& demos, const Eigen::VectorXd& targ
   nlopt::opt opt(nlopt::LD_LBFGS, static_cast<unsigned>(theta.size()));
   NloptData data;
   data.objective = &objective;
+  data.options = &options;
   opt.set_min_objective(NloptCallback, &data);
   opt.set_maxeval(options.max_evaluations);
   opt.set_ftol_rel(options.relative_tolerance);

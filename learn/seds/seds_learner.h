@@ -7,6 +7,7 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -35,6 +36,9 @@ struct SedsOptions {
   int em_restarts = 2;               // k-means++ seedings per K
   double em_regularization = 1e-4;   // EM covariance floor, x the data variance per dim
   std::uint64_t seed = 1;            // EM seeding
+  // Optional progress report, called with a short stage text ("EM K = 4",
+  // "L-BFGS 200/600") from the calling thread.
+  std::function<void(const std::string&)> progress;
 
   bool IsValid(std::string* error) const;
 };

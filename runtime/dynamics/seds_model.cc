@@ -87,7 +87,7 @@ void WriteSedsModel(h5::Group& group, const SedsModel& m) {
   group.WriteMatrix<double>("demo_starts", m.demo_starts.transpose());
 }
 
-SedsModel ReadSedsModel(const h5::Group& group) {
+SedsModel ReadSedsModel(const h5::Group& group, bool require_certified) {
   if (!group.HasAttr("kind") || group.GetString("kind") != "seds") {
     throw InputError(group.Where() + ": not a SEDS model group (attribute kind != \"seds\")");
   }
@@ -112,7 +112,7 @@ SedsModel ReadSedsModel(const h5::Group& group) {
   m.demo_starts = group.ReadMatrix<double>("demo_starts", -1, D).transpose();
   std::string error;
   if (!IsValid(m, &error)) throw InputError(group.Where() + ": " + error);
-  if (!PassesEigenvalueCheck(m, &error)) {
+  if (require_certified && !PassesEigenvalueCheck(m, &error)) {
     throw InputError(group.Where() +
                      ": refusing a SEDS model that fails the stability check: " + error);
   }

@@ -52,7 +52,8 @@ bool PassesEigenvalueCheck(const SedsModel& model, std::string* error);
 // model or one failing the eigenvalue check.
 void WriteSedsModel(h5::Group& group, const SedsModel& model);
 // Reads and validates. Throws kg::InputError naming the file and group for
-// bad data, and refuses (kg::InputError) a model failing the eigenvalue check.
-SedsModel ReadSedsModel(const h5::Group& group);
+// bad data, and refuses (kg::InputError) a model failing the eigenvalue check
+// unless require_certified is false (only the verifier reads such models).
+SedsModel ReadSedsModel(const h5::Group& group, bool require_certified = true);
 
 }  // namespace kg
