@@ -249,9 +249,9 @@ int Run(const Options& opt) {
     p0.SetTitle("physics real-time factor (goal 10x)");
     p0.Bars({0, 1, 2}, {rtf_idle, rtf_motion, rtf_trial}, 0.6, viz::Palette(0));
     p0.Line({-0.5, 2.5}, {10.0, 10.0}, viz::kGrey, 1.5, "10x");
-    p0.Text(-0.2, rtf_idle, "idle");
-    p0.Text(0.8, rtf_motion, "arm moving");
-    p0.Text(1.8, rtf_trial, "grasp trial");
+    p0.Text(-0.2, 1.0, "idle", viz::Color{1, 1, 1, 1});
+    p0.Text(0.7, 1.0, "arm moving", viz::Color{1, 1, 1, 1});
+    p0.Text(1.7, 1.0, "grasp trial", viz::Color{1, 1, 1, 1});
     p0.SetLabels("scenario", "simulated s per wall s");
     viz::Panel& p1 = fig.panel(0, 1);
     p1.SetTitle("IK solve time per pose");
@@ -263,6 +263,7 @@ int Run(const Options& opt) {
     p1.Line(sorted_ik, ys, viz::Palette(0), 1.5, "DLS with limits");
     p1.Line(sorted_lma, ys, viz::Palette(1), 1.5, "KDL LMA (ignores limits)");
     p1.SetLabels("ms", "fraction of poses solved within");
+    p1.SetLimits(0.0, 2.0 * std::max(Percentile(ik_ms, 0.95), Percentile(lma_ms, 0.95)), 0.0, 1.02);
     const std::string tmp = opt.png + ".tmp.png";
     fig.Save(tmp);
     std::filesystem::rename(tmp, opt.png);
