@@ -11,8 +11,11 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM)
-  set(CMAKE_C_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
-  set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+  # base_dir makes the cache hit across clones in different folders (CI
+  # builds a fresh clone elsewhere on the same machine).
+  set(KG_CCACHE ${CMAKE_COMMAND} -E env CCACHE_BASEDIR=${PROJECT_SOURCE_DIR} CCACHE_NOHASHDIR=1 ${CCACHE_PROGRAM})
+  set(CMAKE_C_COMPILER_LAUNCHER ${KG_CCACHE})
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${KG_CCACHE})
 endif()
 
 include(cmake/kg.cmake)
