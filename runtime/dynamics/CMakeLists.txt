@@ -3,5 +3,5 @@
 # fitting lives in learn/. Links neither NLopt nor Ceres.
 kg_add_library(NAME dynamics
   SOURCES gaussian_mixture.cc gaussian_gating.cc seds_model.cc seds_ds.cc ds_rollout.cc
-          stability_verification.cc
+          stability_verification.cc cds_model.cc cds_controller.cc
   PUBLIC_DEPS kg::bundle Eigen3::Eigen)

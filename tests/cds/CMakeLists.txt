@@ -1,0 +1,1 @@
+kg_add_test(cds_controller_test.cc DEPS kg::dynamics kg::testing kg_test_allocation_counter)
