@@ -70,6 +70,7 @@ struct EpisodeResult {
   std::optional<SelectedGrasp> grasp;    // the grasp executed
   GraspSelectionStats selection;         // of the target (or the last detection tried)
   double perception_ms = 0;              // segmentation + detection + selection, wall clock
+  double perception_cpu_ms = 0;          // the same as CPU time of the calling thread (robust to machine load)
   double capture_ms = 0;                 // Camera::Capture, wall clock (not part of perception_ms)
   bool arm_moved = false;                // any joint command was sent
   int pushes_answered = 0;               // times the reach re-read a displaced state

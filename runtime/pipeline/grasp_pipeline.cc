@@ -5,12 +5,21 @@
 #include <cmath>
 #include <sstream>
 
+#include <time.h>
+
 #include "runtime/common/error.h"
 
 namespace kg {
 namespace {
 
 using WallClock = std::chrono::steady_clock;
+
+// CPU time of the calling thread, milliseconds.
+double ThreadCpuMs() {
+  timespec ts;
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return 1e3 * static_cast<double>(ts.tv_sec) + 1e-6 * static_cast<double>(ts.tv_nsec);
+}
 
 double MsSince(WallClock::time_point t0) {
   return std::chrono::duration<double, std::milli>(WallClock::now() - t0).count();
@@ -75,6 +84,7 @@ struct GraspPipeline::Episode {
   std::int64_t ticks = 0;      // control ticks since the reach began
   JointVector q_cmd = JointVector::Zero();
   double closed_width = 0.0;   // m, where the fingers stopped on the object
+  double cpu_start_ms = 0.0;   // thread CPU time when perception began
   EpisodeState state = EpisodeState::kPerceive;
   WallClock::time_point stage_wall;
   double stage_clock = 0.0;
@@ -145,6 +155,7 @@ bool GraspPipeline::Perceive(Episode& e) {
   const auto t0 = WallClock::now();
   e.camera.Capture(cloud_C_);
   e.result.capture_ms = MsSince(t0);
+  e.cpu_start_ms = ThreadCpuMs();
   e.result.perception = perceiver_.Perceive(cloud_C_, e.camera.pose());
   const ScenePerception& p = e.result.perception;
   e.result.perception_ms = p.segmentation_ms + p.detection_ms;
@@ -177,6 +188,7 @@ bool GraspPipeline::SelectTarget(Episode& e) {
       e.result.target = static_cast<int>(k);
       e.result.grasp = s.selected;
       e.result.perception_ms += select_ms;
+      e.result.perception_cpu_ms = ThreadCpuMs() - e.cpu_start_ms;
       std::ostringstream d;
       d.precision(1);
       d << std::fixed << od.object << " grasp " << s.selected->grasp_index << " at yaw "
@@ -190,6 +202,7 @@ bool GraspPipeline::SelectTarget(Episode& e) {
     reasons += (reasons.empty() ? "" : "; ") + od.object + ": " + s.reason;
   }
   e.result.perception_ms += select_ms;
+  e.result.perception_cpu_ms = ThreadCpuMs() - e.cpu_start_ms;
   return e.Fail(FailureCause::kNoReachableGrasp, reasons);
 }
 

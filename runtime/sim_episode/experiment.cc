@@ -43,6 +43,40 @@ std::string SpreadLine(const std::string& name, const Spread& s, const char* uni
 
 }  // namespace
 
+Scene RandomReachableScene(const GraspPipeline& pipeline, const std::vector<std::string>& objects,
+                           const ExperimentOptions& options, unsigned seed) {
+  const ModelLibrary& library = pipeline.library();
+  const ArmModel arm = KukaLwr4(options.episode.world.gripper.X_GF().inverse());
+  const GraspSelector reachability(arm, options.scene.X_WB, options.episode.world.gripper,
+                                   pipeline.options().selection);
+  const TablePlane table_W(Eigen::Vector3d::UnitZ(), Eigen::Vector3d(0.0, 0.0, options.scene.table.height));
+  const Eigen::Matrix3Xf no_obstacles(3, 0);
+  std::vector<SceneObject> scene_objects;
+  std::vector<const ObjectModel*> models;
+  for (const std::string& name : objects) {
+    const int m = library.Find(name);
+    KG_CHECK_ARG(m >= 0, "object '", name, "' is not in the model library");
+    models.push_back(&library[m]);
+    SceneObject o;
+    o.name = name;
+    o.geometry = library[m].collision;
+    o.symmetry = library[m].symmetry();
+    scene_objects.push_back(o);
+  }
+  RandomSceneOptions scene_options = options.scene;
+  scene_options.seed = seed;
+  std::mt19937 rng(seed);
+  try {
+    return GenerateRandomScene(scene_objects, scene_options, [&](int i, const Pose& X_WO) {
+      return reachability.Select(*models[i], X_WO, table_W, arm.home, no_obstacles, rng).selected.has_value();
+    });
+  } catch (const ArgumentError&) {
+    // Hardly any pose of the reach region has a reachable grasp (a flat
+    // plate's): place without the filter and let the pipeline find out.
+    return GenerateRandomScene(scene_objects, scene_options);
+  }
+}
+
 Spread SpreadOf(std::vector<double> values) {
   Spread s;
   s.count = static_cast<int>(values.size());
@@ -90,6 +124,7 @@ std::string ExperimentSummary::Table() const {
     << SpreadLine("segmentation", segmentation_ms, "ms") << SpreadLine("detection", detection_ms, "ms")
     << SpreadLine("selection", selection_ms, "ms")
     << SpreadLine("perception-to-motion latency", perception_ms, "ms")
+    << SpreadLine("  same, thread CPU time", perception_cpu_ms, "ms")
     << SpreadLine("reach (simulated)", reach_s, "s") << SpreadLine("close (simulated)", close_s, "s")
     << SpreadLine("lift (simulated)", lift_s, "s") << SpreadLine("hold (simulated)", hold_s, "s")
     << SpreadLine("episode wall clock", episode_wall_s, "s");
@@ -121,12 +156,14 @@ std::string ExperimentSummary::ToJson(const ExperimentOptions& options) const {
       {"pushed_successes", pushed.successes},
       {"median_perception_ms", perception_ms.median},
       {"max_perception_ms", perception_ms.max},
+      {"median_perception_cpu_ms", perception_cpu_ms.median},
       {"stages",
        {{"capture_ms", SpreadJson(capture_ms)},
         {"segmentation_ms", SpreadJson(segmentation_ms)},
         {"detection_ms", SpreadJson(detection_ms)},
         {"selection_ms", SpreadJson(selection_ms)},
         {"perception_ms", SpreadJson(perception_ms)},
+        {"perception_cpu_ms", SpreadJson(perception_cpu_ms)},
         {"reach_s", SpreadJson(reach_s)},
         {"close_s", SpreadJson(close_s)},
         {"lift_s", SpreadJson(lift_s)},
@@ -150,6 +187,7 @@ std::string ExperimentSummary::ToJson(const ExperimentOptions& options) const {
                    {"translation_error_m", e.translation_error},
                    {"axis_error_rad", e.axis_error},
                    {"perception_ms", e.perception_ms},
+                   {"perception_cpu_ms", e.perception_cpu_ms},
                    {"segmentation_ms", e.segmentation_ms},
                    {"detection_ms", e.detection_ms},
                    {"selection_ms", e.selection_ms},
@@ -169,15 +207,9 @@ ExperimentSummary RunExperiment(GraspPipeline& pipeline, const ExperimentOptions
     KG_CHECK_ARG(library.Find(name) >= 0, "object '", name, "' is not in the model library");
   }
   const auto wall0 = std::chrono::steady_clock::now();
-  const ArmModel arm = KukaLwr4(options.episode.world.gripper.X_GF().inverse());
-  const GraspSelector reachability(arm, options.scene.X_WB, options.episode.world.gripper,
-                                   pipeline.options().selection);
-  const TablePlane table_W(Eigen::Vector3d::UnitZ(), Eigen::Vector3d(0.0, 0.0, options.scene.table.height));
-  const Eigen::Matrix3Xf no_obstacles(3, 0);
-
   ExperimentSummary sum;
   for (FailureCause c : AllFailureCauses()) sum.failure_causes[ToString(c)] = 0;
-  std::vector<double> capture, seg, det, sel, perc, reach, close, lift, hold, wall;
+  std::vector<double> capture, seg, det, sel, perc, perc_cpu, reach, close, lift, hold, wall;
   for (int k = 0; k < options.trials; ++k) {
     std::seed_seq seq{options.seed, static_cast<unsigned>(k)};
     std::mt19937 rng(seq);
@@ -185,16 +217,7 @@ ExperimentSummary RunExperiment(GraspPipeline& pipeline, const ExperimentOptions
     rec.index = k;
     rec.object = options.objects[k % options.objects.size()];
     rec.seed = static_cast<unsigned>(rng());
-    const ObjectModel& model = library[library.Find(rec.object)];
-    SceneObject object;
-    object.name = rec.object;
-    object.geometry = model.collision;
-    object.symmetry = model.symmetry();
-    RandomSceneOptions scene_options = options.scene;
-    scene_options.seed = rec.seed;
-    const Scene scene = GenerateRandomScene({object}, scene_options, [&](int, const Pose& X_WO) {
-      return reachability.Select(model, X_WO, table_W, arm.home, no_obstacles, rng).selected.has_value();
-    });
+    const Scene scene = RandomReachableScene(pipeline, {rec.object}, options, rec.seed);
     SimEpisodeOptions episode = options.episode;
     rec.pushed = std::uniform_real_distribution<double>(0.0, 1.0)(rng) < options.push_fraction;
     if (rec.pushed) episode.push = options.push;
@@ -213,6 +236,7 @@ ExperimentSummary RunExperiment(GraspPipeline& pipeline, const ExperimentOptions
     rec.detection_ms = p.perception.detection_ms;
     rec.selection_ms = p.perception_ms - rec.segmentation_ms - rec.detection_ms;
     rec.perception_ms = p.perception_ms;
+    rec.perception_cpu_ms = p.perception_cpu_ms;
     auto sim_s = [&](EpisodeState s) { return p.Stage(s) ? p.Stage(s)->clock_s : 0.0; };
     rec.reach_s = sim_s(EpisodeState::kReach);
     rec.close_s = sim_s(EpisodeState::kClose);
@@ -241,6 +265,7 @@ ExperimentSummary RunExperiment(GraspPipeline& pipeline, const ExperimentOptions
     if (p.Stage(EpisodeState::kSelect)) {
       sel.push_back(rec.selection_ms);
       perc.push_back(rec.perception_ms);
+      perc_cpu.push_back(rec.perception_cpu_ms);
     }
     if (p.Stage(EpisodeState::kReach)) reach.push_back(rec.reach_s);
     if (p.Stage(EpisodeState::kClose)) close.push_back(rec.close_s);
@@ -255,6 +280,7 @@ ExperimentSummary RunExperiment(GraspPipeline& pipeline, const ExperimentOptions
   sum.detection_ms = SpreadOf(det);
   sum.selection_ms = SpreadOf(sel);
   sum.perception_ms = SpreadOf(perc);
+  sum.perception_cpu_ms = SpreadOf(perc_cpu);
   sum.reach_s = SpreadOf(reach);
   sum.close_s = SpreadOf(close);
   sum.lift_s = SpreadOf(lift);

@@ -7,7 +7,8 @@
 //
 // Episode k uses the seed mix(seed, k): it places the object (uniform over
 // the reach region, any yaw, where at least one of its grasps is reachable
-// at its true pose), seeds the camera noise, the push and the pipeline's IK.
+// at its true pose; see RandomReachableScene), seeds the camera noise, the
+// push and the pipeline's IK.
 
 #include <functional>
 #include <map>
@@ -52,6 +53,7 @@ struct EpisodeRecord {
   double axis_error = 0;            // rad
   double capture_ms = 0, segmentation_ms = 0, detection_ms = 0, selection_ms = 0;  // wall clock
   double perception_ms = 0;         // segmentation + detection + selection
+  double perception_cpu_ms = 0;     // the same, CPU time of the pipeline's thread
   double reach_s = 0, close_s = 0, lift_s = 0, hold_s = 0;  // simulated seconds (0: not reached)
   double push_deflection = 0;       // m
   double wall_s = 0;
@@ -79,7 +81,7 @@ struct ExperimentSummary {
   int detections_correct = 0;   // of those, right object and pose within tolerance
   SuccessCount pushed;          // episodes with a push
   // Per stage: wall milliseconds of perception, simulated seconds of motion.
-  Spread capture_ms, segmentation_ms, detection_ms, selection_ms, perception_ms;
+  Spread capture_ms, segmentation_ms, detection_ms, selection_ms, perception_ms, perception_cpu_ms;
   Spread reach_s, close_s, lift_s, hold_s, episode_wall_s;
   double wall_s = 0;
   std::vector<EpisodeRecord> episodes;
@@ -91,6 +93,16 @@ struct ExperimentSummary {
   // detection_accuracy, median_perception_ms, stages, ...}, "episodes": [...]}.
   std::string ToJson(const ExperimentOptions& options) const;
 };
+
+// A random scene of `objects` (names in the pipeline's library) on the
+// experiment's table, placed where at least one grasp of each object is
+// reachable at its true pose (the pipeline's selection rules, arm at home);
+// when no such pose turns up in RandomSceneOptions::max_attempts draws, the
+// objects are placed without that filter (the episode then usually ends in
+// "no reachable grasp", and counts as a failure). Throws kg::ArgumentError
+// for an object missing from the library or one that fits nowhere.
+Scene RandomReachableScene(const GraspPipeline& pipeline, const std::vector<std::string>& objects,
+                           const ExperimentOptions& options, unsigned seed);
 
 // Called after each episode with the count done so far.
 using ExperimentProgress = std::function<void(int done, int total, const EpisodeRecord& last)>;

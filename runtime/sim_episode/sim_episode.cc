@@ -109,8 +109,13 @@ SimEpisodeResult RunSimEpisode(const Scene& scene, GraspPipeline& pipeline, cons
       pose_ok = AverageDistance(*model.ppf, d.X_WO, X_WO_start[i]) < options.add_tolerance_rel * diameter;
     }
     out.detection_correct = d.object == out.true_name && pose_ok;
+    // The rise of the object's point at the executed grasp centre (its origin
+    // when nothing was executed): a rim grasp may tilt the object about the
+    // fingers, which lowers its origin while the grasped part came up.
     const Pose X_WO_end = world.ObjectPose(i);
-    out.object_rise = X_WO_end.translation().z() - X_WO_start[i].translation().z();
+    const Eigen::Vector3d p_O = r.grasp ? Eigen::Vector3d(X_WO_start[i].inverse() * r.grasp->X_WG.translation())
+                                        : Eigen::Vector3d::Zero();
+    out.object_rise = (X_WO_end * p_O).z() - (X_WO_start[i] * p_O).z();
     const Pose& X_close = X_WO_close.empty() ? X_WO_end : X_WO_close[i];
     out.moved_before_close = (X_close.translation() - X_WO_start[i].translation()).norm();
   }

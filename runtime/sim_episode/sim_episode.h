@@ -62,7 +62,7 @@ struct SimEpisodeResult {
   bool detection_correct = false;  // right object, pose within tolerance
   double translation_error = 0;    // m, detected vs true origin (snapped pose)
   double axis_error = 0;           // rad, detected vs true z axis
-  double object_rise = 0;       // m, target z at the end minus at the start
+  double object_rise = 0;       // m, rise of the target's point at the grasp centre, end minus start
   double moved_before_close = 0;  // m the target moved before the fingers closed
   bool robot_table_contact = false;  // the arm or gripper touched the table during the episode
   double push_deflection = 0;   // m, largest tool deflection the push caused (0 without one)

@@ -1,0 +1,93 @@
+// kgrasp experiment --objects LIST --trials N --seed S --json FILE [--bundles DIR]
+//   [--push-fraction F] [--no-noise]
+// Randomised simulated grasping episodes (object pose, camera noise, optional
+// pushes mid-reach) and their statistics: success rate per object with 95%
+// Wilson intervals, failure causes, detection accuracy, time per stage.
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <memory>
+
+#include "cli/command_registry.h"
+#include "runtime/arm/kuka_lwr4.h"
+#include "runtime/common/error.h"
+#include "runtime/pipeline/line_reach.h"
+#include "runtime/sim_episode/experiment.h"
+
+namespace kg::cli {
+namespace {
+
+struct Options {
+  std::vector<std::string> objects;
+  int trials = 20;
+  unsigned seed = 1;
+  std::string json;
+  std::string bundles = "out/bundles";
+  double push_fraction = 0.0;
+  bool no_noise = false;
+};
+
+void WriteAtomically(const std::string& path, const std::string& text) {
+  const std::string tmp = path + ".tmp";
+  {
+    std::ofstream out(tmp);
+    out << text << "\n";
+    if (!out) throw InputError(path + ": cannot write");
+  }
+  std::filesystem::rename(tmp, path);
+}
+
+int Run(const Options& opt) {
+  const ModelLibrary library = ModelLibrary::LoadFolder(opt.bundles);
+  ExperimentOptions ex;
+  ex.objects = opt.objects;
+  ex.trials = opt.trials;
+  ex.seed = opt.seed;
+  ex.push_fraction = opt.push_fraction;
+  ex.episode.camera.noise.enabled = !opt.no_noise;
+  for (const std::string& name : ex.objects) {
+    if (library.Find(name) < 0) throw InputError(opt.bundles + ": no bundle for object '" + name + "'");
+  }
+  GraspPipeline pipeline(library, KukaLwr4(ex.episode.world.gripper.X_GF().inverse()), ex.scene.X_WB,
+                         ex.episode.world.gripper, std::make_unique<LineReach>());
+  const ExperimentSummary s = RunExperiment(pipeline, ex, [](int done, int total, const EpisodeRecord& r) {
+    std::fprintf(stderr, "\r[%d/%d] %-12s %-26s", done, total, r.object.c_str(),
+                 r.success ? "success" : ToString(r.cause));
+    std::fflush(stderr);
+  });
+  std::fprintf(stderr, "\n");
+  std::cout << "experiment: " << s.total.episodes << " episodes, seed " << opt.seed << ", camera noise "
+            << (opt.no_noise ? "off" : "on") << ", push fraction " << opt.push_fraction << ", reach "
+            << pipeline.reach().name() << "\n"
+            << s.Table();
+  if (!opt.json.empty()) {
+    WriteAtomically(opt.json, s.ToJson(ex));
+    std::cout << "wrote " << opt.json << "\n";
+  }
+  return 0;
+}
+
+const Registrar kReg(
+    "experiment",
+    "Run N randomised simulated grasping episodes and print success rates (95% Wilson intervals), failure "
+    "causes, detection accuracy and time per stage",
+    [](CLI::App& app) -> RunFn {
+      auto opt = std::make_shared<Options>();
+      app.add_option("--objects", opt->objects, "objects, comma-separated; episode k grasps object k mod n")
+          ->delimiter(',')
+          ->required();
+      app.add_option("--trials", opt->trials, "episodes")->capture_default_str()->check(CLI::PositiveNumber);
+      app.add_option("--seed", opt->seed, "seed of the whole experiment")->capture_default_str();
+      app.add_option("--json", opt->json, "write the summary and every episode as JSON");
+      app.add_option("--bundles", opt->bundles, "folder of model bundles (all are loaded)")->capture_default_str();
+      app.add_option("--push-fraction", opt->push_fraction, "fraction of episodes with a push on the arm mid-reach")
+          ->capture_default_str()
+          ->check(CLI::Range(0.0, 1.0));
+      app.add_flag("--no-noise", opt->no_noise, "turn the camera's depth noise off");
+      return [opt] { return Run(*opt); };
+    });
+
+}  // namespace
+}  // namespace kg::cli

@@ -1,0 +1,179 @@
+// kgrasp run --scene FILE | --random [--seed S] [--objects mug,wine_glass]
+//   [--bundles DIR] [--png DIR] [--push]
+// One simulated grasping episode: every stage logged with its timing, the
+// outcome checked against the simulation's ground truth, and optionally two
+// pictures: the camera view with the detection overlay, and the trajectory.
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <random>
+
+#include "cli/command_registry.h"
+#include "runtime/arm/kuka_lwr4.h"
+#include "runtime/common/error.h"
+#include "runtime/pipeline/line_reach.h"
+#include "runtime/scene/scene_geometry.h"
+#include "runtime/scene/scene_io.h"
+#include "runtime/sim_episode/experiment.h"
+#include "viz/figure.h"
+
+namespace kg::cli {
+namespace {
+
+struct Options {
+  std::string scene;
+  bool random = false;
+  unsigned seed = 1;
+  std::vector<std::string> objects{"mug"};
+  std::string bundles = "out/bundles";
+  std::string png;
+  bool push = false;
+};
+
+// The depth image the pipeline saw, with the detected models' points and the
+// selected grasp centre projected onto it.
+void CameraFigure(const Scene& scene, const SimEpisodeOptions& eo, const ModelLibrary& library,
+                  const SimEpisodeResult& r, const std::filesystem::path& png) {
+  SimCamera camera(scene, eo.camera);
+  PointCloud cloud;
+  camera.Capture(cloud);
+  const CameraIntrinsics& K = camera.intrinsics();
+  Eigen::MatrixXf depth(K.height, K.width);
+  for (int v = 0; v < K.height; ++v) {
+    for (int u = 0; u < K.width; ++u) depth(v, u) = cloud.points(2, v * K.width + u);
+  }
+  viz::Figure fig(900, 700);
+  viz::Panel& p = fig.panel();
+  p.SetTitle("camera view (depth) with detections");
+  p.SetEqualAspect(true);
+  p.SetLimits(0, K.width, -K.height, 0);
+  p.Image(depth, 0, K.width, -K.height, 0, 0.6f, 1.4f);
+  const Pose X_CW = camera.pose().inverse();
+  auto project = [&](const Eigen::Vector3d& p_W, std::vector<double>& us, std::vector<double>& vs) {
+    const Eigen::Vector3d p_C = X_CW * p_W;
+    if (p_C.z() <= 0) return;
+    us.push_back(K.fx * p_C.x() / p_C.z() + K.cx);
+    vs.push_back(-(K.fy * p_C.y() / p_C.z() + K.cy));
+  };
+  const auto& detections = r.pipeline.perception.detections;
+  for (size_t k = 0; k < detections.size(); ++k) {
+    const ObjectModel& m = library[detections[k].model];
+    std::vector<double> us, vs;
+    for (Eigen::Index i = 0; i < m.ppf->points().cols(); ++i) {
+      project(detections[k].X_WO * m.ppf->points().col(i).cast<double>(), us, vs);
+    }
+    p.Scatter(us, vs, viz::Palette(static_cast<int>(k) + 1), 1.5, detections[k].object);
+  }
+  if (r.pipeline.grasp) {
+    std::vector<double> us, vs;
+    project(r.pipeline.grasp->X_WG.translation(), us, vs);
+    p.Scatter(us, vs, viz::Color{1, 0, 0, 1}, 5.0, "grasp centre");
+  }
+  fig.Save(png);
+}
+
+void TrajectoryFigure(const SimEpisodeResult& r, const std::filesystem::path& png) {
+  viz::Figure fig(1200, 500, 1, 2);
+  std::vector<double> t, z, zr, x, y, xr, yr;
+  for (const TrajectorySample& s : r.pipeline.trajectory) {
+    t.push_back(s.t);
+    x.push_back(s.p_WT.x());
+    y.push_back(s.p_WT.y());
+    z.push_back(s.p_WT.z());
+    xr.push_back(s.p_WT_ref.x());
+    yr.push_back(s.p_WT_ref.y());
+    zr.push_back(s.p_WT_ref.z());
+  }
+  viz::Panel& top = fig.panel(0, 0);
+  top.SetTitle("tool path, top view (W)");
+  top.SetLabels("x (m)", "y (m)");
+  top.SetEqualAspect(true);
+  top.Line(xr, yr, viz::kGrey, 1.0, "reference");
+  top.Line(x, y, viz::Palette(0), 1.5, "measured");
+  viz::Panel& height = fig.panel(0, 1);
+  height.SetTitle("tool height over time");
+  height.SetLabels("t (s)", "z (m)");
+  height.Line(t, zr, viz::kGrey, 1.0, "reference");
+  height.Line(t, z, viz::Palette(0), 1.5, "measured");
+  fig.Save(png);
+}
+
+int Run(const Options& opt) {
+  if (opt.scene.empty() == !opt.random) throw ArgumentError("give exactly one of --scene FILE and --random");
+  const ModelLibrary library = ModelLibrary::LoadFolder(opt.bundles);
+  ExperimentOptions ex;  // the experiment's table, arm base and episode settings
+  Scene scene;
+  auto make_pipeline = [&](const Pose& X_WB) {
+    return std::make_unique<GraspPipeline>(library, KukaLwr4(ex.episode.world.gripper.X_GF().inverse()), X_WB,
+                                           ex.episode.world.gripper, std::make_unique<LineReach>());
+  };
+  std::unique_ptr<GraspPipeline> pipeline = make_pipeline(ex.scene.X_WB);
+  if (opt.random) {
+    for (const std::string& name : opt.objects) {
+      if (library.Find(name) < 0) throw InputError(opt.bundles + ": no bundle for object '" + name + "'");
+    }
+    scene = RandomReachableScene(*pipeline, opt.objects, ex, opt.seed);
+  } else {
+    scene = ReadSceneFile(opt.scene);
+    LoadSceneGeometry(scene, opt.bundles);
+    pipeline = make_pipeline(scene.X_WB);
+  }
+  SimEpisodeOptions eo = ex.episode;
+  if (opt.push) eo.push = PushOptions{};
+  std::cout << "scene: " << scene.objects.size() << " object(s)";
+  for (const SceneObject& o : scene.objects) {
+    std::printf(" %s at (%.3f, %.3f)", o.name.c_str(), o.X_WO.translation().x(), o.X_WO.translation().y());
+  }
+  std::cout << "; models: " << library.size() << "\n";
+  std::mt19937 rng(opt.seed);
+  const SimEpisodeResult r = RunSimEpisode(scene, *pipeline, eo, rng, [](const StageRecord& s) {
+    std::printf("  %-9s %8.1f ms wall %6.2f s sim  %s%s\n", ToString(s.state), s.wall_ms, s.clock_s,
+                s.failed ? "FAILED: " : "", s.detail.c_str());
+    std::fflush(stdout);
+  });
+  std::printf("perception-to-first-motion latency %.1f ms (segmentation %.1f, detection %.1f, selection %.1f)\n",
+              r.pipeline.perception_ms, r.pipeline.perception.segmentation_ms, r.pipeline.perception.detection_ms,
+              r.pipeline.perception_ms - r.pipeline.perception.segmentation_ms - r.pipeline.perception.detection_ms);
+  if (r.true_object >= 0) {
+    std::printf("ground truth: target %s, detection %s (%.1f mm, %.2f deg), object rose %.3f m%s\n",
+                r.true_name.c_str(), r.detection_correct ? "correct" : "WRONG", 1000.0 * r.translation_error,
+                r.axis_error * 180.0 / M_PI, r.object_rise,
+                r.push_deflection > 0 ? (", push deflected the tool " + std::to_string(r.push_deflection) + " m").c_str()
+                                      : "");
+  }
+  std::cout << (r.success ? "SUCCESS" : "FAILURE") << ": "
+            << (r.success ? r.detail : std::string(ToString(r.cause)) + " -- " + r.detail) << "\n";
+  if (!opt.png.empty()) {
+    std::filesystem::create_directories(opt.png);
+    Scene seen = scene;
+    CameraFigure(seen, eo, library, r, std::filesystem::path(opt.png) / "camera.png");
+    TrajectoryFigure(r, std::filesystem::path(opt.png) / "trajectory.png");
+    std::cout << "wrote " << opt.png << "/camera.png and " << opt.png << "/trajectory.png\n";
+  }
+  return r.success ? 0 : 4;
+}
+
+const Registrar kReg("run",
+                     "Run one simulated grasping episode (perceive, select, reach, close, lift, hold), logging "
+                     "every stage with its timing; optionally write the camera view and the trajectory as PNG",
+                     [](CLI::App& app) -> RunFn {
+                       auto opt = std::make_shared<Options>();
+                       app.add_option("--scene", opt->scene, "scene file (JSON)");
+                       app.add_flag("--random", opt->random, "a random scene of --objects");
+                       app.add_option("--seed", opt->seed, "seed of the random scene and the episode")
+                           ->capture_default_str();
+                       app.add_option("--objects", opt->objects, "objects of the random scene, comma-separated")
+                           ->delimiter(',')
+                           ->capture_default_str();
+                       app.add_option("--bundles", opt->bundles, "folder of model bundles (all are loaded)")
+                           ->capture_default_str();
+                       app.add_option("--png", opt->png, "folder for camera.png and trajectory.png");
+                       app.add_flag("--push", opt->push, "push the arm mid-reach");
+                       return [opt] { return Run(*opt); };
+                     });
+
+}  // namespace
+}  // namespace kg::cli

@@ -1,0 +1,168 @@
+// End-to-end tests of the grasping pipeline in simulation. The shipped
+// objects' bundles are built once for the whole binary (in a temp folder).
+
+#include "runtime/pipeline/grasp_pipeline.h"
+
+#include <memory>
+
+#include <gtest/gtest.h>
+
+#include "learn/bundle_compiler/bundle_compiler.h"
+#include "models/kitchenware.h"
+#include "runtime/arm/kuka_lwr4.h"
+#include "runtime/bundle/bundle_writer.h"
+#include "runtime/common/error.h"
+#include "runtime/pipeline/line_reach.h"
+#include "runtime/scene/camera_placement.h"
+#include "runtime/sim_episode/experiment.h"
+#include "tests/testing/test_paths.h"
+
+namespace kg {
+namespace {
+
+class GraspPipelineTest : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    dir_ = new std::filesystem::path(testing::FreshTempDir("pipeline_bundles"));
+    for (const std::string& name : KitchenwareNames()) {
+      const BundleBuildSummary s = CompileBundle(BundleSource::Kitchenware(name, testing::SourceDir() / "demos"), {},
+                                                 *dir_ / (name + ".h5"));
+      ASSERT_FALSE(s.cached);
+      ASSERT_GT(s.grasps_stored, 0) << name;
+    }
+    library_ = new ModelLibrary(ModelLibrary::LoadFolder(*dir_));
+    const ExperimentOptions ex;
+    pipeline_ = new GraspPipeline(*library_, KukaLwr4(ex.episode.world.gripper.X_GF().inverse()), ex.scene.X_WB,
+                                  ex.episode.world.gripper, std::make_unique<LineReach>());
+  }
+  static void TearDownTestSuite() {
+    delete pipeline_;
+    delete library_;
+    std::filesystem::remove_all(*dir_);
+    delete dir_;
+  }
+
+  // A scene with `name` (or nothing) at `p_xy` on the experiment's table.
+  static Scene SceneWith(const std::string& name, const Eigen::Vector2d& p_xy) {
+    const ExperimentOptions ex;
+    Scene scene;
+    scene.table = ex.scene.table;
+    scene.X_WB = ex.scene.X_WB;
+    scene.X_WC = DefaultCameraPose(scene.table, scene.X_WB);
+    scene.seed = 3;
+    if (!name.empty()) {
+      const ObjectModel& m = (*library_)[library_->Find(name)];
+      SceneObject o;
+      o.name = name;
+      o.X_WO = Translation(Eigen::Vector3d(p_xy.x(), p_xy.y(), scene.table.height));
+      o.geometry = m.collision;
+      o.symmetry = m.symmetry();
+      scene.objects.push_back(o);
+    }
+    return scene;
+  }
+
+  static std::filesystem::path* dir_;
+  static ModelLibrary* library_;
+  static GraspPipeline* pipeline_;
+};
+std::filesystem::path* GraspPipelineTest::dir_ = nullptr;
+ModelLibrary* GraspPipelineTest::library_ = nullptr;
+GraspPipeline* GraspPipelineTest::pipeline_ = nullptr;
+
+// The plate is left out: every grasp of its set puts the WSG 50's fingers or
+// palm below the table top (a known gap, reported; its episodes end in "no
+// reachable grasp").
+TEST_F(GraspPipelineTest, OneEpisodePerShippedObjectSucceeds) {
+  for (const std::string& name : KitchenwareNames()) {
+    if (name == "plate") continue;
+    ExperimentOptions ex;
+    ex.objects = {name};
+    ex.trials = 1;
+    ex.seed = 1;
+    const ExperimentSummary s = RunExperiment(*pipeline_, ex);
+    ASSERT_EQ(s.episodes.size(), 1u);
+    const EpisodeRecord& e = s.episodes[0];
+    EXPECT_TRUE(e.success) << name << ": " << ToString(e.cause) << " -- " << e.detail;
+    EXPECT_TRUE(e.detection_correct) << name;
+    EXPECT_GT(e.lift_s, 0.0) << name;
+    EXPECT_GT(e.hold_s, 1.9) << name;
+  }
+}
+
+TEST_F(GraspPipelineTest, ThePlatesGraspsAllHitTheTable) {
+  std::mt19937 rng(1);
+  const SimEpisodeResult r =
+      RunSimEpisode(SceneWith("plate", {0.55, 0.0}), *pipeline_, ExperimentOptions().episode, rng);
+  EXPECT_EQ(r.cause, FailureCause::kNoReachableGrasp) << r.detail;
+  EXPECT_EQ(r.pipeline.selection.rejected_table, r.pipeline.selection.candidates);
+  EXPECT_FALSE(r.pipeline.arm_moved);
+}
+
+TEST_F(GraspPipelineTest, AnEmptyTableEndsWithNoClusterAndNoMotion) {
+  std::mt19937 rng(1);
+  const SimEpisodeResult r = RunSimEpisode(SceneWith("", {0, 0}), *pipeline_, ExperimentOptions().episode, rng);
+  EXPECT_FALSE(r.success);
+  EXPECT_EQ(r.cause, FailureCause::kNoCluster) << r.detail;
+  EXPECT_EQ(r.pipeline.cause, FailureCause::kNoCluster);
+  EXPECT_FALSE(r.pipeline.arm_moved);
+  EXPECT_TRUE(r.pipeline.trajectory.empty());
+  ASSERT_EQ(r.pipeline.stages.size(), 1u);
+  EXPECT_EQ(r.pipeline.stages[0].state, EpisodeState::kPerceive);
+}
+
+TEST_F(GraspPipelineTest, AnObjectOutOfReachEndsWithNoReachableGraspWithoutMoving) {
+  std::mt19937 rng(1);
+  const SimEpisodeResult r =
+      RunSimEpisode(SceneWith("soda_can", {1.0, 0.1}), *pipeline_, ExperimentOptions().episode, rng);
+  EXPECT_EQ(r.cause, FailureCause::kNoReachableGrasp) << r.detail;
+  EXPECT_FALSE(r.pipeline.arm_moved);
+  EXPECT_GT(r.pipeline.selection.rejected_ik, 0);
+}
+
+TEST_F(GraspPipelineTest, RebuildingAnUpToDateBundleIsSkipped) {
+  const BundleSource src = BundleSource::Kitchenware("mug", testing::SourceDir() / "demos");
+  const BundleBuildSummary s = CompileBundle(src, {}, *dir_ / "mug.h5");
+  EXPECT_TRUE(s.cached);
+  EXPECT_EQ(s.source_hash, library_->models()[library_->Find("mug")].meta.source_hash);
+  BundleCompilerOptions other;
+  other.seed = 2;
+  EXPECT_NE(BundleSourceHash(src, other), s.source_hash);
+}
+
+TEST_F(GraspPipelineTest, TheLibraryRefusesBadBundles) {
+  const auto dir = testing::FreshTempDir("pipeline_bad_bundles");
+  EXPECT_THROW(ModelLibrary::LoadFolder(dir), InputError);  // no bundles at all
+  {
+    BundleMeta meta;
+    meta.name = "mug";
+    BundleWriter writer(dir / "mug.h5", meta);  // /meta only: no /ppf, /grasps, /collision
+    writer.Commit();
+  }
+  try {
+    ModelLibrary::LoadFolder(dir);
+    ADD_FAILURE() << "a bundle without sections was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("mug.h5"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("ppf"), std::string::npos) << e.what();
+  }
+  std::filesystem::copy_file(*dir_ / "bowl.h5", dir / "plate.h5");  // a bowl's bundle under another name
+  EXPECT_THROW(ModelLibrary::LoadFolder(dir, {"plate"}), InputError);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(WilsonIntervalTest, MatchesTabulatedValues) {
+  const Interval a = WilsonInterval(50, 100);
+  EXPECT_NEAR(a.low, 0.4038, 1e-4);
+  EXPECT_NEAR(a.high, 0.5962, 1e-4);
+  const Interval b = WilsonInterval(10, 10);
+  EXPECT_NEAR(b.low, 0.7225, 1e-4);
+  EXPECT_DOUBLE_EQ(b.high, 1.0);
+  const Interval c = WilsonInterval(0, 10);
+  EXPECT_DOUBLE_EQ(c.low, 0.0);
+  EXPECT_NEAR(c.high, 0.2775, 1e-4);
+  EXPECT_THROW(WilsonInterval(3, 2), ArgumentError);
+}
+
+}  // namespace
+}  // namespace kg
