@@ -53,7 +53,8 @@ int Run(const Options& opt) {
   const DemoSet set = ReadDemoCsv(opt.demos, csv);
   const auto t0 = std::chrono::steady_clock::now();
   const CdsResult learned = LearnCds(set.demos, CdsOptions());
-  const double learn_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double learn_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const CdsController controller(learned.model);
 
   std::mt19937 rng(opt.seed);
@@ -78,12 +79,13 @@ int Run(const Options& opt) {
     const CdsRollout rp = RolloutCds(controller, p0, Eigen::Quaterniond::Identity(), po);
     pushed_converged += rp.converged;
     max_pushed_angle = std::max(max_pushed_angle, rp.max_approach_angle_deg);
-    if ((i + 1) % 100 == 0) std::cerr << "\rbench cds: " << i + 1 << "/" << opt.starts << std::flush;
+    if ((i + 1) % 100 == 0)
+      std::cerr << "\rbench cds: " << i + 1 << "/" << opt.starts << std::flush;
   }
   std::cerr << "\n";
 
-  const CdsReach reach = controller.Begin(Eigen::Vector3d(0.2, -0.1, -0.3),
-                                          Eigen::Quaterniond::Identity());
+  const CdsReach reach =
+      controller.Begin(Eigen::Vector3d(0.2, -0.1, -0.3), Eigen::Quaterniond::Identity());
   Eigen::Vector3d p(0.2, -0.1, -0.3);
   double sink = 0;
   const auto ts = std::chrono::steady_clock::now();
@@ -102,8 +104,8 @@ int Run(const Options& opt) {
               learn_s);
   std::printf("%d starts: converged %.4f, max final error %.2e m, max approach angle %.2f deg\n",
               opt.starts, converged / n, max_error, max_angle);
-  std::printf("pushed 5-10 cm: converged %.4f, max approach angle %.2f deg\n",
-              pushed_converged / n, max_pushed_angle);
+  std::printf("pushed 5-10 cm: converged %.4f, max approach angle %.2f deg\n", pushed_converged / n,
+              max_pushed_angle);
   std::printf("controller step %.3f us (mean of %d, checksum %.3f)\n", step_us, opt.timing_steps,
               sink);
   if (!opt.json.empty()) {
@@ -133,21 +135,18 @@ int Run(const Options& opt) {
   return 0;
 }
 
-const Registrar kReg("bench cds", "Benchmark CDS: convergence, approach angle, pushes, step time",
-                     [](CLI::App& app) -> RunFn {
-                       auto opt = std::make_shared<Options>();
-                       app.add_option("--demos", opt->demos, "reach demos CSV (grasp frame)")
-                           ->capture_default_str();
-                       app.add_option("--json", opt->json, "write figures as JSON here");
-                       app.add_option("--png", opt->png, "picture (default: JSON path .png)");
-                       app.add_option("--starts", opt->starts, "random starts")
-                           ->capture_default_str();
-                       app.add_option("--steps", opt->timing_steps, "timed controller steps")
-                           ->capture_default_str();
-                       app.add_option("--seed", opt->seed, "seed of the starts")
-                           ->capture_default_str();
-                       return [opt] { return Run(*opt); };
-                     });
+const Registrar kReg(
+    "bench cds", "Benchmark CDS: convergence, approach angle, pushes, step time",
+    [](CLI::App& app) -> RunFn {
+      auto opt = std::make_shared<Options>();
+      app.add_option("--demos", opt->demos, "reach demos CSV (grasp frame)")->capture_default_str();
+      app.add_option("--json", opt->json, "write figures as JSON here");
+      app.add_option("--png", opt->png, "picture (default: JSON path .png)");
+      app.add_option("--starts", opt->starts, "random starts")->capture_default_str();
+      app.add_option("--steps", opt->timing_steps, "timed controller steps")->capture_default_str();
+      app.add_option("--seed", opt->seed, "seed of the starts")->capture_default_str();
+      return [opt] { return Run(*opt); };
+    });
 
 }  // namespace
 }  // namespace kg::cli

@@ -36,8 +36,8 @@ std::vector<double> ParseList(const std::string& text, const std::string& flag, 
     v.push_back(x);
   }
   if (v.size() != n) {
-    throw ArgumentError(flag + ": expected " + std::to_string(n) + " comma-separated numbers, got '" +
-                        text + "'");
+    throw ArgumentError(flag + ": expected " + std::to_string(n) +
+                        " comma-separated numbers, got '" + text + "'");
   }
   return v;
 }
@@ -63,16 +63,18 @@ int Run(const Options& opt) {
     std::printf("%8.3f %10.5f %10.5f %10.5f %9.5f\n", r.times(i), r.positions(0, i),
                 r.positions(1, i), r.positions(2, i), r.positions.col(i).norm());
   }
-  std::printf("%s after %.3f s (%d steps of %.4f s): final distance %.2e m, max angle to the "
-              "approach axis over the last 5 cm %.2f deg\n",
-              r.converged ? "converged" : "NOT converged", r.duration, r.steps, opt.dt,
-              r.final_distance, r.max_approach_angle_deg);
+  std::printf(
+      "%s after %.3f s (%d steps of %.4f s): final distance %.2e m, max angle to the "
+      "approach axis over the last 5 cm %.2f deg\n",
+      r.converged ? "converged" : "NOT converged", r.duration, r.steps, opt.dt, r.final_distance,
+      r.max_approach_angle_deg);
   const std::string png =
       opt.png.empty() ? std::filesystem::path(opt.model).replace_extension(".rollout.png").string()
                       : opt.png;
   viz::Figure fig(1000, 900, 2, 2);
-  PlotCdsReaches(fig, {}, {r.positions}, "CDS rollout from " + opt.from +
-                                             (opt.perturb.empty() ? "" : ", push " + opt.perturb));
+  PlotCdsReaches(
+      fig, {}, {r.positions},
+      "CDS rollout from " + opt.from + (opt.perturb.empty() ? "" : ", push " + opt.perturb));
   fig.Save(png);
   std::cout << "wrote " << png << "\n";
   return r.converged ? 0 : 2;

@@ -28,18 +28,17 @@ int Run(const Options& opt) {
   return 0;
 }
 
-const Registrar kReg("demos reach", "Generate synthetic reach-to-grasp demos in the grasp frame",
-                     [](CLI::App& app) -> RunFn {
-                       auto opt = std::make_shared<Options>();
-                       app.add_option("-o,--out", opt->out, "CSV to write")->required();
-                       app.add_option("-n,--num", opt->demos.num_demos, "number of demos")
-                           ->capture_default_str();
-                       app.add_option("--noise", opt->demos.noise,
-                                      "position noise sd, x the distance to go")
-                           ->capture_default_str();
-                       app.add_option("--seed", opt->seed, "random seed")->capture_default_str();
-                       return [opt] { return Run(*opt); };
-                     });
+const Registrar kReg(
+    "demos reach", "Generate synthetic reach-to-grasp demos in the grasp frame",
+    [](CLI::App& app) -> RunFn {
+      auto opt = std::make_shared<Options>();
+      app.add_option("-o,--out", opt->out, "CSV to write")->required();
+      app.add_option("-n,--num", opt->demos.num_demos, "number of demos")->capture_default_str();
+      app.add_option("--noise", opt->demos.noise, "position noise sd, x the distance to go")
+          ->capture_default_str();
+      app.add_option("--seed", opt->seed, "random seed")->capture_default_str();
+      return [opt] { return Run(*opt); };
+    });
 
 }  // namespace
 }  // namespace kg::cli

@@ -54,14 +54,15 @@ int Run(Options opt) {
   meta.name = std::filesystem::path(opt.demos).stem().string();
   meta.seed = static_cast<std::int64_t>(opt.cds.master.seed);
   meta.source_hash = HashFile(opt.demos);
-  meta.build_params = nlohmann::json{{"command", "learn cds"},
-                                     {"demos", opt.demos},
-                                     {"K_master", opt.cds.master.num_components},
-                                     {"K_slave", opt.cds.slave.num_components},
-                                     {"K_inference", opt.cds.inference.num_components},
-                                     {"alpha", opt.cds.alpha},
-                                     {"beta", opt.cds.beta}}
-                          .dump();
+  meta.build_params = nlohmann::json{
+      {"command", "learn cds"},
+      {"demos", opt.demos},
+      {"K_master", opt.cds.master.num_components},
+      {"K_slave", opt.cds.slave.num_components},
+      {"K_inference", opt.cds.inference.num_components},
+      {"alpha", opt.cds.alpha},
+      {"beta",
+       opt.cds.beta}}.dump();
   BundleWriter writer(opt.out, meta);
   h5::Group g = writer.CreateSection("cds");
   WriteCdsModel(g, res.model);
