@@ -19,8 +19,8 @@ bool DetectorOptions::IsValid(std::string* error) const {
   else if (!(cluster_translation_rel > 0)) why << "cluster_translation_rel must be positive, got " << cluster_translation_rel;
   else if (!(cluster_rotation > 0) || cluster_rotation > M_PI) why << "cluster_rotation must be in (0, pi], got " << cluster_rotation;
   else if (clusters_scored < 1) why << "clusters_scored must be >= 1, got " << clusters_scored;
-  else if (clusters_refined < 0 || clusters_refined > clusters_scored)
-    why << "clusters_refined must be in [0, clusters_scored], got " << clusters_refined;
+  else if (clusters_refined < 1 || clusters_refined > clusters_scored)
+    why << "clusters_refined must be in [1, clusters_scored], got " << clusters_refined;
   else if (icp_iterations < 1) why << "icp_iterations must be >= 1, got " << icp_iterations;
   else if (!(icp_initial_rel > 0) || !(icp_final_rel > 0) || icp_final_rel > icp_initial_rel)
     why << "need 0 < icp_final_rel <= icp_initial_rel, got " << icp_final_rel << " and " << icp_initial_rel;
@@ -150,9 +150,11 @@ void Detector::DetectModel(int m, const SceneSurflets& scene, DetectorWorkspace&
   icp.initial_distance = options_.icp_initial_rel * diameter;
   icp.final_distance = options_.icp_final_rel * diameter;
   const float search = radii_[m] + static_cast<float>(options_.inlier_distance_rel * diameter);
-  for (std::size_t k = 0; k < ws.scored.size(); ++k) {
+  const std::size_t kept = options_.refine ? std::min<std::size_t>(ws.scored.size(), options_.clusters_refined)
+                                            : ws.scored.size();
+  for (std::size_t k = 0; k < kept; ++k) {
     Detection d = ws.scored[k];
-    if (options_.refine && static_cast<int>(k) < options_.clusters_refined) {
+    if (options_.refine) {
       const Eigen::Vector3f centre = (d.X_SO * centres_O_[m].cast<double>()).cast<float>();
       ws.local.clear();
       ws.scene_tree.Radius(centre, search, &ws.local);

@@ -35,8 +35,9 @@ struct DetectorOptions {
   double cluster_translation_rel = 0.1; // pose clustering gate, x model diameter
   double cluster_rotation = 0.26;       // pose clustering gate, radians (15 deg)
   int clusters_scored = 4;              // best clusters (by votes) per model scored at their vote pose
-  int clusters_refined = 2;             // of those, the best (by score) refined by ICP and scored again
-  bool refine = true;                   // false: report the clustered vote poses (scored, not refined)
+  int clusters_refined = 2;             // of those, the best (by score) are refined by ICP, scored again
+                                        // and kept; the others are dropped
+  bool refine = true;                   // false: keep every scored cluster at its vote pose
   int icp_iterations = 6;
   double icp_initial_rel = 0.1;         // ICP gate at the first iteration, x diameter
   double icp_final_rel = 0.025;         // ICP gate at the last iteration, x diameter

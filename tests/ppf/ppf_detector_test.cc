@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include "runtime/common/error.h"
 #include "learn/ppf/ppf_model_builder.h"
 #include "tests/ppf/test_shapes.h"
 
@@ -13,59 +14,172 @@ namespace {
 
 SceneSurflets ToScene(const Surflets& s) {
   SceneSurflets out;
-  for (Eigen::Index i = 0; i < s.size(); ++i) out.push_back(s.points.col(i).cast<float>(), s.normals.col(i).cast<float>());
+  for (Eigen::Index i = 0; i < s.size(); ++i) {
+    out.push_back(s.points.col(i).cast<float>(), s.normals.col(i).cast<float>());
+  }
   return out;
 }
 
-// A camera at the scene origin looking at an object about 0.6 m away.
-Pose ObjectPose(double yaw, double tilt, const Eigen::Vector3d& t) {
-  const Eigen::Matrix3d R = AxisAngle(Eigen::Vector3d::UnitX(), -M_PI / 2 - tilt) * AxisAngle(Eigen::Vector3d::UnitZ(), yaw);
-  return MakePose(R, t);
+void Append(SceneSurflets* scene, const SceneSurflets& more) {
+  for (int i = 0; i < more.size(); ++i) scene->push_back(more.point(i), more.normal(i));
 }
 
-double AxisError(const Pose& a, const Pose& b) { return AngleBetween(a.linear().col(2), b.linear().col(2)); }
+// An object pose about 0.6 m in front of a camera at the scene origin,
+// tilted towards it like an object on a table seen from above.
+Pose ObjectPose(double yaw, double tilt, const Eigen::Vector3d& t) {
+  return MakePose(AxisAngle(Eigen::Vector3d::UnitX(), -M_PI / 2 - tilt) * AxisAngle(Eigen::Vector3d::UnitZ(), yaw), t);
+}
 
-class CylinderDetection : public ::testing::Test {
+// What the camera at the origin sees of `mesh` at X_SO.
+SceneSurflets View(const TriangleMesh& mesh, const Pose& X_SO, unsigned seed, int samples = 6000) {
+  return ToScene(testing::VisibleSurflets(mesh, X_SO.inverse().translation(), X_SO, samples, seed));
+}
+
+double AxisDeg(const Pose& a, const Pose& b) {
+  return AngleBetween(a.linear().col(2), b.linear().col(2)) * 180.0 / M_PI;
+}
+double RotationDeg(const Pose& a, const Pose& b) { return RotationAngle(a.linear(), b.linear()) * 180.0 / M_PI; }
+double Distance(const Pose& a, const Pose& b) { return (a.translation() - b.translation()).norm(); }
+
+class PpfDetection : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    mesh_ = new TriangleMesh(testing::MakeFrustum(0.03, 0.042, 0.10));
+    frustum_ = new TriangleMesh(testing::MakeFrustum(0.03, 0.042, 0.10));
+    prism_ = new TriangleMesh(testing::MakeIrregularPrism());
     PpfBuildOptions o;
-    sym_ = std::make_shared<const PpfModel>(BuildPpfModel(*mesh_, Symmetry::kContinuousZ, "can", o).model);
+    o.sampling_step_rel = 0.06;  // small models keep the tests fast
+    pruned_ = std::make_shared<const PpfModel>(BuildPpfModel(*frustum_, Symmetry::kContinuousZ, "frustum", o).model);
     o.mode = PpfMode::kDrost;
-    drost_ = std::make_shared<const PpfModel>(BuildPpfModel(*mesh_, Symmetry::kContinuousZ, "can", o).model);
+    full_ = std::make_shared<const PpfModel>(BuildPpfModel(*frustum_, Symmetry::kContinuousZ, "frustum", o).model);
+    o.mode.reset();
+    prism_model_ = std::make_shared<const PpfModel>(BuildPpfModel(*prism_, Symmetry::kNone, "prism", o).model);
   }
-  static void TearDownTestSuite() { delete mesh_; }
-  static TriangleMesh* mesh_;
-  static std::shared_ptr<const PpfModel> sym_, drost_;
+  static void TearDownTestSuite() {
+    delete frustum_;
+    delete prism_;
+    pruned_.reset(), full_.reset(), prism_model_.reset();
+  }
+  static TriangleMesh* frustum_;
+  static TriangleMesh* prism_;
+  static std::shared_ptr<const PpfModel> pruned_, full_, prism_model_;
 };
-TriangleMesh* CylinderDetection::mesh_ = nullptr;
-std::shared_ptr<const PpfModel> CylinderDetection::sym_, CylinderDetection::drost_;
+TriangleMesh* PpfDetection::frustum_ = nullptr;
+TriangleMesh* PpfDetection::prism_ = nullptr;
+std::shared_ptr<const PpfModel> PpfDetection::pruned_, PpfDetection::full_, PpfDetection::prism_model_;
 
-TEST_F(CylinderDetection, Report) {
-  std::printf("sym: rows %d entries %zu of %lld discarded %.3f\n", sym_->num_rows(), sym_->table().entries().size(),
-              (long long)sym_->stats().pairs_total, sym_->stats().discarded_fraction());
-  std::printf("drost: rows %d entries %zu\n", drost_->num_rows(), drost_->table().entries().size());
-  for (int trial = 0; trial < 5; ++trial) {
-    const Pose X_SO = ObjectPose(0.7 * trial, 0.3 + 0.1 * trial, Eigen::Vector3d(0.02 * trial, 0.05, 0.6));
-    const Eigen::Vector3d eye_O = X_SO.inverse().translation();
-    const SceneSurflets scene = ToScene(testing::VisibleSurflets(*mesh_, eye_O, X_SO, 8000, trial));
-    for (const auto& model : {sym_, drost_}) {
-      DetectorOptions opt;
+// Noiseless scenes: the vote pose is exact up to the discretisation (half
+// an alpha bin of rotation, a distance step of translation), the refined
+// pose exact up to the surface sampling.
+TEST_F(PpfDetection, RecoversKnownPosesOnNoiselessScenes) {
+  for (const auto& model : {pruned_, full_, prism_model_}) {
+    const bool symmetric = model->symmetry() == Symmetry::kContinuousZ;
+    const TriangleMesh& mesh = symmetric ? *frustum_ : *prism_;
+    const double half_bin_deg = 180.0 / model->quantisation().num_alpha_bins;
+    for (int trial = 0; trial < 4; ++trial) {
+      const Pose X_SO = ObjectPose(1.3 * trial + 0.2, 0.25 + 0.1 * trial, Eigen::Vector3d(0.03 * trial - 0.04, 0.02, 0.6));
+      const SceneSurflets scene = View(mesh, X_SO, 10 + trial);
       for (bool refine : {false, true}) {
+        DetectorOptions opt;
         opt.refine = refine;
-        Detector det({model}, opt);
+        const Detector det({model}, opt);
         DetectorWorkspace ws;
         const DetectionResult r = det.Detect(scene, ws);
-        ASSERT_FALSE(r.detections.empty());
+        ASSERT_FALSE(r.detections.empty()) << model->name() << " trial " << trial;
         const Detection& d = r.detections[0];
-        std::printf("trial %d %s refine %d |S| %d axis %.2f deg t %.2f mm score %.2f votes %.0f  vote %.2f cl %.2f ref %.2f ms pairs %lld matches %lld\n",
-                    trial, std::string(ToString(model->mode())).c_str(), refine, scene.size(),
-                    AxisError(d.X_SO, X_SO) * 180 / M_PI, 1000 * (d.X_SO.translation() - X_SO.translation()).norm(),
-                    d.score, d.votes, r.timings.vote_ms, r.timings.cluster_ms, r.timings.refine_ms,
-                    (long long)r.vote.pairs, (long long)r.vote.matches);
+        EXPECT_EQ(d.object, model->name());
+        const double rot = symmetric ? AxisDeg(d.X_SO, X_SO) : RotationDeg(d.X_SO, X_SO);
+        const double t = Distance(d.X_SO, X_SO);
+        SCOPED_TRACE(std::string(ToString(model->mode())) + " trial " + std::to_string(trial) +
+                     (refine ? " refined" : " vote"));
+        if (refine) {
+          EXPECT_TRUE(d.refined);
+          EXPECT_LT(rot, 1.0);
+          EXPECT_LT(t, 0.0015);
+          EXPECT_GT(d.score, 0.8);
+        } else {
+          EXPECT_LT(rot, half_bin_deg);
+          EXPECT_LT(t, model->quantisation().distance_step);
+        }
       }
     }
   }
+}
+
+// Per reference point, the peak of the pruned model's accumulator gives the
+// same pose (up to the yaw about the symmetry axis and the discretisation)
+// as the peak of the full model's.
+TEST_F(PpfDetection, PrunedModelGivesTheSamePeakPosesAsTheFullOne) {
+  const Pose X_SO = ObjectPose(0.4, 0.35, Eigen::Vector3d(0.01, 0.03, 0.6));
+  const SceneSurflets scene = View(*frustum_, X_SO, 3);
+  PpfVoteOptions vo;
+  vo.reference_fraction = 0.1;
+  PpfVoteWorkspace ws;
+  std::vector<PoseHypothesis> pruned, full;
+  const PpfVoteStats sp = VotePoses(*pruned_, scene, vo, ws, &pruned);
+  const PpfVoteStats sf = VotePoses(*full_, scene, vo, ws, &full);
+  ASSERT_EQ(sp.reference_points, sf.reference_points);
+  ASSERT_EQ(pruned.size(), full.size());
+  ASSERT_GT(pruned.size(), 20u);
+  EXPECT_LT(sp.matches * 3, sf.matches);  // the pruned model casts far fewer votes
+  const double step = pruned_->quantisation().distance_step;
+  const double bin_deg = 360.0 / pruned_->quantisation().num_alpha_bins;
+  int same = 0, correct_full = 0;
+  for (std::size_t k = 0; k < pruned.size(); ++k) {
+    const Pose a = CollapseYaw(pruned[k].X_SO), b = CollapseYaw(full[k].X_SO);
+    const bool full_ok = AxisDeg(b, X_SO) < bin_deg && Distance(b, X_SO) < 2 * step;
+    correct_full += full_ok ? 1 : 0;
+    if (full_ok && AxisDeg(a, b) < bin_deg && Distance(a, b) < 2 * step) ++same;
+  }
+  EXPECT_GT(correct_full, static_cast<int>(0.8 * pruned.size()));
+  EXPECT_GE(same, static_cast<int>(0.9 * correct_full));
+}
+
+TEST_F(PpfDetection, FindsSeveralInstancesOfSeveralModels) {
+  const Pose A = ObjectPose(0.3, 0.3, Eigen::Vector3d(-0.15, 0.02, 0.65));
+  const Pose B = ObjectPose(2.0, 0.3, Eigen::Vector3d(0.0, 0.02, 0.65));
+  const Pose C = MakePose(AxisAngle(Eigen::Vector3d(1, 2, 3), 1.1), Eigen::Vector3d(0.15, 0.0, 0.62));
+  SceneSurflets scene = View(*frustum_, A, 1);
+  Append(&scene, View(*frustum_, B, 2));
+  Append(&scene, View(*prism_, C, 3));
+  DetectorOptions opt;
+  opt.vote.reference_fraction = 0.1;
+  opt.clusters_scored = 8;
+  opt.clusters_refined = 8;
+  const Detector det({pruned_, prism_model_}, opt);
+  DetectorWorkspace ws;
+  const DetectionResult r = det.Detect(scene, ws);
+  ASSERT_GE(r.detections.size(), 3u);
+  int found_a = 0, found_b = 0, found_c = 0;
+  for (const Detection& d : r.detections) {
+    if (d.object == "frustum" && AxisDeg(d.X_SO, A) < 1 && Distance(d.X_SO, A) < 0.002) ++found_a;
+    if (d.object == "frustum" && AxisDeg(d.X_SO, B) < 1 && Distance(d.X_SO, B) < 0.002) ++found_b;
+    if (d.object == "prism" && RotationDeg(d.X_SO, C) < 1 && Distance(d.X_SO, C) < 0.002) ++found_c;
+  }
+  EXPECT_EQ(found_a, 1);
+  EXPECT_EQ(found_b, 1);
+  EXPECT_EQ(found_c, 1);
+}
+
+TEST_F(PpfDetection, EmptyAndTinyScenesGiveNoDetections) {
+  const Detector det({pruned_});
+  DetectorWorkspace ws;
+  EXPECT_TRUE(det.Detect(SceneSurflets{}, ws).detections.empty());
+  PointCloud nan_cloud;
+  nan_cloud.points = Eigen::Matrix3Xf::Constant(3, 100, std::nanf(""));
+  nan_cloud.width = 10;
+  nan_cloud.height = 10;
+  EXPECT_TRUE(det.Detect(nan_cloud, nullptr, ws).detections.empty());
+}
+
+TEST_F(PpfDetection, RejectsBadArguments) {
+  EXPECT_THROW(Detector({}), ArgumentError);
+  EXPECT_THROW(Detector({nullptr}), ArgumentError);
+  DetectorOptions bad;
+  bad.vote.reference_fraction = 0;
+  EXPECT_THROW(Detector({pruned_}, bad), ArgumentError);
+  bad = DetectorOptions();
+  bad.clusters_refined = bad.clusters_scored + 1;
+  EXPECT_THROW(Detector({pruned_}, bad), ArgumentError);
 }
 
 }  // namespace

@@ -27,18 +27,28 @@ TriangleMesh MakeFrustum(double r0, double r1, double height, int segments) {
   return m;
 }
 
-TriangleMesh MakeIrregularTetrahedron() {
+TriangleMesh MakeIrregularPrism() {
+  const double degrees[7] = {0, 40, 95, 150, 200, 250, 310};
+  const int n = 7;
+  const double height = 0.06;
   TriangleMesh m;
-  m.vertices.resize(3, 4);
-  m.vertices.col(0) << 0.00, 0.00, 0.00;
-  m.vertices.col(1) << 0.11, 0.01, 0.00;
-  m.vertices.col(2) << 0.03, 0.08, 0.00;
-  m.vertices.col(3) << 0.05, 0.02, 0.07;
-  m.faces.resize(3, 4);
-  m.faces.col(0) << 0, 2, 1;
-  m.faces.col(1) << 0, 1, 3;
-  m.faces.col(2) << 1, 2, 3;
-  m.faces.col(3) << 2, 0, 3;
+  m.vertices.resize(3, 2 * n);
+  for (int i = 0; i < n; ++i) {
+    const double a = degrees[i] * M_PI / 180.0;
+    m.vertices.col(i) << 0.06 * std::cos(a), 0.035 * std::sin(a), 0.0;
+    m.vertices.col(n + i) << 0.06 * std::cos(a), 0.035 * std::sin(a), height;
+  }
+  m.faces.resize(3, 2 * (n - 2) + 2 * n);
+  int f = 0;
+  for (int i = 1; i + 1 < n; ++i) {
+    m.faces.col(f++) << n, n + i, n + i + 1;  // top, counter-clockwise from +z
+    m.faces.col(f++) << 0, i + 1, i;          // bottom
+  }
+  for (int i = 0; i < n; ++i) {
+    const int j = (i + 1) % n;
+    m.faces.col(f++) << i, j, n + j;
+    m.faces.col(f++) << i, n + j, n + i;
+  }
   return m;
 }
 

@@ -11,8 +11,9 @@ namespace kg::testing {
 // r1), outward faces. With r0 != r1 it has no symmetry but the one about z.
 TriangleMesh MakeFrustum(double r0, double r1, double height, int segments = 64);
 
-// An irregular tetrahedron of about 10 cm (no rotational symmetry).
-TriangleMesh MakeIrregularTetrahedron();
+// A prism of about 12 x 7 x 6 cm over an irregular convex heptagon (no
+// rotational symmetry; several faces are visible from any direction).
+TriangleMesh MakeIrregularPrism();
 
 // Surflets of `mesh` visible from a camera at `eye_O` (object frame): a
 // dense sample keeping only points whose normal faces the eye and that no

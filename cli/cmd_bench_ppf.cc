@@ -1,0 +1,122 @@
+// kgrasp bench ppf --json FILE [--png FILE]: the paper's Fig. 6 (recognition
+// and time against noise, symmetric mode vs Drost mode) on camera-rendered
+// table-top scenes, with OpenCV surface_matching and PCL PPFRegistration run
+// on the same scenes, and a sweep over the scene size |S|.
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <sstream>
+
+#include "cli/command_registry.h"
+#include "learn/ppf_bench/ppf_benchmark.h"
+#include "runtime/common/error.h"
+
+namespace kg::cli {
+namespace {
+
+struct Options {
+  std::string json;
+  std::string png;
+  std::vector<std::string> objects;
+  std::vector<double> noise;
+  std::vector<int> sweep;
+  int scenes = PpfBenchOptions().scenes_per_level;
+  int baseline_scenes = PpfBenchOptions().baseline_scenes;
+  int sweep_scenes = PpfBenchOptions().sweep_scenes;
+  double max_occlusion = PpfBenchOptions().max_occlusion;
+  bool no_opencv = false;
+  bool no_pcl = false;
+  bool quick = false;
+  std::uint32_t seed = PpfBenchOptions().seed;
+};
+
+// Writes `path` through a temporary file renamed into place.
+void WriteAtomically(const std::filesystem::path& path, const std::string& text) {
+  const std::filesystem::path tmp = path.string() + ".tmp";
+  {
+    std::ofstream out(tmp);
+    if (!out) throw InputError(path.string() + ": cannot write");
+    out << text;
+    if (!out) throw InputError(path.string() + ": write failed");
+  }
+  std::error_code ec;
+  std::filesystem::rename(tmp, path, ec);
+  if (ec) {
+    std::filesystem::remove(tmp);
+    throw InputError(path.string() + ": cannot move into place: " + ec.message());
+  }
+}
+
+int Run(const Options& opt) {
+  PpfBenchOptions bo;
+  bo.objects = opt.objects;
+  if (!opt.noise.empty()) bo.noise_levels = opt.noise;
+  if (!opt.sweep.empty()) bo.size_sweep = opt.sweep;
+  bo.scenes_per_level = opt.scenes;
+  bo.baseline_scenes = opt.baseline_scenes;
+  bo.sweep_scenes = opt.sweep_scenes;
+  bo.max_occlusion = opt.max_occlusion;
+  bo.run_opencv = !opt.no_opencv;
+  bo.run_pcl = !opt.no_pcl;
+  bo.seed = opt.seed;
+  if (opt.quick) {
+    bo.noise_levels = {0.0, 1.0, 2.0};
+    bo.scenes_per_level = std::min(bo.scenes_per_level, 3);
+    bo.baseline_scenes = std::min(bo.baseline_scenes, 1);
+    bo.sweep_scenes = std::min(bo.sweep_scenes, 1);
+    bo.size_sweep = {1000, 5000};
+  }
+  std::string why;
+  if (!bo.IsValid(&why)) throw ArgumentError("bench ppf: " + why);
+  const std::filesystem::path json_path = opt.json;
+  const std::filesystem::path png_path = opt.png.empty() ? json_path.parent_path() / (json_path.stem().string() + ".png")
+                                                         : std::filesystem::path(opt.png);
+  for (const auto& p : {json_path, png_path}) {
+    const auto dir = p.has_parent_path() ? p.parent_path() : std::filesystem::path(".");
+    if (!std::filesystem::is_directory(dir)) throw InputError(p.string() + ": folder '" + dir.string() + "' does not exist");
+  }
+  const PpfBenchResult result = RunPpfBenchmark(bo, [](const std::string& s) {
+    std::cerr << "\r" << s << "                              " << std::flush;
+  });
+  std::cerr << "\n";
+  for (const std::string& line : PpfBenchReport(result)) std::printf("%s\n", line.c_str());
+  WriteAtomically(json_path, PpfBenchJson(result).dump(2) + "\n");
+  const std::filesystem::path png_tmp = png_path.string() + ".tmp.png";
+  SavePpfBenchFigure(result, png_tmp.string());
+  std::error_code ec;
+  std::filesystem::rename(png_tmp, png_path, ec);
+  if (ec) throw InputError(png_path.string() + ": cannot move into place: " + ec.message());
+  std::printf("wrote %s and %s (%.0f s)\n", json_path.string().c_str(), png_path.string().c_str(), result.seconds);
+  return 0;
+}
+
+const Registrar kReg(
+    "bench ppf",
+    "PPF pose detection: symmetric mode vs Drost mode vs OpenCV and PCL on simulated Xtion scenes (paper Fig. 6)",
+    [](CLI::App& app) -> RunFn {
+      auto opt = std::make_shared<Options>();
+      app.add_option("--json", opt->json, "JSON report to write")->required();
+      app.add_option("--png", opt->png, "figure to write (default: next to the JSON, .png)");
+      app.add_option("--objects", opt->objects, "objects (default: the shipped kitchenware and l_block)")->delimiter(',');
+      app.add_option("--noise", opt->noise, "noise levels, x the Xtion model (default 0,0.5,1,2,3)")->delimiter(',');
+      app.add_option("--scenes", opt->scenes, "scenes per object and noise level")->check(CLI::PositiveNumber);
+      app.add_option("--baseline-scenes", opt->baseline_scenes,
+                     "scenes per object at the reference noise for OpenCV and PCL (0: none)")
+          ->check(CLI::NonNegativeNumber);
+      app.add_option("--sweep", opt->sweep, "|S| budgets of the timing sweep (default 500,1000,2000,5000)")
+          ->delimiter(',');
+      app.add_option("--sweep-scenes", opt->sweep_scenes, "scenes per symmetric object in the sweep")
+          ->check(CLI::NonNegativeNumber);
+      app.add_option("--max-occlusion", opt->max_occlusion, "largest fraction of an object's cluster cut away");
+      app.add_flag("--no-opencv", opt->no_opencv, "skip the OpenCV surface_matching baseline");
+      app.add_flag("--no-pcl", opt->no_pcl, "skip the PCL PPFRegistration baseline");
+      app.add_flag("--quick", opt->quick, "a small run (3 noise levels, 3 scenes, 1 baseline scene)");
+      app.add_option("--seed", opt->seed, "seed of the scenes and the model sampling");
+      return [opt] { return Run(*opt); };
+    });
+
+}  // namespace
+}  // namespace kg::cli

@@ -1,0 +1,39 @@
+#pragma once
+// OpenCV's surface_matching detector (cv::ppf_match_3d::PPF3DDetector, the
+// Drost et al. method as OpenCV implements it) followed by its ICP, as the
+// module's own sample does. OpenCV headers stay in the .cc.
+
+#include <cstdint>
+#include <memory>
+
+#include "learn/ppf_bench/pose_estimator.h"
+
+namespace kg {
+
+struct OpenCvPpfOptions {
+  double sampling_step_rel = 0.05;   // model sampling, x diameter (relativeSamplingStep)
+  double distance_step_rel = 0.05;   // feature distance step, x diameter
+  int num_angles = 30;               // angle discretisation
+  double reference_fraction = 0.05;  // relativeSceneSampleStep
+  double scene_distance_rel = 0.04;  // scene subsampling, x diameter (relativeSceneDistance)
+  int icp_poses = 2;                 // best matches refined by OpenCV's ICP; the lowest residual wins
+  int icp_iterations = 50;
+};
+
+class OpenCvPpfBaseline : public PoseEstimator {
+ public:
+  // Trains on the model's dense surflets (object frame).
+  OpenCvPpfBaseline(const PpfModel& model, const OpenCvPpfOptions& options = {});
+  ~OpenCvPpfBaseline() override;
+  std::string name() const override { return "opencv_surface_matching"; }
+  // Ordered model pairs OpenCV's hash table holds: n (n - 1) for the n
+  // points its own sampling (samplePCByQuantization) keeps of the model.
+  std::int64_t stored_pairs() const;
+  PoseEstimate Estimate(const SceneSurflets& scene) override;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace kg

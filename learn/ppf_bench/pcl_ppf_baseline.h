@@ -1,0 +1,36 @@
+#pragma once
+// PCL's PPF registration (pcl::PPFEstimation + PPFHashMapSearch +
+// PPFRegistration, the Drost et al. method as PCL implements it). PCL
+// headers stay in the .cc.
+
+#include <cstdint>
+#include <memory>
+
+#include "learn/ppf_bench/pose_estimator.h"
+
+namespace kg {
+
+struct PclPpfOptions {
+  double angle_step = 12.0 * 3.14159265358979 / 180.0;  // radians, PPFHashMapSearch angle discretisation
+  double distance_step_rel = 0.05;                      // x diameter, PPFHashMapSearch distance discretisation
+  int reference_sampling_rate = 20;                     // every 20th scene point is a reference (5%)
+  double cluster_translation_rel = 0.1;                 // x diameter
+  double cluster_rotation = 15.0 * 3.14159265358979 / 180.0;  // radians
+};
+
+class PclPpfBaseline : public PoseEstimator {
+ public:
+  // Trains on the model's surflets (object frame).
+  PclPpfBaseline(const PpfModel& model, const PclPpfOptions& options = {});
+  ~PclPpfBaseline() override;
+  std::string name() const override { return "pcl_ppf_registration"; }
+  // Ordered model pairs in PCL's hash map: n (n - 1) for the n model surflets.
+  std::int64_t stored_pairs() const;
+  PoseEstimate Estimate(const SceneSurflets& scene) override;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace kg
