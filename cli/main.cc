@@ -26,6 +26,7 @@ std::string GroupDescription(const std::string& group) {
       {"bench", "Benchmarks and experiments that print figures (and write JSON/PNG)"},
       {"bundle", "Build and inspect versioned model bundles (HDF5)"},
       {"cds", "Run learned coupled dynamical systems"},
+      {"demos", "Generate synthetic demonstrations"},
       {"graspdb", "Build grasp databases from meshes (BADGr boxes, WSG 50, FCL)"},
       {"learn", "Learn dynamical systems from demonstration CSVs (SEDS, CDS) and verify them"},
       {"mesh", "Import and check users' mesh files"},

@@ -11,5 +11,6 @@ if [ -f "$lasa/Angle.csv" ]; then
 else
   echo "bench lasa skipped: no LASA data at $lasa (set LASA_DIR)"
 fi
+"$kgrasp" bench cds --json "$out/cds.json"
 "$kgrasp" bench graspdb --json "$out/graspdb.json"
 "$kgrasp" bench sim --json "$out/sim.json"
