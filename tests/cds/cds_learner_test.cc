@@ -66,7 +66,7 @@ TEST(CdsLearnerTest, InferenceConstraintHolds) {
 TEST(CdsLearnerTest, ConvergesAlongTheApproachAxisFromRandomStarts) {
   const CdsController c(Learned().model);
   int i = 0;
-  for (const Eigen::Vector3d& p0 : Starts(200, 11)) {
+  for (const Eigen::Vector3d& p0 : Starts(1000, 11)) {
     CdsRolloutOptions o;
     if (i++ % 2) o.pushes = {{0.5, Eigen::Vector3d(0.05, -0.05, 0.03)}};
     const CdsRollout r = RolloutCds(c, p0, Eigen::Quaterniond::Identity(), o);
