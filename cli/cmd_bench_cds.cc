@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 #include <random>
 
+#include "cli/atomic_file.h"
 #include "cli/command_registry.h"
 #include "learn/cds/cds_learner.h"
 #include "learn/cds/cds_plot.h"
@@ -33,18 +34,6 @@ struct Options {
   unsigned seed = 1;
 };
 
-void WriteAtomically(const std::string& path, const std::string& text) {
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp);
-    if (!out) throw InputError(path + ": cannot write");
-    out << text;
-    if (!out) throw InputError(path + ": write failed");
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    throw InputError(path + ": cannot move into place");
-  }
-}
 
 int Run(const Options& opt) {
   if (opt.starts < 1 || opt.timing_steps < 1) throw ArgumentError("--starts and --steps >= 1");
@@ -119,7 +108,7 @@ int Run(const Options& opt) {
                     {"step_us", step_us},
                     {"learn_s", learn_s},
                     {"constraint_residual_m", learned.summary.constraint_residual}};
-    WriteAtomically(opt.json, j.dump(2) + "\n");
+    WriteFileAtomically(opt.json, j.dump(2) + "\n");
     std::printf("wrote %s\n", opt.json.c_str());
   }
   std::string png = opt.png;

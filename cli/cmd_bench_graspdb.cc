@@ -11,6 +11,7 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 
+#include "cli/atomic_file.h"
 #include "cli/command_registry.h"
 #include "grasp_db/build/grasp_database.h"
 #include "models/kitchenware.h"
@@ -37,16 +38,6 @@ struct Entry {
   double best_score = 0.0;
 };
 
-void WriteAtomically(const std::string& path, const std::string& text) {
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp);
-    if (!out) throw InputError(path + ": cannot write");
-    out << text;
-    if (!out) throw InputError(path + ": write failed");
-  }
-  std::filesystem::rename(tmp, path);
-}
 
 void DrawBench(const std::vector<Entry>& entries, const std::string& png) {
   viz::Figure fig(1500, 480, 1, 3);
@@ -159,7 +150,7 @@ int Run(const Options& opt) {
       {"build_goal_met", all_build},
       {"checks_goal_met", all_checks},
       {"objects", list}};
-  if (!opt.json.empty()) WriteAtomically(opt.json, out.dump(2) + "\n");
+  if (!opt.json.empty()) WriteFileAtomically(opt.json, out.dump(2) + "\n");
   const std::string png =
       !opt.png.empty()
           ? opt.png

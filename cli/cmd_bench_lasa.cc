@@ -7,6 +7,7 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 
+#include "cli/atomic_file.h"
 #include "cli/command_registry.h"
 #include "learn/seds/lasa_benchmark.h"
 #include "learn/seds/seds_plot.h"
@@ -55,17 +56,6 @@ nlohmann::json SummaryJson(const LasaSummary& s, double total_s) {
           {"total_s", total_s}};
 }
 
-void WriteAtomically(const std::string& path, const std::string& text) {
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp);
-    if (!out) throw InputError(path + ": cannot write");
-    out << text;
-    if (!out) throw InputError(path + ": write failed");
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0)
-    throw InputError(path + ": cannot move into place");
-}
 
 int Run(const Options& opt) {
   LasaBenchmarkOptions bo;
@@ -188,7 +178,7 @@ int Run(const Options& opt) {
     j["summary"]["threads"] = bo.threads;
     j["summary"]["objective"] = opt.objective;
     j["shapes"] = shapes;
-    WriteAtomically(opt.json, j.dump(2) + "\n");
+    WriteFileAtomically(opt.json, j.dump(2) + "\n");
     std::printf("wrote %s\n", opt.json.c_str());
   }
   std::string png = opt.png;

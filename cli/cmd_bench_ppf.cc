@@ -10,6 +10,7 @@
 #include <memory>
 #include <sstream>
 
+#include "cli/atomic_file.h"
 #include "cli/command_registry.h"
 #include "learn/ppf_bench/ppf_benchmark.h"
 #include "runtime/common/error.h"
@@ -32,23 +33,6 @@ struct Options {
   bool quick = false;
   std::uint32_t seed = PpfBenchOptions().seed;
 };
-
-// Writes `path` through a temporary file renamed into place.
-void WriteAtomically(const std::filesystem::path& path, const std::string& text) {
-  const std::filesystem::path tmp = path.string() + ".tmp";
-  {
-    std::ofstream out(tmp);
-    if (!out) throw InputError(path.string() + ": cannot write");
-    out << text;
-    if (!out) throw InputError(path.string() + ": write failed");
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) {
-    std::filesystem::remove(tmp);
-    throw InputError(path.string() + ": cannot move into place: " + ec.message());
-  }
-}
 
 int Run(const Options& opt) {
   PpfBenchOptions bo;
@@ -83,7 +67,7 @@ int Run(const Options& opt) {
   });
   std::cerr << "\n";
   for (const std::string& line : PpfBenchReport(result)) std::printf("%s\n", line.c_str());
-  WriteAtomically(json_path, PpfBenchJson(result).dump(2) + "\n");
+  WriteFileAtomically(json_path, PpfBenchJson(result).dump(2) + "\n");
   const std::filesystem::path png_tmp = png_path.string() + ".tmp.png";
   SavePpfBenchFigure(result, png_tmp.string());
   std::error_code ec;

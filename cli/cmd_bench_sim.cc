@@ -16,6 +16,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "cli/atomic_file.h"
 #include "cli/command_registry.h"
 #include "models/kitchenware.h"
 #include "runtime/arm/ik_solver.h"
@@ -87,15 +88,6 @@ Grasp CupSideGrasp() {
   return g;
 }
 
-void WriteAtomically(const std::string& path, const std::string& text) {
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp);
-    out << text;
-    if (!out) throw InputError(path + ": cannot write");
-  }
-  std::filesystem::rename(tmp, path);
-}
 
 int Run(const Options& opt) {
   nlohmann::json j;
@@ -268,7 +260,7 @@ int Run(const Options& opt) {
     fig.Save(tmp);
     std::filesystem::rename(tmp, opt.png);
   }
-  if (!opt.json.empty()) WriteAtomically(opt.json, j.dump(2) + "\n");
+  if (!opt.json.empty()) WriteFileAtomically(opt.json, j.dump(2) + "\n");
   return 0;
 }
 

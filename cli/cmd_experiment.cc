@@ -10,6 +10,7 @@
 #include <iostream>
 #include <memory>
 
+#include "cli/atomic_file.h"
 #include "cli/command_registry.h"
 #include "runtime/arm/kuka_lwr4.h"
 #include "runtime/common/error.h"
@@ -29,15 +30,6 @@ struct Options {
   bool no_noise = false;
 };
 
-void WriteAtomically(const std::string& path, const std::string& text) {
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp);
-    out << text << "\n";
-    if (!out) throw InputError(path + ": cannot write");
-  }
-  std::filesystem::rename(tmp, path);
-}
 
 int Run(const Options& opt) {
   const ModelLibrary library = ModelLibrary::LoadFolder(opt.bundles);
@@ -63,7 +55,7 @@ int Run(const Options& opt) {
             << pipeline.reach().name() << "\n"
             << s.Table();
   if (!opt.json.empty()) {
-    WriteAtomically(opt.json, s.ToJson(ex));
+    WriteFileAtomically(opt.json, s.ToJson(ex));
     std::cout << "wrote " << opt.json << "\n";
   }
   return 0;

@@ -14,6 +14,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "cli/atomic_file.h"
 #include "cli/command_registry.h"
 #include "runtime/arm/kuka_lwr4.h"
 #include "runtime/bundle/bundle_reader.h"
@@ -60,15 +61,6 @@ nlohmann::json ResultJson(int k, const Grasp& g, const GraspTrialResult& r) {
           {"wall_time_s", r.wall_time}};
 }
 
-void WriteAtomically(const std::string& path, const std::string& text) {
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp);
-    out << text;
-    if (!out) throw InputError(path + ": cannot write");
-  }
-  std::filesystem::rename(tmp, path);
-}
 
 int Run(const Options& opt) {
   if (opt.all == (opt.grasp >= 0)) throw InputError("give exactly one of --grasp K and --all");
@@ -138,7 +130,7 @@ int Run(const Options& opt) {
                         {"grip_force_n", opt.force},
                         {"seed", opt.seed},
                         {"results", results}};
-    WriteAtomically(opt.json, j.dump(2) + "\n");
+    WriteFileAtomically(opt.json, j.dump(2) + "\n");
   }
   return 0;
 }
