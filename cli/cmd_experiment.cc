@@ -1,5 +1,5 @@
 // kgrasp experiment --objects LIST --trials N --seed S --json FILE [--bundles DIR]
-//   [--push-fraction F] [--no-noise]
+//   [--push-fraction F] [--no-noise] [--reach cds|line]
 // Randomised simulated grasping episodes (object pose, camera noise, optional
 // pushes mid-reach) and their statistics: success rate per object with 95%
 // Wilson intervals, failure causes, detection accuracy, time per stage.
@@ -14,7 +14,7 @@
 #include "cli/command_registry.h"
 #include "runtime/arm/kuka_lwr4.h"
 #include "runtime/common/error.h"
-#include "runtime/pipeline/line_reach.h"
+#include "runtime/pipeline/reach_generator.h"
 #include "runtime/sim_episode/experiment.h"
 
 namespace kg::cli {
@@ -26,6 +26,7 @@ struct Options {
   unsigned seed = 1;
   std::string json;
   std::string bundles = "out/bundles";
+  std::string reach = "cds";
   double push_fraction = 0.0;
   bool no_noise = false;
 };
@@ -43,7 +44,7 @@ int Run(const Options& opt) {
     if (library.Find(name) < 0) throw InputError(opt.bundles + ": no bundle for object '" + name + "'");
   }
   GraspPipeline pipeline(library, KukaLwr4(ex.episode.world.gripper.X_GF().inverse()), ex.scene.X_WB,
-                         ex.episode.world.gripper, std::make_unique<LineReach>());
+                         ex.episode.world.gripper, MakeReachGenerator(opt.reach));
   const ExperimentSummary s = RunExperiment(pipeline, ex, [](int done, int total, const EpisodeRecord& r) {
     std::fprintf(stderr, "\r[%d/%d] %-12s %-26s", done, total, r.object.c_str(),
                  r.success ? "success" : ToString(r.cause));
@@ -73,6 +74,9 @@ const Registrar kReg(
       app.add_option("--trials", opt->trials, "episodes")->capture_default_str()->check(CLI::PositiveNumber);
       app.add_option("--seed", opt->seed, "seed of the whole experiment")->capture_default_str();
       app.add_option("--json", opt->json, "write the summary and every episode as JSON");
+      app.add_option("--reach", opt->reach, "reach generator: cds (the paper's) or line (baseline)")
+          ->capture_default_str()
+          ->check(CLI::IsMember({"cds", "line"}));
       app.add_option("--bundles", opt->bundles, "folder of model bundles (all are loaded)")->capture_default_str();
       app.add_option("--push-fraction", opt->push_fraction, "fraction of episodes with a push on the arm mid-reach")
           ->capture_default_str()

@@ -1,5 +1,5 @@
 // kgrasp run --scene FILE | --random [--seed S] [--objects mug,wine_glass]
-//   [--bundles DIR] [--png DIR] [--push]
+//   [--bundles DIR] [--png DIR] [--push] [--reach cds|line]
 // One simulated grasping episode: every stage logged with its timing, the
 // outcome checked against the simulation's ground truth, and optionally two
 // pictures: the camera view with the detection overlay, and the trajectory.
@@ -14,7 +14,7 @@
 #include "cli/command_registry.h"
 #include "runtime/arm/kuka_lwr4.h"
 #include "runtime/common/error.h"
-#include "runtime/pipeline/line_reach.h"
+#include "runtime/pipeline/reach_generator.h"
 #include "runtime/scene/scene_geometry.h"
 #include "runtime/scene/scene_io.h"
 #include "runtime/sim_episode/experiment.h"
@@ -29,6 +29,7 @@ struct Options {
   unsigned seed = 1;
   std::vector<std::string> objects{"mug"};
   std::string bundles = "out/bundles";
+  std::string reach = "cds";
   std::string png;
   bool push = false;
 };
@@ -108,7 +109,7 @@ int Run(const Options& opt) {
   Scene scene;
   auto make_pipeline = [&](const Pose& X_WB) {
     return std::make_unique<GraspPipeline>(library, KukaLwr4(ex.episode.world.gripper.X_GF().inverse()), X_WB,
-                                           ex.episode.world.gripper, std::make_unique<LineReach>());
+                                           ex.episode.world.gripper, MakeReachGenerator(opt.reach));
   };
   std::unique_ptr<GraspPipeline> pipeline = make_pipeline(ex.scene.X_WB);
   if (opt.random) {
@@ -168,6 +169,9 @@ const Registrar kReg("run",
                        app.add_option("--objects", opt->objects, "objects of the random scene, comma-separated")
                            ->delimiter(',')
                            ->capture_default_str();
+                       app.add_option("--reach", opt->reach, "reach generator: cds (the paper's) or line (baseline)")
+                           ->capture_default_str()
+                           ->check(CLI::IsMember({"cds", "line"}));
                        app.add_option("--bundles", opt->bundles, "folder of model bundles (all are loaded)")
                            ->capture_default_str();
                        app.add_option("--png", opt->png, "folder for camera.png and trajectory.png");

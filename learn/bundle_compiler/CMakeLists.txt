@@ -4,5 +4,5 @@
 # the voxel convex decomposition for imported meshes.
 kg_add_library(NAME bundle_compiler
   SOURCES voxel_convex_pieces.cc yaw_robust_grasps.cc bundle_compiler.cc
-  PUBLIC_DEPS kg::learn_ppf kg::graspdb kg::models kg::bundle kg::geometry
-  PRIVATE_DEPS kg::grasp_hypotheses kg::grasp kg::common nlohmann_json::nlohmann_json)
+  PUBLIC_DEPS kg::learn_ppf kg::graspdb kg::cds kg::models kg::bundle kg::geometry
+  PRIVATE_DEPS kg::grasp_hypotheses kg::grasp kg::demos_io kg::dynamics kg::common nlohmann_json::nlohmann_json)

@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "grasp_db/build/grasp_set_writer.h"
+#include "learn/demos_io/demo_csv.h"
 #include "learn/ppf/ppf_model_writer.h"
 #include "models/kitchenware.h"
 #include "runtime/bundle/bundle_reader.h"
@@ -14,6 +15,7 @@
 #include "runtime/bundle/mesh_section.h"
 #include "runtime/common/error.h"
 #include "runtime/common/hash.h"
+#include "runtime/dynamics/stability_verification.h"
 #include "runtime/grasp/grasp_set_reader.h"
 
 namespace kg {
@@ -66,6 +68,41 @@ LoadedSource LoadSource(const BundleSource& src) {
   return out;
 }
 
+// The reach demonstrations: every *.csv of the folder, in name order, 3-D
+// positions in the grasp frame.
+struct LoadedDemos {
+  std::vector<Demo> demos;
+  std::string hash;  // FNV-1a 64 over every file's name and bytes
+};
+
+LoadedDemos LoadDemos(const std::filesystem::path& folder) {
+  if (!std::filesystem::is_directory(folder)) {
+    throw InputError(folder.string() + ": the demonstrations folder does not exist (give --demos DIR)");
+  }
+  std::vector<std::filesystem::path> files;
+  for (const auto& entry : std::filesystem::directory_iterator(folder)) {
+    if (entry.is_regular_file() && entry.path().extension() == ".csv") files.push_back(entry.path());
+  }
+  if (files.empty()) throw InputError(folder.string() + ": no demonstration CSV (*.csv) in the folder");
+  std::sort(files.begin(), files.end());
+  LoadedDemos out;
+  std::uint64_t h = Fnv1a64("demos");
+  DemoCsvOptions csv;
+  csv.target_frame = TargetFrame::kNone;
+  for (const auto& file : files) {
+    DemoSet set = ReadDemoCsv(file, csv);
+    if (set.dim() != 3) {
+      throw InputError(file.string() + ": reach demonstrations need x, y, z in the grasp frame, got " +
+                       std::to_string(set.dim()) + "-D positions");
+    }
+    for (Demo& d : set.demos) out.demos.push_back(std::move(d));
+    h = Fnv1a64(file.filename().string(), h);
+    h = Fnv1a64(HashFile(file), h);
+  }
+  out.hash = ToHex64(h);
+  return out;
+}
+
 nlohmann::json PpfOptionsJson(const PpfBuildOptions& o) {
   nlohmann::json j = {{"sampling_step_rel", o.sampling_step_rel}, {"distance_step_rel", o.distance_step_rel},
                       {"num_angle_bins", o.num_angle_bins},       {"num_alpha_bins", o.num_alpha_bins},
@@ -75,10 +112,11 @@ nlohmann::json PpfOptionsJson(const PpfBuildOptions& o) {
   return j;
 }
 
-std::string HashOf(const LoadedSource& loaded, const BundleCompilerOptions& options) {
+std::string HashOf(const LoadedSource& loaded, const LoadedDemos& demos, const BundleCompilerOptions& options) {
   std::uint64_t h = Fnv1a64(kToolVersion);
   h = Fnv1a64(std::to_string(kBundleSchemaVersion), h);
   h = Fnv1a64(loaded.source_json, h);
+  h = Fnv1a64(demos.hash, h);
   h = Fnv1a64(options.ToJson(), h);
   return ToHex64(h);
 }
@@ -89,7 +127,7 @@ bool UpToDate(const std::filesystem::path& path, const std::string& name, const 
   try {
     const BundleReader reader(path);
     if (reader.meta().name != name || reader.meta().source_hash != hash) return false;
-    for (const char* s : {"ppf", kGraspSectionName, "collision"}) {
+    for (const char* s : {"ppf", kGraspSectionName, "cds", "collision"}) {
       if (!reader.HasSection(s)) return false;
     }
     return true;
@@ -122,6 +160,7 @@ bool BundleSource::IsValid(std::string* error) const {
     return false;
   };
   if (object.empty() == mesh.empty()) return fail("give exactly one of a shipped object name and a mesh file");
+  if (demos.empty()) return fail("give the folder of reach demonstrations");
   return true;
 }
 
@@ -143,6 +182,10 @@ bool BundleCompilerOptions::IsValid(std::string* error) const {
     if (error) *error = "collision: " + why;
     return false;
   }
+  if (!cds.IsValid(&why)) {
+    if (error) *error = "cds: " + why;
+    return false;
+  }
   return true;
 }
 
@@ -153,6 +196,10 @@ std::string BundleCompilerOptions::ToJson() const {
   j["grasps"] = nlohmann::json::parse(grasps.ToJson());
   j["yaw_robust"] = {{"yaws", yaw_robust.yaws}, {"width_tolerance", yaw_robust.width_tolerance}};
   j["collision"] = {{"cells_along_longest", collision.cells_along_longest}, {"max_pieces", collision.max_pieces}};
+  j["cds"] = {{"K_master", cds.master.num_components},       {"K_slave", cds.slave.num_components},
+              {"K_inference", cds.inference.num_components}, {"objective_master", static_cast<int>(cds.master.objective)},
+              {"objective_slave", static_cast<int>(cds.slave.objective)}, {"alpha", cds.alpha},
+              {"beta", cds.beta}};
   return j.dump();
 }
 
@@ -169,15 +216,18 @@ std::string BundleBuildSummary::BriefReport() const {
     << "  grasps  " << grasps.kept << " kept of " << grasps.hypotheses << " hypotheses (" << grasps.force_closure
     << " force closure), " << grasps_stored << " stored"
     << (symmetry == Symmetry::kContinuousZ ? " (those that hold at every yaw)" : "") << ", " << grasps_s << " s\n"
-    << "  time    " << total_s << " s (ppf " << ppf_s << ", grasps " << grasps_s << ", collision " << collision_s
-    << ")";
+    << "  cds     " << demos << " demos, K master/slave/inference " << cds.master.num_components << "/"
+    << cds.slave.num_components << "/" << cds.inference_components << ", |E[xi_A | 0]| " << cds.constraint_residual
+    << " m, stable, " << cds_s << " s\n"
+    << "  time    " << total_s << " s (ppf " << ppf_s << ", grasps " << grasps_s << ", cds " << cds_s
+    << ", collision " << collision_s << ")";
   return s.str();
 }
 
 std::string BundleSourceHash(const BundleSource& source, const BundleCompilerOptions& options) {
   std::string why;
   KG_CHECK_ARG(source.IsValid(&why), why);
-  return HashOf(LoadSource(source), options);
+  return HashOf(LoadSource(source), LoadDemos(source.demos), options);
 }
 
 BundleBuildSummary CompileBundle(const BundleSource& source, const BundleCompilerOptions& options,
@@ -191,11 +241,13 @@ BundleBuildSummary CompileBundle(const BundleSource& source, const BundleCompile
   const auto t0 = Clock::now();
   report("source", 0.0);
   LoadedSource loaded = LoadSource(source);
+  const LoadedDemos demos = LoadDemos(source.demos);
   BundleBuildSummary sum;
   sum.name = loaded.name;
   sum.symmetry = loaded.symmetry;
   sum.triangles = static_cast<int>(loaded.mesh.num_faces());
-  sum.source_hash = HashOf(loaded, options);
+  sum.demos = static_cast<int>(demos.demos.size());
+  sum.source_hash = HashOf(loaded, demos, options);
   if (!options.force && UpToDate(output, loaded.name, sum.source_hash)) {
     sum.cached = true;
     sum.total_s = Seconds(t0, Clock::now());
@@ -230,6 +282,24 @@ BundleBuildSummary CompileBundle(const BundleSource& source, const BundleCompile
   sum.grasps_stored = static_cast<int>(stored.size());
   sum.grasps_s = Seconds(t, Clock::now());
 
+  report("cds", 0.0);
+  t = Clock::now();
+  CdsOptions cds_options = options.cds;
+  cds_options.master.seed = options.seed;
+  cds_options.slave.seed = options.seed;
+  cds_options.inference.seed = options.seed;
+  const CdsResult cds = LearnCds(demos.demos, cds_options);
+  for (const auto& [part, model] : {std::pair<const char*, const SedsModel*>{"master", &cds.model.master},
+                                    std::pair<const char*, const SedsModel*>{"slave", &cds.model.slave}}) {
+    const VerificationReport v = VerifyStability(*model, VerificationOptions());
+    if (!v.passed()) {
+      throw InputError(source.demos.string() + ": the CDS " + part + " learned from these demonstrations fails " +
+                       "the stability verification:\n" + v.Text());
+    }
+  }
+  sum.cds = cds.summary;
+  sum.cds_s = Seconds(t, Clock::now());
+
   report("collision", 0.0);
   t = Clock::now();
   CollisionGeometry collision{loaded.mesh, loaded.convex_pieces};
@@ -254,6 +324,8 @@ BundleBuildSummary CompileBundle(const BundleSource& source, const BundleCompile
     WritePpfModel(ppf_group, ppf.model);
     h5::Group grasp_group = writer.CreateSection(kGraspSectionName);
     WriteGraspSet(grasp_group, stored);
+    h5::Group cds_group = writer.CreateSection("cds");
+    WriteCdsModel(cds_group, cds.model);
     h5::Group collision_group = writer.CreateSection("collision");
     WriteCollisionGeometry(collision_group, collision);
   }

@@ -25,6 +25,7 @@
 #include <vector>
 
 #include "grasp_db/build/grasp_database.h"
+#include "learn/cds/cds_learner.h"
 #include "learn/bundle_compiler/voxel_convex_pieces.h"
 #include "learn/bundle_compiler/yaw_robust_grasps.h"
 #include "learn/ppf/ppf_model_builder.h"
@@ -55,6 +56,7 @@ struct BundleCompilerOptions {
   GraspDatabaseOptions grasps;    // BADGr + WSG 50 checks + quality
   YawRobustOptions yaw_robust;    // z-symmetric objects keep only grasps that hold at every yaw
   VoxelPiecesOptions collision;   // convex pieces of a mesh file (shipped objects bring theirs)
+  CdsOptions cds;                 // reach dynamics from the demonstrations (master, slave, inference)
   std::uint32_t seed = 1;         // every random choice: PPF sampling, grasp database, learning
   bool force = false;             // rebuild even when the target is up to date
 
@@ -74,6 +76,7 @@ struct BundleBuildSummary {
   GraspDatabaseSummary grasps;   // filled when built
   int grasps_stored = 0;         // grasps in the bundle (after the yaw-robustness filter)
   int demos = 0;                 // demonstrations used
+  CdsSummary cds;                // filled when built
   double ppf_s = 0, grasps_s = 0, cds_s = 0, collision_s = 0, total_s = 0;  // wall-clock seconds
 
   // A few lines: what was built, counts and times (or that the bundle was up to date).
@@ -91,7 +94,8 @@ std::string BundleSourceHash(const BundleSource& source, const BundleCompilerOpt
 // Builds (or finds up to date) the bundle at `output`, written atomically.
 // Throws kg::ArgumentError for invalid sources or options and kg::InputError
 // naming the file for an unreadable or unusable mesh, a missing or empty
-// demos folder, bad demonstration files, or an unwritable target.
+// demos folder, bad demonstration files (not 3-D, malformed), learned
+// dynamics that fail the stability verification, or an unwritable target.
 BundleBuildSummary CompileBundle(const BundleSource& source, const BundleCompilerOptions& options,
                                  const std::filesystem::path& output, const BundleProgress& progress = {});
 

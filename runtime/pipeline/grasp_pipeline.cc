@@ -214,7 +214,7 @@ bool GraspPipeline::Reach(Episode& e) {
   e.t_motion = e.clock.Now();
   e.gripper.Move(std::min(e.gripper.max_width(), g.grasp.opening + options_.opening_margin), options_.grip_force);
   Pose X_GT_ref = X_GW * e.arm.ForwardKinematics(e.arm.positions());
-  reach_->Start(X_GT_ref, g.standoff);
+  reach_->Start((*library_)[e.result.perception.detections[e.result.target].model], X_GT_ref, g.standoff);
   double ik_error_since = -1.0;
   double converged_since = -1.0;
   const double t_end = e.t_motion + options_.reach_timeout;

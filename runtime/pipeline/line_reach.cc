@@ -18,7 +18,7 @@ LineReach::LineReach(LineReachOptions options) : options_(options) {
   KG_CHECK_ARG(options_.IsValid(&why), "invalid LineReachOptions: ", why);
 }
 
-void LineReach::Start(const Pose& X_GT, double standoff) {
+void LineReach::Start(const ObjectModel& /*object*/, const Pose& X_GT, double standoff) {
   KG_CHECK_ARG(standoff >= 0.0, "standoff must not be negative");
   standoff_ = standoff;
   start_rotation_ = Eigen::Quaterniond(X_GT.linear());

@@ -24,7 +24,7 @@ class LineReach : public ReachGenerator {
  public:
   explicit LineReach(LineReachOptions options = {});
   const char* name() const override { return "line"; }
-  void Start(const Pose& X_GT, double standoff) override;
+  void Start(const ObjectModel& object, const Pose& X_GT, double standoff) override;
   Pose Next(const Pose& X_GT, double dt) override;
 
  private:

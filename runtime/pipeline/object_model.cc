@@ -3,15 +3,31 @@
 #include "runtime/bundle/bundle_reader.h"
 #include "runtime/bundle/mesh_section.h"
 #include "runtime/common/error.h"
+#include "runtime/dynamics/stability_verification.h"
 #include "runtime/grasp/grasp_set_reader.h"
 #include "runtime/ppf/ppf_model_io.h"
 
 namespace kg {
+namespace {
+
+// The runtime's check of learned dynamics: the eigenvalue condition (which
+// alone proves global asymptotic stability) and lighter sampling than the
+// compiler's full verification, so that loading stays quick.
+VerificationOptions LoadTimeVerification() {
+  VerificationOptions o;
+  o.grid_points = 2000;
+  o.random_points = 2000;
+  o.near_points = 200;
+  o.random_starts = 5;
+  return o;
+}
+
+}  // namespace
 
 ObjectModel LoadObjectModel(const std::filesystem::path& bundle) {
   const BundleReader reader(bundle);
   const std::string file = bundle.string();
-  for (const char* section : {"ppf", kGraspSectionName, "collision"}) {
+  for (const char* section : {"ppf", kGraspSectionName, "cds", "collision"}) {
     if (!reader.HasSection(section)) {
       throw InputError(file + ": bundle has no '" + section + "' section (build it with `kgrasp bundle build`)");
     }
@@ -29,6 +45,14 @@ ObjectModel LoadObjectModel(const std::filesystem::path& bundle) {
   }
   m.grasps = ReadGraspSet(reader.Section(kGraspSectionName));
   if (m.grasps.empty()) throw InputError(file + ":/" + kGraspSectionName + ": the grasp set is empty");
+  m.cds = ReadCdsModel(reader.Section("cds"));
+  for (const auto& [part, seds] : {std::pair<const char*, const SedsModel*>{"master", &m.cds.master},
+                                   std::pair<const char*, const SedsModel*>{"slave", &m.cds.slave}}) {
+    const VerificationReport v = VerifyStability(*seds, LoadTimeVerification());
+    if (!v.passed()) {
+      throw InputError(file + ":/cds/" + part + ": the reach dynamics fail the stability check:\n" + v.Text());
+    }
+  }
   m.collision = ReadCollisionGeometry(reader.Section("collision"));
   if (m.collision.mesh.empty()) throw InputError(file + ":/collision: the object mesh is empty");
   if (m.collision.convex_pieces.empty()) throw InputError(file + ":/collision: no convex pieces");

@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "runtime/bundle/bundle_meta.h"
+#include "runtime/dynamics/cds_model.h"
 #include "runtime/geometry/collision_geometry.h"
 #include "runtime/grasp/grasp_set.h"
 #include "runtime/ppf/ppf_model.h"
@@ -17,6 +18,7 @@ struct ObjectModel {
   BundleMeta meta;                       // name, symmetry, provenance
   std::shared_ptr<const PpfModel> ppf;   // pose detection model, object frame O
   GraspSet grasps;                       // WSG 50 grasps, O, best first (never empty)
+  CdsModel cds;                          // reach dynamics in the grasp frame, m (verified stable)
   CollisionGeometry collision;           // mesh and convex pieces, O, metres
 
   const std::string& name() const { return meta.name; }
@@ -26,7 +28,8 @@ struct ObjectModel {
 // Reads and validates every section the runtime needs. Throws kg::InputError
 // naming the file for anything BundleReader or a section reader rejects, a
 // missing section, a PPF model of another object or symmetry than /meta
-// says, an empty grasp set, an empty collision mesh or no convex pieces.
+// says, an empty grasp set, reach dynamics that fail the stability
+// verification, an empty collision mesh or no convex pieces.
 ObjectModel LoadObjectModel(const std::filesystem::path& bundle);
 
 }  // namespace kg

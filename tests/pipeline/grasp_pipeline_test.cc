@@ -3,6 +3,7 @@
 
 #include "runtime/pipeline/grasp_pipeline.h"
 
+#include <fstream>
 #include <memory>
 
 #include <gtest/gtest.h>
@@ -12,6 +13,7 @@
 #include "runtime/arm/kuka_lwr4.h"
 #include "runtime/bundle/bundle_writer.h"
 #include "runtime/common/error.h"
+#include "runtime/pipeline/cds_reach_generator.h"
 #include "runtime/pipeline/line_reach.h"
 #include "runtime/scene/camera_placement.h"
 #include "runtime/sim_episode/experiment.h"
@@ -33,7 +35,7 @@ class GraspPipelineTest : public ::testing::Test {
     library_ = new ModelLibrary(ModelLibrary::LoadFolder(*dir_));
     const ExperimentOptions ex;
     pipeline_ = new GraspPipeline(*library_, KukaLwr4(ex.episode.world.gripper.X_GF().inverse()), ex.scene.X_WB,
-                                  ex.episode.world.gripper, std::make_unique<LineReach>());
+                                  ex.episode.world.gripper, std::make_unique<CdsReachGenerator>());
   }
   static void TearDownTestSuite() {
     delete pipeline_;
@@ -70,7 +72,8 @@ std::filesystem::path* GraspPipelineTest::dir_ = nullptr;
 ModelLibrary* GraspPipelineTest::library_ = nullptr;
 GraspPipeline* GraspPipelineTest::pipeline_ = nullptr;
 
-// The plate is left out: every grasp of its set puts the WSG 50's fingers or
+// The paper's reach (CDS) for every object; the line baseline is tested
+// below on one. The plate is left out: every grasp of its set puts the WSG 50's fingers or
 // palm below the table top (a known gap, reported; its episodes end in "no
 // reachable grasp").
 TEST_F(GraspPipelineTest, OneEpisodePerShippedObjectSucceeds) {
@@ -88,6 +91,50 @@ TEST_F(GraspPipelineTest, OneEpisodePerShippedObjectSucceeds) {
     EXPECT_GT(e.lift_s, 0.0) << name;
     EXPECT_GT(e.hold_s, 1.9) << name;
   }
+}
+
+TEST_F(GraspPipelineTest, TheLineBaselineReachAlsoGraspsTheMug) {
+  const ExperimentOptions ex0;
+  GraspPipeline line(*library_, KukaLwr4(ex0.episode.world.gripper.X_GF().inverse()), ex0.scene.X_WB,
+                     ex0.episode.world.gripper, std::make_unique<LineReach>());
+  ExperimentOptions ex;
+  ex.objects = {"mug"};
+  ex.trials = 1;
+  ex.seed = 2;
+  const ExperimentSummary s = RunExperiment(line, ex);
+  ASSERT_EQ(s.episodes.size(), 1u);
+  EXPECT_TRUE(s.episodes[0].success) << ToString(s.episodes[0].cause) << " -- " << s.episodes[0].detail;
+}
+
+TEST_F(GraspPipelineTest, EveryBundleCarriesStableReachDynamics) {
+  for (const ObjectModel& m : library_->models()) {
+    std::string why;
+    EXPECT_TRUE(IsValid(m.cds, &why)) << m.name() << ": " << why;
+    EXPECT_GT(m.cds.master.num_components(), 0) << m.name();
+  }
+}
+
+TEST_F(GraspPipelineTest, TheCompilerRejectsMissingOrWrongDemonstrations) {
+  const auto dir = testing::FreshTempDir("pipeline_bad_demos");
+  auto message = [&](const std::filesystem::path& demos) -> std::string {
+    try {
+      CompileBundle(BundleSource::Kitchenware("soda_can", demos), {}, dir / "can.h5");
+    } catch (const InputError& e) {
+      return e.what();
+    }
+    return "";
+  };
+  EXPECT_NE(message(dir / "nowhere").find("nowhere"), std::string::npos);
+  EXPECT_NE(message(dir).find("no demonstration CSV"), std::string::npos);  // an empty folder
+  {
+    std::ofstream f(dir / "flat.csv");
+    f << "demo,t,x,y\n0,0,1,1\n0,0.1,0.5,0.5\n0,0.2,0,0\n";
+  }
+  const std::string flat = message(dir);
+  EXPECT_NE(flat.find("flat.csv"), std::string::npos) << flat;
+  EXPECT_NE(flat.find("2-D"), std::string::npos) << flat;
+  EXPECT_FALSE(std::filesystem::exists(dir / "can.h5"));
+  std::filesystem::remove_all(dir);
 }
 
 TEST_F(GraspPipelineTest, ThePlatesGraspsAllHitTheTable) {
