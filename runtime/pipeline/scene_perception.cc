@@ -33,6 +33,7 @@ bool ScenePerceptionOptions::IsValid(std::string* error) const {
 
 ScenePerceiver::ScenePerceiver(const ModelLibrary& library, ScenePerceptionOptions options)
     : options_(std::move(options)),
+      segmenter_(options_.segmentation),
       detector_([&] {
         KG_CHECK_ARG(!library.empty(), "the model library is empty");
         return library.PpfModels();
@@ -45,7 +46,7 @@ ScenePerceiver::ScenePerceiver(const ModelLibrary& library, ScenePerceptionOptio
 ScenePerception ScenePerceiver::Perceive(const PointCloud& cloud_C, const Pose& X_WC) {
   ScenePerception out;
   auto t0 = std::chrono::steady_clock::now();
-  const TableTopResult seg = SegmentTableTop(cloud_C, options_.segmentation);
+  const TableTopResult seg = segmenter_.Segment(cloud_C);
   out.segmentation_ms = MsSince(t0);
   out.table_status = seg.status;
   out.valid_points = seg.valid_points;

@@ -66,6 +66,7 @@ class ScenePerceiver {
 
  private:
   ScenePerceptionOptions options_;
+  TableTopSegmenter segmenter_;
   Detector detector_;
   DetectorWorkspace workspace_;
 };

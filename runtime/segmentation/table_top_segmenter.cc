@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 #include <Eigen/Eigenvalues>
@@ -10,6 +11,7 @@
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
 #include <pcl/search/kdtree.h>
+#include <pcl/search/organized.h>
 #include <pcl/segmentation/extract_clusters.h>
 #include <pcl/segmentation/sac_segmentation.h>
 
@@ -66,15 +68,37 @@ double Ms(Clock::time_point a, Clock::time_point b) { return std::chrono::durati
 
 }  // namespace
 
-TableTopResult SegmentTableTop(const PointCloud& cloud, const TableTopOptions& options) {
+struct TableTopSegmenter::Buffers {
+  std::vector<int> valid;                                                            // (valid) cloud indices
+  pcl::PointCloud<pcl::PointXYZ>::Ptr sample{new pcl::PointCloud<pcl::PointXYZ>};    // RANSAC subset
+  pcl::PointCloud<pcl::PointXYZ>::Ptr points{new pcl::PointCloud<pcl::PointXYZ>};    // clustering input
+  pcl::IndicesPtr above{new pcl::Indices};                                           // cloud indices above the plane
+  pcl::IndicesPtr cluster_input{new pcl::Indices};                                   // into `points`
+  std::vector<int> plane_sample;                                                     // subset rows near the plane
+};
+
+TableTopSegmenter::TableTopSegmenter(const TableTopOptions& options)
+    : options_(options), buffers_(std::make_unique<Buffers>()) {
   std::string why;
-  KG_CHECK_ARG(options.IsValid(&why), "options: ", why);
+  KG_CHECK_ARG(options_.IsValid(&why), "options: ", why);
+}
+TableTopSegmenter::~TableTopSegmenter() = default;
+TableTopSegmenter::TableTopSegmenter(TableTopSegmenter&&) noexcept = default;
+TableTopSegmenter& TableTopSegmenter::operator=(TableTopSegmenter&&) noexcept = default;
+
+TableTopResult SegmentTableTop(const PointCloud& cloud, const TableTopOptions& options) {
+  return TableTopSegmenter(options).Segment(cloud);
+}
+
+TableTopResult TableTopSegmenter::Segment(const PointCloud& cloud) {
+  const TableTopOptions& options = options_;
+  Buffers& b = *buffers_;
   KG_CHECK_ARG(!cloud.organised() || static_cast<Eigen::Index>(cloud.width) * cloud.height == cloud.size(),
                "organised cloud of ", cloud.width, " x ", cloud.height, " pixels has ", cloud.size(), " points");
   TableTopResult result;
   const auto t0 = Clock::now();
-  std::vector<int> valid;
-  valid.reserve(cloud.size());
+  std::vector<int>& valid = b.valid;
+  valid.clear();
   for (Eigen::Index i = 0; i < cloud.size(); ++i) {
     if (cloud.valid(i)) valid.push_back(static_cast<int>(i));
   }
@@ -83,21 +107,21 @@ TableTopResult SegmentTableTop(const PointCloud& cloud, const TableTopOptions& o
     result.status = valid.empty() ? TableTopStatus::kEmptyScene : TableTopStatus::kNoPlane;
     return result;
   }
-
   // RANSAC on an evenly strided subset (PCL's SAC is seeded deterministically).
   const std::size_t stride = std::max<std::size_t>(1, valid.size() / options.ransac_points);
-  pcl::PointCloud<pcl::PointXYZ>::Ptr sample(new pcl::PointCloud<pcl::PointXYZ>);
+  pcl::PointCloud<pcl::PointXYZ>& sample = *b.sample;
+  sample.clear();
   for (std::size_t k = 0; k < valid.size(); k += stride) {
     const auto p = cloud.points.col(valid[k]);
-    sample->push_back(pcl::PointXYZ(p.x(), p.y(), p.z()));
+    sample.push_back(pcl::PointXYZ(p.x(), p.y(), p.z()));
   }
   pcl::SACSegmentation<pcl::PointXYZ> sac;
   sac.setModelType(pcl::SACMODEL_PLANE);
   sac.setMethodType(pcl::SAC_RANSAC);
   sac.setDistanceThreshold(options.plane_distance);
   sac.setMaxIterations(options.plane_iterations);
-  sac.setOptimizeCoefficients(true);
-  sac.setInputCloud(sample);
+  sac.setOptimizeCoefficients(false);
+  sac.setInputCloud(b.sample);
   pcl::PointIndices sample_inliers;
   pcl::ModelCoefficients coefficients;
   sac.segment(sample_inliers, coefficients);
@@ -106,42 +130,44 @@ TableTopResult SegmentTableTop(const PointCloud& cloud, const TableTopOptions& o
     result.plane_ms = Ms(t0, Clock::now());
     return result;
   }
-
-  // Least-squares plane through the inliers among all valid points.
+  // Least-squares plane through the subset's inliers, twice (the second
+  // pass with the refined plane), and its extent along the two in-plane
+  // principal axes.
   Eigen::Vector3f n(coefficients.values[0], coefficients.values[1], coefficients.values[2]);
   float d = coefficients.values[3] / n.norm();
   n.normalize();
   const float band = static_cast<float>(options.plane_distance);
-  std::vector<int> inliers;
+  bool large_enough = false;
   for (int pass = 0; pass < 2; ++pass) {
-    inliers.clear();
+    b.plane_sample.clear();
     Eigen::Vector3f mean = Eigen::Vector3f::Zero();
-    for (int i : valid) {
-      if (std::abs(n.dot(cloud.points.col(i)) + d) <= band) {
-        inliers.push_back(i);
-        mean += cloud.points.col(i);
+    for (int k = 0; k < static_cast<int>(sample.size()); ++k) {
+      const Eigen::Vector3f q = sample[k].getVector3fMap();
+      if (std::abs(n.dot(q) + d) <= band) {
+        b.plane_sample.push_back(k);
+        mean += q;
       }
     }
-    if (inliers.size() < 3) break;
-    mean /= static_cast<float>(inliers.size());
+    if (b.plane_sample.size() < 3) break;
+    mean /= static_cast<float>(b.plane_sample.size());
     Eigen::Matrix3f cov = Eigen::Matrix3f::Zero();
-    for (int i : inliers) {
-      const Eigen::Vector3f q = cloud.points.col(i) - mean;
+    for (int k : b.plane_sample) {
+      const Eigen::Vector3f q = sample[k].getVector3fMap() - mean;
       cov.noalias() += q * q.transpose();
     }
     Eigen::SelfAdjointEigenSolver<Eigen::Matrix3f> eig(cov);
     n = eig.eigenvectors().col(0).normalized();
     d = -n.dot(mean);
     if (pass == 1) {
-      // Extent along the two in-plane principal axes.
+      large_enough = true;
       for (int axis = 1; axis <= 2; ++axis) {
         const Eigen::Vector3f a = eig.eigenvectors().col(axis);
         float lo = 1e30f, hi = -1e30f;
-        for (int i : inliers) {
-          const float s = a.dot(cloud.points.col(i));
+        for (int k : b.plane_sample) {
+          const float s = a.dot(sample[k].getVector3fMap());
           lo = std::min(lo, s), hi = std::max(hi, s);
         }
-        if (hi - lo < options.min_plane_size) inliers.clear();
+        if (hi - lo < options.min_plane_size) large_enough = false;
       }
     }
   }
@@ -151,44 +177,68 @@ TableTopResult SegmentTableTop(const PointCloud& cloud, const TableTopOptions& o
   }
   result.normal = n;
   result.offset = d;
-  result.plane_inliers = static_cast<int>(inliers.size());
+  // One pass over every valid point: the plane's inliers, and the points above it.
+  pcl::Indices& above = *b.above;
+  above.clear();
+  int inliers = 0;
+  for (int i : valid) {
+    const float h = n.dot(cloud.points.col(i)) + d;
+    if (std::abs(h) <= band) ++inliers;
+    if (h > options.min_height && h < options.max_height) above.push_back(i);
+  }
+  result.plane_inliers = inliers;
   result.plane_ms = Ms(t0, Clock::now());
-  if (inliers.empty() || inliers.size() < options.min_plane_fraction * valid.size()) {
+  if (!large_enough || inliers < options.min_plane_fraction * valid.size()) {
     result.status = TableTopStatus::kNoPlane;
     return result;
   }
-
-  // Points above the plane, clustered.
+  // The points above the plane, clustered: on an organised cloud the
+  // neighbour search walks the image (pcl::search::OrganizedNeighbor projects
+  // the search sphere into it), otherwise a k-d tree over those points.
   const auto t1 = Clock::now();
-  std::vector<int> above;
-  pcl::PointCloud<pcl::PointXYZ>::Ptr objects(new pcl::PointCloud<pcl::PointXYZ>);
-  for (int i : valid) {
-    const float h = n.dot(cloud.points.col(i)) + d;
-    if (h > options.min_height && h < options.max_height) {
-      above.push_back(i);
-      const auto p = cloud.points.col(i);
-      objects->push_back(pcl::PointXYZ(p.x(), p.y(), p.z()));
-    }
-  }
   if (static_cast<int>(above.size()) < options.min_cluster_points) {
     result.status = TableTopStatus::kEmptyScene;
     result.cluster_ms = Ms(t1, Clock::now());
     return result;
   }
-  pcl::search::KdTree<pcl::PointXYZ>::Ptr tree(new pcl::search::KdTree<pcl::PointXYZ>);
-  tree->setInputCloud(objects);
+  pcl::PointCloud<pcl::PointXYZ>& points = *b.points;
+  pcl::search::Search<pcl::PointXYZ>::Ptr search;
+  if (cloud.organised()) {
+    const float nan = std::numeric_limits<float>::quiet_NaN();
+    points.resize(cloud.size());
+    points.width = cloud.width;
+    points.height = cloud.height;
+    points.is_dense = false;
+    for (Eigen::Index i = 0; i < cloud.size(); ++i) {
+      const auto p = cloud.points.col(i);
+      points[i] = cloud.valid(i) ? pcl::PointXYZ(p.x(), p.y(), p.z()) : pcl::PointXYZ(nan, nan, nan);
+    }
+    *b.cluster_input = above;
+    search.reset(new pcl::search::OrganizedNeighbor<pcl::PointXYZ>(false));
+  } else {
+    points.clear();
+    b.cluster_input->resize(above.size());
+    for (std::size_t k = 0; k < above.size(); ++k) {
+      const auto p = cloud.points.col(above[k]);
+      points.push_back(pcl::PointXYZ(p.x(), p.y(), p.z()));
+      (*b.cluster_input)[k] = static_cast<int>(k);
+    }
+    search.reset(new pcl::search::KdTree<pcl::PointXYZ>(false));
+  }
+  search->setInputCloud(b.points, b.cluster_input);
   pcl::EuclideanClusterExtraction<pcl::PointXYZ> ec;
   ec.setClusterTolerance(options.cluster_tolerance);
   ec.setMinClusterSize(options.min_cluster_points);
   ec.setMaxClusterSize(options.max_cluster_points);
-  ec.setSearchMethod(tree);
-  ec.setInputCloud(objects);
+  ec.setSearchMethod(search);
+  ec.setInputCloud(b.points);
+  ec.setIndices(b.cluster_input);
   std::vector<pcl::PointIndices> clusters;
   ec.extract(clusters);
   for (const pcl::PointIndices& c : clusters) {
     std::vector<int> ids;
     ids.reserve(c.indices.size());
-    for (int k : c.indices) ids.push_back(above[k]);
+    for (int k : c.indices) ids.push_back(cloud.organised() ? k : above[k]);
     std::sort(ids.begin(), ids.end());
     result.clusters.push_back(std::move(ids));
   }

@@ -5,6 +5,7 @@
 // without a table (a single object, a cluster cut out by hand) is reported
 // as such (kNoPlane), so the caller can treat the whole cloud as one cluster.
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -47,8 +48,31 @@ struct TableTopResult {
   double plane_ms = 0, cluster_ms = 0;               // wall-clock milliseconds
 };
 
-// Throws kg::ArgumentError for invalid options or an organised cloud whose
-// size is not width x height.
+// The segmenter with its reusable buffers: a camera loop keeps one and calls
+// Segment() per frame; the buffers grow to the largest cloud seen and are
+// not freed between frames. The plane is found and refined on an evenly
+// strided subset (at most ransac_points); one pass over every valid point
+// then counts the plane's inliers and picks the points above it.
+class TableTopSegmenter {
+ public:
+  // Throws kg::ArgumentError for invalid options.
+  explicit TableTopSegmenter(const TableTopOptions& options = {});
+  ~TableTopSegmenter();
+  TableTopSegmenter(TableTopSegmenter&&) noexcept;
+  TableTopSegmenter& operator=(TableTopSegmenter&&) noexcept;
+
+  // Throws kg::ArgumentError for an organised cloud whose size is not
+  // width x height.
+  TableTopResult Segment(const PointCloud& cloud);
+  const TableTopOptions& options() const { return options_; }
+
+ private:
+  struct Buffers;  // PCL clouds and index lists (table_top_segmenter.cc)
+  TableTopOptions options_;
+  std::unique_ptr<Buffers> buffers_;
+};
+
+// One-off segmentation (a TableTopSegmenter used once). Throws as above.
 TableTopResult SegmentTableTop(const PointCloud& cloud, const TableTopOptions& options = {});
 
 // The points of `cloud` listed in `indices`, as an unorganised cloud (with

@@ -63,6 +63,48 @@ TEST(TableTopSegmenter, FindsTheTableAndOneClusterPerObject) {
   EXPECT_EQ(owner.size(), 2u);
 }
 
+// The organised fast path (image-space neighbour search) against the k-d
+// tree over the same points given as an unorganised cloud.
+TEST(TableTopSegmenter, OrganisedAndUnorganisedCloudsGiveTheSameClusters) {
+  const Scene defaults;
+  const Eigen::Vector2d c = defaults.table.centre;
+  const Rendered r = Render({c + Eigen::Vector2d(-0.1, -0.12), c + Eigen::Vector2d(0.0, 0.1)});
+  std::vector<int> valid;
+  for (Eigen::Index i = 0; i < r.cloud.size(); ++i) {
+    if (r.cloud.valid(i)) valid.push_back(static_cast<int>(i));
+  }
+  const PointCloud flat = ExtractPoints(r.cloud, valid);
+  ASSERT_FALSE(flat.organised());
+  const TableTopResult a = SegmentTableTop(r.cloud);
+  const TableTopResult b = SegmentTableTop(flat);
+  ASSERT_EQ(a.status, TableTopStatus::kOk);
+  ASSERT_EQ(b.status, TableTopStatus::kOk);
+  EXPECT_EQ(a.plane_inliers, b.plane_inliers);
+  ASSERT_EQ(a.clusters.size(), b.clusters.size());
+  for (std::size_t k = 0; k < a.clusters.size(); ++k) {
+    std::vector<int> mapped;
+    for (int i : b.clusters[k]) mapped.push_back(valid[i]);
+    std::sort(mapped.begin(), mapped.end());
+    EXPECT_EQ(a.clusters[k], mapped) << "cluster " << k;
+  }
+}
+
+// A segmenter reused over frames gives what a fresh one gives on each.
+TEST(TableTopSegmenter, ReuseAcrossFramesChangesNothing) {
+  const Scene defaults;
+  const Eigen::Vector2d c = defaults.table.centre;
+  const Rendered two = Render({c + Eigen::Vector2d(-0.1, -0.12), c + Eigen::Vector2d(-0.05, 0.12)});
+  const Rendered none = Render({});
+  TableTopSegmenter segmenter;
+  for (const Rendered* frame : {&two, &none, &two}) {
+    const TableTopResult reused = segmenter.Segment(frame->cloud);
+    const TableTopResult fresh = SegmentTableTop(frame->cloud);
+    EXPECT_EQ(reused.status, fresh.status);
+    EXPECT_EQ(reused.plane_inliers, fresh.plane_inliers);
+    EXPECT_EQ(reused.clusters, fresh.clusters);
+  }
+}
+
 TEST(TableTopSegmenter, ReportsAnEmptyTableAndAMissingTable) {
   const TableTopResult empty = SegmentTableTop(Render({}).cloud);
   EXPECT_EQ(empty.status, TableTopStatus::kEmptyScene);
