@@ -14,3 +14,4 @@ fi
 "$kgrasp" bench cds --json "$out/cds.json"
 "$kgrasp" bench graspdb --json "$out/graspdb.json"
 "$kgrasp" bench sim --json "$out/sim.json"
+"$kgrasp" bench ppf --json "$out/ppf.json" --png "$out/ppf.png"

@@ -11,7 +11,12 @@
 namespace kg {
 
 struct OpenCvPpfOptions {
-  double sampling_step_rel = 0.05;   // model sampling, x diameter (relativeSamplingStep)
+  // Model sampling (relativeSamplingStep: a grid of 1 / step cells along each
+  // bounding-box side). 0.1, not our 0.05: OpenCV's hash table keeps one
+  // linked list per key and walks it on every insert and vote, so training
+  // and matching grow with the square of the pairs per key (0.05 takes
+  // minutes per object, 0.1 about a second).
+  double sampling_step_rel = 0.1;
   double distance_step_rel = 0.05;   // feature distance step, x diameter
   int num_angles = 30;               // angle discretisation
   double reference_fraction = 0.05;  // relativeSceneSampleStep

@@ -1,6 +1,9 @@
 #include "learn/ppf_bench/pcl_ppf_baseline.h"
 
+#include <cmath>
 #include <ctime>
+#include <set>
+#include <tuple>
 
 #include <pcl/features/ppf.h>
 #include <pcl/point_cloud.h>
@@ -35,8 +38,18 @@ struct PclPpfBaseline::Impl {
 PclPpfBaseline::PclPpfBaseline(const PpfModel& model, const PclPpfOptions& options) : impl_(std::make_unique<Impl>()) {
   impl_->options = options;
   impl_->diameter = model.diameter();
+  // One surflet per voxel of the training step and normal octant (so both
+  // sides of a thin wall stay), the first in model order.
+  const float voxel = static_cast<float>(options.sampling_step_rel * model.diameter());
+  std::set<std::tuple<int, int, int, int>> taken;
   for (Eigen::Index i = 0; i < model.num_surflets(); ++i) {
-    impl_->model->push_back(ToPcl(model.points().col(i), model.normals().col(i)));
+    const Eigen::Vector3f p = model.points().col(i);
+    const auto cell = std::make_tuple(static_cast<int>(std::floor(p.x() / voxel)),
+                                      static_cast<int>(std::floor(p.y() / voxel)),
+                                      static_cast<int>(std::floor(p.z() / voxel)),
+                                      (model.normals()(0, i) > 0) | (model.normals()(1, i) > 0) << 1 |
+                                          (model.normals()(2, i) > 0) << 2);
+    if (taken.insert(cell).second) impl_->model->push_back(ToPcl(p, model.normals().col(i)));
   }
   pcl::PointCloud<pcl::PPFSignature>::Ptr features(new pcl::PointCloud<pcl::PPFSignature>);
   pcl::PPFEstimation<pcl::PointNormal, pcl::PointNormal, pcl::PPFSignature> estimation;

@@ -161,13 +161,19 @@ PpfBenchResult RunPpfBenchmark(const PpfBenchOptions& options, const PpfBenchPro
       objects.push_back(*it);
     }
   }
+  std::size_t current = 0;  // object being run
   const auto say = [&](const std::string& s) {
-    if (progress) progress(s);
+    if (!progress) return;
+    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    char head[64];
+    std::snprintf(head, sizeof(head), "[%.0f s, object %zu/%zu] ", elapsed, current + 1, objects.size());
+    progress(head + s);
   };
   std::int64_t opencv_pairs = 0, pcl_pairs = 0;
   bool example_taken = false;
 
   for (std::size_t oi = 0; oi < objects.size(); ++oi) {
+    current = oi;
     ObjectSetup o;
     o.object = objects[oi];
     const bool symmetric = o.object.symmetry == Symmetry::kContinuousZ;
@@ -230,8 +236,14 @@ PpfBenchResult RunPpfBenchmark(const PpfBenchOptions& options, const PpfBenchPro
           DetectionResult example;
           recs.push_back(RunOurs(o, *o.det_pruned, kSymmetric, scene, bs.X_CO, ws, &example));
           recs.push_back(RunOurs(o, *o.det_full, kDrost, scene, bs.X_CO, ws));
-          if (subset && o.opencv) recs.push_back(RunBaseline(o, *o.opencv, kOpenCv, scene, bs.X_CO));
-          if (subset && o.pcl) recs.push_back(RunBaseline(o, *o.pcl, kPcl, scene, bs.X_CO));
+          if (subset && o.opencv) {
+            say(std::string(msg) + " (OpenCV)");
+            recs.push_back(RunBaseline(o, *o.opencv, kOpenCv, scene, bs.X_CO));
+          }
+          if (subset && o.pcl) {
+            say(std::string(msg) + " (PCL)");
+            recs.push_back(RunBaseline(o, *o.pcl, kPcl, scene, bs.X_CO));
+          }
           if (reference && !example_taken && !example.detections.empty()) {
             example_taken = true;
             const CameraIntrinsics intr;

@@ -31,7 +31,8 @@ struct PpfBenchOptions {
   double reference_noise = 1.0;    // the "Xtion-like" level of the headline figures (must be listed)
   int scenes_per_level = 10;       // per object and noise level
   double max_occlusion = 0.3;      // cut fraction drawn from [0, max_occlusion]
-  int baseline_scenes = 4;         // per object at the reference level for OpenCV and PCL (0: none)
+  int baseline_scenes = 1;         // per object at the reference level for OpenCV and PCL (0: none;
+                                   // OpenCV needs about a second per scene)
   bool run_opencv = true;
   bool run_pcl = true;
   std::vector<int> size_sweep = {500, 1000, 2000, 5000};  // |S| budgets of the timing sweep (empty: none)
