@@ -118,8 +118,15 @@ std::string ExperimentSummary::Table() const {
     s << buf;
   }
   s << "detection accuracy: " << detections_correct << " of " << detections << " target detections correct ("
-    << Percent(detection_accuracy()) << ")\n"
-    << "time per stage                  median      mean       p95       max\n"
+    << Percent(detection_accuracy()) << ")\n";
+  std::map<std::pair<std::string, std::string>, int> confusions;  // (object, detected as) -> episodes
+  for (const EpisodeRecord& e : episodes) {
+    if (e.detected && e.detected_object != e.object) ++confusions[{e.object, e.detected_object}];
+  }
+  for (const auto& [pair, n] : confusions) {
+    s << "  " << pair.first << " detected as " << pair.second << ": " << n << " episode(s)\n";
+  }
+  s << "time per stage                  median      mean       p95       max\n"
     << SpreadLine("capture (not in latency)", capture_ms, "ms")
     << SpreadLine("segmentation", segmentation_ms, "ms") << SpreadLine("detection", detection_ms, "ms")
     << SpreadLine("selection", selection_ms, "ms")
@@ -176,6 +183,14 @@ std::string ExperimentSummary::ToJson(const ExperimentOptions& options) const {
       {"camera_noise", options.episode.camera.noise.enabled}};
   nlohmann::json eps = nlohmann::json::array();
   for (const EpisodeRecord& e : episodes) {
+    nlohmann::json stages = nlohmann::json::array();
+    for (const StageRecord& st : e.stages) {
+      stages.push_back({{"state", ToString(st.state)},
+                        {"wall_ms", st.wall_ms},
+                        {"sim_s", st.clock_s},
+                        {"failed", st.failed},
+                        {"detail", st.detail}});
+    }
     eps.push_back({{"index", e.index},
                    {"object", e.object},
                    {"seed", e.seed},
@@ -183,6 +198,7 @@ std::string ExperimentSummary::ToJson(const ExperimentOptions& options) const {
                    {"success", e.success},
                    {"cause", ToString(e.cause)},
                    {"detail", e.detail},
+                   {"detected_object", e.detected_object},
                    {"detection_correct", e.detection_correct},
                    {"translation_error_m", e.translation_error},
                    {"axis_error_rad", e.axis_error},
@@ -193,7 +209,8 @@ std::string ExperimentSummary::ToJson(const ExperimentOptions& options) const {
                    {"selection_ms", e.selection_ms},
                    {"reach_s", e.reach_s},
                    {"push_deflection_m", e.push_deflection},
-                   {"wall_s", e.wall_s}});
+                   {"wall_s", e.wall_s},
+                   {"stages", stages}});
   }
   return nlohmann::json({{"summary", summary}, {"episodes", eps}}).dump(2);
 }
@@ -228,6 +245,8 @@ ExperimentSummary RunExperiment(GraspPipeline& pipeline, const ExperimentOptions
     rec.cause = r.cause;
     rec.detail = r.detail;
     rec.detected = p.target >= 0;
+    if (rec.detected) rec.detected_object = p.perception.detections[p.target].object;
+    rec.stages = p.stages;
     rec.detection_correct = r.detection_correct;
     rec.translation_error = r.translation_error;
     rec.axis_error = r.axis_error;

@@ -48,6 +48,7 @@ struct EpisodeRecord {
   FailureCause cause = FailureCause::kNone;
   std::string detail;
   bool detected = false;            // the pipeline chose a target detection
+  std::string detected_object;      // the model of that detection (empty when none)
   bool detection_correct = false;
   double translation_error = 0;     // m
   double axis_error = 0;            // rad
@@ -57,6 +58,7 @@ struct EpisodeRecord {
   double reach_s = 0, close_s = 0, lift_s = 0, hold_s = 0;  // simulated seconds (0: not reached)
   double push_deflection = 0;       // m
   double wall_s = 0;
+  std::vector<StageRecord> stages;  // every state the episode went through, in order
 };
 
 // Order statistics of one measured quantity.
