@@ -16,6 +16,7 @@ bool BenchSceneOptions::IsValid(std::string* error) const {
   std::string sub;
   if (!(noise_level >= 0) || noise_level > 10) why << "noise_level must be in [0, 10], got " << noise_level;
   else if (!(max_occlusion >= 0) || max_occlusion >= 1) why << "max_occlusion must be in [0, 1), got " << max_occlusion;
+  else if (resolution_scale < 1 || resolution_scale > 4) why << "resolution_scale must be in [1, 4], got " << resolution_scale;
   else if (!segmentation.IsValid(&sub)) why << "segmentation: " << sub;
   if (why.tellp() == 0) return true;
   if (error) *error = why.str();
@@ -34,9 +35,14 @@ BenchScene MakeBenchScene(const BenchObject& object, const BenchSceneOptions& op
   const Scene scene = GenerateRandomScene({o}, placement);
 
   SimCameraOptions camera_options;
+  CameraIntrinsics& k = camera_options.intrinsics;
+  const int scale = options.resolution_scale;
+  k.width *= scale, k.height *= scale;
+  k.fx *= scale, k.fy *= scale;
+  k.cx = scale * (k.cx + 0.5) - 0.5, k.cy = scale * (k.cy + 0.5) - 0.5;
   if (options.noise_level > 0) {
     camera_options.noise.axial_scale = options.noise_level;
-    camera_options.noise.lateral_sigma_px *= options.noise_level;
+    camera_options.noise.lateral_sigma_px *= options.noise_level * scale;
   } else {
     camera_options.noise.enabled = false;
   }

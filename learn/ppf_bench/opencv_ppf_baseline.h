@@ -1,7 +1,7 @@
 #pragma once
 // OpenCV's surface_matching detector (cv::ppf_match_3d::PPF3DDetector, the
-// Drost et al. method as OpenCV implements it) followed by its ICP, as the
-// module's own sample does. OpenCV headers stay in the .cc.
+// Drost et al. method as OpenCV implements it), optionally followed by its
+// ICP as the module's own sample does. OpenCV headers stay in the .cc.
 
 #include <cstdint>
 #include <memory>
@@ -22,7 +22,10 @@ struct OpenCvPpfOptions {
   double reference_fraction = 0.05;  // relativeSceneSampleStep
   double scene_distance_rel = 0.04;  // scene subsampling, x diameter (relativeSceneDistance)
   int icp_poses = 2;                 // best matches refined by OpenCV's ICP; the lowest residual wins
-  int icp_iterations = 50;
+  // OpenCV's ICP iterations (0: match() alone, the best match is the answer).
+  // Off by default: on the bench scenes ICP(50, 0.005, 2.5, 8 levels) took
+  // ~130 ms per scene and lowered recognition (0 of 7 scenes vs 1 of 7).
+  int icp_iterations = 0;
 };
 
 class OpenCvPpfBaseline : public PoseEstimator {

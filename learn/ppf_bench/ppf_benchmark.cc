@@ -33,6 +33,8 @@ bool PpfBenchOptions::IsValid(std::string* error) const {
     why << "baseline_scenes must be in [0, scenes_per_level], got " << baseline_scenes;
   else if (sweep_scenes < 0 || sweep_scenes > scenes_per_level)
     why << "sweep_scenes must be in [0, scenes_per_level], got " << sweep_scenes;
+  else if (sweep_resolution_scale < 1 || sweep_resolution_scale > 4)
+    why << "sweep_resolution_scale must be in [1, 4], got " << sweep_resolution_scale;
   else if (!build.IsValid(&sub)) why << "build: " << sub;
   else if (!detector.IsValid(&sub)) why << "detector: " << sub;
   for (int b : size_sweep) {
@@ -274,19 +276,32 @@ PpfBenchResult RunPpfBenchmark(const PpfBenchOptions& options, const PpfBenchPro
           result.records.push_back(r);
         }
         // The |S| sweep on the first scenes of the reference level.
-        if (reference && symmetric && k < options.sweep_scenes && !bs.cluster.empty()) {
+        if (reference && symmetric && k < options.sweep_scenes && !options.size_sweep.empty()) {
+          BenchSceneOptions sweep_so = so;
+          sweep_so.resolution_scale = options.sweep_resolution_scale;
+          const BenchScene big = MakeBenchScene(o.object, sweep_so);
+          const int largest = *std::max_element(options.size_sweep.begin(), options.size_sweep.end());
           for (int budget : options.size_sweep) {
+            if (big.cluster.empty()) break;
+            say(std::string(msg) + ": |S| sweep, budget " + std::to_string(budget));
             ScenePrepOptions sweep_prep = prep;
             sweep_prep.sampling_step = 0;
             sweep_prep.max_points = budget;
-            PrepareSceneSurflets(bs.cloud_C, &bs.cluster, sweep_prep, prep_ws, &scene);
+            sweep_prep.organised_window *= options.sweep_resolution_scale;
+            PrepareSceneSurflets(big.cloud_C, &big.cluster, sweep_prep, prep_ws, &scene);
+            const auto add = [&](const PpfBenchRecord& r, const PpfVoteStats& vs) {
+              result.sweep.push_back(PpfSweepRecord{o.object.name, r.method, k, budget, scene.size(),
+                                                    vs.reference_points, vs.pairs, vs.matches, r.total_ms,
+                                                    r.vote_ms, r.cluster_ms, r.refine_ms, r.recognised});
+            };
             for (const auto& [method, det] :
                  {std::pair<const char*, const Detector*>{kSymmetric, o.det_pruned.get()}, {kDrost, o.det_full.get()}}) {
               DetectionResult dr;
-              const PpfBenchRecord r = RunOurs(o, *det, method, scene, bs.X_CO, ws, &dr);
-              result.sweep.push_back(PpfSweepRecord{o.object.name, method, budget, scene.size(),
-                                                    dr.vote.reference_points, r.total_ms, r.vote_ms, r.cluster_ms,
-                                                    r.refine_ms, r.recognised});
+              add(RunOurs(o, *det, method, scene, big.X_CO, ws, &dr), dr.vote);
+            }
+            if (budget == largest && k < options.baseline_scenes) {
+              if (o.opencv) add(RunBaseline(o, *o.opencv, kOpenCv, scene, big.X_CO), {});
+              if (o.pcl) add(RunBaseline(o, *o.pcl, kPcl, scene, big.X_CO), {});
             }
           }
         }
@@ -376,6 +391,7 @@ nlohmann::json PpfBenchJson(const PpfBenchResult& r) {
                   {"baseline_scenes", o.baseline_scenes},
                   {"size_sweep", o.size_sweep},
                   {"sweep_scenes", o.sweep_scenes},
+                  {"sweep_resolution_scale", o.sweep_resolution_scale},
                   {"seed", o.seed},
                   {"reference_fraction", o.detector.vote.reference_fraction},
                   {"scene_sampling_rel", o.detector.scene_sampling_rel},
@@ -496,9 +512,9 @@ nlohmann::json PpfBenchJson(const PpfBenchResult& r) {
   j["ratios"] = ratios;
   j["sweep"] = nlohmann::json::array();
   for (int budget : o.size_sweep) {
-    for (const char* m : {kSymmetric, kDrost}) {
+    for (const char* m : {kSymmetric, kDrost, kOpenCv, kPcl}) {
       Group g;
-      std::vector<double> refs;
+      std::vector<double> refs, pairs, votes;
       for (const PpfSweepRecord& s : r.sweep) {
         if (s.budget != budget || s.method != m) continue;
         PpfBenchRecord x;
@@ -508,14 +524,46 @@ nlohmann::json PpfBenchJson(const PpfBenchResult& r) {
         x.scene_points = s.scene_points;
         g.Add(x);
         refs.push_back(s.reference_points);
+        pairs.push_back(static_cast<double>(s.pairs));
+        votes.push_back(static_cast<double>(s.votes));
       }
       if (g.n == 0) continue;
       nlohmann::json e = GroupJson(g);
       e["method"] = m;
       e["budget"] = budget;
       e["median_reference_points"] = Median(refs);
+      e["median_pairs"] = Median(pairs);
+      e["median_votes"] = Median(votes);
       j["sweep"].push_back(e);
     }
+  }
+  // Per-scene ratios at the largest budget (the paper's |S| ~ 5000): the
+  // other method's time over symmetric mode's on the same scene.
+  if (!o.size_sweep.empty()) {
+    const int largest = *std::max_element(o.size_sweep.begin(), o.size_sweep.end());
+    std::map<std::string, const PpfSweepRecord*> sym;
+    for (const PpfSweepRecord& s : r.sweep) {
+      if (s.budget == largest && s.method == kSymmetric) sym[s.object + "/" + std::to_string(s.scene)] = &s;
+    }
+    nlohmann::json sweep_ratios = nlohmann::json::object();
+    for (const char* m : {kDrost, kOpenCv, kPcl}) {
+      std::vector<double> total, vote, votes;
+      for (const PpfSweepRecord& s : r.sweep) {
+        const auto it = sym.find(s.object + "/" + std::to_string(s.scene));
+        if (s.budget != largest || s.method != m || it == sym.end() || it->second->total_ms <= 0) continue;
+        total.push_back(s.total_ms / it->second->total_ms);
+        if (it->second->vote_ms > 0) vote.push_back(s.vote_ms / it->second->vote_ms);
+        if (it->second->votes > 0 && s.votes > 0) votes.push_back(static_cast<double>(s.votes) / it->second->votes);
+      }
+      if (total.empty()) continue;
+      sweep_ratios[std::string(m) + "_over_symmetric_total"] = Median(total);
+      if (std::string(m) == kDrost) {
+        sweep_ratios["drost_over_symmetric_vote_stage"] = Median(vote);
+        sweep_ratios["drost_over_symmetric_votes_cast"] = Median(votes);
+      }
+    }
+    sweep_ratios["budget"] = largest;
+    j["sweep_ratios"] = sweep_ratios;
   }
   j["records"] = nlohmann::json::array();
   for (const PpfBenchRecord& x : r.records) {
@@ -572,13 +620,21 @@ std::vector<std::string> PpfBenchReport(const PpfBenchResult& r) {
     out.push_back(line);
   }
   for (const auto& s : j["sweep"]) {
-    std::snprintf(line, sizeof(line), "sweep |S| <= %5d  %-10s |S| %6.0f |Rs| %5.0f  recognition %5.1f%%  median %.2f ms (vote %.2f, cluster %.2f, refine %.2f)",
-                  s["budget"].get<int>(), s["method"].get<std::string>().c_str(),
+    std::snprintf(line, sizeof(line), "sweep |S| <= %5d  %-10s %3d scenes |S| %6.0f |Rs| %5.0f  votes %9.0f  recognition %5.1f%%  median %.2f ms (vote %.2f, cluster %.2f, refine %.2f)",
+                  s["budget"].get<int>(), s["method"].get<std::string>().c_str(), s["scenes"].get<int>(),
                   s["median_scene_points"].get<double>(), s["median_reference_points"].get<double>(),
-                  100.0 * s["recognition_rate"].get<double>(), s["median_ms"].get<double>(),
-                  s["median_vote_ms"].get<double>(), s["median_cluster_ms"].get<double>(),
-                  s["median_refine_ms"].get<double>());
+                  s["median_votes"].get<double>(), 100.0 * s["recognition_rate"].get<double>(),
+                  s["median_ms"].get<double>(), s["median_vote_ms"].get<double>(),
+                  s["median_cluster_ms"].get<double>(), s["median_refine_ms"].get<double>());
     out.push_back(line);
+  }
+  if (j.contains("sweep_ratios")) {
+    for (const auto& [k, v] : j["sweep_ratios"].items()) {
+      if (k == "budget") continue;
+      std::snprintf(line, sizeof(line), "sweep ratio at |S| <= %d (median per scene): %s = %.1f",
+                    j["sweep_ratios"]["budget"].get<int>(), k.c_str(), v.get<double>());
+      out.push_back(line);
+    }
   }
   return out;
 }
@@ -624,7 +680,7 @@ void SavePpfBenchFigure(const PpfBenchResult& r, const std::string& png_path) {
   sweep.SetLabels("|S| (scene surflets)", "CPU ms per detection");
   sweep.SetLogY(true);
   colour = 0;
-  for (const char* m : {kSymmetric, kDrost}) {
+  for (const char* m : {kSymmetric, kDrost, kOpenCv, kPcl}) {
     std::vector<double> x, y;
     for (const auto& s : j["sweep"]) {
       if (s["method"] != m) continue;
@@ -632,8 +688,8 @@ void SavePpfBenchFigure(const PpfBenchResult& r, const std::string& png_path) {
       y.push_back(std::max(1e-3, s["median_ms"].get<double>()));
     }
     if (x.empty()) continue;
-    sweep.Line(x, y, viz::Palette(colour), 2.0, m);
-    sweep.Scatter(x, y, viz::Palette(colour), 3.0);
+    if (x.size() > 1) sweep.Line(x, y, viz::Palette(colour), 2.0, m);
+    sweep.Scatter(x, y, viz::Palette(colour), x.size() > 1 ? 3.0 : 6.0, x.size() > 1 ? "" : m);
     ++colour;
   }
   if (!r.sweep.empty()) {

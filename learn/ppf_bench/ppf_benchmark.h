@@ -37,6 +37,9 @@ struct PpfBenchOptions {
   bool run_pcl = true;
   std::vector<int> size_sweep = {500, 1000, 2000, 5000};  // |S| budgets of the timing sweep (empty: none)
   int sweep_scenes = 3;            // per symmetric object at the reference level
+  int sweep_resolution_scale = 2;  // the sweep's scenes are rendered at this x 640 x 480 (same view and
+                                   // noise) so that one object gives |S| ~ 5000; OpenCV and PCL join the
+                                   // sweep at its largest budget on the first baseline_scenes scenes
   std::uint32_t seed = 1;          // scenes (each gets seed + index) and model sampling
   PpfBuildOptions build;           // model building (mode is set per method)
   DetectorOptions detector;        // our detector, both modes
@@ -61,7 +64,10 @@ struct PpfBenchRecord {
 // One row of the |S| sweep.
 struct PpfSweepRecord {
   std::string object, method;
+  int scene = 0;             // scene index within (object, reference noise)
   int budget = 0, scene_points = 0, reference_points = 0;
+  std::int64_t pairs = 0;    // scene pairs formed (our detector)
+  std::int64_t votes = 0;    // model entries visited, i.e. votes cast (our detector)
   double total_ms = 0, vote_ms = 0, cluster_ms = 0, refine_ms = 0;
   bool recognised = false;
 };
