@@ -42,8 +42,15 @@ struct Options {
 };
 
 nlohmann::json ResultJson(int k, const Grasp& g, const GraspTrialResult& r) {
+  const Eigen::Vector3d p = g.X_OG.translation(), a = g.X_OG.linear().col(2), x = g.X_OG.linear().col(0);
   return {{"grasp", k},
           {"score", g.score},
+          {"p_OG_m", {p.x(), p.y(), p.z()}},
+          {"approach_O", {a.x(), a.y(), a.z()}},
+          {"closing_O", {x.x(), x.y(), x.z()}},
+          {"opening_m", g.opening},
+          {"contact_width_m", g.width},
+          {"force_closure", g.force_closure},
           {"outcome", ToString(r.outcome)},
           {"lifted", r.lifted()},
           {"reason", r.reason},
@@ -57,6 +64,7 @@ nlohmann::json ResultJson(int k, const Grasp& g, const GraspTrialResult& r) {
           {"holding", r.holding},
           {"finger_contacts", r.finger_contacts},
           {"table_contact", r.table_contact},
+          {"object_on_table", r.object_on_table},
           {"sim_time_s", r.sim_time},
           {"wall_time_s", r.wall_time}};
 }

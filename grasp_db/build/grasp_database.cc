@@ -1,6 +1,9 @@
 #include "grasp_db/build/grasp_database.h"
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
+#include <optional>
 #include <nlohmann/json.hpp>
 #include <random>
 #include <sstream>
@@ -13,6 +16,10 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
+constexpr double kDuplicateDistance = 0.001;  // m: kept grasps closer than this (and
+constexpr double kDuplicateAngle = 0.0175;    // rad: turned by less than this, same opening)
+                                              // count once
+
 double Seconds(Clock::time_point a, Clock::time_point b) {
   return std::chrono::duration<double>(b - a).count();
 }
@@ -20,6 +27,10 @@ double Seconds(Clock::time_point a, Clock::time_point b) {
 }  // namespace
 
 bool GraspDatabaseOptions::IsValid(std::string* error) const {
+  if (!(support_clearance >= 0.0) || !std::isfinite(support_clearance)) {
+    if (error) *error = "support_clearance must be finite and >= 0";
+    return false;
+  }
   return boxes.IsValid(error) && hypotheses.IsValid(error) && check.IsValid(error) &&
          quality.IsValid(error) && gripper.IsValid(error);
 }
@@ -36,10 +47,14 @@ std::string GraspDatabaseOptions::ToJson() const {
                      {"depths", hypotheses.depths},
                      {"offsets", hypotheses.offsets},
                      {"offset_spread", hypotheses.offset_spread},
-                     {"rim_openings", hypotheses.rim_openings}};
+                     {"rim_openings", hypotheses.rim_openings},
+                     {"rim_tilts", hypotheses.rim_tilts}};
   j["check"] = {{"standoff", check.standoff},
                 {"shift_rule", check.shift_rule},
-                {"shift_step", check.shift_step}};
+                {"shift_step", check.shift_step},
+                {"rim_retreat", check.rim_retreat},
+                {"retreat_step", check.retreat_step}};
+  j["support"] = {{"on_support", on_support}, {"clearance", support_clearance}};
   j["quality"] = {{"friction", quality.friction},
                   {"noise_samples", quality.noise_samples},
                   {"sigma_position", quality.sigma_position},
@@ -59,8 +74,9 @@ std::string GraspDatabaseSummary::BriefReport() const {
   std::ostringstream s;
   s.precision(3);
   s << "boxes " << boxes << ", hypotheses " << hypotheses << ", kept " << kept << " (" << shifted
-    << " by the shift rule), force closure " << force_closure << "\n"
-    << "dropped: too wide " << too_wide << ", palm " << palm_collides << ", both fingers "
+    << " by the shift rule, " << retreated << " rims by backing off), force closure " << force_closure
+    << "\n"
+    << "dropped: duplicates " << duplicates << ", too wide " << too_wide << ", palm " << palm_collides << ", both fingers "
     << both_fingers << ", one finger " << one_finger << ", no contact " << no_contact << "\n"
     << "time " << total_s << " s (decompose " << decompose_s << ", hierarchies " << bvh_s
     << ", checks " << check_s << ", quality " << quality_s << "), "
@@ -89,7 +105,9 @@ GraspDatabase BuildGraspDatabase(const TriangleMesh& mesh_O, const std::string& 
 
   report("hierarchies", 0.0);
   const ObjectRayCaster rays(mesh_O);
-  const GripperCollisionChecker checker(mesh_O, rays, options.gripper);
+  std::optional<double> support_z_O;
+  if (options.on_support) support_z_O = mesh_O.vertices.row(2).minCoeff() + options.support_clearance;
+  const GripperCollisionChecker checker(mesh_O, rays, options.gripper, support_z_O);
   const auto t2 = Clock::now();
 
   report("check", 0.0);
@@ -106,6 +124,9 @@ GraspDatabase BuildGraspDatabase(const TriangleMesh& mesh_O, const std::string& 
       case HypothesisVerdict::kKeptShifted:
         ++sum.shifted;
         break;
+      case HypothesisVerdict::kKeptRetreated:
+        ++sum.retreated;
+        break;
       case HypothesisVerdict::kTooWide:
         ++sum.too_wide;
         break;
@@ -119,7 +140,20 @@ GraspDatabase BuildGraspDatabase(const TriangleMesh& mesh_O, const std::string& 
         ++sum.one_finger;
         break;
     }
-    if (c.kept()) kept.emplace_back(&h, c);
+    if (c.kept()) {
+      // Depths clamped to a thin box, and rims backed off to the same free
+      // placement, give the same grasp more than once: keep it once.
+      const bool duplicate = std::any_of(kept.begin(), kept.end(), [&](const auto& k) {
+        return std::abs(k.first->opening - h.opening) < 1e-9 &&
+               (k.second.X_OG.translation() - c.X_OG.translation()).norm() < kDuplicateDistance &&
+               RotationAngle(k.second.X_OG.linear(), c.X_OG.linear()) < kDuplicateAngle;
+      });
+      if (duplicate) {
+        ++sum.duplicates;
+      } else {
+        kept.emplace_back(&h, c);
+      }
+    }
     if (i % 64 == 0) report("check", static_cast<double>(i) / hyps.hypotheses.size());
   }
   const auto t3 = Clock::now();

@@ -3,7 +3,8 @@
 // GraspIt!-style checks): sample the mesh, decompose it into boxes, generate
 // WSG 50 hypotheses on the exposed box faces, drop those too wide for the
 // stroke or colliding (FCL plus an inside test; the one-fingertip shift rule
-// rescues one-sided collisions), close the fingers of the rest to find the
+// rescues one-sided collisions, rim hypotheses back off until free; with
+// on_support the table under the object is an obstacle too), close the fingers of the rest to find the
 // contacts, test force closure and score robustness. Deterministic for a seed.
 
 #include <cstdint>
@@ -25,6 +26,9 @@ struct GraspDatabaseOptions {
   HypothesisCheckOptions check;   // 60 mm standoff, shift rule on in 2 mm steps
   GraspQualityOptions quality;    // mu = 0.5, 16 noise poses of 3 mm / 0.05 rad
   Wsg50Geometry gripper;          // datasheet values and stated assumptions
+  bool on_support = true;          // the object stands on its base, the plane z_O = lowest mesh
+                                   // vertex (a table): no gripper part may reach below it
+  double support_clearance = 0.003;  // metres every gripper part keeps above that plane
   std::uint32_t seed = 1;         // surface sampling and pose noise
 
   bool IsValid(std::string* error) const;
@@ -41,6 +45,8 @@ struct GraspDatabaseSummary {
   int both_fingers = 0;      // dropped: both fingers collide
   int one_finger = 0;        // dropped: one finger collides and no shift frees it
   int shifted = 0;           // rescued by the shift rule (counted in kept)
+  int retreated = 0;         // rim hypotheses rescued by backing off (counted in kept)
+  int duplicates = 0;        // dropped: the same pose and opening as a grasp already kept
   int no_contact = 0;        // dropped: a pad closes on nothing
   int kept = 0;              // grasps in the set
   int force_closure = 0;     // kept grasps whose nominal contacts pass the antipodal test

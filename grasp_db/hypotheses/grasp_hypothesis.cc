@@ -1,6 +1,7 @@
 #include "grasp_db/hypotheses/grasp_hypothesis.h"
 
 #include <algorithm>
+#include <cmath>
 #include <tuple>
 
 #include "runtime/common/error.h"
@@ -102,6 +103,14 @@ HypothesisSet GenerateHypotheses(const std::vector<OrientedBox>& boxes_O,
               const Eigen::Vector3d p =
                   face_centre + d * approach + shift_x * x + offset * R.col(other);
               out.hypotheses.push_back({MakePose(R_OG, p), opening, b, face, rim});
+              if (!rim) continue;
+              for (double tilt : options.rim_tilts) {
+                for (double sign_t : {1.0, -1.0}) {
+                  const Eigen::Matrix3d R_tilted =
+                      R_OG * AxisAngle(Eigen::Vector3d::UnitY(), sign_t * tilt);
+                  out.hypotheses.push_back({MakePose(R_tilted, p), opening, b, face, rim});
+                }
+              }
             }
           }
         }

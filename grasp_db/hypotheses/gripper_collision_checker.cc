@@ -5,6 +5,7 @@
 #include <fcl/math/bv/OBB.h>
 #include <fcl/narrowphase/collision.h>
 
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -20,10 +21,12 @@ struct GripperCollisionChecker::Impl {
 
 GripperCollisionChecker::GripperCollisionChecker(const TriangleMesh& mesh_O,
                                                  const ObjectRayCaster& rays,
-                                                 const Wsg50Geometry& gripper)
-    : impl_(std::make_unique<Impl>()), rays_(rays), gripper_(gripper) {
+                                                 const Wsg50Geometry& gripper,
+                                                 std::optional<double> support_z_O)
+    : impl_(std::make_unique<Impl>()), rays_(rays), gripper_(gripper), support_z_(support_z_O) {
   std::string why;
   KG_CHECK_ARG(gripper.IsValid(&why), "invalid gripper: ", why);
+  KG_CHECK_ARG(!support_z_O || std::isfinite(*support_z_O), "support_z_O must be finite");
   KG_CHECK_ARG(!mesh_O.empty(), "mesh has no faces");
   std::vector<fcl::Vector3d> vertices(mesh_O.num_vertices());
   for (Eigen::Index i = 0; i < mesh_O.num_vertices(); ++i) vertices[i] = mesh_O.vertices.col(i);
@@ -47,6 +50,7 @@ bool GripperCollisionChecker::Collides(const OrientedBox& box_O) const {
   // A box whose bounds miss the mesh's bounds can neither touch nor be inside it.
   const Eigen::Vector3d reach = box_O.X_FB.linear().cwiseAbs() * box_O.half_extents;
   const Eigen::AlignedBox3d bounds(box_O.center() - reach, box_O.center() + reach);
+  if (support_z_ && bounds.min().z() < *support_z_) return true;
   if (!bounds.intersects(impl_->bounds_O)) return false;
   const fcl::Boxd shape(2.0 * box_O.half_extents);
   fcl::CollisionResultd result;

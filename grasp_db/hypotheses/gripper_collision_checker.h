@@ -9,6 +9,7 @@
 // wholly outside a closed surface).
 
 #include <memory>
+#include <optional>
 
 #include "grasp_db/hypotheses/object_ray_caster.h"
 #include "runtime/geometry/pose.h"
@@ -30,17 +31,22 @@ class GripperCollisionChecker {
  public:
   // Builds FCL's OBB hierarchy over `mesh_O` (object frame, metres; a
   // closed surface). `rays` is the same object's ray caster, used for the
-  // inside test; it must outlive the checker. Throws kg::ArgumentError for an
-  // empty mesh or an invalid gripper.
+  // inside test; it must outlive the checker. `support_z_O` (metres, object
+  // frame), when given, is the height of the support plane below which no
+  // part may go. Throws kg::ArgumentError for an empty mesh, an invalid
+  // gripper or a non-finite support height.
   GripperCollisionChecker(const TriangleMesh& mesh_O, const ObjectRayCaster& rays,
-                          const Wsg50Geometry& gripper);
+                          const Wsg50Geometry& gripper,
+                          std::optional<double> support_z_O = std::nullopt);
   ~GripperCollisionChecker();
   GripperCollisionChecker(const GripperCollisionChecker&) = delete;
   GripperCollisionChecker& operator=(const GripperCollisionChecker&) = delete;
 
   const Wsg50Geometry& gripper() const { return gripper_; }
+  const std::optional<double>& support_z() const { return support_z_; }
 
-  // True when `box_O` (pose in O) intersects the surface or lies inside the object.
+  // True when `box_O` (pose in O) intersects the surface, lies inside the
+  // object or reaches below the support plane.
   bool Collides(const OrientedBox& box_O) const;
 
   // The gripper with its tool frame at X_OG and the fingers `opening` metres
@@ -56,6 +62,7 @@ class GripperCollisionChecker {
   std::unique_ptr<Impl> impl_;
   const ObjectRayCaster& rays_;
   Wsg50Geometry gripper_;
+  std::optional<double> support_z_;
 };
 
 }  // namespace kg

@@ -12,6 +12,8 @@ const char* ToString(HypothesisVerdict v) {
       return "kept";
     case HypothesisVerdict::kKeptShifted:
       return "kept_shifted";
+    case HypothesisVerdict::kKeptRetreated:
+      return "kept_retreated";
     case HypothesisVerdict::kTooWide:
       return "too_wide";
     case HypothesisVerdict::kPalmCollides:
@@ -31,6 +33,8 @@ bool HypothesisCheckOptions::IsValid(std::string* error) const {
   };
   if (!(standoff >= 0.0)) return fail("standoff must be >= 0");
   if (!(shift_step > 0.0)) return fail("shift_step must be positive");
+  if (!(rim_retreat >= 0.0)) return fail("rim_retreat must be >= 0");
+  if (!(retreat_step > 0.0)) return fail("retreat_step must be positive");
   return pad.IsValid(error);
 }
 
@@ -55,6 +59,17 @@ HypothesisCheck CheckHypothesis(const GraspHypothesis& hyp, const GripperCollisi
   if (c.palm) {
     out.verdict = HypothesisVerdict::kPalmCollides;
     return out;
+  }
+  if (hyp.rim) {
+    for (double s = options.retreat_step; s <= options.rim_retreat + 1e-12; s += options.retreat_step) {
+      const Pose X = hyp.X_OG * Translation(Eigen::Vector3d(0.0, 0.0, -s));
+      ++out.placements;
+      if (checker.Check(X, hyp.opening, options.standoff).any()) continue;
+      out.verdict = HypothesisVerdict::kKeptRetreated;
+      out.X_OG = X;
+      out.retreat = s;
+      return out;
+    }
   }
   if (c.finger_a && c.finger_b) {
     out.verdict = HypothesisVerdict::kBothFingersCollide;

@@ -5,7 +5,11 @@
 // paper's rule (after GraspIt!) shifts the gripper along the closing axis,
 // towards the colliding finger's side, by up to the distance from the free
 // finger to the object in that direction (and never more than the opening):
-// the first shift with no collision is kept.
+// the first shift with no collision is kept. A rim hypothesis (fingers
+// astride an edge, e.g. a plate's rim) whose fingers collide first backs off
+// along -z_G, up to rim_retreat, to the deepest placement that is free: the
+// fingers stay astride the edge, with their tips just clear of the surface
+// (and of the support plane, when the checker has one).
 
 #include "grasp_db/hypotheses/finger_closing.h"
 #include "grasp_db/hypotheses/grasp_hypothesis.h"
@@ -16,6 +20,7 @@ namespace kg {
 enum class HypothesisVerdict {
   kKept,                // collision-free as placed
   kKeptShifted,         // one finger collided; the shift rule found a free placement
+  kKeptRetreated,       // a rim hypothesis's fingers collided; backing off along -z_G freed them
   kTooWide,             // needs an opening beyond the stroke
   kPalmCollides,        // the palm (swept from the pre-grasp pose) hits the object
   kBothFingersCollide,  // dropped, as in the paper
@@ -29,6 +34,8 @@ struct HypothesisCheckOptions {
                               // gripper's parts are checked swept over that distance
   bool shift_rule = true;     // apply the one-fingertip shift rule
   double shift_step = 0.002;  // metres between tried shifts
+  double rim_retreat = 0.02;  // metres a rim hypothesis may back off along -z_G (0 = never)
+  double retreat_step = 0.001;  // metres between tried retreats
   PadRays pad;                // rays that measure the free finger's distance to the object
 
   bool IsValid(std::string* error) const;
@@ -38,9 +45,11 @@ struct HypothesisCheck {
   HypothesisVerdict verdict = HypothesisVerdict::kTooWide;
   Pose X_OG = Pose::Identity();  // the hypothesis's pose, shifted when verdict is kKeptShifted
   double shift = 0.0;            // signed metres along x_G that the rule moved the gripper
+  double retreat = 0.0;          // metres the rim rule backed the gripper off along -z_G
   int placements = 0;            // gripper placements tested (up to 3 FCL box queries each)
   bool kept() const {
-    return verdict == HypothesisVerdict::kKept || verdict == HypothesisVerdict::kKeptShifted;
+    return verdict == HypothesisVerdict::kKept || verdict == HypothesisVerdict::kKeptShifted ||
+           verdict == HypothesisVerdict::kKeptRetreated;
   }
 };
 

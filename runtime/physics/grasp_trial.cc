@@ -200,6 +200,7 @@ GraspTrialResult RunGraspTrial(SimWorld& world, int object, const Grasp& grasp, 
   result.width_final = gripper.width();
   result.holding = gripper.holding();
   result.finger_contacts = world.FingerContacts(object);
+  result.object_on_table = world.ObjectTableContacts(object) > 0;
   std::ostringstream msg;
   msg.precision(3);
   msg << std::fixed << "object rose " << result.object_rise << " m at the grasp with the gripper's "
@@ -208,6 +209,7 @@ GraspTrialResult RunGraspTrial(SimWorld& world, int object, const Grasp& grasp, 
   const bool lifted = result.object_rise >= opt.lifted_fraction * opt.lift_height;
   if (!lifted && result.width_closed <= 0.001) msg << "; the fingers closed on nothing";
   if (result.table_contact) msg << "; the robot touched the table";
+  if (result.object_on_table) msg << "; the object still touches the table";
   return finish(lifted ? GraspOutcome::kLifted : GraspOutcome::kNotLifted, msg.str());
 }
 

@@ -55,6 +55,8 @@ struct GraspTrialResult {
   double width_final = 0.0;           // m, finger opening at the end
   bool holding = false;               // Gripper::holding() at the end
   int finger_contacts = 0;            // finger-object contacts at the end
+  bool object_on_table = false;       // the object still touches the table at the end (a plate
+                                      // lifted by its rim tilts and keeps its far edge down)
   bool table_contact = false;         // the arm or gripper touched the table during the trial
   double sim_time = 0.0;              // s of simulated time used by the trial
   double wall_time = 0.0;             // s of wall-clock time

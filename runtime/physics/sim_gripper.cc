@@ -11,7 +11,8 @@
 namespace kg {
 namespace {
 constexpr double kStoppedSpeed = 0.005;  // m/s
-constexpr double kShortOfTarget = 0.001;  // m
+constexpr double kBlockedShort = 0.0005;  // m a stopped finger is short of its target when blocked
+constexpr double kShortOfTarget = 0.001;  // m the width of a holding gripper is short of its target
 constexpr double kClosedWidth = 0.001;  // m
 constexpr double kWindup = 1.5;  // reference lead, in travels of saturated force
 }  // namespace
@@ -37,6 +38,7 @@ void SimGripper::Move(double width, double force_limit) {
                geometry_.max_force, "] N, got ", force_limit);
   target_width_ = width;
   force_limit_ = force_limit;
+  pressing_[0] = pressing_[1] = false;
 }
 
 double SimGripper::travel(Finger f) const { return d_->qpos[qpos_[static_cast<int>(f)]]; }
@@ -45,11 +47,15 @@ double SimGripper::travel_rate(Finger f) const { return d_->qvel[dof_[static_cas
 double SimGripper::width() const { return geometry_.max_opening - travel(Finger::kA) - travel(Finger::kB); }
 
 bool SimGripper::holding() const {
+  // The fingers move independently, so the pair may drift sideways with the
+  // object (a hanging plate swings): what matters is the width, as the WSG 50
+  // measures it, and the grip force.
+  const double width_rate = -(travel_rate(Finger::kA) + travel_rate(Finger::kB));
+  const bool pressed = (pressing_[0] && std::abs(force_[0]) >= 0.99 * force_limit_) ||
+                       (pressing_[1] && std::abs(force_[1]) >= 0.99 * force_limit_);
   const double w = width();
-  const bool stopped = std::abs(travel_rate(Finger::kA)) < kStoppedSpeed &&
-                       std::abs(travel_rate(Finger::kB)) < kStoppedSpeed;
-  const bool pressing = force_[0] >= 0.99 * force_limit_ && force_[1] >= 0.99 * force_limit_;
-  return stopped && pressing && w > kClosedWidth && w > target_width_ + kShortOfTarget;
+  return pressed && std::abs(width_rate) < kStoppedSpeed && w > kClosedWidth &&
+         std::abs(w - target_width_) > kShortOfTarget;
 }
 
 void SimGripper::Reset(double width) {
@@ -59,6 +65,7 @@ void SimGripper::Reset(double width) {
     d_->qpos[qpos_[i]] = 0.5 * (geometry_.max_opening - width);
     d_->qvel[dof_[i]] = 0.0;
     reference_[i] = d_->qpos[qpos_[i]];
+    pressing_[i] = false;
   }
   target_width_ = width;
 }
@@ -66,13 +73,28 @@ void SimGripper::Reset(double width) {
 void SimGripper::ApplyControl() {
   const double target_travel = 0.5 * (geometry_.max_opening - target_width_);
   const double max_change = gains_.speed * m_->opt.timestep;
+  const double lead = kWindup * force_limit_ / gains_.kp;
   for (int i = 0; i < 2; ++i) {
-    reference_[i] += std::clamp(target_travel - reference_[i], -max_change, max_change);
+    const double q = d_->qpos[qpos_[i]];
+    const double short_of_target = target_travel - q;  // > 0: short while closing
+    // The reference can go no further: at the target, or as far ahead as the anti-windup allows.
+    const bool reference_done =
+        std::abs(reference_[i] - target_travel) < 1e-12 || std::abs(reference_[i] - q) >= lead - 1e-9;
+    if (!pressing_[i] && reference_done && std::abs(d_->qvel[dof_[i]]) < kStoppedSpeed &&
+        std::abs(short_of_target) > kBlockedShort) {
+      pressing_[i] = true;
+    } else if (pressing_[i] && std::abs(short_of_target) <= kBlockedShort) {
+      pressing_[i] = false;  // reached the target: the object is gone
+    }
+    if (pressing_[i]) {
+      reference_[i] = q + std::copysign(lead, short_of_target);
+    } else {
+      reference_[i] += std::clamp(target_travel - reference_[i], -max_change, max_change);
+    }
     // Anti-windup: a blocked finger's reference stays just beyond the travel
     // at which the force saturates, so it reopens at once.
-    const double lead = kWindup * force_limit_ / gains_.kp;
-    reference_[i] = std::clamp(reference_[i], d_->qpos[qpos_[i]] - lead, d_->qpos[qpos_[i]] + lead);
-    const double f = gains_.kp * (reference_[i] - d_->qpos[qpos_[i]]) - gains_.kd * d_->qvel[dof_[i]];
+    reference_[i] = std::clamp(reference_[i], q - lead, q + lead);
+    const double f = gains_.kp * (reference_[i] - q) - gains_.kd * d_->qvel[dof_[i]];
     force_[i] = std::clamp(f, -force_limit_, force_limit_);
     d_->ctrl[actuator_[i]] = force_[i];
     d_->qfrc_applied[dof_[i]] = d_->qfrc_bias[dof_[i]];

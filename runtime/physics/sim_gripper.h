@@ -2,9 +2,13 @@
 // The simulated WSG 50 of a SimWorld: implements kg::Gripper. Each finger is
 // a slide joint driven by a motor. A travel reference moves towards the
 // commanded width at the finger speed; a PD controller on the finger's
-// travel error computes its force, clamped to the commanded force limit, so
-// fingers that meet an object stop and press it with that force (the
-// reference runs on, the error grows, the force saturates).
+// travel error computes its force, clamped to the commanded force limit.
+// Like the WSG 50's grip command, a finger that an object stops short of its
+// target (the reference has arrived, the finger stands still more than
+// 0.5 mm short) switches to pressing: its reference stays ahead of it, so it
+// pushes with the full force limit however thin the object is. It goes back
+// to position control when it reaches its target (the object is gone) or on
+// the next Move.
 
 #include "runtime/grasp/wsg50_geometry.h"
 #include "runtime/hardware/gripper.h"
@@ -31,10 +35,16 @@ class SimGripper : public Gripper {
   // limit outside (0, geometry.max_force].
   void Move(double width, double force_limit) override;
   double width() const override;
-  // Both fingers stopped (< 5 mm/s) short of the commanded width (by more
-  // than 1 mm), each pressing at its force limit, and the fingers not closed
-  // on each other (width > 1 mm).
+  // What the WSG 50 reports as holding a part: the width stopped (changing
+  // by < 5 mm/s) short of the commanded width by more than 1 mm, a finger
+  // stopped by the object and pressing it at the commanded force limit, and
+  // the fingers not closed on each other (width > 1 mm). The other finger
+  // may be pressing too or stand at its target: the fingers move
+  // independently (the arm does not yield as the DB's closing model assumes,
+  // so an off-centre object meets one finger at its target).
   bool holding() const override;
+  // Finger f is stopped by an object and pressing at the force limit.
+  bool pressing(Finger f) const { return pressing_[static_cast<int>(f)]; }
   double max_width() const override { return geometry_.max_opening; }
 
   double target_width() const { return target_width_; }
@@ -44,6 +54,7 @@ class SimGripper : public Gripper {
   double travel_rate(Finger f) const;
 
   // Places both fingers at `width` with zero velocity and commands it.
+  // Also ends pressing.
   void Reset(double width);
   // Called by SimWorld between mj_step1 and mj_step2: PD forces, clamped,
   // plus compensation of the fingers' gravity and bias forces.
@@ -61,6 +72,7 @@ class SimGripper : public Gripper {
   double force_limit_;
   double reference_[2] = {0.0, 0.0};  // travel references, m
   double force_[2] = {0.0, 0.0};  // last commanded finger forces, N (positive closes)
+  bool pressing_[2] = {false, false};  // stopped by an object, pushing at the force limit
 };
 
 }  // namespace kg

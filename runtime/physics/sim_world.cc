@@ -52,6 +52,7 @@ SimWorld::SimWorld(const Scene& scene, const ArmModel& arm, const SimWorldOption
     finger_geom_[static_cast<int>(f)] = mj_name2id(m_, mjOBJ_GEOM, FingerGeomName(f).c_str());
   }
   table_geom_ = mj_name2id(m_, mjOBJ_GEOM, kTableGeomName);
+  table_top_geom_ = mj_name2id(m_, mjOBJ_GEOM, kTableTopGeomName);
   arm_->Reset(arm.home);
   gripper_->Reset(options.gripper.max_opening);
   Forward();
@@ -120,6 +121,17 @@ int SimWorld::FingerContacts(int i) const {
     const bool finger2 = g2 == finger_geom_[0] || g2 == finger_geom_[1];
     if (finger1 && m_->geom_bodyid[g2] == object_body_[i]) ++n;
     if (finger2 && m_->geom_bodyid[g1] == object_body_[i]) ++n;
+  }
+  return n;
+}
+
+int SimWorld::ObjectTableContacts(int i) const {
+  KG_CHECK_ARG(i >= 0 && i < num_objects(), "object index ", i, " out of range [0, ", num_objects(), ")");
+  int n = 0;
+  for (int c = 0; c < d_->ncon; ++c) {
+    const mjContact& con = d_->contact[c];
+    if (con.geom1 == table_top_geom_ && m_->geom_bodyid[con.geom2] == object_body_[i]) ++n;
+    if (con.geom2 == table_top_geom_ && m_->geom_bodyid[con.geom1] == object_body_[i]) ++n;
   }
   return n;
 }

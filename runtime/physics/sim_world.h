@@ -72,6 +72,8 @@ class SimWorld {
   double ObjectSpeed(int i) const;
   // Number of active contacts between object i and the gripper's fingers.
   int FingerContacts(int i) const;
+  // Number of active contacts between object i and the table top.
+  int ObjectTableContacts(int i) const;
   // Number of active contacts of the robot (arm or gripper) with the table.
   int RobotTableContacts() const;
 
@@ -99,6 +101,7 @@ class SimWorld {
   std::vector<int> object_dof_;     // qvel address of each object's free joint
   int finger_geom_[2] = {-1, -1};
   int table_geom_ = -1;
+  int table_top_geom_ = -1;
   std::int64_t steps_ = 0;
 };
 

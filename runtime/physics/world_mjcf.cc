@@ -103,7 +103,7 @@ std::string WorldMjcf(const Scene& scene, const ArmModel& arm, const SimWorldOpt
   out << "  <worldbody>\n";
   // Table: the top plane (objects) and the solid box (robot).
   const Eigen::Vector3d top_centre(table.centre.x(), table.centre.y(), table.height);
-  out << "    <geom name=\"table_top\" type=\"plane\" pos=\"" << Vec(top_centre) << "\" size=\""
+  out << "    <geom name=\"" << kTableTopGeomName << "\" type=\"plane\" pos=\"" << Vec(top_centre) << "\" size=\""
       << 0.5 * table.size.x() << " " << 0.5 * table.size.y() << " 0.01\" " << Contype(kTablePlaneBit, 0)
       << "/>\n";
   out << "    <geom name=\"" << kTableGeomName << "\" type=\"box\" pos=\""

@@ -27,6 +27,7 @@ std::string ArmJointName(int k);
 std::string ArmActuatorName(int k);
 inline constexpr const char* kGripperBodyName = "wsg50";  // frame = the flange F
 inline constexpr const char* kTableGeomName = "table";    // the box only the robot collides with
+inline constexpr const char* kTableTopGeomName = "table_top";  // the plane the objects stand on
 std::string FingerJointName(Finger f);
 std::string FingerActuatorName(Finger f);
 std::string FingerGeomName(Finger f);

@@ -32,7 +32,10 @@ struct Scene {
   Table table;
   std::vector<SceneObject> objects;
   Pose X_WC = Pose::Identity();  // camera optical frame in the world
-  Pose X_WB = Pose::Identity();  // arm base in the world
+  // Arm base in the world: by default at the world origin, on the table
+  // top's height (the arm stands on the table's near end, the table
+  // ahead along +x).
+  Pose X_WB = Translation(Eigen::Vector3d(0.0, 0.0, Table().height));
   unsigned seed = 0;             // seed of the camera noise for this scene
 };
 

@@ -78,7 +78,7 @@ TEST(GraspDatabase, LShapeGraspsAreCollisionFreeAndWithinTheStroke) {
   ASSERT_GT(db.summary.kept, 10);
   EXPECT_GT(db.summary.force_closure, 0);
   EXPECT_EQ(db.summary.kept, static_cast<int>(db.grasps.size()));
-  EXPECT_EQ(db.summary.hypotheses, db.summary.kept + db.summary.too_wide +
+  EXPECT_EQ(db.summary.hypotheses, db.summary.kept + db.summary.duplicates + db.summary.too_wide +
                                        db.summary.palm_collides + db.summary.both_fingers +
                                        db.summary.one_finger + db.summary.no_contact);
   ExpectEveryGraspFree(l, db, o.gripper, o.check.standoff);
@@ -116,6 +116,58 @@ TEST(GraspDatabase, MugGraspsAreCollisionFreeAndItsHandleHasABox) {
   for (const Grasp& g : db.grasps.grasps())
     top_down += g.force_closure && g.approach_O().z() < -0.99;
   EXPECT_GE(top_down, 3);
+}
+
+// A dinner plate on a table: no grasp may put a gripper part below the
+// table (the plane of the plate's base), and the rim is pinched from above,
+// one finger inside the rim and one outside, some tilted so that the outer
+// fingertip reaches under the rim's edge.
+TEST(GraspDatabase, PlateGetsRimPinchesFromAboveClearOfTheTable) {
+  const KitchenObject plate = MakeKitchenObject("plate");
+  const GraspDatabaseOptions o;
+  const GraspDatabase db = BuildGraspDatabase(plate.mesh, "plate", o);
+  ASSERT_GE(db.summary.kept, 10);
+  EXPECT_GT(db.summary.retreated, 0);
+  ExpectEveryGraspFree(plate.mesh, db, o.gripper, o.check.standoff);
+  const double table_z = plate.mesh.vertices.row(2).minCoeff();
+  const double rim_r = plate.mesh.vertices.topRows<2>().colwise().norm().maxCoeff();
+  int straddling = 0, tilted = 0;
+  for (const Grasp& g : db.grasps.grasps()) {
+    for (const OrientedBox& part : {o.gripper.PalmBox(o.check.standoff),
+                                    o.gripper.FingerBox(Finger::kA, g.opening, o.check.standoff),
+                                    o.gripper.FingerBox(Finger::kB, g.opening, o.check.standoff)}) {
+      const Eigen::Matrix<double, 3, 8> corners = g.X_OG * part.Corners();
+      EXPECT_GE(corners.row(2).minCoeff(), table_z + o.support_clearance - 1e-9);
+    }
+    const Eigen::Vector3d approach = g.X_OG.linear().col(2);
+    if (approach.z() > -0.7) continue;
+    // Pads at x_G = -/+ opening/2 on either side of the rim's outer edge.
+    const Eigen::Vector3d centre = g.X_OG.translation();
+    const Eigen::Vector3d x = g.X_OG.linear().col(0);
+    const double ra = (centre - 0.5 * g.opening * x).head<2>().norm();
+    const double rb = (centre + 0.5 * g.opening * x).head<2>().norm();
+    if (std::min(ra, rb) < rim_r && std::max(ra, rb) > rim_r) {
+      ++straddling;
+      if (approach.z() > -0.99) ++tilted;
+    }
+  }
+  EXPECT_GE(straddling, 10);
+  EXPECT_GE(tilted, 5);
+}
+
+// Without the support plane the plate keeps side grasps that close
+// vertically, whose palm would go through the table.
+TEST(GraspDatabase, SupportPlaneDropsGraspsThroughTheTable) {
+  const KitchenObject plate = MakeKitchenObject("plate");
+  GraspDatabaseOptions o;
+  o.on_support = false;
+  const GraspDatabase db = BuildGraspDatabase(plate.mesh, "plate", o);
+  int below = 0;
+  for (const Grasp& g : db.grasps.grasps()) {
+    const Eigen::Matrix<double, 3, 8> corners = g.X_OG * o.gripper.PalmBox(0.0).Corners();
+    below += corners.row(2).minCoeff() < 0.0;
+  }
+  EXPECT_GT(below, 0);
 }
 
 TEST(GraspDatabase, DeterministicForASeed) {
