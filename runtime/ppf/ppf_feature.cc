@@ -113,7 +113,11 @@ PpfPairFeature ComputePairFeature(const PpfReference& ref, const Eigen::Vector3f
   return f;
 }
 
-void ComputePairFeatures(const PpfReference& ref, const float* __restrict x, const float* __restrict y,
+// Cloned for AVX2 (8 pairs per instruction instead of SSE2's 4) and picked
+// at load time by the CPU. AVX2 without FMA: no contraction, so every clone
+// computes the same bits as ComputePairFeature.
+__attribute__((target_clones("avx2", "default"))) void ComputePairFeatures(const PpfReference& ref,
+                                                                           const float* __restrict x, const float* __restrict y,
                          const float* __restrict z, const float* __restrict nx, const float* __restrict ny,
                          const float* __restrict nz, int count, const PpfQuantisation& q,
                          std::uint32_t* __restrict keys, std::uint16_t* __restrict phis) {

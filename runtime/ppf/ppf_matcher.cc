@@ -142,6 +142,7 @@ PpfVoteStats VotePoses(const PpfModel& model, const SceneSurflets& scene, const 
   ws.keys.resize(n);
   ws.phis.resize(n);
   ws.hits.resize(kChunk);
+  ws.hit_phis.resize(kChunk);
   std::uint32_t* const acc = ws.accumulator.data();
   const PpfHashTable& table = model.table();
 
@@ -161,18 +162,23 @@ PpfVoteStats VotePoses(const PpfModel& model, const SceneSurflets& scene, const 
         stats.pairs += end - begin;
         // In chunks: look every key up and prefetch its entries, then vote,
         // so that the entry loads (the table exceeds the caches) overlap.
+        // Only the hits are kept (written unconditionally, counted
+        // branch-free: most keys of a noisy scene are absent).
         for (int chunk = begin; chunk < end; chunk += kChunk) {
           const int stop = std::min(end, chunk + kChunk);
+          int found = 0;
           for (int i = chunk; i < stop; ++i) {
             const PpfHashTable::Range hit = table.Find(ws.keys[i]);
-            ws.hits[i - chunk] = hit;
-            if (!hit.empty()) __builtin_prefetch(hit.begin);
+            __builtin_prefetch(hit.begin);
+            ws.hits[found] = hit;
+            ws.hit_phis[found] = ws.phis[i];
+            found += hit.empty() ? 0 : 1;
           }
-          for (int i = chunk; i < stop; ++i) {
-            const PpfHashTable::Range hit = ws.hits[i - chunk];
-            const std::uint16_t phi_s = ws.phis[i];
+          for (int h = 0; h < found; ++h) {
+            const PpfHashTable::Range hit = ws.hits[h];
+            const std::uint16_t phi_s = ws.hit_phis[h];
             stats.matches += static_cast<std::int64_t>(hit.size());
-            std::uint32_t* const bank = acc + (i & (banks - 1)) * cells;
+            std::uint32_t* const bank = acc + (h & (banks - 1)) * cells;
             for (const PpfEntry* e = hit.begin; e != hit.end; ++e) {
               const std::uint32_t diff = static_cast<std::uint16_t>(phi_s - e->phi);
               bank[e->row * num_alpha + ((diff * static_cast<std::uint32_t>(num_alpha)) >> 16)] += e->weight;
