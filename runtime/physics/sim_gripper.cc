@@ -11,9 +11,11 @@
 namespace kg {
 namespace {
 constexpr double kStoppedSpeed = 0.005;  // m/s
-constexpr double kBlockedShort = 0.0005;  // m a stopped finger is short of its target when blocked
+constexpr double kBlockedShort = 0.0005;  // m: a width this close to its target has nothing between the
+                                          // fingers; twice this short, a stopped finger is blocked
 constexpr double kShortOfTarget = 0.001;  // m the width of a holding gripper is short of its target
 constexpr double kClosedWidth = 0.001;  // m
+constexpr double kRateTimeConstant = 0.05;  // s, low-pass filter of the width rate (contacts buzz)
 constexpr double kWindup = 1.5;  // reference lead, in travels of saturated force
 }  // namespace
 
@@ -50,7 +52,7 @@ bool SimGripper::holding() const {
   // The fingers move independently, so the pair may drift sideways with the
   // object (a hanging plate swings): what matters is the width, as the WSG 50
   // measures it, and the grip force.
-  const double width_rate = -(travel_rate(Finger::kA) + travel_rate(Finger::kB));
+  const double width_rate = width_rate_;
   const bool pressed = (pressing_[0] && std::abs(force_[0]) >= 0.99 * force_limit_) ||
                        (pressing_[1] && std::abs(force_[1]) >= 0.99 * force_limit_);
   const double w = width();
@@ -67,6 +69,7 @@ void SimGripper::Reset(double width) {
     reference_[i] = d_->qpos[qpos_[i]];
     pressing_[i] = false;
   }
+  width_rate_ = 0.0;
   target_width_ = width;
 }
 
@@ -74,17 +77,21 @@ void SimGripper::ApplyControl() {
   const double target_travel = 0.5 * (geometry_.max_opening - target_width_);
   const double max_change = gains_.speed * m_->opt.timestep;
   const double lead = kWindup * force_limit_ / gains_.kp;
+  // > 0: the width is short of its target while closing (< 0 while opening).
+  const double width_short = width() - target_width_;
+  const double rate = -(travel_rate(Finger::kA) + travel_rate(Finger::kB));
+  width_rate_ += std::min(1.0, m_->opt.timestep / kRateTimeConstant) * (rate - width_rate_);
+  if (std::abs(width_short) <= kBlockedShort) pressing_[0] = pressing_[1] = false;  // nothing in between
   for (int i = 0; i < 2; ++i) {
     const double q = d_->qpos[qpos_[i]];
-    const double short_of_target = target_travel - q;  // > 0: short while closing
+    const double short_of_target = width_short;
+    const bool finger_short = (target_travel - q) * std::copysign(1.0, width_short) > kBlockedShort;
     // The reference can go no further: at the target, or as far ahead as the anti-windup allows.
     const bool reference_done =
         std::abs(reference_[i] - target_travel) < 1e-12 || std::abs(reference_[i] - q) >= lead - 1e-9;
-    if (!pressing_[i] && reference_done && std::abs(d_->qvel[dof_[i]]) < kStoppedSpeed &&
-        std::abs(short_of_target) > kBlockedShort) {
+    if (!pressing_[i] && reference_done && finger_short && std::abs(d_->qvel[dof_[i]]) < kStoppedSpeed &&
+        std::abs(width_short) > 2.0 * kBlockedShort) {
       pressing_[i] = true;
-    } else if (pressing_[i] && std::abs(short_of_target) <= kBlockedShort) {
-      pressing_[i] = false;  // reached the target: the object is gone
     }
     if (pressing_[i]) {
       reference_[i] = q + std::copysign(lead, short_of_target);
@@ -94,7 +101,10 @@ void SimGripper::ApplyControl() {
     // Anti-windup: a blocked finger's reference stays just beyond the travel
     // at which the force saturates, so it reopens at once.
     reference_[i] = std::clamp(reference_[i], q - lead, q + lead);
-    const double f = gains_.kp * (reference_[i] - q) - gains_.kd * d_->qvel[dof_[i]];
+    // A pressing finger pushes with the force limit, damped (so that two
+    // pressing fingers and the object between them do not drift freely).
+    const double f = pressing_[i] ? std::copysign(force_limit_, short_of_target) - gains_.kd * d_->qvel[dof_[i]]
+                                  : gains_.kp * (reference_[i] - q) - gains_.kd * d_->qvel[dof_[i]];
     force_[i] = std::clamp(f, -force_limit_, force_limit_);
     d_->ctrl[actuator_[i]] = force_[i];
     d_->qfrc_applied[dof_[i]] = d_->qfrc_bias[dof_[i]];

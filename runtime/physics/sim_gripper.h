@@ -3,12 +3,12 @@
 // a slide joint driven by a motor. A travel reference moves towards the
 // commanded width at the finger speed; a PD controller on the finger's
 // travel error computes its force, clamped to the commanded force limit.
-// Like the WSG 50's grip command, a finger that an object stops short of its
-// target (the reference has arrived, the finger stands still more than
-// 0.5 mm short) switches to pressing: its reference stays ahead of it, so it
-// pushes with the full force limit however thin the object is. It goes back
-// to position control when it reaches its target (the object is gone) or on
-// the next Move.
+// Like the WSG 50's grip command, a finger that an object stops while the
+// width is short of its target (the reference has arrived, the finger stands
+// still, the width more than 1 mm short) switches to pressing: it pushes
+// with the full force limit (damped), however thin the object is. The
+// fingers go back to position control when the width reaches its target
+// (the object is gone) or on the next Move.
 
 #include "runtime/grasp/wsg50_geometry.h"
 #include "runtime/hardware/gripper.h"
@@ -36,7 +36,7 @@ class SimGripper : public Gripper {
   void Move(double width, double force_limit) override;
   double width() const override;
   // What the WSG 50 reports as holding a part: the width stopped (changing
-  // by < 5 mm/s) short of the commanded width by more than 1 mm, a finger
+  // by < 5 mm/s, low-passed over 50 ms) short of the commanded width by more than 1 mm, a finger
   // stopped by the object and pressing it at the commanded force limit, and
   // the fingers not closed on each other (width > 1 mm). The other finger
   // may be pressing too or stand at its target: the fingers move
@@ -73,6 +73,7 @@ class SimGripper : public Gripper {
   double reference_[2] = {0.0, 0.0};  // travel references, m
   double force_[2] = {0.0, 0.0};  // last commanded finger forces, N (positive closes)
   bool pressing_[2] = {false, false};  // stopped by an object, pushing at the force limit
+  double width_rate_ = 0.0;            // m/s, low-passed rate of the width
 };
 
 }  // namespace kg

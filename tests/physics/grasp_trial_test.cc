@@ -57,6 +57,7 @@ TEST(GraspTrialTest, GoodGraspLiftsTheCup) {
   EXPECT_LT(r.tilt, 0.05);
   EXPECT_NEAR(r.gripper_rise, kLift, 0.005);
   EXPECT_TRUE(r.holding);
+  EXPECT_FALSE(r.object_on_table);
   EXPECT_GT(r.finger_contacts, 0);
   EXPECT_NEAR(r.width_final, 0.072, 0.004);
   EXPECT_FALSE(r.table_contact);
@@ -72,6 +73,30 @@ TEST(GraspTrialTest, BadGraspMissesAndDoesNotLift) {
   EXPECT_NEAR(r.gripper_rise, kLift, 0.005);
   EXPECT_LT(r.width_final, 0.001);
   EXPECT_FALSE(r.holding);
+}
+
+// A pinch of the tapered cup's 2.5 mm wall from above (fingers 10 mm inside
+// and outside the rim, closing radially): the wall is much thinner than the
+// travel at which the fingers' position gains would reach the force limit,
+// yet the gripper reports holding (the fingers stopped by the wall press at
+// the force limit) and the cup comes up.
+TEST(GraspTrialTest, ThinWallPinchHoldsAtTheForceLimit) {
+  const double rim_r = 0.040, wall = 0.0025, height = 0.100;
+  Grasp g;
+  Eigen::Matrix3d R;
+  R.col(0) = Eigen::Vector3d::UnitX();   // closing: radial
+  R.col(2) = -Eigen::Vector3d::UnitZ();  // approach: straight down
+  R.col(1) = R.col(2).cross(R.col(0));
+  g.X_OG = MakePose(R, Eigen::Vector3d(rim_r - 0.5 * wall, 0.0, height - 0.008));
+  g.standoff = 0.1;
+  g.opening = 0.025;
+  g.width = wall;
+  const GraspTrialResult r = RunTrial(CupScene({0.6, 0.0, 0.75}), g);
+  EXPECT_EQ(r.outcome, GraspOutcome::kLifted) << r.reason;
+  EXPECT_TRUE(r.holding) << r.reason;
+  EXPECT_LT(r.width_final, 2.0 * wall);
+  EXPECT_GT(r.width_final, 0.001);
+  EXPECT_FALSE(r.object_on_table);
 }
 
 TEST(GraspTrialTest, OutOfReachIsUnreachable) {
