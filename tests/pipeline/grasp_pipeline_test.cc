@@ -73,12 +73,9 @@ ModelLibrary* GraspPipelineTest::library_ = nullptr;
 GraspPipeline* GraspPipelineTest::pipeline_ = nullptr;
 
 // The paper's reach (CDS) for every object; the line baseline is tested
-// below on one. The plate is left out: every grasp of its set puts the WSG 50's fingers or
-// palm below the table top (a known gap, reported; its episodes end in "no
-// reachable grasp").
+// below on one.
 TEST_F(GraspPipelineTest, OneEpisodePerShippedObjectSucceeds) {
   for (const std::string& name : KitchenwareNames()) {
-    if (name == "plate") continue;
     ExperimentOptions ex;
     ex.objects = {name};
     ex.trials = 1;
@@ -135,15 +132,6 @@ TEST_F(GraspPipelineTest, TheCompilerRejectsMissingOrWrongDemonstrations) {
   EXPECT_NE(flat.find("2-D"), std::string::npos) << flat;
   EXPECT_FALSE(std::filesystem::exists(dir / "can.h5"));
   std::filesystem::remove_all(dir);
-}
-
-TEST_F(GraspPipelineTest, ThePlatesGraspsAllHitTheTable) {
-  std::mt19937 rng(1);
-  const SimEpisodeResult r =
-      RunSimEpisode(SceneWith("plate", {0.55, 0.0}), *pipeline_, ExperimentOptions().episode, rng);
-  EXPECT_EQ(r.cause, FailureCause::kNoReachableGrasp) << r.detail;
-  EXPECT_EQ(r.pipeline.selection.rejected_table, r.pipeline.selection.candidates);
-  EXPECT_FALSE(r.pipeline.arm_moved);
 }
 
 TEST_F(GraspPipelineTest, AnEmptyTableEndsWithNoClusterAndNoMotion) {
