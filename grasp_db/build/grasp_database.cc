@@ -31,6 +31,10 @@ bool GraspDatabaseOptions::IsValid(std::string* error) const {
     if (error) *error = "support_clearance must be finite and >= 0";
     return false;
   }
+  if (!(max_contact_angle > 0.0 && max_contact_angle <= M_PI)) {
+    if (error) *error = "max_contact_angle must be in (0, pi]";
+    return false;
+  }
   return boxes.IsValid(error) && hypotheses.IsValid(error) && check.IsValid(error) &&
          quality.IsValid(error) && gripper.IsValid(error);
 }
@@ -55,6 +59,7 @@ std::string GraspDatabaseOptions::ToJson() const {
                 {"rim_retreat", check.rim_retreat},
                 {"retreat_step", check.retreat_step}};
   j["support"] = {{"on_support", on_support}, {"clearance", support_clearance}};
+  j["max_contact_angle"] = max_contact_angle;
   j["quality"] = {{"friction", quality.friction},
                   {"noise_samples", quality.noise_samples},
                   {"sigma_position", quality.sigma_position},
@@ -77,7 +82,8 @@ std::string GraspDatabaseSummary::BriefReport() const {
     << " by the shift rule, " << retreated << " rims by backing off), force closure " << force_closure
     << "\n"
     << "dropped: duplicates " << duplicates << ", too wide " << too_wide << ", palm " << palm_collides << ", both fingers "
-    << both_fingers << ", one finger " << one_finger << ", no contact " << no_contact << "\n"
+    << both_fingers << ", one finger " << one_finger << ", no contact " << no_contact
+    << ", steep contact " << steep_contact << "\n"
     << "time " << total_s << " s (decompose " << decompose_s << ", hierarchies " << bvh_s
     << ", checks " << check_s << ", quality " << quality_s << "), "
     << static_cast<long long>(hypotheses_per_s()) << " hypotheses/s";
@@ -167,6 +173,10 @@ GraspDatabase BuildGraspDatabase(const TriangleMesh& mesh_O, const std::string& 
     if (i % 64 == 0) report("quality", static_cast<double>(i) / kept.size());
     if (!q.contacts) {
       ++sum.no_contact;
+      continue;
+    }
+    if (std::max(q.nominal.angle_a, q.nominal.angle_b) > options.max_contact_angle) {
+      ++sum.steep_contact;
       continue;
     }
     Grasp g;

@@ -29,6 +29,9 @@ struct GraspDatabaseOptions {
   bool on_support = true;          // the object stands on its base, the plane z_O = lowest mesh
                                    // vertex (a table): no gripper part may reach below it
   double support_clearance = 0.003;  // metres every gripper part keeps above that plane
+  double max_contact_angle = 1.05;   // radians (60 deg): a grasp is dropped when a pad's contact
+                                     // normal is further than this from the squeeze axis (that pad
+                                     // slides off at any friction below tan 60 deg = 1.7)
   std::uint32_t seed = 1;         // surface sampling and pose noise
 
   bool IsValid(std::string* error) const;
@@ -48,6 +51,7 @@ struct GraspDatabaseSummary {
   int retreated = 0;         // rim hypotheses rescued by backing off (counted in kept)
   int duplicates = 0;        // dropped: the same pose and opening as a grasp already kept
   int no_contact = 0;        // dropped: a pad closes on nothing
+  int steep_contact = 0;     // dropped: a contact normal beyond max_contact_angle of the squeeze axis
   int kept = 0;              // grasps in the set
   int force_closure = 0;     // kept grasps whose nominal contacts pass the antipodal test
   long long placements = 0;  // gripper placements checked with FCL (palm + 2 fingers each)

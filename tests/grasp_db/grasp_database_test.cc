@@ -80,7 +80,8 @@ TEST(GraspDatabase, LShapeGraspsAreCollisionFreeAndWithinTheStroke) {
   EXPECT_EQ(db.summary.kept, static_cast<int>(db.grasps.size()));
   EXPECT_EQ(db.summary.hypotheses, db.summary.kept + db.summary.duplicates + db.summary.too_wide +
                                        db.summary.palm_collides + db.summary.both_fingers +
-                                       db.summary.one_finger + db.summary.no_contact);
+                                       db.summary.one_finger + db.summary.no_contact +
+                                       db.summary.steep_contact);
   ExpectEveryGraspFree(l, db, o.gripper, o.check.standoff);
   // Contacts lie on the surface (within 2 mm), with outward normals: just
   // behind a contact is inside the L, just in front of it outside.
