@@ -3,6 +3,7 @@
 // table-top scenes, with OpenCV surface_matching and PCL PPFRegistration run
 // on the same scenes, and a sweep over the scene size |S|.
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -31,6 +32,9 @@ struct Options {
   bool no_opencv = false;
   bool no_pcl = false;
   bool quick = false;
+  double d_th_rel = PpfBuildOptions().d_th_rel;
+  double alpha_th_deg = PpfBuildOptions().alpha_th * 180.0 / M_PI;
+  double sampling_step_rel = PpfBuildOptions().sampling_step_rel;
   std::uint32_t seed = PpfBenchOptions().seed;
 };
 
@@ -46,6 +50,9 @@ int Run(const Options& opt) {
   bo.run_opencv = !opt.no_opencv;
   bo.run_pcl = !opt.no_pcl;
   bo.seed = opt.seed;
+  bo.build.d_th_rel = opt.d_th_rel;
+  bo.build.alpha_th = opt.alpha_th_deg * M_PI / 180.0;
+  bo.build.sampling_step_rel = opt.sampling_step_rel;
   if (opt.quick) {
     bo.noise_levels = {0.0, 1.0, 2.0};
     bo.scenes_per_level = std::min(bo.scenes_per_level, 3);
@@ -99,6 +106,9 @@ const Registrar kReg(
       app.add_flag("--no-pcl", opt->no_pcl, "skip the PCL PPFRegistration baseline");
       app.add_flag("--quick", opt->quick, "a small run (3 noise levels, 3 scenes, 1 baseline scene)");
       app.add_option("--seed", opt->seed, "seed of the scenes and the model sampling");
+      app.add_option("--d-th", opt->d_th_rel, "symmetric pruning: translation threshold d_th, x diameter (default 0.05)");
+      app.add_option("--alpha-th", opt->alpha_th_deg, "symmetric pruning: roll/pitch threshold alpha_th, degrees (default 12)");
+      app.add_option("--sampling", opt->sampling_step_rel, "model surflet spacing, x diameter, both modes (default 0.05)");
       return [opt] { return Run(*opt); };
     });
 
