@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <optional>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <random>
 #include <sstream>
 
@@ -47,12 +47,10 @@ std::string GraspDatabaseOptions::ToJson() const {
                 {"min_points", boxes.min_points},
                 {"grid_cells", boxes.cut.grid_cells},
                 {"max_boxes", boxes.max_boxes}};
-  j["hypotheses"] = {{"clearance", hypotheses.clearance},
-                     {"depths", hypotheses.depths},
-                     {"offsets", hypotheses.offsets},
-                     {"offset_spread", hypotheses.offset_spread},
-                     {"rim_openings", hypotheses.rim_openings},
-                     {"rim_tilts", hypotheses.rim_tilts}};
+  j["hypotheses"] = {
+      {"clearance", hypotheses.clearance},       {"depths", hypotheses.depths},
+      {"offsets", hypotheses.offsets},           {"offset_spread", hypotheses.offset_spread},
+      {"rim_openings", hypotheses.rim_openings}, {"rim_tilts", hypotheses.rim_tilts}};
   j["check"] = {{"standoff", check.standoff},
                 {"shift_rule", check.shift_rule},
                 {"shift_step", check.shift_step},
@@ -79,11 +77,11 @@ std::string GraspDatabaseSummary::BriefReport() const {
   std::ostringstream s;
   s.precision(3);
   s << "boxes " << boxes << ", hypotheses " << hypotheses << ", kept " << kept << " (" << shifted
-    << " by the shift rule, " << retreated << " rims by backing off), force closure " << force_closure
-    << "\n"
-    << "dropped: duplicates " << duplicates << ", too wide " << too_wide << ", palm " << palm_collides << ", both fingers "
-    << both_fingers << ", one finger " << one_finger << ", no contact " << no_contact
-    << ", steep contact " << steep_contact << "\n"
+    << " by the shift rule, " << retreated << " rims by backing off), force closure "
+    << force_closure << "\n"
+    << "dropped: duplicates " << duplicates << ", too wide " << too_wide << ", palm "
+    << palm_collides << ", both fingers " << both_fingers << ", one finger " << one_finger
+    << ", no contact " << no_contact << ", steep contact " << steep_contact << "\n"
     << "time " << total_s << " s (decompose " << decompose_s << ", hierarchies " << bvh_s
     << ", checks " << check_s << ", quality " << quality_s << "), "
     << static_cast<long long>(hypotheses_per_s()) << " hypotheses/s";
@@ -112,7 +110,8 @@ GraspDatabase BuildGraspDatabase(const TriangleMesh& mesh_O, const std::string& 
   report("hierarchies", 0.0);
   const ObjectRayCaster rays(mesh_O);
   std::optional<double> support_z_O;
-  if (options.on_support) support_z_O = mesh_O.vertices.row(2).minCoeff() + options.support_clearance;
+  if (options.on_support)
+    support_z_O = mesh_O.vertices.row(2).minCoeff() + options.support_clearance;
   const GripperCollisionChecker checker(mesh_O, rays, options.gripper, support_z_O);
   const auto t2 = Clock::now();
 

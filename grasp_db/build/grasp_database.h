@@ -4,8 +4,8 @@
 // WSG 50 hypotheses on the exposed box faces, drop those too wide for the
 // stroke or colliding (FCL plus an inside test; the one-fingertip shift rule
 // rescues one-sided collisions, rim hypotheses back off until free; with
-// on_support the table under the object is an obstacle too), close the fingers of the rest to find the
-// contacts, test force closure and score robustness. Deterministic for a seed.
+// on_support the table under the object is an obstacle too), close the fingers of the rest to find
+// the contacts, test force closure and score robustness. Deterministic for a seed.
 
 #include <cstdint>
 #include <functional>
@@ -21,18 +21,20 @@
 namespace kg {
 
 struct GraspDatabaseOptions {
-  BoxDecompositionOptions boxes;  // BADGr: 3000 samples, gain 0.99, > 4 points per side
-  HypothesisOptions hypotheses;   // 5 mm clearance, depths 5/15/30 mm, 3 offsets, 15/40 mm rims
-  HypothesisCheckOptions check;   // 60 mm standoff, shift rule on in 2 mm steps
-  GraspQualityOptions quality;    // mu = 0.5, 16 noise poses of 3 mm / 0.05 rad
-  Wsg50Geometry gripper;          // datasheet values and stated assumptions
-  bool on_support = true;          // the object stands on its base, the plane z_O = lowest mesh
-                                   // vertex (a table): no gripper part may reach below it
+  BoxDecompositionOptions boxes;     // BADGr: 3000 samples, gain 0.99, > 4 points per side
+  HypothesisOptions hypotheses;      // 5 mm clearance, depths 5/15/30 mm, 3 offsets, 15/40 mm
+                                     // rims, upright and tilted +-0.3/0.45/0.6 rad
+  HypothesisCheckOptions check;      // 60 mm standoff, shift rule on in 2 mm steps, rims
+                                     // back off up to 20 mm in 1 mm steps
+  GraspQualityOptions quality;       // mu = 0.5, 16 noise poses of 3 mm / 0.05 rad
+  Wsg50Geometry gripper;             // datasheet values and stated assumptions
+  bool on_support = true;            // the object stands on its base, the plane z_O = lowest mesh
+                                     // vertex (a table): no gripper part may reach below it
   double support_clearance = 0.003;  // metres every gripper part keeps above that plane
   double max_contact_angle = 1.05;   // radians (60 deg): a grasp is dropped when a pad's contact
                                      // normal is further than this from the squeeze axis (that pad
                                      // slides off at any friction below tan 60 deg = 1.7)
-  std::uint32_t seed = 1;         // surface sampling and pose noise
+  std::uint32_t seed = 1;            // surface sampling and pose noise
 
   bool IsValid(std::string* error) const;
   // The options as a JSON object (for a bundle's build_params).
@@ -42,18 +44,18 @@ struct GraspDatabaseOptions {
 struct GraspDatabaseSummary {
   int triangles = 0;
   int boxes = 0;
-  int hypotheses = 0;        // generated
-  int too_wide = 0;          // dropped: opening beyond the stroke
-  int palm_collides = 0;     // dropped
-  int both_fingers = 0;      // dropped: both fingers collide
-  int one_finger = 0;        // dropped: one finger collides and no shift frees it
-  int shifted = 0;           // rescued by the shift rule (counted in kept)
-  int retreated = 0;         // rim hypotheses rescued by backing off (counted in kept)
-  int duplicates = 0;        // dropped: the same pose and opening as a grasp already kept
-  int no_contact = 0;        // dropped: a pad closes on nothing
-  int steep_contact = 0;     // dropped: a contact normal beyond max_contact_angle of the squeeze axis
-  int kept = 0;              // grasps in the set
-  int force_closure = 0;     // kept grasps whose nominal contacts pass the antipodal test
+  int hypotheses = 0;     // generated
+  int too_wide = 0;       // dropped: opening beyond the stroke
+  int palm_collides = 0;  // dropped
+  int both_fingers = 0;   // dropped: both fingers collide
+  int one_finger = 0;     // dropped: one finger collides and no shift frees it
+  int shifted = 0;        // rescued by the shift rule (counted in kept)
+  int retreated = 0;      // rim hypotheses rescued by backing off (counted in kept)
+  int duplicates = 0;     // dropped: the same pose and opening as a grasp already kept
+  int no_contact = 0;     // dropped: a pad closes on nothing
+  int steep_contact = 0;  // dropped: a contact normal beyond max_contact_angle of the squeeze axis
+  int kept = 0;           // grasps in the set
+  int force_closure = 0;  // kept grasps whose nominal contacts pass the antipodal test
   long long placements = 0;  // gripper placements checked with FCL (palm + 2 fingers each)
   double decompose_s = 0;    // sampling and box decomposition
   double bvh_s = 0;          // FCL and Embree hierarchies

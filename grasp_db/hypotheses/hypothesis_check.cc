@@ -61,7 +61,8 @@ HypothesisCheck CheckHypothesis(const GraspHypothesis& hyp, const GripperCollisi
     return out;
   }
   if (hyp.rim) {
-    for (double s = options.retreat_step; s <= options.rim_retreat + 1e-12; s += options.retreat_step) {
+    for (double s = options.retreat_step; s <= options.rim_retreat + 1e-12;
+         s += options.retreat_step) {
       const Pose X = hyp.X_OG * Translation(Eigen::Vector3d(0.0, 0.0, -s));
       ++out.placements;
       if (checker.Check(X, hyp.opening, options.standoff).any()) continue;

@@ -30,13 +30,13 @@ enum class HypothesisVerdict {
 const char* ToString(HypothesisVerdict v);
 
 struct HypothesisCheckOptions {
-  double standoff = 0.06;     // metres: the pre-grasp pose is this far back along -z_G; the
-                              // gripper's parts are checked swept over that distance
-  bool shift_rule = true;     // apply the one-fingertip shift rule
-  double shift_step = 0.002;  // metres between tried shifts
-  double rim_retreat = 0.02;  // metres a rim hypothesis may back off along -z_G (0 = never)
+  double standoff = 0.06;       // metres: the pre-grasp pose is this far back along -z_G; the
+                                // gripper's parts are checked swept over that distance
+  bool shift_rule = true;       // apply the one-fingertip shift rule
+  double shift_step = 0.002;    // metres between tried shifts
+  double rim_retreat = 0.02;    // metres a rim hypothesis may back off along -z_G (0 = never)
   double retreat_step = 0.001;  // metres between tried retreats
-  PadRays pad;                // rays that measure the free finger's distance to the object
+  PadRays pad;                  // rays that measure the free finger's distance to the object
 
   bool IsValid(std::string* error) const;
 };

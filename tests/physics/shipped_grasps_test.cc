@@ -54,18 +54,22 @@ TEST_P(ShippedGraspsTest, AtLeastTenGraspsLift) {
       holding += r.holding;
     }
   }
-  EXPECT_GE(lifted, kRequired) << object.name << ": " << lifted << " of " << tried << " grasps lifted";
-  EXPECT_EQ(holding, lifted) << object.name << ": the gripper reported holding on " << holding << " of the "
-                             << lifted << " lifts";
+  EXPECT_GE(lifted, kRequired) << object.name << ": " << lifted << " of " << tried
+                               << " grasps lifted";
+  EXPECT_EQ(holding, lifted) << object.name << ": the gripper reported holding on " << holding
+                             << " of the " << lifted << " lifts";
   RecordProperty("tried", tried);
   RecordProperty("holding", holding);
-  std::printf("%s: %d of %d grasps tried lifted, %d of them with holding()\n", object.name.c_str(), lifted, tried,
-              holding);
+  std::printf("%s: %d of %d grasps tried lifted, %d of them with holding()\n", object.name.c_str(),
+              lifted, tried, holding);
 }
 
 INSTANTIATE_TEST_SUITE_P(Shipped, ShippedGraspsTest,
-                         ::testing::Values("mug", "wine_glass", "soda_can", "tapered_cup", "bowl", "plate"),
-                         [](const ::testing::TestParamInfo<std::string>& info) { return info.param; });
+                         ::testing::Values("mug", "wine_glass", "soda_can", "tapered_cup", "bowl",
+                                           "plate"),
+                         [](const ::testing::TestParamInfo<std::string>& info) {
+                           return info.param;
+                         });
 
 }  // namespace
 }  // namespace kg

@@ -28,8 +28,9 @@ Pose TopDown(const RandomSceneOptions& o, double r, double phi, double height) {
   R.col(2) = -Eigen::Vector3d::UnitZ();
   R.col(0) = radial;
   R.col(1) = R.col(2).cross(R.col(0));
-  const Eigen::Vector3d p_W = o.X_WB.translation() + r * radial +
-                              Eigen::Vector3d(0.0, 0.0, o.table.height - o.X_WB.translation().z() + height);
+  const Eigen::Vector3d p_W =
+      o.X_WB.translation() + r * radial +
+      Eigen::Vector3d(0.0, 0.0, o.table.height - o.X_WB.translation().z() + height);
   return o.X_WB.inverse() * MakePose(R, p_W);
 }
 
@@ -54,9 +55,10 @@ TEST_F(ReachRegionTest, TopDownGraspsReachableOverTheRegion) {
   for (double height : {0.02, 0.06, 0.12}) {
     for (double phi : {-options_.max_bearing_rad, 0.0, options_.max_bearing_rad}) {
       for (int k = 0; k <= 6; ++k) {
-        const double r = options_.reach_min_m + (options_.reach_max_m - options_.reach_min_m) * k / 6.0;
-        EXPECT_TRUE(Reachable(r, phi, height)) << "r " << r << " m, bearing " << phi << " rad, " << height
-                                               << " m above the table";
+        const double r =
+            options_.reach_min_m + (options_.reach_max_m - options_.reach_min_m) * k / 6.0;
+        EXPECT_TRUE(Reachable(r, phi, height))
+            << "r " << r << " m, bearing " << phi << " rad, " << height << " m above the table";
       }
     }
   }
