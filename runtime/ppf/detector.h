@@ -38,11 +38,11 @@ struct DetectorOptions {
   int clusters_refined = 2;             // of those, the best (by score) are refined by ICP, scored again
                                         // and kept; the others are dropped
   bool refine = true;                   // false: keep every scored cluster at its vote pose
-  int icp_iterations = 8;              // (6 and 200 points left the wine glass ~10 mm off on
-                                        // 3 of 20 bench scenes)
+  int icp_iterations = 6;
   double icp_initial_rel = 0.1;         // ICP gate at the first iteration, x diameter
   double icp_final_rel = 0.025;         // ICP gate at the last iteration, x diameter
-  int icp_max_points = 400;             // scene points ICP uses (evenly strided)
+  int icp_max_points = 400;             // scene points ICP uses (evenly strided; 200 left the wine
+                                        // glass ~10 mm off on 3 of 20 bench scenes)
   int score_points = 200;               // points each score term tests (evenly strided)
   double inlier_distance_rel = 0.03;    // score: scene/model points this close agree, x diameter
   double min_score = 0.15;              // detections below are dropped
