@@ -1,10 +1,6 @@
 #include "learn/ppf_bench/opencv_ppf_baseline.h"
 
-#include <fcntl.h>
-#include <unistd.h>
-
 #include <algorithm>
-#include <cstdio>
 #include <ctime>
 
 #include <opencv2/core.hpp>
@@ -37,31 +33,6 @@ Pose ToPose(const cv::Matx44d& T) {
   }
   return X;
 }
-
-// Sends stdout to /dev/null while alive: PPF3DDetector::match() printfs its
-// progress ("Accumulator array size", "Winning cluster ...").
-class QuietStdout {
- public:
-  QuietStdout() {
-    std::fflush(stdout);
-    saved_ = dup(STDOUT_FILENO);
-    const int null_fd = open("/dev/null", O_WRONLY);
-    if (saved_ >= 0 && null_fd >= 0) dup2(null_fd, STDOUT_FILENO);
-    if (null_fd >= 0) close(null_fd);
-  }
-  ~QuietStdout() {
-    std::fflush(stdout);
-    if (saved_ >= 0) {
-      dup2(saved_, STDOUT_FILENO);
-      close(saved_);
-    }
-  }
-  QuietStdout(const QuietStdout&) = delete;
-  QuietStdout& operator=(const QuietStdout&) = delete;
-
- private:
-  int saved_ = -1;
-};
 
 }  // namespace
 
@@ -97,10 +68,7 @@ PoseEstimate OpenCvPpfBaseline::Estimate(const SceneSurflets& scene) {
   const cv::Mat s = ToMat(p, n);
   const double t0 = CpuMs();
   std::vector<cv::ppf_match_3d::Pose3DPtr> results;
-  {
-    const QuietStdout quiet;
-    impl_->detector.match(s, results, impl_->options.reference_fraction, impl_->options.scene_distance_rel);
-  }
+  impl_->detector.match(s, results, impl_->options.reference_fraction, impl_->options.scene_distance_rel);
   const double t1 = CpuMs();
   const std::size_t k = std::min<std::size_t>(results.size(), impl_->options.icp_poses);
   std::vector<cv::ppf_match_3d::Pose3DPtr> best(results.begin(), results.begin() + k);

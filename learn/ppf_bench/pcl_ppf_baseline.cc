@@ -5,6 +5,7 @@
 #include <set>
 #include <tuple>
 
+#include <pcl/console/print.h>
 #include <pcl/features/ppf.h>
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
@@ -81,7 +82,11 @@ PoseEstimate PclPpfBaseline::Estimate(const SceneSurflets& scene) {
   registration.setInputSource(impl_->model);
   registration.setInputTarget(target);
   pcl::PointCloud<pcl::PointNormal> aligned;
+  // align() reports every cluster with PCL_INFO on stdout; warnings and errors still show.
+  const pcl::console::VERBOSITY_LEVEL verbosity = pcl::console::getVerbosityLevel();
+  pcl::console::setVerbosityLevel(pcl::console::L_WARN);
   registration.align(aligned);
+  pcl::console::setVerbosityLevel(verbosity);
   const double t1 = CpuMs();
   const Eigen::Matrix4f T = registration.getFinalTransformation();
   Pose X = Pose::Identity();
