@@ -4,6 +4,7 @@ target_link_libraries(kg_ppf_test_shapes PUBLIC kg::geometry)
 
 kg_add_test(ppf_feature_test.cc DEPS kg::ppf)
 kg_add_test(ppf_hash_table_test.cc DEPS kg::ppf)
+kg_add_test(ppf_matcher_test.cc DEPS kg::ppf kg::learn_ppf kg_ppf_test_shapes)
 kg_add_test(ppf_detector_test.cc DEPS kg::ppf kg::learn_ppf kg_ppf_test_shapes)
 kg_add_test(ppf_model_test.cc DEPS kg::ppf kg::learn_ppf kg_ppf_test_shapes)
 kg_add_test(kd_tree_test.cc DEPS kg::ppf)
