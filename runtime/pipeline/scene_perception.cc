@@ -28,6 +28,10 @@ bool ScenePerceptionOptions::IsValid(std::string* error) const {
     if (error) *error = "snap_max_tilt, snap_max_gap and max_obstacle_points must not be negative";
     return false;
   }
+  if (!(upright_score_ratio >= 0.0 && upright_score_ratio <= 1.0)) {
+    if (error) *error = "upright_score_ratio must be in [0, 1]";
+    return false;
+  }
   return true;
 }
 
@@ -38,13 +42,23 @@ ScenePerceiver::ScenePerceiver(const ModelLibrary& library, ScenePerceptionOptio
         KG_CHECK_ARG(!library.empty(), "the model library is empty");
         return library.PpfModels();
       }(),
-                options_.detection) {
+                [&] {
+                  // One cluster is one object: keep every hypothesis of the
+                  // cluster (no suppression) so the upright prior can choose.
+                  DetectorOptions o = options_.detection;
+                  o.nms_distance_rel = 1e-9;
+                  return o;
+                }()) {
   std::string why;
   KG_CHECK_ARG(options_.IsValid(&why), "invalid ScenePerceptionOptions: ", why);
 }
 
 ScenePerception ScenePerceiver::Perceive(const PointCloud& cloud_C, const Pose& X_WC) {
   ScenePerception out;
+  auto StandsOnTable = [this](const Pose& X_WO, const TablePlane& table_W, const Eigen::Vector3d& n_W) {
+    return AngleBetween(X_WO.linear().col(2), n_W) <= options_.snap_max_tilt &&
+           std::abs(table_W.signedDistance(X_WO.translation())) <= options_.snap_max_gap;
+  };
   auto t0 = std::chrono::steady_clock::now();
   const TableTopResult seg = segmenter_.Segment(cloud_C);
   out.segmentation_ms = MsSince(t0);
@@ -62,7 +76,16 @@ ScenePerception ScenePerceiver::Perceive(const PointCloud& cloud_C, const Pose& 
   for (size_t c = 0; c < out.clusters.size(); ++c) {
     const DetectionResult r = detector_.Detect(cloud_C, &out.clusters[c], workspace_);
     if (r.detections.empty()) continue;
-    const Detection& d = r.detections.front();
+    // The best hypothesis, or the best upright one if it scores well enough.
+    const Detection* chosen = &r.detections.front();
+    for (const Detection& h : r.detections) {
+      if (h.score < options_.upright_score_ratio * r.detections.front().score) break;
+      if (StandsOnTable(X_WC * h.X_SO, out.table_W, n_W)) {
+        chosen = &h;
+        break;
+      }
+    }
+    const Detection& d = *chosen;
     ObjectDetection od;
     od.cluster = static_cast<int>(c);
     od.model = d.model_index;
@@ -70,15 +93,11 @@ ScenePerception ScenePerceiver::Perceive(const PointCloud& cloud_C, const Pose& 
     od.X_WO_detected = X_WC * d.X_SO;
     od.X_WO = od.X_WO_detected;
     od.score = d.score;
-    if (options_.snap_to_table) {
-      const Eigen::Vector3d z_O = od.X_WO.linear().col(2);
-      const double gap = out.table_W.signedDistance(od.X_WO.translation());
-      if (AngleBetween(z_O, n_W) <= options_.snap_max_tilt && std::abs(gap) <= options_.snap_max_gap) {
-        // Keep the detected x axis as far as the new z allows; origin onto the plane.
-        const Eigen::Matrix3d R = FrameFromZ(n_W.normalized(), od.X_WO.linear().col(0));
-        od.X_WO = MakePose(R, out.table_W.projection(od.X_WO.translation()));
-        od.snapped = true;
-      }
+    if (options_.snap_to_table && StandsOnTable(od.X_WO, out.table_W, n_W)) {
+      // Keep the detected x axis as far as the new z allows; origin onto the plane.
+      const Eigen::Matrix3d R = FrameFromZ(n_W.normalized(), od.X_WO.linear().col(0));
+      od.X_WO = MakePose(R, out.table_W.projection(od.X_WO.translation()));
+      od.snapped = true;
     }
     out.detections.push_back(od);
   }

@@ -4,6 +4,13 @@
 // objects standing on the table) the detected pose snapped onto the table:
 // the object's z axis along the table normal and its bottom on the plane.
 // Everything is returned in the world frame (X_WC from the camera).
+//
+// Upright prior (beyond the paper): kitchenware stands on the table, so of a
+// cluster's hypotheses (one cluster is one object: the detector's
+// non-maximum suppression is off for perception) the best one that stands
+// upright on the table wins when it scores at least upright_score_ratio of
+// the best hypothesis; otherwise the best. This settles the pose flips that
+// PPF scores alike, such as a can seen upside down.
 
 #include <string>
 #include <vector>
@@ -22,6 +29,8 @@ struct ScenePerceptionOptions {
   bool snap_to_table = true;     // stand detections whose axis is within snap_max_tilt of the normal upright on it
   double snap_max_tilt = 0.26;   // radians (15 deg)
   double snap_max_gap = 0.02;    // metres: and whose bottom is within this of the plane
+  double upright_score_ratio = 0.8;  // upright prior: an upright hypothesis scoring this fraction of
+                                     // the best wins (1: always the best; 0: upright whenever one is)
   int max_obstacle_points = 3000;  // points of the other clusters kept for the clutter check (strided)
 
   bool IsValid(std::string* error) const;
