@@ -22,12 +22,14 @@
 namespace kg {
 namespace {
 
+const BundleCompilerOptions kDefaults;  // the compiler's defaults, as `kgrasp bundle build` uses them
+
 class GraspPipelineTest : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     dir_ = new std::filesystem::path(testing::FreshTempDir("pipeline_bundles"));
     for (const std::string& name : KitchenwareNames()) {
-      const BundleBuildSummary s = CompileBundle(BundleSource::Kitchenware(name, testing::SourceDir() / "demos"), {},
+      const BundleBuildSummary s = CompileBundle(BundleSource::Kitchenware(name, testing::SourceDir() / "demos"), kDefaults,
                                                  *dir_ / (name + ".h5"));
       ASSERT_FALSE(s.cached);
       ASSERT_GT(s.grasps_stored, 0) << name;
@@ -120,7 +122,7 @@ TEST_F(GraspPipelineTest, TheCompilerRejectsMissingOrWrongDemonstrations) {
   const auto dir = testing::FreshTempDir("pipeline_bad_demos");
   auto message = [&](const std::filesystem::path& demos) -> std::string {
     try {
-      CompileBundle(BundleSource::Kitchenware("soda_can", demos), {}, dir / "can.h5");
+      CompileBundle(BundleSource::Kitchenware("soda_can", demos), kDefaults, dir / "can.h5");
     } catch (const InputError& e) {
       return e.what();
     }
@@ -162,7 +164,7 @@ TEST_F(GraspPipelineTest, AnObjectOutOfReachEndsWithNoReachableGraspWithoutMovin
 
 TEST_F(GraspPipelineTest, RebuildingAnUpToDateBundleIsSkipped) {
   const BundleSource src = BundleSource::Kitchenware("mug", testing::SourceDir() / "demos");
-  const BundleBuildSummary s = CompileBundle(src, {}, *dir_ / "mug.h5");
+  const BundleBuildSummary s = CompileBundle(src, kDefaults, *dir_ / "mug.h5");
   EXPECT_TRUE(s.cached);
   EXPECT_EQ(s.source_hash, library_->models()[library_->Find("mug")].meta.source_hash);
   BundleCompilerOptions other;
