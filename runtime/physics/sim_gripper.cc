@@ -52,11 +52,10 @@ bool SimGripper::holding() const {
   // The fingers move independently, so the pair may drift sideways with the
   // object (a hanging plate swings): what matters is the width, as the WSG 50
   // measures it, and the grip force.
-  const double width_rate = width_rate_;
   const bool pressed = (pressing_[0] && std::abs(force_[0]) >= 0.99 * force_limit_) ||
                        (pressing_[1] && std::abs(force_[1]) >= 0.99 * force_limit_);
   const double w = width();
-  return pressed && std::abs(width_rate) < kStoppedSpeed && w > kClosedWidth &&
+  return pressed && std::abs(width_rate_) < kStoppedSpeed && w > kClosedWidth &&
          std::abs(w - target_width_) > kShortOfTarget;
 }
 
@@ -84,7 +83,6 @@ void SimGripper::ApplyControl() {
   if (std::abs(width_short) <= kBlockedShort) pressing_[0] = pressing_[1] = false;  // nothing in between
   for (int i = 0; i < 2; ++i) {
     const double q = d_->qpos[qpos_[i]];
-    const double short_of_target = width_short;
     const bool finger_short = (target_travel - q) * std::copysign(1.0, width_short) > kBlockedShort;
     // The reference can go no further: at the target, or as far ahead as the anti-windup allows.
     const bool reference_done =
@@ -94,7 +92,7 @@ void SimGripper::ApplyControl() {
       pressing_[i] = true;
     }
     if (pressing_[i]) {
-      reference_[i] = q + std::copysign(lead, short_of_target);
+      reference_[i] = q + std::copysign(lead, width_short);
     } else {
       reference_[i] += std::clamp(target_travel - reference_[i], -max_change, max_change);
     }
@@ -103,7 +101,7 @@ void SimGripper::ApplyControl() {
     reference_[i] = std::clamp(reference_[i], q - lead, q + lead);
     // A pressing finger pushes with the force limit, damped (so that two
     // pressing fingers and the object between them do not drift freely).
-    const double f = pressing_[i] ? std::copysign(force_limit_, short_of_target) - gains_.kd * d_->qvel[dof_[i]]
+    const double f = pressing_[i] ? std::copysign(force_limit_, width_short) - gains_.kd * d_->qvel[dof_[i]]
                                   : gains_.kp * (reference_[i] - q) - gains_.kd * d_->qvel[dof_[i]];
     force_[i] = std::clamp(f, -force_limit_, force_limit_);
     d_->ctrl[actuator_[i]] = force_[i];

@@ -12,6 +12,13 @@ double MsSince(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 }
 
+// The object's z axis within snap_max_tilt of the table's normal and its
+// origin (the bottom) within snap_max_gap of the plane.
+bool StandsOnTable(const Pose& X_WO, const TablePlane& table_W, const ScenePerceptionOptions& options) {
+  return AngleBetween(X_WO.linear().col(2), table_W.normal()) <= options.snap_max_tilt &&
+         std::abs(table_W.signedDistance(X_WO.translation())) <= options.snap_max_gap;
+}
+
 }  // namespace
 
 bool ScenePerceptionOptions::IsValid(std::string* error) const {
@@ -44,9 +51,9 @@ ScenePerceiver::ScenePerceiver(const ModelLibrary& library, ScenePerceptionOptio
       }(),
                 [&] {
                   // One cluster is one object: keep every hypothesis of the
-                  // cluster (no suppression) so the upright prior can choose.
+                  // cluster so the upright prior can choose.
                   DetectorOptions o = options_.detection;
-                  o.nms_distance_rel = 1e-9;
+                  o.suppress_overlaps = false;
                   return o;
                 }()) {
   std::string why;
@@ -55,10 +62,6 @@ ScenePerceiver::ScenePerceiver(const ModelLibrary& library, ScenePerceptionOptio
 
 ScenePerception ScenePerceiver::Perceive(const PointCloud& cloud_C, const Pose& X_WC) {
   ScenePerception out;
-  auto StandsOnTable = [this](const Pose& X_WO, const TablePlane& table_W, const Eigen::Vector3d& n_W) {
-    return AngleBetween(X_WO.linear().col(2), n_W) <= options_.snap_max_tilt &&
-           std::abs(table_W.signedDistance(X_WO.translation())) <= options_.snap_max_gap;
-  };
   auto t0 = std::chrono::steady_clock::now();
   const TableTopResult seg = segmenter_.Segment(cloud_C);
   out.segmentation_ms = MsSince(t0);
@@ -80,7 +83,7 @@ ScenePerception ScenePerceiver::Perceive(const PointCloud& cloud_C, const Pose& 
     const Detection* chosen = &r.detections.front();
     for (const Detection& h : r.detections) {
       if (h.score < options_.upright_score_ratio * r.detections.front().score) break;
-      if (StandsOnTable(X_WC * h.X_SO, out.table_W, n_W)) {
+      if (StandsOnTable(X_WC * h.X_SO, out.table_W, options_)) {
         chosen = &h;
         break;
       }
@@ -93,7 +96,7 @@ ScenePerception ScenePerceiver::Perceive(const PointCloud& cloud_C, const Pose& 
     od.X_WO_detected = X_WC * d.X_SO;
     od.X_WO = od.X_WO_detected;
     od.score = d.score;
-    if (options_.snap_to_table && StandsOnTable(od.X_WO, out.table_W, n_W)) {
+    if (options_.snap_to_table && StandsOnTable(od.X_WO, out.table_W, options_)) {
       // Keep the detected x axis as far as the new z allows; origin onto the plane.
       const Eigen::Matrix3d R = FrameFromZ(n_W.normalized(), od.X_WO.linear().col(0));
       od.X_WO = MakePose(R, out.table_W.projection(od.X_WO.translation()));

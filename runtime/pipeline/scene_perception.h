@@ -7,7 +7,7 @@
 //
 // Upright prior (beyond the paper): kitchenware stands on the table, so of a
 // cluster's hypotheses (one cluster is one object: the detector's
-// non-maximum suppression is off for perception) the best one that stands
+// overlap suppression is off for perception) the best one that stands
 // upright on the table wins when it scores at least upright_score_ratio of
 // the best hypothesis; otherwise the best. This settles the pose flips that
 // PPF scores alike, such as a can seen upside down.

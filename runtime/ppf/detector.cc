@@ -98,19 +98,20 @@ DetectionResult Detector::Detect(const SceneSurflets& scene, DetectorWorkspace& 
   for (const Detection& c : ws.candidates) {
     if (c.score < options_.min_score) break;
     if (static_cast<int>(result.detections.size()) >= options_.max_detections) break;
-    const Eigen::Vector3d centre = c.X_SO * centres_O_[c.model_index].cast<double>();
-    bool overlaps = false;
-    for (const Detection& d : result.detections) {
-      const double gate = options_.nms_distance_rel *
-                          std::min(models_[c.model_index]->diameter(), models_[d.model_index]->diameter());
-      if ((centre - d.X_SO * centres_O_[d.model_index].cast<double>()).norm() < gate) {
-        overlaps = true;
-        break;
-      }
-    }
-    if (!overlaps) result.detections.push_back(c);
+    if (options_.suppress_overlaps && OverlapsKept(c, result.detections)) continue;
+    result.detections.push_back(c);
   }
   return result;
+}
+
+bool Detector::OverlapsKept(const Detection& c, const std::vector<Detection>& kept) const {
+  const Eigen::Vector3d centre = c.X_SO * centres_O_[c.model_index].cast<double>();
+  for (const Detection& d : kept) {
+    const double gate =
+        options_.nms_distance_rel * std::min(models_[c.model_index]->diameter(), models_[d.model_index]->diameter());
+    if ((centre - d.X_SO * centres_O_[d.model_index].cast<double>()).norm() < gate) return true;
+  }
+  return false;
 }
 
 void Detector::DetectModel(int m, const SceneSurflets& scene, DetectorWorkspace& ws,

@@ -46,7 +46,9 @@ struct DetectorOptions {
   int score_points = 200;               // points each score term tests (evenly strided)
   double inlier_distance_rel = 0.03;    // score: scene/model points this close agree, x diameter
   double min_score = 0.15;              // detections below are dropped
-  double nms_distance_rel = 0.5;        // centres closer than this x the smaller diameter: one object
+  bool suppress_overlaps = true;        // non-maximum suppression: of candidates whose centres are
+  double nms_distance_rel = 0.5;        // closer than this x the smaller diameter only the best is kept
+                                        // (false: every candidate, e.g. one cluster known to be one object)
   int max_detections = 8;
   bool IsValid(std::string* error) const;
 };
@@ -112,6 +114,8 @@ class Detector {
 
  private:
   void DetectModel(int m, const SceneSurflets& scene, DetectorWorkspace& ws, DetectionResult* result) const;
+  // True when the centre of candidate `c` is within the suppression gate of a kept detection's.
+  bool OverlapsKept(const Detection& c, const std::vector<Detection>& kept) const;
   void Score(const PpfModel& model, int m, const SceneSurflets& scene, DetectorWorkspace& ws,
              Detection* d) const;
 
