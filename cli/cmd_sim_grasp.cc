@@ -122,8 +122,9 @@ int Run(const Options& opt) {
   if (opt.all) std::cerr << "\n";
   const int tried = last - first + 1;
   if (opt.all) {
-    std::cout << opt.object << ": " << counts["lifted"] << " of " << tried << " grasps lifted, " << counts["not lifted"]
-              << " not lifted, " << counts["unreachable"] << " unreachable\n";
+    std::cout << opt.object << ": " << counts["lifted"] << " of " << tried << " grasps lifted, " << counts["tilted"]
+              << " tilted (still on the table), " << counts["not lifted"] << " not lifted, " << counts["unreachable"]
+              << " unreachable\n";
   }
   if (!opt.json.empty()) {
     nlohmann::json j = {{"scene", opt.scene},
@@ -132,6 +133,7 @@ int Run(const Options& opt) {
                         {"grasps_in_set", set.size()},
                         {"tried", tried},
                         {"lifted", counts["lifted"]},
+                        {"tilted", counts["tilted"]},
                         {"not_lifted", counts["not lifted"]},
                         {"unreachable", counts["unreachable"]},
                         {"lift_m", opt.lift},

@@ -30,7 +30,7 @@ struct GraspDatabaseOptions {
   Wsg50Geometry gripper;             // datasheet values and stated assumptions
   bool on_support = true;            // the object stands on its base, the plane z_O = lowest mesh
                                      // vertex (a table): no gripper part may reach below it
-  double support_clearance = 0.003;  // metres every gripper part keeps above that plane
+  double support_clearance = 0.006;  // metres every gripper part keeps above that plane
   double max_contact_angle = 1.05;   // radians (60 deg): a grasp is dropped when a pad's contact
                                      // normal is further than this from the squeeze axis (that pad
                                      // slides off at any friction below tan 60 deg = 1.7)

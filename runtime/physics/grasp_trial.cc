@@ -114,6 +114,7 @@ bool GraspTrialOptions::IsValid(std::string* error) const {
 const char* ToString(GraspOutcome outcome) {
   switch (outcome) {
     case GraspOutcome::kLifted: return "lifted";
+    case GraspOutcome::kTilted: return "tilted";
     case GraspOutcome::kNotLifted: return "not lifted";
     case GraspOutcome::kUnreachable: return "unreachable";
   }
@@ -210,7 +211,9 @@ GraspTrialResult RunGraspTrial(SimWorld& world, int object, const Grasp& grasp, 
   if (!lifted && result.width_closed <= 0.001) msg << "; the fingers closed on nothing";
   if (result.table_contact) msg << "; the robot touched the table";
   if (result.object_on_table) msg << "; the object still touches the table";
-  return finish(lifted ? GraspOutcome::kLifted : GraspOutcome::kNotLifted, msg.str());
+  const GraspOutcome outcome =
+      !lifted ? GraspOutcome::kNotLifted : (result.object_on_table ? GraspOutcome::kTilted : GraspOutcome::kLifted);
+  return finish(outcome, msg.str());
 }
 
 }  // namespace kg

@@ -35,7 +35,9 @@ struct GraspTrialOptions {
 };
 
 enum class GraspOutcome {
-  kLifted,       // the object rose with the gripper
+  kLifted,       // the object rose with the gripper, clear of the table
+  kTilted,       // it came up at the grasp but pivoted about the fingers and still touches the
+                 // table (a plate pinched at its rim: its far edge stays down)
   kNotLifted,    // executed, but the object stayed behind or fell
   kUnreachable,  // the pre-grasp, grasp or lift path has no IK solution within the limits
 };
@@ -47,6 +49,7 @@ struct GraspTrialResult {
   std::string reason;                 // one line: what happened
   double object_rise = 0.0;           // m, rise of the object's material point at the grasp centre
                                       // (after the lift minus before it): what decides "lifted"
+                                      // together with object_on_table
   double origin_rise = 0.0;           // m, rise of the object frame's origin (less when it tilts)
   double tilt = 0.0;                  // rad, rotation of the object over the lift
   double gripper_rise = 0.0;          // m, measured tool origin z over the same interval

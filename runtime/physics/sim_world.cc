@@ -49,7 +49,7 @@ SimWorld::SimWorld(const Scene& scene, const ArmModel& arm, const SimWorldOption
     object_dof_.push_back(m_->jnt_dofadr[j]);
   }
   for (const Finger f : {Finger::kA, Finger::kB}) {
-    finger_geom_[static_cast<int>(f)] = mj_name2id(m_, mjOBJ_GEOM, FingerGeomName(f).c_str());
+    finger_body_[static_cast<int>(f)] = mj_name2id(m_, mjOBJ_BODY, FingerBodyName(f).c_str());
   }
   table_geom_ = mj_name2id(m_, mjOBJ_GEOM, kTableGeomName);
   table_top_geom_ = mj_name2id(m_, mjOBJ_GEOM, kTableTopGeomName);
@@ -116,11 +116,11 @@ int SimWorld::FingerContacts(int i) const {
   int n = 0;
   for (int c = 0; c < d_->ncon; ++c) {
     const mjContact& con = d_->contact[c];
-    const int g1 = con.geom1, g2 = con.geom2;
-    const bool finger1 = g1 == finger_geom_[0] || g1 == finger_geom_[1];
-    const bool finger2 = g2 == finger_geom_[0] || g2 == finger_geom_[1];
-    if (finger1 && m_->geom_bodyid[g2] == object_body_[i]) ++n;
-    if (finger2 && m_->geom_bodyid[g1] == object_body_[i]) ++n;
+    const int b1 = m_->geom_bodyid[con.geom1], b2 = m_->geom_bodyid[con.geom2];
+    const bool finger1 = b1 == finger_body_[0] || b1 == finger_body_[1];
+    const bool finger2 = b2 == finger_body_[0] || b2 == finger_body_[1];
+    if (finger1 && b2 == object_body_[i]) ++n;
+    if (finger2 && b1 == object_body_[i]) ++n;
   }
   return n;
 }

@@ -99,7 +99,7 @@ class SimWorld {
   std::vector<int> object_body_;    // body id per object
   std::vector<int> object_qpos_;    // qpos address of each object's free joint
   std::vector<int> object_dof_;     // qvel address of each object's free joint
-  int finger_geom_[2] = {-1, -1};
+  int finger_body_[2] = {-1, -1};
   int table_geom_ = -1;
   int table_top_geom_ = -1;
   std::int64_t steps_ = 0;

@@ -17,6 +17,13 @@ struct SimWorldOptions {
   double contact_timeconst = 0.01;  // s, contact stiffness (solref; >= 2 timesteps). With solimp
                                     // 0.95-0.99 a finger pressing at 40 N sinks about 0.4 mm
   double finger_torsional_friction = 0.01;  // m: torsional friction of the finger pads (condim 4)
+  // Each finger is a grid of boxes tiling the finger box: MuJoCo makes one
+  // contact per geom pair, so a single box touches an object piece at one
+  // point and cannot hold a moment about an axis across the closing
+  // direction (a plate pinched at its rim pivots about it). A grid makes a
+  // contact patch. Cells along the finger length (z_G) and across its width (y_G).
+  int finger_cells_along = 6;
+  int finger_cells_across = 2;
   double object_density = 1000.0;  // kg/m^3 of the objects' convex pieces (assumption: about a
                                    // filled can; a ceramic mug's walls are ~2000)
   // Joint servo of the LWR's joint-impedance mode: position gain, joint

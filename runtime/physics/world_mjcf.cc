@@ -63,7 +63,7 @@ std::string ArmJointName(int k) { return "joint_" + std::to_string(k); }
 std::string ArmActuatorName(int k) { return "joint_" + std::to_string(k) + "_servo"; }
 std::string FingerJointName(Finger f) { return f == Finger::kA ? "finger_a_slide" : "finger_b_slide"; }
 std::string FingerActuatorName(Finger f) { return f == Finger::kA ? "finger_a_motor" : "finger_b_motor"; }
-std::string FingerGeomName(Finger f) { return f == Finger::kA ? "finger_a_pad" : "finger_b_pad"; }
+std::string FingerBodyName(Finger f) { return f == Finger::kA ? "finger_a" : "finger_b"; }
 
 std::string WorldMjcf(const Scene& scene, const ArmModel& arm, const SimWorldOptions& opt) {
   std::string why;
@@ -161,11 +161,24 @@ std::string WorldMjcf(const Scene& scene, const ArmModel& arm, const SimWorldOpt
   for (const Finger f : {Finger::kA, Finger::kB}) {
     // Joint value = travel inward from the fully open position, 0..max_opening/2.
     const Eigen::Vector3d axis = X_FG.linear() * Wsg50Geometry::ClosingDirection(f);
-    out << indent << "<body name=\"" << (f == Finger::kA ? "finger_a" : "finger_b") << "\">\n";
+    out << indent << "<body name=\"" << FingerBodyName(f) << "\">\n";
     out << indent << "  <joint name=\"" << FingerJointName(f) << "\" type=\"slide\" axis=\"" << Vec(axis)
         << "\" range=\"0 " << 0.5 * g.max_opening << "\" damping=\"2\" armature=\"0.01\"/>\n";
-    WriteBox(out << indent << "  ", FingerGeomName(f), g.FingerBox(f, g.max_opening).Transformed(X_FG),
-             "mass=\"" + std::to_string(opt.finger_mass) + "\" " + pad);
+    const OrientedBox finger = g.FingerBox(f, g.max_opening).Transformed(X_FG);
+    const int along = opt.finger_cells_along, across = opt.finger_cells_across;
+    const double cell_mass = opt.finger_mass / (along * across);
+    OrientedBox cell = finger;
+    cell.half_extents.y() /= across;
+    cell.half_extents.z() /= along;
+    for (int i = 0; i < along; ++i) {
+      for (int j = 0; j < across; ++j) {
+        const Eigen::Vector3d p_BC(0.0, (2 * j + 1 - across) * cell.half_extents.y(),
+                                   (2 * i + 1 - along) * cell.half_extents.z());
+        cell.X_FB = finger.X_FB * Translation(p_BC);
+        WriteBox(out << indent << "  ", FingerBodyName(f) + "_pad_" + std::to_string(i * across + j), cell,
+                 "mass=\"" + std::to_string(cell_mass) + "\" " + pad);
+      }
+    }
     out << indent << "</body>\n";
   }
   indent.resize(indent.size() - 2);

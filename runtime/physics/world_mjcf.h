@@ -9,7 +9,7 @@
 //   - the arm on its base at scene X_WB, one body per DH link, hinge joints
 //     with the model's limits, position actuators, capsule links;
 //   - the WSG 50 on the flange: palm and two fingers on slide joints driven
-//     by force-limited motors, condim 4 pads.
+//     by force-limited motors, each finger a grid of condim 4 boxes.
 // Collision classes: objects collide with everything; the robot (arm and
 // gripper) collides with objects and the table box but not with itself.
 
@@ -30,7 +30,7 @@ inline constexpr const char* kTableGeomName = "table";    // the box only the ro
 inline constexpr const char* kTableTopGeomName = "table_top";  // the plane the objects stand on
 std::string FingerJointName(Finger f);
 std::string FingerActuatorName(Finger f);
-std::string FingerGeomName(Finger f);
+std::string FingerBodyName(Finger f);  // the finger's geoms are its pad cells
 
 // The world as MJCF. Throws kg::ArgumentError for invalid options or arm
 // model, or an object without convex pieces (load its geometry first).

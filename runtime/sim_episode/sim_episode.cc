@@ -116,6 +116,7 @@ SimEpisodeResult RunSimEpisode(const Scene& scene, GraspPipeline& pipeline, cons
     const Eigen::Vector3d p_O = r.grasp ? Eigen::Vector3d(X_WO_start[i].inverse() * r.grasp->X_WG.translation())
                                         : Eigen::Vector3d::Zero();
     out.object_rise = (X_WO_end * p_O).z() - (X_WO_start[i] * p_O).z();
+    out.object_on_table = world.ObjectTableContacts(i) > 0;
     const Pose& X_close = X_WO_close.empty() ? X_WO_end : X_WO_close[i];
     out.moved_before_close = (X_close.translation() - X_WO_start[i].translation()).norm();
   }
@@ -126,11 +127,16 @@ SimEpisodeResult RunSimEpisode(const Scene& scene, GraspPipeline& pipeline, cons
   if (r.success) {
     const bool risen = out.true_object >= 0 && out.object_rise >= options.lifted_fraction * lift &&
                        world.FingerContacts(out.true_object) > 0;
-    out.success = risen;
-    if (!risen) {
+    out.success = risen && !out.object_on_table;
+    if (!out.success) {
       std::ostringstream s;
       s.precision(3);
-      s << "ground truth: the object rose " << out.object_rise << " m, not " << options.lifted_fraction * lift << " m";
+      s << "ground truth: ";
+      if (risen) {
+        s << "the object came up " << out.object_rise << " m at the grasp but still touches the table";
+      } else {
+        s << "the object rose " << out.object_rise << " m, not " << options.lifted_fraction * lift << " m";
+      }
       out.cause = FailureCause::kSlip;
       out.detail = s.str();
     }

@@ -7,7 +7,8 @@
 // Ground truth and the final failure cause: the pipeline's own verdict is
 // checked against physics and, where the simulation knows better, replaced:
 //   - a pipeline success whose object did not rise by lifted_fraction x the
-//     lift height (or is not between the fingers) is a slip;
+//     lift height, is not between the fingers, or still touches the table (a
+//     plate pivoting about a rim pinch, its far edge dragging) is a slip;
 //   - a failure after selection whose target detection was wrong (another
 //     object, or a pose outside the detection tolerances) is a wrong detection;
 //   - a "wrong detection" of a correctly detected object that was pushed away
@@ -63,6 +64,7 @@ struct SimEpisodeResult {
   double translation_error = 0;    // m, detected vs true origin (snapped pose)
   double axis_error = 0;           // rad, detected vs true z axis
   double object_rise = 0;       // m, rise of the target's point at the grasp centre, end minus start
+  bool object_on_table = false;  // the target touches the table at the end
   double moved_before_close = 0;  // m the target moved before the fingers closed
   bool robot_table_contact = false;  // the arm or gripper touched the table during the episode
   double push_deflection = 0;   // m, largest tool deflection the push caused (0 without one)
