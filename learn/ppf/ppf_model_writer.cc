@@ -7,7 +7,8 @@ namespace {
 
 Eigen::MatrixXf Rows(const Eigen::Matrix3Xf& m) { return m.transpose(); }
 
-std::vector<std::int32_t> ToInt32(const std::vector<std::uint32_t>& v) {
+template <typename Array>
+std::vector<std::int32_t> ToInt32(const Array& v) {
   return std::vector<std::int32_t>(v.begin(), v.end());
 }
 

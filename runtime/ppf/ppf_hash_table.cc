@@ -1,5 +1,7 @@
 #include "runtime/ppf/ppf_hash_table.h"
 
+#include <algorithm>
+
 #include "runtime/common/error.h"
 
 namespace kg {
@@ -18,7 +20,12 @@ PpfHashTable::PpfHashTable(std::vector<std::uint32_t> keys, std::vector<std::uin
     KG_CHECK_ARG(s == 0 || keys_[s] > keys_[s - 1], "keys must be strictly increasing (keys[", s, "] = ", keys_[s],
                  " after ", keys_[s - 1], ")");
     KG_CHECK_ARG(offsets_[s + 1] > offsets_[s], "offsets must be strictly increasing (slot ", s, " is empty)");
+    largest_range_ = std::max<std::size_t>(largest_range_, offsets_[s + 1] - offsets_[s]);
   }
+  absent_slot_ = static_cast<std::uint32_t>(keys_.size());
+  offsets_.push_back(offsets_.back());
+  num_entries_ = entries_.size();
+  entries_.resize(num_entries_ + kEntryPadding, PpfEntry{0, 0, 0});
   blocks_.assign((key_space_ + 63) / 64, Block{});
   for (std::uint32_t k : keys_) blocks_[k >> 6].bits |= 1ull << (k & 63);
   std::uint32_t rank = 0;
@@ -26,6 +33,36 @@ PpfHashTable::PpfHashTable(std::vector<std::uint32_t> keys, std::vector<std::uin
     b.rank = rank;
     rank += PopCount(b.bits);
   }
+}
+
+// The blocks of all keys are prefetched first, then each key is looked up
+// branch-free and every range is written, but only hits advance the output.
+template <bool kHardwarePopCount>
+__attribute__((always_inline)) inline int PpfHashTable::FindHitsLoop(const std::uint32_t* keys, const std::uint16_t* phis, int count, Range* hits,
+                               std::uint16_t* hit_phis) const {
+  for (int i = 0; i < count; ++i) {
+    const std::uint64_t k = keys[i] & (0ull - static_cast<std::uint64_t>(keys[i] < key_space_));
+    __builtin_prefetch(blocks_.data() + (k >> 6));
+  }
+  int found = 0;
+  for (int i = 0; i < count; ++i) {
+    const Range hit = FindImpl<kHardwarePopCount>(keys[i]);
+    __builtin_prefetch(hit.begin);
+    hits[found] = hit;
+    hit_phis[found] = phis[i];
+    found += hit.empty() ? 0 : 1;
+  }
+  return found;
+}
+
+__attribute__((target("default"))) int PpfHashTable::FindHits(const std::uint32_t* keys, const std::uint16_t* phis,
+                                                              int count, Range* hits, std::uint16_t* hit_phis) const {
+  return FindHitsLoop<false>(keys, phis, count, hits, hit_phis);
+}
+
+__attribute__((target("popcnt"))) int PpfHashTable::FindHits(const std::uint32_t* keys, const std::uint16_t* phis,
+                                                             int count, Range* hits, std::uint16_t* hit_phis) const {
+  return FindHitsLoop<true>(keys, phis, count, hits, hit_phis);
 }
 
 std::size_t PpfHashTable::MemoryBytes() const {

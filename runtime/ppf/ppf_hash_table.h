@@ -7,7 +7,9 @@
 // finds the slot s of a key through a bitmap over the whole key space with a
 // running popcount rank per 64 keys (16 bytes per 64 keys: 140 KB for the
 // default 21 x 30^3 key space), so a miss costs one cache line and a hit two
-// plus the entries themselves.
+// plus the entries themselves. The entry array is followed by
+// kEntryPadding zero entries (row 0, phi 0, weight 0), so that a vote loop
+// may read a whole group of entries past the end of any range.
 
 #include <cstdint>
 #include <vector>
@@ -24,11 +26,27 @@ static_assert(sizeof(PpfEntry) == 8, "PpfEntry must stay 8 bytes");
 
 class PpfHashTable {
  public:
+  // Entries readable past the end of the last range (weight 0).
+  static constexpr std::size_t kEntryPadding = 16;
+
   struct Range {
     const PpfEntry* begin = nullptr;
     const PpfEntry* end = nullptr;
     bool empty() const { return begin == end; }
     std::size_t size() const { return static_cast<std::size_t>(end - begin); }
+  };
+  // A read-only view of an array (the stored part of a padded one).
+  template <typename T>
+  struct View {
+    const T* data = nullptr;
+    std::size_t count = 0;
+    const T* begin() const { return data; }
+    const T* end() const { return data + count; }
+    std::size_t size() const { return count; }
+    bool empty() const { return count == 0; }
+    const T& operator[](std::size_t i) const { return data[i]; }
+    const T& front() const { return data[0]; }
+    const T& back() const { return data[count - 1]; }
   };
 
   PpfHashTable() = default;
@@ -40,19 +58,26 @@ class PpfHashTable {
                std::uint64_t key_space);
 
   // The entries stored under `key` (empty for an absent or invalid key).
-  Range Find(std::uint32_t key) const {
-    if (key >= key_space_) return {};
-    const Block& b = blocks_[key >> 6];
-    const std::uint64_t bit = 1ull << (key & 63);
-    if (!(b.bits & bit)) return {};
-    const std::uint32_t slot = b.rank + PopCount(b.bits & (bit - 1));
-    return {entries_.data() + offsets_[slot], entries_.data() + offsets_[slot + 1]};
-  }
+  // Branch-free (an absent key reads the sentinel slot K, whose range is
+  // empty), so that the misses of a noisy scene cost no mispredictions.
+  Range Find(std::uint32_t key) const { return FindImpl<false>(key); }
+
+  // Find for count keys at once, keeping only the hits: for every i with a
+  // non-empty Find(keys[i]), in order, appends that range to `hits` and
+  // phis[i] to `hit_phis`; returns their number. Prefetches the first
+  // entries of every hit. `hits` and `hit_phis` hold `count` elements.
+  // (Hardware popcount where the CPU has one; same results.)
+  __attribute__((target("default"))) int FindHits(const std::uint32_t* keys, const std::uint16_t* phis, int count,
+                                                  Range* hits, std::uint16_t* hit_phis) const;
+  __attribute__((target("popcnt"))) int FindHits(const std::uint32_t* keys, const std::uint16_t* phis, int count,
+                                                 Range* hits, std::uint16_t* hit_phis) const;
 
   const std::vector<std::uint32_t>& keys() const { return keys_; }        // (K)
-  const std::vector<std::uint32_t>& offsets() const { return offsets_; }  // (K + 1)
-  const std::vector<PpfEntry>& entries() const { return entries_; }       // (E)
+  View<std::uint32_t> offsets() const { return {offsets_.data(), offsets_.size() - 1}; }  // (K + 1)
+  View<PpfEntry> entries() const { return {entries_.data(), num_entries_}; }  // (E)
   std::uint64_t key_space() const { return key_space_; }
+  // Entries of the largest range.
+  std::size_t largest_range() const { return largest_range_; }
   // Bytes of the lookup structures and entries.
   std::size_t MemoryBytes() const;
 
@@ -64,13 +89,33 @@ class PpfHashTable {
     x = (x + (x >> 4)) & 0x0F0F0F0F0F0F0F0Full;
     return static_cast<std::uint32_t>((x * 0x0101010101010101ull) >> 56);
   }
+  template <bool kHardwarePopCount>
+  __attribute__((always_inline)) Range FindImpl(std::uint32_t key) const {
+    // Masks instead of conditions, so that the compiler emits no branches.
+    const std::uint64_t valid = 0ull - static_cast<std::uint64_t>(key < key_space_);  // all ones or zero
+    const std::uint64_t k = key & valid;
+    const Block& b = blocks_[k >> 6];
+    const std::uint64_t bits = b.bits & valid;
+    const std::uint64_t below = bits & ((1ull << (k & 63)) - 1);
+    const std::uint32_t present = 0u - static_cast<std::uint32_t>((bits >> (k & 63)) & 1);  // all ones or zero
+    const std::uint32_t count =
+        kHardwarePopCount ? static_cast<std::uint32_t>(__builtin_popcountll(below)) : PopCount(below);
+    const std::uint32_t slot = absent_slot_ + ((b.rank + count - absent_slot_) & present);
+    return {entries_.data() + offsets_[slot], entries_.data() + offsets_[slot + 1]};
+  }
+  template <bool kHardwarePopCount>
+  int FindHitsLoop(const std::uint32_t* keys, const std::uint16_t* phis, int count, Range* hits,
+                   std::uint16_t* hit_phis) const;
   struct Block {
     std::uint64_t bits = 0;  // presence of keys 64 b .. 64 b + 63
     std::uint32_t rank = 0;  // number of present keys before this block
   };
   std::vector<std::uint32_t> keys_;
-  std::vector<std::uint32_t> offsets_;
-  std::vector<PpfEntry> entries_;
+  std::vector<std::uint32_t> offsets_ = {0, 0};  // (K + 2): the K + 1 given offsets and E (sentinel slot K: empty)
+  std::uint32_t absent_slot_ = 0;       // K
+  std::vector<PpfEntry> entries_ = std::vector<PpfEntry>(kEntryPadding);  // (E + kEntryPadding)
+  std::size_t num_entries_ = 0;    // E
+  std::size_t largest_range_ = 0;
   std::vector<Block> blocks_;
   std::uint64_t key_space_ = 0;
 };

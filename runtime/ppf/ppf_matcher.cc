@@ -1,5 +1,9 @@
 #include "runtime/ppf/ppf_matcher.h"
 
+#include <immintrin.h>
+
+#include <cstddef>
+
 #include <algorithm>
 #include <cmath>
 #include <random>
@@ -29,6 +33,89 @@ namespace {
 
 constexpr int kChunk = 128;              // targets looked up (and prefetched) before their votes are cast
 constexpr std::size_t kBankBytes = 40960;  // accumulator copies must fit the L1 data cache together
+constexpr int kGroup = 8;                // entries turned into votes per step (one AVX2 register)
+constexpr int kFlush = 2048;             // votes buffered before they are added to the accumulator
+static_assert(PpfHashTable::kEntryPadding >= kGroup, "a group may read kGroup - 1 entries past a range");
+
+// How CastVotes turns an entry into an accumulator cell.
+struct VoteLayout {
+  std::uint32_t num_alpha;         // alpha bins per row
+  int bank_mask;                   // banks - 1 (banks: 1, 2 or 4)
+  std::uint32_t bank_offset[16];   // (i & bank_mask) x cells: the bank of the vote at buffer position i
+};
+
+// Adds the buffered votes to the accumulator.
+inline void Scatter(const std::uint32_t* cells, const std::uint32_t* weights, int n, std::uint32_t* acc) {
+  for (int i = 0; i < n; ++i) acc[cells[i]] += weights[i];
+}
+
+// Casts the votes of `count` hits (hits[h] voted with the scene planar
+// angle phis[h]): entry e of a hit votes e.weight into cell
+// e.row * num_alpha + bin(phi - e.phi) of the bank of its position in the
+// vote sequence. The cells are computed kGroup entries at a time (reading
+// into the table's padding; the surplus is overwritten by the next hit)
+// into `cells` / `weights`, which are added to the accumulator whenever
+// kFlush votes are buffered, so that the loop that adds has no branches
+// per hit. `cells` and `weights` hold kFlush + the largest range + kGroup.
+// The two versions compute the same cells (integer arithmetic).
+__attribute__((target("default"))) void CastVotes(const PpfHashTable::Range* hits, const std::uint16_t* phis,
+                                                  int count, const VoteLayout& v, std::uint32_t* acc,
+                                                  std::uint32_t* cells, std::uint32_t* weights) {
+  int n = 0;
+  for (int h = 0; h < count; ++h) {
+    const PpfEntry* e = hits[h].begin;
+    const int size = static_cast<int>(hits[h].end - e);
+    const std::uint32_t phi_s = phis[h];
+    for (int k = 0; k < size; ++k) {
+      const std::uint32_t diff = (phi_s - e[k].phi) & 0xFFFFu;
+      cells[n + k] = e[k].row * v.num_alpha + ((diff * v.num_alpha) >> 16) + v.bank_offset[(n + k) & v.bank_mask];
+      weights[n + k] = e[k].weight;
+    }
+    n += size;
+    if (n >= kFlush) {
+      Scatter(cells, weights, n, acc);
+      n = 0;
+    }
+  }
+  Scatter(cells, weights, n, acc);
+}
+
+__attribute__((target("avx2"))) void CastVotes(const PpfHashTable::Range* hits, const std::uint16_t* phis, int count,
+                                               const VoteLayout& v, std::uint32_t* acc, std::uint32_t* cells,
+                                               std::uint32_t* weights) {
+  static_assert(sizeof(PpfEntry) == 8 && offsetof(PpfEntry, phi) == 4 && offsetof(PpfEntry, weight) == 6,
+                "CastVotes reads an entry as (row, phi | weight << 16)");
+  const __m256i na = _mm256_set1_epi32(static_cast<int>(v.num_alpha));
+  const __m256i low16 = _mm256_set1_epi32(0xFFFF);
+  const __m256i deinterleave = _mm256_setr_epi32(0, 2, 4, 6, 1, 3, 5, 7);
+  int n = 0;
+  for (int h = 0; h < count; ++h) {
+    const PpfEntry* e = hits[h].begin;
+    const int size = static_cast<int>(hits[h].end - e);
+    const __m256i phi_s = _mm256_set1_epi32(phis[h]);
+    for (int k = 0; k < size; k += kGroup) {
+      // Entries k .. k + 7 as (row, phi | weight << 16) words.
+      const __m256i a = _mm256_permutevar8x32_epi32(_mm256_loadu_si256(reinterpret_cast<const __m256i*>(e + k)),
+                                                    deinterleave);
+      const __m256i b = _mm256_permutevar8x32_epi32(
+          _mm256_loadu_si256(reinterpret_cast<const __m256i*>(e + k + 4)), deinterleave);
+      const __m256i rows = _mm256_permute2x128_si256(a, b, 0x20);
+      const __m256i phi_weight = _mm256_permute2x128_si256(a, b, 0x31);
+      const __m256i diff = _mm256_and_si256(_mm256_sub_epi32(phi_s, _mm256_and_si256(phi_weight, low16)), low16);
+      const __m256i bin = _mm256_srli_epi32(_mm256_mullo_epi32(diff, na), 16);
+      const __m256i bank = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(v.bank_offset + ((n + k) & v.bank_mask)));
+      const __m256i cell = _mm256_add_epi32(_mm256_add_epi32(_mm256_mullo_epi32(rows, na), bin), bank);
+      _mm256_storeu_si256(reinterpret_cast<__m256i*>(cells + n + k), cell);
+      _mm256_storeu_si256(reinterpret_cast<__m256i*>(weights + n + k), _mm256_srli_epi32(phi_weight, 16));
+    }
+    n += size;
+    if (n >= kFlush) {
+      Scatter(cells, weights, n, acc);
+      n = 0;
+    }
+  }
+  Scatter(cells, weights, n, acc);
+}
 
 // Neighbour grid over the scene with cells of the model's pair range.
 struct Grid {
@@ -145,6 +232,15 @@ PpfVoteStats VotePoses(const PpfModel& model, const SceneSurflets& scene, const 
   ws.hit_phis.resize(kChunk);
   std::uint32_t* const acc = ws.accumulator.data();
   const PpfHashTable& table = model.table();
+  VoteLayout layout;
+  layout.num_alpha = static_cast<std::uint32_t>(num_alpha);
+  layout.bank_mask = banks - 1;
+  for (int i = 0; i < 16; ++i) layout.bank_offset[i] = static_cast<std::uint32_t>((i & (banks - 1)) * cells);
+  const std::size_t buffer = kFlush + table.largest_range() + kGroup;
+  if (ws.vote_cells.size() < buffer) {
+    ws.vote_cells.resize(buffer);
+    ws.vote_weights.resize(buffer);
+  }
 
   for (int r : ws.references) {
     const PpfReference ref =
@@ -166,24 +262,11 @@ PpfVoteStats VotePoses(const PpfModel& model, const SceneSurflets& scene, const 
         // branch-free: most keys of a noisy scene are absent).
         for (int chunk = begin; chunk < end; chunk += kChunk) {
           const int stop = std::min(end, chunk + kChunk);
-          int found = 0;
-          for (int i = chunk; i < stop; ++i) {
-            const PpfHashTable::Range hit = table.Find(ws.keys[i]);
-            __builtin_prefetch(hit.begin);
-            ws.hits[found] = hit;
-            ws.hit_phis[found] = ws.phis[i];
-            found += hit.empty() ? 0 : 1;
-          }
-          for (int h = 0; h < found; ++h) {
-            const PpfHashTable::Range hit = ws.hits[h];
-            const std::uint16_t phi_s = ws.hit_phis[h];
-            stats.matches += static_cast<std::int64_t>(hit.size());
-            std::uint32_t* const bank = acc + (h & (banks - 1)) * cells;
-            for (const PpfEntry* e = hit.begin; e != hit.end; ++e) {
-              const std::uint32_t diff = static_cast<std::uint16_t>(phi_s - e->phi);
-              bank[e->row * num_alpha + ((diff * static_cast<std::uint32_t>(num_alpha)) >> 16)] += e->weight;
-            }
-          }
+          const int found =
+              table.FindHits(&ws.keys[chunk], &ws.phis[chunk], stop - chunk, ws.hits.data(), ws.hit_phis.data());
+          for (int h = 0; h < found; ++h) stats.matches += static_cast<std::int64_t>(ws.hits[h].size());
+          CastVotes(ws.hits.data(), ws.hit_phis.data(), found, layout, acc, ws.vote_cells.data(),
+                    ws.vote_weights.data());
         }
       }
     }

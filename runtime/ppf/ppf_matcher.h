@@ -48,6 +48,8 @@ struct PpfVoteWorkspace {
   std::vector<std::uint16_t> phis;         // (N) pair planar angles of the current reference
   std::vector<PpfHashTable::Range> hits;   // (chunk) table entries of the targets being voted (hits only)
   std::vector<std::uint16_t> hit_phis;     // (chunk) their scene planar angles
+  std::vector<std::uint32_t> vote_cells;   // (buffer) accumulator cells of the votes being cast
+  std::vector<std::uint32_t> vote_weights; // (buffer) their weights
   std::vector<std::uint32_t> accumulator;  // (banks x rows x alpha bins), zero between references
   std::vector<std::uint32_t> peaks;        // cells of the current reference's extra peaks
 };

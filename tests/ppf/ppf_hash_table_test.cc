@@ -58,6 +58,31 @@ TEST(PpfHashTable, FindReturnsExactlyTheBruteForceMatches) {
     }
     EXPECT_TRUE(table.Find(0xFFFFFFFFu).empty());
     EXPECT_TRUE(table.Find(static_cast<std::uint32_t>(key_space)).empty());
+
+    // The batch lookup keeps exactly the non-empty brute-force matches, in
+    // order, with their planar angles; invalid keys in the batch miss.
+    std::vector<std::uint32_t> batch;
+    for (std::uint32_t key = 0; key < key_space; ++key) {
+      batch.push_back(key);
+      if (key % 1000 == 0) batch.push_back(key % 2000 == 0 ? 0xFFFFFFFFu : static_cast<std::uint32_t>(key_space));
+    }
+    std::vector<std::uint16_t> phis(batch.size());
+    for (std::size_t i = 0; i < phis.size(); ++i) phis[i] = static_cast<std::uint16_t>(i * 7919);
+    std::vector<PpfHashTable::Range> hits(batch.size());
+    std::vector<std::uint16_t> hit_phis(batch.size());
+    const int found = table.FindHits(batch.data(), phis.data(), static_cast<int>(batch.size()), hits.data(),
+                                     hit_phis.data());
+    int expected = 0;
+    for (std::size_t i = 0; i < batch.size(); ++i) {
+      if (batch[i] >= key_space || brute[batch[i]].empty()) continue;
+      ASSERT_LT(expected, found);
+      const PpfHashTable::Range r = hits[expected];
+      ASSERT_EQ(r.size(), brute[batch[i]].size()) << "key " << batch[i];
+      for (std::size_t k = 0; k < r.size(); ++k) ASSERT_TRUE(Same(r.begin[k], brute[batch[i]][k])) << "key " << batch[i];
+      EXPECT_EQ(hit_phis[expected], phis[i]);
+      ++expected;
+    }
+    EXPECT_EQ(found, expected);
   }
 }
 

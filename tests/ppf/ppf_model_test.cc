@@ -140,7 +140,10 @@ TEST_F(PpfModelIo, RoundTripIsExact) {
   EXPECT_EQ(back.row_points(), model_->row_points());
   EXPECT_EQ(back.refine_points(), model_->refine_points());
   EXPECT_EQ(back.table().keys(), model_->table().keys());
-  EXPECT_EQ(back.table().offsets(), model_->table().offsets());
+  const auto offsets = [](const PpfModel& m) {
+    return std::vector<std::uint32_t>(m.table().offsets().begin(), m.table().offsets().end());
+  };
+  EXPECT_EQ(offsets(back), offsets(*model_));
   ASSERT_EQ(back.table().entries().size(), model_->table().entries().size());
   for (std::size_t e = 0; e < back.table().entries().size(); ++e) {
     const PpfEntry& a = back.table().entries()[e];
