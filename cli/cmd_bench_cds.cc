@@ -13,11 +13,11 @@
 #include <nlohmann/json.hpp>
 #include <random>
 
-#include "cli/atomic_file.h"
 #include "cli/command_registry.h"
 #include "learn/cds/cds_learner.h"
 #include "learn/cds/cds_plot.h"
 #include "learn/demos_io/demo_csv.h"
+#include "runtime/common/atomic_file.h"
 #include "runtime/common/error.h"
 #include "runtime/dynamics/cds_controller.h"
 #include "viz/figure.h"

@@ -11,10 +11,10 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 
-#include "cli/atomic_file.h"
 #include "cli/command_registry.h"
 #include "grasp_db/build/grasp_database.h"
 #include "models/kitchenware.h"
+#include "runtime/common/atomic_file.h"
 #include "runtime/common/error.h"
 #include "viz/figure.h"
 
@@ -156,10 +156,7 @@ int Run(const Options& opt) {
           ? opt.png
           : (opt.json.empty() ? ""
                               : std::filesystem::path(opt.json).replace_extension(".png").string());
-  if (!png.empty()) {
-    DrawBench(entries, png + ".tmp");
-    std::filesystem::rename(png + ".tmp", png);
-  }
+  if (!png.empty()) DrawBench(entries, png);
   if (!opt.json.empty())
     std::printf("wrote %s%s%s\n", opt.json.c_str(), png.empty() ? "" : " and ", png.c_str());
   return 0;

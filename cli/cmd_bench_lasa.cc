@@ -7,10 +7,10 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 
-#include "cli/atomic_file.h"
 #include "cli/command_registry.h"
 #include "learn/seds/lasa_benchmark.h"
 #include "learn/seds/seds_plot.h"
+#include "runtime/common/atomic_file.h"
 #include "runtime/common/error.h"
 #include "viz/figure.h"
 

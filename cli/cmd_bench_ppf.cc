@@ -11,9 +11,9 @@
 #include <memory>
 #include <sstream>
 
-#include "cli/atomic_file.h"
 #include "cli/command_registry.h"
 #include "learn/ppf_bench/ppf_benchmark.h"
+#include "runtime/common/atomic_file.h"
 #include "runtime/common/error.h"
 
 namespace kg::cli {
@@ -75,11 +75,7 @@ int Run(const Options& opt) {
   std::cerr << "\n";
   for (const std::string& line : PpfBenchReport(result)) std::printf("%s\n", line.c_str());
   WriteFileAtomically(json_path, PpfBenchJson(result).dump(2) + "\n");
-  const std::filesystem::path png_tmp = png_path.string() + ".tmp.png";
-  SavePpfBenchFigure(result, png_tmp.string());
-  std::error_code ec;
-  std::filesystem::rename(png_tmp, png_path, ec);
-  if (ec) throw InputError(png_path.string() + ": cannot move into place: " + ec.message());
+  SavePpfBenchFigure(result, png_path.string());
   std::printf("wrote %s and %s (%.0f s)\n", json_path.string().c_str(), png_path.string().c_str(), result.seconds);
   return 0;
 }

@@ -16,13 +16,13 @@
 
 #include <nlohmann/json.hpp>
 
-#include "cli/atomic_file.h"
 #include "cli/command_registry.h"
 #include "models/kitchenware.h"
 #include "runtime/arm/ik_solver.h"
 #include "runtime/arm/kdl_lma_ik.h"
 #include "runtime/arm/kuka_lwr4.h"
 #include "runtime/camera/sim_camera.h"
+#include "runtime/common/atomic_file.h"
 #include "runtime/common/error.h"
 #include "runtime/physics/grasp_trial.h"
 #include "runtime/scene/camera_placement.h"
@@ -256,9 +256,7 @@ int Run(const Options& opt) {
     p1.Line(sorted_lma, ys, viz::Palette(1), 1.5, "KDL LMA (ignores limits)");
     p1.SetLabels("ms", "fraction of poses solved within");
     p1.SetLimits(0.0, 2.0 * std::max(Percentile(ik_ms, 0.95), Percentile(lma_ms, 0.95)), 0.0, 1.02);
-    const std::string tmp = opt.png + ".tmp.png";
-    fig.Save(tmp);
-    std::filesystem::rename(tmp, opt.png);
+    fig.Save(opt.png);
   }
   if (!opt.json.empty()) WriteFileAtomically(opt.json, j.dump(2) + "\n");
   return 0;

@@ -10,9 +10,9 @@
 #include <iostream>
 #include <memory>
 
-#include "cli/atomic_file.h"
 #include "cli/command_registry.h"
 #include "runtime/arm/kuka_lwr4.h"
+#include "runtime/common/atomic_file.h"
 #include "runtime/common/error.h"
 #include "runtime/pipeline/reach_generator.h"
 #include "runtime/sim_episode/experiment.h"

@@ -102,13 +102,11 @@ int Run(const Options& opt) {
       opt.png.empty()
           ? std::filesystem::path(opt.output).replace_extension("").string() + "_grasps.png"
           : opt.png;
-  const std::string tmp_png = png + ".tmp";
   DrawGraspFigure(db.decomposition, db.grasps, options.gripper, opt.top,
                   src.meta.name + ": " + std::to_string(db.summary.boxes) + " boxes, " +
                       std::to_string(db.summary.kept) + " grasps (best " + std::to_string(opt.top) +
                       " drawn)",
-                  tmp_png);
-  std::filesystem::rename(tmp_png, png);
+                  png);
 
   const GraspDatabaseSummary& s = db.summary;
   std::printf("%s: %d triangles\n%s\n", src.meta.name.c_str(), s.triangles,

@@ -14,10 +14,10 @@
 
 #include <nlohmann/json.hpp>
 
-#include "cli/atomic_file.h"
 #include "cli/command_registry.h"
 #include "runtime/arm/kuka_lwr4.h"
 #include "runtime/bundle/bundle_reader.h"
+#include "runtime/common/atomic_file.h"
 #include "runtime/common/error.h"
 #include "runtime/grasp/grasp_set_reader.h"
 #include "runtime/physics/grasp_trial.h"

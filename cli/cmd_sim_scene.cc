@@ -77,21 +77,6 @@ Scene MakeScene(const Options& opt) {
   }
 }
 
-// Writes with `write(tmp)` then renames onto `path`.
-template <typename WriteFn>
-void WriteAtomically(const std::filesystem::path& path, WriteFn write) {
-  std::filesystem::path tmp = path;
-  tmp += ".tmp" + path.extension().string();
-  try {
-    write(tmp);
-    std::filesystem::rename(tmp, path);
-  } catch (...) {
-    std::error_code ignored;
-    std::filesystem::remove(tmp, ignored);
-    throw;
-  }
-}
-
 void SaveFigure(const std::string& png, const PointCloud& cloud, const std::vector<int>& labels,
                 const Scene& scene) {
   const int w = cloud.width, h = cloud.height;
@@ -128,7 +113,7 @@ void SaveFigure(const std::string& png, const PointCloud& cloud, const std::vect
   right.SetLabels("u (px)", "-v (px)");
   right.SetEqualAspect(true);
   right.Image(label_image, 0, w, -h, 0, 0, std::max<double>(1, scene.objects.size()));
-  WriteAtomically(png, [&](const std::filesystem::path& tmp) { fig.Save(tmp); });
+  fig.Save(png);
 }
 
 int Run(const Options& opt) {

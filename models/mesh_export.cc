@@ -1,14 +1,11 @@
 #include "models/mesh_export.h"
 
-#include <unistd.h>
-
 #include <algorithm>
 #include <cctype>
 #include <cstdint>
-#include <fstream>
 #include <iomanip>
-#include <system_error>
 
+#include "runtime/common/atomic_file.h"
 #include "runtime/common/error.h"
 
 namespace kg {
@@ -19,31 +16,6 @@ std::string LowerExtension(const std::filesystem::path& path) {
   std::transform(ext.begin(), ext.end(), ext.begin(),
                  [](unsigned char c) { return std::tolower(c); });
   return ext;
-}
-
-// Writes through `write(std::ostream&)` into a temporary file renamed onto `path`.
-template <typename WriteFn>
-void WriteAtomically(const std::filesystem::path& path, WriteFn write) {
-  std::filesystem::path tmp = path;
-  tmp += ".tmp." + std::to_string(::getpid());
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw InputError(path.string() + ": cannot open for writing");
-    write(out);
-    out.flush();
-    if (!out) {
-      out.close();
-      std::error_code ec;
-      std::filesystem::remove(tmp, ec);
-      throw InputError(path.string() + ": write failed");
-    }
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) {
-    std::filesystem::remove(tmp, ec);
-    throw InputError(path.string() + ": cannot move into place: " + ec.message());
-  }
 }
 
 template <typename T>
@@ -117,7 +89,7 @@ MeshFileFormat MeshFileFormatFor(const std::filesystem::path& path) {
 
 void WriteMeshFile(const std::filesystem::path& path, const TriangleMesh& mesh,
                    MeshFileFormat format) {
-  WriteAtomically(path, [&](std::ostream& out) {
+  WriteStreamAtomically(path, [&](std::ostream& out) {
     out << std::setprecision(17);
     switch (format) {
       case MeshFileFormat::kObj:
@@ -141,7 +113,7 @@ void WriteObjGroups(const std::filesystem::path& path, const std::vector<Triangl
                     const std::vector<std::string>& names) {
   KG_CHECK_ARG(names.size() == meshes.size(), "need one name per mesh: ", names.size(),
                " names for ", meshes.size(), " meshes");
-  WriteAtomically(path, [&](std::ostream& out) {
+  WriteStreamAtomically(path, [&](std::ostream& out) {
     out << std::setprecision(17) << "# kgrasp meshes, metres\n";
     Eigen::Index offset = 0;
     for (size_t k = 0; k < meshes.size(); ++k) {

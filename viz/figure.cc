@@ -8,6 +8,7 @@
 #include <limits>
 #include <memory>
 
+#include "runtime/common/atomic_file.h"
 #include "runtime/common/error.h"
 
 namespace kg::viz {
@@ -394,12 +395,11 @@ void Figure::Save(const std::filesystem::path& png) const {
     }
   }
   cairo_surface_flush(surface.get());
-  const std::filesystem::path tmp = png.string() + ".tmp";
-  if (cairo_surface_write_to_png(surface.get(), tmp.c_str()) != CAIRO_STATUS_SUCCESS) {
-    std::filesystem::remove(tmp);
-    throw InputError(png.string() + ": cannot write PNG");
-  }
-  std::filesystem::rename(tmp, png);
+  WriteAtomically(png, [&](const std::filesystem::path& tmp) {
+    if (cairo_surface_write_to_png(surface.get(), tmp.c_str()) != CAIRO_STATUS_SUCCESS) {
+      throw InputError(png.string() + ": cannot write PNG");
+    }
+  });
 }
 
 }  // namespace kg::viz

@@ -1,7 +1,5 @@
 #include "learn/demos_io/demo_csv.h"
 
-#include <unistd.h>
-
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
@@ -10,6 +8,7 @@
 #include <sstream>
 
 #include "learn/demos_io/differentiate.h"
+#include "runtime/common/atomic_file.h"
 #include "runtime/common/error.h"
 
 namespace kg {
@@ -230,11 +229,7 @@ void WriteDemoCsv(const std::filesystem::path& file, const DemoSet& set) {
   if (!std::filesystem::is_directory(dir)) {
     throw InputError(file.string() + ": output folder '" + dir.string() + "' does not exist");
   }
-  std::filesystem::path tmp = file;
-  tmp += ".tmp." + std::to_string(::getpid());
-  {
-    std::ofstream out(tmp);
-    if (!out) throw InputError(file.string() + ": cannot write");
+  WriteStreamAtomically(file, [&](std::ostream& out) {
     out.precision(10);
     out << "demo,t";
     for (const auto& p : set.position_names) out << "," << p;
@@ -250,18 +245,7 @@ void WriteDemoCsv(const std::filesystem::path& file, const DemoSet& set) {
         out << "\n";
       }
     }
-    out.flush();
-    if (!out) {
-      std::filesystem::remove(tmp);
-      throw InputError(file.string() + ": write failed");
-    }
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, file, ec);
-  if (ec) {
-    std::filesystem::remove(tmp);
-    throw InputError(file.string() + ": cannot move into place: " + ec.message());
-  }
+  });
 }
 
 }  // namespace kg

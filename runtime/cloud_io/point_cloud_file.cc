@@ -7,14 +7,13 @@
 #include <pcl/io/ply_io.h>
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <string>
-#include <system_error>
 
+#include "runtime/common/atomic_file.h"
 #include "runtime/common/error.h"
 
 namespace kg {
@@ -89,29 +88,20 @@ void WritePointCloud(const std::filesystem::path& path, const PointCloud& cloud,
                      " points is not " + std::to_string(cloud.width) + " x " +
                      std::to_string(cloud.height));
   }
-  std::filesystem::path tmp = path;
-  tmp += ".tmp." + std::to_string(::getpid()) + path.extension().string();
   const float scale = Scale(options.unit);
-  int status = 0;
-  try {
-    status = cloud.has_normals()
-                 ? Save(tmp.string(), ToPcl<pcl::PointNormal>(cloud, scale, options.X_WS), format,
-                        options.binary)
-                 : Save(tmp.string(), ToPcl<pcl::PointXYZ>(cloud, scale, options.X_WS), format,
-                        options.binary);
-  } catch (const std::exception&) {
-    status = -1;
-  }
-  std::error_code err;
-  if (status != 0 || !std::filesystem::is_regular_file(tmp, err)) {
-    std::filesystem::remove(tmp, err);
-    throw InputError(path.string() + ": cannot write the point cloud (is the folder writable?)");
-  }
-  std::filesystem::rename(tmp, path, err);
-  if (err) {
-    std::filesystem::remove(tmp, err);
-    throw InputError(path.string() + ": cannot write the point cloud (rename failed)");
-  }
+  WriteAtomically(path, [&](const std::filesystem::path& tmp) {
+    int status = -1;
+    try {
+      status = cloud.has_normals()
+                   ? Save(tmp.string(), ToPcl<pcl::PointNormal>(cloud, scale, options.X_WS), format,
+                          options.binary)
+                   : Save(tmp.string(), ToPcl<pcl::PointXYZ>(cloud, scale, options.X_WS), format,
+                          options.binary);
+    } catch (const std::exception&) {
+      status = -1;
+    }
+    if (status != 0) throw InputError(path.string() + ": cannot write the point cloud (is the folder writable?)");
+  });
 }
 
 PointCloud ReadPointCloud(const std::filesystem::path& path, LengthUnit unit, Pose* X_WS) {

@@ -1,15 +1,13 @@
 #include "runtime/scene/scene_io.h"
 
-#include <unistd.h>
-
 #include <cmath>
 #include <fstream>
 #include <limits>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
-#include <system_error>
 
+#include "runtime/common/atomic_file.h"
 #include "runtime/common/error.h"
 #include "runtime/scene/camera_placement.h"
 
@@ -216,25 +214,7 @@ std::string SceneToJson(const Scene& scene) {
 }
 
 void WriteSceneFile(const Scene& scene, const std::filesystem::path& path) {
-  const std::string text = SceneToJson(scene);
-  std::filesystem::path tmp = path;
-  tmp += ".tmp." + std::to_string(::getpid());
-  {
-    std::ofstream out(tmp, std::ios::trunc);
-    out << text;
-    out.close();
-    if (!out) {
-      std::error_code ignored;
-      std::filesystem::remove(tmp, ignored);
-      throw InputError(path.string() + ": cannot write the scene file");
-    }
-  }
-  std::error_code err;
-  std::filesystem::rename(tmp, path, err);
-  if (err) {
-    std::filesystem::remove(tmp, err);
-    throw InputError(path.string() + ": cannot write the scene file (rename failed)");
-  }
+  WriteFileAtomically(path, SceneToJson(scene));
 }
 
 }  // namespace kg

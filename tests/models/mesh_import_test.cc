@@ -68,7 +68,9 @@ TEST_P(RoundTrip, GivesTheSameClosedMeshBack) {
   EXPECT_LT(MaxNearestDistance(mug.mesh, in.mesh), 1e-7);
   EXPECT_NEAR(r.signed_volume / SignedVolume(mug.mesh), 1.0, 1e-5);
   EXPECT_TRUE(r.bounding_box.isApprox(BoundingBox(mug.mesh), 1e-6));
-  EXPECT_FALSE(fs::exists(file.string() + ".tmp"));
+  for (const auto& e : fs::directory_iterator(dir)) {
+    EXPECT_EQ(e.path().filename().string().find(".tmp"), std::string::npos) << e.path() << " left behind";
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Formats, RoundTrip,

@@ -1,0 +1,28 @@
+#pragma once
+// Output files are written to a temporary beside the target and renamed into
+// place, so a failure (a throw, a full disk, an unwritable folder) never
+// leaves a half-written file under the target's name.
+
+#include <filesystem>
+#include <functional>
+#include <iosfwd>
+#include <string>
+
+namespace kg {
+
+// Calls write(tmp) to create the temporary `tmp` (same folder, same
+// extension as `path`, for writers that pick the format by it), then renames
+// it onto `path`. When write throws, its exception is rethrown; when tmp was
+// not created or cannot be renamed, throws kg::InputError naming `path`. The
+// temporary is removed on every failure.
+void WriteAtomically(const std::filesystem::path& path,
+                     const std::function<void(const std::filesystem::path& tmp)>& write);
+
+// The same for a writer of a binary std::ostream; a stream that failed is a
+// kg::InputError naming `path`.
+void WriteStreamAtomically(const std::filesystem::path& path, const std::function<void(std::ostream& out)>& write);
+
+// Writes `text` to `path`.
+void WriteFileAtomically(const std::filesystem::path& path, const std::string& text);
+
+}  // namespace kg
