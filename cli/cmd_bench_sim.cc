@@ -58,7 +58,7 @@ double Mean(const std::vector<double>& v) {
 // The bench scene: three shipped objects on the table in front of the arm.
 Scene BenchScene() {
   Scene scene;
-  scene.X_WB = Translation(Eigen::Vector3d(0.0, 0.0, scene.table.height));
+  scene.X_WB = DefaultArmBase(scene.table);
   const std::vector<std::pair<std::string, Eigen::Vector2d>> placed = {
       {"tapered_cup", {0.7, 0.0}}, {"mug", {0.55, 0.25}}, {"soda_can", {0.55, -0.25}}};
   for (const auto& [name, xy] : placed) {

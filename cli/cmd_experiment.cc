@@ -76,7 +76,7 @@ const Registrar kReg(
       app.add_option("--json", opt->json, "write the summary and every episode as JSON");
       app.add_option("--reach", opt->reach, "reach generator: cds (the paper's) or line (baseline)")
           ->capture_default_str()
-          ->check(CLI::IsMember({"cds", "line"}));
+          ->check(CLI::IsMember(ReachGeneratorNames()));
       app.add_option("--bundles", opt->bundles, "folder of model bundles (all are loaded)")->capture_default_str();
       app.add_option("--push-fraction", opt->push_fraction, "fraction of episodes with a push on the arm mid-reach")
           ->capture_default_str()

@@ -171,7 +171,7 @@ const Registrar kReg("run",
                            ->capture_default_str();
                        app.add_option("--reach", opt->reach, "reach generator: cds (the paper's) or line (baseline)")
                            ->capture_default_str()
-                           ->check(CLI::IsMember({"cds", "line"}));
+                           ->check(CLI::IsMember(ReachGeneratorNames()));
                        app.add_option("--bundles", opt->bundles, "folder of model bundles (all are loaded)")
                            ->capture_default_str();
                        app.add_option("--png", opt->png, "folder for camera.png and trajectory.png");

@@ -6,10 +6,17 @@
 
 namespace kg {
 
+const std::vector<std::string>& ReachGeneratorNames() {
+  static const std::vector<std::string> kNames = {"cds", "line"};
+  return kNames;
+}
+
 std::unique_ptr<ReachGenerator> MakeReachGenerator(const std::string& name) {
   if (name == "cds") return std::make_unique<CdsReachGenerator>();
   if (name == "line") return std::make_unique<LineReach>();
-  throw ArgumentError("unknown reach generator '" + name + "' (choose cds or line)");
+  std::string choices;
+  for (const std::string& n : ReachGeneratorNames()) choices += (choices.empty() ? "" : ", ") + n;
+  throw ArgumentError("unknown reach generator '" + name + "' (choose " + choices + ")");
 }
 
 }  // namespace kg

@@ -8,6 +8,7 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "runtime/geometry/pose.h"
 
@@ -29,7 +30,11 @@ class ReachGenerator {
   virtual Pose Next(const Pose& X_GT, double dt) = 0;
 };
 
-// The generator of that name with default options: "cds" or "line". Throws
+// Names MakeReachGenerator knows: "cds" (the paper's, the default) and
+// "line" (the baseline).
+const std::vector<std::string>& ReachGeneratorNames();
+
+// The generator of that name with default options. Throws
 // kg::ArgumentError naming the choices for any other name.
 std::unique_ptr<ReachGenerator> MakeReachGenerator(const std::string& name);
 

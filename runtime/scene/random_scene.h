@@ -23,8 +23,7 @@ namespace kg {
 
 struct RandomSceneOptions {
   Table table;                   // the table the objects stand on
-  Pose X_WB = Translation(Eigen::Vector3d(0.0, 0.0, Table().height));  // arm base in the world
-                                 // (default: on the table top's height); centre of the reach region
+  Pose X_WB = DefaultArmBase();  // arm base in the world; centre of the reach region
   double reach_min_m = 0.45;     // inner radius of the reach annulus, metres (xy). The LWR 4
                                  // with the WSG 50 reaches straight down onto the table from
                                  // 0.40 m (its elbow limit) to 0.78 m (tests/scene/reach_region_test)

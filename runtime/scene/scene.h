@@ -28,14 +28,18 @@ struct Table {
   double thickness = 0.04;                             // metres
 };
 
+// Arm base pose in the world of a scene: at the world origin, on the table
+// top's height (the arm stands on the table's near end, the table ahead
+// along +x).
+inline Pose DefaultArmBase(const Table& table = Table()) {
+  return Translation(Eigen::Vector3d(0.0, 0.0, table.height));
+}
+
 struct Scene {
   Table table;
   std::vector<SceneObject> objects;
   Pose X_WC = Pose::Identity();  // camera optical frame in the world
-  // Arm base in the world: by default at the world origin, on the table
-  // top's height (the arm stands on the table's near end, the table
-  // ahead along +x).
-  Pose X_WB = Translation(Eigen::Vector3d(0.0, 0.0, Table().height));
+  Pose X_WB = DefaultArmBase();  // arm base in the world
   unsigned seed = 0;             // seed of the camera noise for this scene
 };
 

@@ -159,7 +159,7 @@ Scene ParseScene(const std::string& text, const std::string& source) {
     scene.seed = s.get<unsigned>();
   }
   if (root.contains("table")) scene.table = in.ReadTable(root["table"]);
-  scene.X_WB = Translation(Eigen::Vector3d(0.0, 0.0, scene.table.height));  // default: on the table's height
+  scene.X_WB = DefaultArmBase(scene.table);
   if (root.contains("arm_base")) scene.X_WB = in.ReadPose(root["arm_base"], "arm_base", {});
   if (root.contains("camera")) {
     scene.X_WC =

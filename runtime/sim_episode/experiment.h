@@ -28,11 +28,7 @@ struct ExperimentOptions {
   unsigned seed = 1;                 // the experiment's seed
   double push_fraction = 0.0;        // fraction of episodes (drawn per episode) with a push mid-reach
   PushOptions push;                  // the push of those episodes
-  RandomSceneOptions scene = [] {    // table, arm base at the table top, reach region
-    RandomSceneOptions o;
-    o.X_WB = Translation(Eigen::Vector3d(0.0, 0.0, o.table.height));
-    return o;
-  }();
+  RandomSceneOptions scene;          // table, arm base at the table top, reach region
   SimEpisodeOptions episode;         // physics at 1 kHz, camera noise on, ground-truth tolerances
 
   bool IsValid(std::string* error) const;
