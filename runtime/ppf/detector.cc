@@ -124,6 +124,7 @@ void Detector::DetectModel(int m, const SceneSurflets& scene, DetectorWorkspace&
   result->vote.scene_points = vs.scene_points;
   result->vote.reference_points += vs.reference_points;
   result->vote.pairs += vs.pairs;
+  result->vote.hits += vs.hits;
   result->vote.matches += vs.matches;
   const auto t1 = ThreadMs();
   PoseClusteringOptions copt;

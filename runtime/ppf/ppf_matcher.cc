@@ -117,6 +117,21 @@ __attribute__((target("avx2"))) void CastVotes(const PpfHashTable::Range* hits, 
   Scatter(cells, weights, n, acc);
 }
 
+// Adds banks 1 .. banks - 1 of the accumulator into bank 0 and zeroes
+// them; returns the largest count of bank 0. (Vectorised; integer
+// arithmetic, so every clone gives the same result.)
+__attribute__((target_clones("avx2", "default"))) std::uint32_t FoldBanks(std::uint32_t* __restrict acc, int banks,
+                                                                         std::size_t cells) {
+  for (int b = 1; b < banks; ++b) {
+    std::uint32_t* __restrict const bank = acc + b * cells;
+    for (std::size_t c = 0; c < cells; ++c) acc[c] += bank[c];
+    std::fill(bank, bank + cells, 0u);
+  }
+  std::uint32_t best = 0;
+  for (std::size_t c = 0; c < cells; ++c) best = std::max(best, acc[c]);
+  return best;
+}
+
 // Neighbour grid over the scene with cells of the model's pair range.
 struct Grid {
   Eigen::Vector3f lo;
@@ -264,26 +279,18 @@ PpfVoteStats VotePoses(const PpfModel& model, const SceneSurflets& scene, const 
           const int stop = std::min(end, chunk + kChunk);
           const int found =
               table.FindHits(&ws.keys[chunk], &ws.phis[chunk], stop - chunk, ws.hits.data(), ws.hit_phis.data());
+          stats.hits += found;
+          stats.hits += found;
           for (int h = 0; h < found; ++h) stats.matches += static_cast<std::int64_t>(ws.hits[h].size());
           CastVotes(ws.hits.data(), ws.hit_phis.data(), found, layout, acc, ws.vote_cells.data(),
                     ws.vote_weights.data());
         }
       }
     }
-    // Fold the banks, find the peak(s), clear for the next reference.
-    for (int b = 1; b < banks; ++b) {
-      std::uint32_t* const bank = acc + b * cells;
-      for (std::size_t c = 0; c < cells; ++c) acc[c] += bank[c];
-      std::fill(bank, bank + cells, 0u);
-    }
-    std::uint32_t best = 0;
-    std::size_t best_cell = 0;
-    for (std::size_t c = 0; c < cells; ++c) {
-      if (acc[c] > best) {
-        best = acc[c];
-        best_cell = c;
-      }
-    }
+    // Fold the banks, find the peak(s), clear for the next reference. The
+    // peak is the first cell holding the largest count.
+    const std::uint32_t best = FoldBanks(acc, banks, cells);
+    const std::size_t best_cell = best > 0 ? static_cast<std::size_t>(std::find(acc, acc + cells, best) - acc) : 0;
     if (best > 0) {
       ws.peaks.clear();
       ws.peaks.push_back(static_cast<std::uint32_t>(best_cell));

@@ -35,6 +35,7 @@ struct PpfVoteStats {
   int scene_points = 0;         // |S|
   int reference_points = 0;     // |Rs|
   std::int64_t pairs = 0;       // scene pairs formed (reference x neighbour-grid candidates)
+  std::int64_t hits = 0;        // scene pairs whose key the model holds
   std::int64_t matches = 0;     // model entries visited (votes cast)
 };
 
