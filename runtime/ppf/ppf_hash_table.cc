@@ -26,7 +26,7 @@ PpfHashTable::PpfHashTable(std::vector<std::uint32_t> keys, std::vector<std::uin
   offsets_.push_back(offsets_.back());
   num_entries_ = entries_.size();
   entries_.resize(num_entries_ + kEntryPadding, PpfEntry{0, 0, 0});
-  blocks_.assign((key_space_ + 63) / 64, Block{});
+  blocks_.assign(key_space_ / 64 + 1, Block{});
   for (std::uint32_t k : keys_) blocks_[k >> 6].bits |= 1ull << (k & 63);
   std::uint32_t rank = 0;
   for (Block& b : blocks_) {
@@ -35,15 +35,12 @@ PpfHashTable::PpfHashTable(std::vector<std::uint32_t> keys, std::vector<std::uin
   }
 }
 
-// The blocks of all keys are prefetched first, then each key is looked up
-// branch-free and every range is written, but only hits advance the output.
+// Each key is looked up branch-free and every range is written, but only
+// hits advance the output. (A first pass prefetching the blocks was slower:
+// they are in L2, and the loop has no dependency between keys.)
 template <bool kHardwarePopCount>
 __attribute__((always_inline)) inline int PpfHashTable::FindHitsLoop(const std::uint32_t* keys, const std::uint16_t* phis, int count, Range* hits,
                                std::uint16_t* hit_phis) const {
-  for (int i = 0; i < count; ++i) {
-    const std::uint64_t k = keys[i] & (0ull - static_cast<std::uint64_t>(keys[i] < key_space_));
-    __builtin_prefetch(blocks_.data() + (k >> 6));
-  }
   int found = 0;
   for (int i = 0; i < count; ++i) {
     const Range hit = FindImpl<kHardwarePopCount>(keys[i]);

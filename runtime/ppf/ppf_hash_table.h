@@ -91,11 +91,12 @@ class PpfHashTable {
   }
   template <bool kHardwarePopCount>
   __attribute__((always_inline)) Range FindImpl(std::uint32_t key) const {
-    // Masks instead of conditions, so that the compiler emits no branches.
-    const std::uint64_t valid = 0ull - static_cast<std::uint64_t>(key < key_space_);  // all ones or zero
-    const std::uint64_t k = key & valid;
+    // An invalid key reads key_space_, whose bit is clear (blocks_ has a
+    // block past the key space). A mask instead of a condition below, so
+    // that the compiler emits no branch on presence.
+    const std::uint64_t k = key < key_space_ ? key : key_space_;
     const Block& b = blocks_[k >> 6];
-    const std::uint64_t bits = b.bits & valid;
+    const std::uint64_t bits = b.bits;
     const std::uint64_t below = bits & ((1ull << (k & 63)) - 1);
     const std::uint32_t present = 0u - static_cast<std::uint32_t>((bits >> (k & 63)) & 1);  // all ones or zero
     const std::uint32_t count =
@@ -116,7 +117,7 @@ class PpfHashTable {
   std::vector<PpfEntry> entries_ = std::vector<PpfEntry>(kEntryPadding);  // (E + kEntryPadding)
   std::size_t num_entries_ = 0;    // E
   std::size_t largest_range_ = 0;
-  std::vector<Block> blocks_;
+  std::vector<Block> blocks_ = std::vector<Block>(1);  // (key_space / 64 + 1)
   std::uint64_t key_space_ = 0;
 };
 
