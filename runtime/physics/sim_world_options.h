@@ -21,8 +21,10 @@ struct SimWorldOptions {
   // contact per geom pair, so a single box touches an object piece at one
   // point and cannot hold a moment about an axis across the closing
   // direction (a plate pinched at its rim pivots about it). A grid makes a
-  // contact patch. Cells along the finger length (z_G) and across its width (y_G).
-  int finger_cells_along = 6;
+  // contact patch. Cells along the finger length (z_G) and across its width
+  // (y_G); 2 x 2 lifts the most grasps of the shipped sets (finer grids lose
+  // thin-wall pinches on the cells' inner edges).
+  int finger_cells_along = 2;
   int finger_cells_across = 2;
   double object_density = 1000.0;  // kg/m^3 of the objects' convex pieces (assumption: about a
                                    // filled can; a ceramic mug's walls are ~2000)
