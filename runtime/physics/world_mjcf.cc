@@ -21,6 +21,12 @@ constexpr double kLinkRadius[kArmDof] = {0.07, 0.07, 0.07, 0.07, 0.06, 0.06, 0.0
 constexpr double kLinkMass[kArmDof] = {2.7, 2.7, 2.5, 2.4, 1.7, 1.6, 0.3};
 constexpr double kBaseRadius = 0.08;  // m, the fixed base column
 
+std::string Num(double v) {
+  std::ostringstream s;
+  s << std::setprecision(12) << v;
+  return s.str();
+}
+
 std::string Vec(const Eigen::Vector3d& v) {
   std::ostringstream s;
   s << std::setprecision(12) << v.x() << " " << v.y() << " " << v.z();
@@ -155,9 +161,9 @@ std::string WorldMjcf(const Scene& scene, const ArmModel& arm, const SimWorldOpt
   out << indent << "<body name=\"" << kGripperBodyName << "\" " << PosQuat(DhTransform(arm.dh[kArmDof - 1], 0.0))
       << ">\n";
   indent += "  ";
-  WriteBox(out << indent, "palm", g.PalmBox().Transformed(X_FG), "mass=\"" + std::to_string(palm_mass) + "\" " + robot);
-  const std::string pad = robot + " condim=\"4\" friction=\"" + std::to_string(opt.friction) + " " +
-                          std::to_string(opt.finger_torsional_friction) + " 0.0001\"";
+  WriteBox(out << indent, "palm", g.PalmBox().Transformed(X_FG), "mass=\"" + Num(palm_mass) + "\" " + robot);
+  const std::string pad = robot + " condim=\"4\" friction=\"" + Num(opt.friction) + " " +
+                          Num(opt.finger_torsional_friction) + " 0.0001\"";
   for (const Finger f : {Finger::kA, Finger::kB}) {
     // Joint value = travel inward from the fully open position, 0..max_opening/2.
     const Eigen::Vector3d axis = X_FG.linear() * Wsg50Geometry::ClosingDirection(f);
@@ -176,7 +182,7 @@ std::string WorldMjcf(const Scene& scene, const ArmModel& arm, const SimWorldOpt
                                    (2 * i + 1 - along) * cell.half_extents.z());
         cell.X_FB = finger.X_FB * Translation(p_BC);
         WriteBox(out << indent << "  ", FingerBodyName(f) + "_pad_" + std::to_string(i * across + j), cell,
-                 "mass=\"" + std::to_string(cell_mass) + "\" " + pad);
+                 "mass=\"" + Num(cell_mass) + "\" " + pad);
       }
     }
     out << indent << "</body>\n";

@@ -48,6 +48,39 @@ TEST(SimWorldTest, MjcfArmMatchesKinematics) {
   }
 }
 
+// Each finger is finger_cells_along x finger_cells_across boxes that tile
+// the gripper model's finger box: same volume, same bounds, same mass.
+TEST(SimWorldTest, FingerCellsTileTheFingerBox) {
+  SimWorldOptions opt;
+  opt.finger_cells_along = 3;
+  opt.finger_cells_across = 2;
+  SimWorld world(CupScene(), Lwr(opt), opt);
+  const mjModel* m = world.model();
+  for (const Finger f : {Finger::kA, Finger::kB}) {
+    const int body = mj_name2id(m, mjOBJ_BODY, FingerBodyName(f).c_str());
+    ASSERT_GE(body, 0);
+    const OrientedBox finger = opt.gripper.FingerBox(f, opt.gripper.max_opening);
+    int cells = 0;
+    double volume = 0.0;
+    Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e9), hi = -lo;
+    for (int g = 0; g < m->ngeom; ++g) {
+      if (m->geom_bodyid[g] != body) continue;
+      ++cells;
+      const Eigen::Vector3d half(m->geom_size[3 * g], m->geom_size[3 * g + 1], m->geom_size[3 * g + 2]);
+      volume += 8.0 * half.prod();
+      // Cell centres in the finger body frame are offsets along the finger box's axes.
+      const Eigen::Vector3d c(m->geom_pos[3 * g], m->geom_pos[3 * g + 1], m->geom_pos[3 * g + 2]);
+      lo = lo.cwiseMin(c - half);
+      hi = hi.cwiseMax(c + half);
+      EXPECT_EQ(m->geom_condim[g], 4);
+    }
+    EXPECT_EQ(cells, 6);
+    EXPECT_NEAR(volume, finger.volume(), 1e-12) << "the cells overlap or leave gaps";
+    EXPECT_LT(((hi - lo) - 2.0 * finger.half_extents).cwiseAbs().maxCoeff(), 1e-9);
+    EXPECT_NEAR(m->body_mass[body], opt.finger_mass, 1e-9);
+  }
+}
+
 // With gravity compensation the servo holds a commanded pose: no sag.
 TEST(SimWorldTest, ArmHoldsConfigurationUnderGravity) {
   SimWorld world(CupScene(), Lwr());
