@@ -30,6 +30,8 @@ bool DetectorOptions::IsValid(std::string* error) const {
   else if (min_score < 0 || min_score > 1) why << "min_score must be in [0, 1], got " << min_score;
   else if (!(nms_distance_rel > 0)) why << "nms_distance_rel must be positive, got " << nms_distance_rel;
   else if (max_detections < 1) why << "max_detections must be >= 1, got " << max_detections;
+  else if (!(size_gate_rel >= 0) || !(size_gate_margin >= 0))
+    why << "size_gate_rel and size_gate_margin must be >= 0, got " << size_gate_rel << " and " << size_gate_margin;
   if (why.tellp() == 0) return true;
   if (error) *error = why.str();
   return false;
@@ -43,6 +45,25 @@ double ThreadMs() {
   timespec t;
   clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
   return 1e3 * static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_nsec);
+}
+
+// A lower bound on the largest distance between two of the n points
+// point(0..n-1): two farthest-point sweeps (at least half of it; nearly all
+// of it on the compact shapes of objects).
+template <typename PointAt>
+double ExtentLowerBound(int n, const PointAt& point) {
+  if (n < 2) return 0.0;
+  auto farthest = [&](const Eigen::Vector3f& from) {
+    int best = 0;
+    float best_d2 = -1.0f;
+    for (int i = 0; i < n; ++i) {
+      const float d2 = (point(i) - from).squaredNorm();
+      if (d2 > best_d2) best_d2 = d2, best = i;
+    }
+    return best;
+  };
+  const Eigen::Vector3f a = point(farthest(point(0)));
+  return (point(farthest(a)) - a).norm();
 }
 
 }  // namespace
@@ -59,26 +80,58 @@ Detector::Detector(std::vector<std::shared_ptr<const PpfModel>> models, Detector
     centres_O_.push_back(centre);
     radii_.push_back((p.colwise() - centre).colwise().norm().maxCoeff());
   }
-  if (options_.scene_sampling_rel > 0) {
-    double smallest = models_[0]->diameter();
-    for (const auto& m : models_) smallest = std::min(smallest, m->diameter());
-    options_.scene.sampling_step = options_.scene_sampling_rel * smallest;
+}
+
+std::vector<int> Detector::ModelsFor(double extent) const {
+  std::vector<int> passed, all;
+  for (int m = 0; m < static_cast<int>(models_.size()); ++m) {
+    all.push_back(m);
+    if (options_.size_gate_rel <= 0 || extent <= options_.size_gate_rel * models_[m]->diameter() + options_.size_gate_margin) {
+      passed.push_back(m);
+    }
   }
+  return passed.empty() ? all : passed;
 }
 
 DetectionResult Detector::Detect(const PointCloud& cloud, const std::vector<int>* indices,
                                  DetectorWorkspace& ws) const {
   const auto t0 = ThreadMs();
-  const ScenePrepSummary prep = PrepareSceneSurflets(cloud, indices, options_.scene, ws.prep, &ws.scene);
+  // The finite input points, for the size gate.
+  ws.finite.clear();
+  const Eigen::Index n = indices ? static_cast<Eigen::Index>(indices->size()) : cloud.size();
+  for (Eigen::Index k = 0; k < n; ++k) {
+    const int i = indices ? (*indices)[k] : static_cast<int>(k);
+    if (i >= 0 && i < cloud.size() && cloud.valid(i)) ws.finite.push_back(i);
+  }
+  const double extent = ExtentLowerBound(static_cast<int>(ws.finite.size()),
+                                         [&](int k) -> Eigen::Vector3f { return cloud.points.col(ws.finite[k]); });
+  const std::vector<int> models = ModelsFor(extent);
+  ScenePrepOptions prep_options = options_.scene;
+  if (options_.scene_sampling_rel > 0) {
+    double smallest = models_[models.front()]->diameter();
+    for (int m : models) smallest = std::min(smallest, models_[m]->diameter());
+    prep_options.sampling_step = options_.scene_sampling_rel * smallest;
+  }
+  const ScenePrepSummary prep = PrepareSceneSurflets(cloud, indices, prep_options, ws.prep, &ws.scene);
   const auto t1 = ThreadMs();
-  DetectionResult result = Detect(ws.scene, ws);
+  DetectionResult result = DetectWith(models, ws.scene, ws);
   result.scene = prep;
+  result.scene_extent = extent;
   result.timings.prepare_ms = t1 - t0;
   return result;
 }
 
 DetectionResult Detector::Detect(const SceneSurflets& scene, DetectorWorkspace& ws) const {
+  const double extent = ExtentLowerBound(scene.size(), [&](int i) -> Eigen::Vector3f { return scene.point(i); });
+  DetectionResult result = DetectWith(ModelsFor(extent), scene, ws);
+  result.scene_extent = extent;
+  return result;
+}
+
+DetectionResult Detector::DetectWith(const std::vector<int>& models, const SceneSurflets& scene,
+                                     DetectorWorkspace& ws) const {
   DetectionResult result;
+  result.models_tried = static_cast<int>(models.size());
   result.scene.input_points = result.scene.kept_points = scene.size();
   ws.candidates.clear();
   if (scene.size() < 3) return result;
@@ -91,7 +144,7 @@ DetectionResult Detector::Detect(const SceneSurflets& scene, DetectorWorkspace& 
   }
   ws.scene_tree = KdTree3f(ws.scene_points, ws.scene_normals);
   result.timings.refine_ms += ThreadMs() - t0;
-  for (int m = 0; m < static_cast<int>(models_.size()); ++m) DetectModel(m, scene, ws, &result);
+  for (int m : models) DetectModel(m, scene, ws, &result);
 
   std::stable_sort(ws.candidates.begin(), ws.candidates.end(),
                    [](const Detection& a, const Detection& b) { return a.score > b.score; });

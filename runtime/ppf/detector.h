@@ -29,8 +29,15 @@ namespace kg {
 
 struct DetectorOptions {
   ScenePrepOptions scene;               // |S| budget (default 5000), normals, viewpoint
-  double scene_sampling_rel = 0.04;     // scene voxel step, x the smallest model diameter (0: keep
-                                        // scene.sampling_step); Drost subsamples like the model
+  double scene_sampling_rel = 0.04;     // scene voxel step, x the smallest diameter of the models
+                                        // tried (0: keep scene.sampling_step); Drost subsamples like
+                                        // the model
+  // Size gate: a model is tried only when the scene's extent (a lower bound
+  // on its largest point distance) is at most size_gate_rel x the model's
+  // diameter + size_gate_margin: a 26 cm plate is not matched against a mug.
+  // When no model passes (a cluster of two objects), every model is tried.
+  double size_gate_rel = 1.25;          // 0: every model, whatever the scene's size
+  double size_gate_margin = 0.01;       // metres, for depth noise at the cluster's edges
   PpfVoteOptions vote;                  // |Rs| = 5% of |S|, peaks, seed
   double cluster_translation_rel = 0.1; // pose clustering gate, x model diameter
   double cluster_rotation = 0.26;       // pose clustering gate, radians (15 deg)
@@ -80,6 +87,8 @@ struct DetectionResult {
   DetectionTimings timings;
   ScenePrepSummary scene;             // |S| and how it was obtained
   PpfVoteStats vote;                  // summed over models
+  double scene_extent = 0;            // metres, the size gate's measure of the input points
+  int models_tried = 0;               // models that passed the size gate
 };
 
 // Every buffer a Detect call needs; reuse one per thread.
@@ -91,6 +100,7 @@ struct DetectorWorkspace {
   std::vector<PoseCluster> clusters;
   std::vector<Detection> scored;        // one model's clusters, scored at their vote poses
   std::vector<Detection> candidates;
+  std::vector<int> finite;              // the finite input points (size gate)
   std::vector<int> local;               // scene surflets near a candidate
   Eigen::Matrix3Xf scene_points;        // (3 x |S|)
   Eigen::Matrix3Xf scene_normals;       // (3 x |S|)
@@ -113,6 +123,9 @@ class Detector {
   const DetectorOptions& options() const { return options_; }
 
  private:
+  // Indices of the models that pass the size gate for a scene of `extent` metres.
+  std::vector<int> ModelsFor(double extent) const;
+  DetectionResult DetectWith(const std::vector<int>& models, const SceneSurflets& scene, DetectorWorkspace& ws) const;
   void DetectModel(int m, const SceneSurflets& scene, DetectorWorkspace& ws, DetectionResult* result) const;
   // True when the centre of candidate `c` is within the suppression gate of a kept detection's.
   bool OverlapsKept(const Detection& c, const std::vector<Detection>& kept) const;

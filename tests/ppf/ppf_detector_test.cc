@@ -160,6 +160,40 @@ TEST_F(PpfDetection, FindsSeveralInstancesOfSeveralModels) {
   EXPECT_EQ(found_c, 1);
 }
 
+// The size gate: a scene larger than a model (x 1.25 + 1 cm) is not matched
+// against it; a scene larger than every model (several objects) is matched
+// against all of them.
+TEST_F(PpfDetection, SizeGateSkipsModelsSmallerThanTheScene) {
+  PpfBuildOptions o;
+  o.sampling_step_rel = 0.06;
+  const TriangleMesh big_mesh = testing::MakeFrustum(0.09, 0.126, 0.30);
+  const auto big = std::make_shared<const PpfModel>(BuildPpfModel(big_mesh, Symmetry::kContinuousZ, "big", o).model);
+  ASSERT_GT(big->diameter(), 1.25 * pruned_->diameter() + 0.01);
+  const Detector det({pruned_, big});
+  DetectorWorkspace ws;
+
+  const Pose X_big = ObjectPose(0.4, 0.5, Eigen::Vector3d(0.0, 0.05, 0.9));
+  const DetectionResult r_big = det.Detect(View(big_mesh, X_big, 5), ws);
+  EXPECT_EQ(r_big.models_tried, 1);
+  EXPECT_GT(r_big.scene_extent, 1.25 * pruned_->diameter() + 0.01);
+  ASSERT_FALSE(r_big.detections.empty());
+  EXPECT_EQ(r_big.detections.front().object, "big");
+
+  const Pose X_small = ObjectPose(0.4, 0.5, Eigen::Vector3d(0.0, 0.02, 0.65));
+  const DetectionResult r_small = det.Detect(View(*frustum_, X_small, 6), ws);
+  EXPECT_EQ(r_small.models_tried, 2);
+  ASSERT_FALSE(r_small.detections.empty());
+  EXPECT_EQ(r_small.detections.front().object, "frustum");
+
+  SceneSurflets spread = View(big_mesh, X_big, 7);
+  Append(&spread, View(big_mesh, ObjectPose(0.4, 0.5, Eigen::Vector3d(0.5, 0.05, 0.9)), 8));
+  EXPECT_EQ(det.Detect(spread, ws).models_tried, 2) << "no model is as large as two big objects apart";
+
+  DetectorOptions off;
+  off.size_gate_rel = 0;
+  EXPECT_EQ(Detector({pruned_, big}, off).Detect(View(big_mesh, X_big, 5), ws).models_tried, 2);
+}
+
 TEST_F(PpfDetection, EmptyAndTinyScenesGiveNoDetections) {
   const Detector det({pruned_});
   DetectorWorkspace ws;
