@@ -20,8 +20,8 @@ struct SimWorldOptions {
   // Each finger is a grid of boxes tiling the finger box: MuJoCo makes one
   // contact per geom pair, so a single box touches an object piece at one
   // point and cannot hold a moment about an axis across the closing
-  // direction (a plate pinched at its rim pivots about it). A grid makes a
-  // contact patch. Cells along the finger length (z_G) and across its width
+  // direction (the bowl's rim pinches pivoted out of the fingers). A grid
+  // makes a contact patch. Cells along the finger length (z_G) and across its width
   // (y_G); 2 x 2 lifts the most grasps of the shipped sets (finer grids lose
   // thin-wall pinches on the cells' inner edges).
   int finger_cells_along = 2;
