@@ -14,6 +14,7 @@
 #include <random>
 
 #include "cli/command_registry.h"
+#include "cli/progress_line.h"
 #include "learn/cds/cds_learner.h"
 #include "learn/cds/cds_plot.h"
 #include "learn/demos_io/demo_csv.h"
@@ -52,6 +53,7 @@ int Run(const Options& opt) {
   int converged = 0, pushed_converged = 0;
   double max_error = 0, max_angle = 0, max_pushed_angle = 0;
   std::vector<Eigen::MatrixXd> shown;
+  ProgressLine progress;
   for (int i = 0; i < opt.starts; ++i) {
     Eigen::Vector3d p0;
     do {
@@ -68,10 +70,9 @@ int Run(const Options& opt) {
     const CdsRollout rp = RolloutCds(controller, p0, Eigen::Quaterniond::Identity(), po);
     pushed_converged += rp.converged;
     max_pushed_angle = std::max(max_pushed_angle, rp.max_approach_angle_deg);
-    if ((i + 1) % 100 == 0)
-      std::cerr << "\rbench cds: " << i + 1 << "/" << opt.starts << std::flush;
+    if ((i + 1) % 100 == 0) progress.Update("bench cds: " + std::to_string(i + 1) + "/" + std::to_string(opt.starts));
   }
-  std::cerr << "\n";
+  progress.Finish();
 
   const CdsReach reach =
       controller.Begin(Eigen::Vector3d(0.2, -0.1, -0.3), Eigen::Quaterniond::Identity());

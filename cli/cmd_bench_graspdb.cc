@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/command_registry.h"
+#include "cli/progress_line.h"
 #include "grasp_db/build/grasp_database.h"
 #include "models/kitchenware.h"
 #include "runtime/common/atomic_file.h"
@@ -85,12 +86,12 @@ int Run(const Options& opt) {
   if (opt.repeats < 1) throw ArgumentError("--repeats must be >= 1");
   const std::vector<std::string> names = opt.objects.empty() ? KitchenwareNames() : opt.objects;
   std::vector<Entry> entries;
+  ProgressLine progress;
   for (const std::string& name : names) {
     const KitchenObject obj = MakeKitchenObject(name);
     std::vector<GraspDatabase> runs;
     for (int r = 0; r < opt.repeats; ++r) {
-      std::cerr << "\r[bench graspdb] " << name << " run " << r + 1 << "/" << opt.repeats
-                << "        " << std::flush;
+      progress.Update("[bench graspdb] " + name + " run " + std::to_string(r + 1) + "/" + std::to_string(opt.repeats));
       runs.push_back(BuildGraspDatabase(obj.mesh, name, GraspDatabaseOptions{}));
     }
     std::sort(runs.begin(), runs.end(),
@@ -102,7 +103,7 @@ int Run(const Options& opt) {
     e.best_score = median.grasps.empty() ? 0.0 : median.grasps[0].score;
     entries.push_back(e);
   }
-  std::cerr << "\n";
+  progress.Finish();
 
   std::printf("%-12s %6s %8s %8s %8s %6s %6s %6s %6s %9s %10s %8s\n", "object", "tris", "build_s",
               "bvh_s", "check_s", "boxes", "hyps", "kept", "fc", "fc_frac", "checks/s", "topdown");

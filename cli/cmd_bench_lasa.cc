@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/command_registry.h"
+#include "cli/progress_line.h"
 #include "learn/seds/lasa_benchmark.h"
 #include "learn/seds/seds_plot.h"
 #include "runtime/common/atomic_file.h"
@@ -75,12 +76,12 @@ int Run(const Options& opt) {
   } else if (opt.objective != "mse") {
     throw ArgumentError("--objective: expected mse or likelihood, got '" + opt.objective + "'");
   }
+  ProgressLine progress;
   const LasaBenchmarkResult res =
-      RunLasaBenchmark(bo, [](int done, int total, const std::string& name) {
-        std::cerr << "\r[" << done << "/" << total << "] " << name << "                    "
-                  << std::flush;
+      RunLasaBenchmark(bo, [&](int done, int total, const std::string& name) {
+        progress.Update("[" + std::to_string(done) + "/" + std::to_string(total) + "] " + name);
       });
-  std::cerr << "\n";
+  progress.Finish();
 
   std::map<std::string, std::map<std::string, double>> anchors;
   const auto anchor_file = std::filesystem::path(opt.data) / "anchors_seds.csv";

@@ -12,6 +12,7 @@
 #include <sstream>
 
 #include "cli/command_registry.h"
+#include "cli/progress_line.h"
 #include "learn/ppf_bench/ppf_benchmark.h"
 #include "runtime/common/atomic_file.h"
 #include "runtime/common/error.h"
@@ -69,10 +70,9 @@ int Run(const Options& opt) {
     const auto dir = p.has_parent_path() ? p.parent_path() : std::filesystem::path(".");
     if (!std::filesystem::is_directory(dir)) throw InputError(p.string() + ": folder '" + dir.string() + "' does not exist");
   }
-  const PpfBenchResult result = RunPpfBenchmark(bo, [](const std::string& s) {
-    std::cerr << "\r" << s << "                              " << std::flush;
-  });
-  std::cerr << "\n";
+  ProgressLine progress;
+  const PpfBenchResult result = RunPpfBenchmark(bo, [&](const std::string& s) { progress.Update(s); });
+  progress.Finish();
   for (const std::string& line : PpfBenchReport(result)) std::printf("%s\n", line.c_str());
   WriteFileAtomically(json_path, PpfBenchJson(result).dump(2) + "\n");
   SavePpfBenchFigure(result, png_path.string());

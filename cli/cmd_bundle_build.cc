@@ -7,6 +7,7 @@
 #include <memory>
 
 #include "cli/command_registry.h"
+#include "cli/progress_line.h"
 #include "learn/bundle_compiler/bundle_compiler.h"
 #include "runtime/common/error.h"
 
@@ -34,10 +35,11 @@ int Run(const Options& opt) {
   BundleCompilerOptions options;
   options.seed = opt.seed;
   options.force = opt.force;
-  const BundleBuildSummary s = CompileBundle(src, options, opt.output, [](const std::string& stage, double f) {
-    std::cerr << "\r  building: " << stage << " " << static_cast<int>(100.0 * f) << "%            " << std::flush;
+  ProgressLine progress;
+  const BundleBuildSummary s = CompileBundle(src, options, opt.output, [&](const std::string& stage, double f) {
+    progress.Update("  building: " + stage + " " + std::to_string(static_cast<int>(100.0 * f)) + "%");
   });
-  std::cerr << "\r" << std::string(60, ' ') << "\r";
+  progress.Finish();
   std::cout << s.BriefReport() << "\n" << (s.cached ? "kept " : "wrote ") << opt.output << "\n";
   return 0;
 }

@@ -11,6 +11,7 @@
 #include <memory>
 
 #include "cli/command_registry.h"
+#include "cli/progress_line.h"
 #include "runtime/arm/kuka_lwr4.h"
 #include "runtime/common/atomic_file.h"
 #include "runtime/common/error.h"
@@ -45,12 +46,14 @@ int Run(const Options& opt) {
   }
   GraspPipeline pipeline(library, KukaLwr4(ex.episode.world.gripper.X_GF().inverse()), ex.scene.X_WB,
                          ex.episode.world.gripper, MakeReachGenerator(opt.reach));
-  const ExperimentSummary s = RunExperiment(pipeline, ex, [](int done, int total, const EpisodeRecord& r) {
-    std::fprintf(stderr, "\r[%d/%d] %-12s %-26s", done, total, r.object.c_str(),
-                 r.success ? "success" : ToString(r.cause));
-    std::fflush(stderr);
+  ProgressLine progress;
+  const ExperimentSummary s = RunExperiment(pipeline, ex, [&](int done, int total, const EpisodeRecord& r) {
+    char line[96];
+    std::snprintf(line, sizeof(line), "[%d/%d] %-12s %s", done, total, r.object.c_str(),
+                  r.success ? "success" : ToString(r.cause));
+    progress.Update(line);
   });
-  std::fprintf(stderr, "\n");
+  progress.Finish();
   std::cout << "experiment: " << s.total.episodes << " episodes, seed " << opt.seed << ", camera noise "
             << (opt.no_noise ? "off" : "on") << ", push fraction " << opt.push_fraction << ", reach "
             << pipeline.reach().name() << "\n"

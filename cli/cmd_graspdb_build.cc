@@ -8,6 +8,7 @@
 #include <memory>
 
 #include "cli/command_registry.h"
+#include "cli/progress_line.h"
 #include "grasp_db/build/grasp_database.h"
 #include "grasp_db/build/grasp_figure.h"
 #include "grasp_db/build/grasp_set_writer.h"
@@ -81,12 +82,13 @@ int Run(const Options& opt) {
   options.seed = opt.seed;
   options.quality.friction = opt.friction;
   options.check.shift_rule = !opt.no_shift_rule;
+  ProgressLine progress;
   const GraspDatabase db =
-      BuildGraspDatabase(src.mesh, src.label, options, [](const std::string& stage, double f) {
-        std::cerr << "\r[graspdb] " << stage << " " << static_cast<int>(100 * f) << "%      "
-                  << std::flush;
+      BuildGraspDatabase(src.mesh, src.label, options, [&](const std::string& stage, double f) {
+        progress.Update("[graspdb] " + stage + " " + std::to_string(static_cast<int>(100 * f)) + "%");
       });
-  std::cerr << "\r[graspdb] done                \n";
+  progress.Update("[graspdb] done");
+  progress.Finish();
 
   src.meta.seed = opt.seed;
   src.meta.build_params = options.ToJson();

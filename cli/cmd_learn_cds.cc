@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/command_registry.h"
+#include "cli/progress_line.h"
 #include "learn/cds/cds_learner.h"
 #include "learn/cds/cds_plot.h"
 #include "learn/demos_io/demo_csv.h"
@@ -37,12 +38,9 @@ int Run(Options opt) {
     throw InputError(opt.demos + ": CDS needs 3-D demos (x, y, z in the grasp frame), got " +
                      std::to_string(set.dim()) + "-D");
   }
-  opt.cds.master.progress = [](const std::string& s) {
-    std::cerr << "\rlearn cds: master " << s << "            " << std::flush;
-  };
-  opt.cds.slave.progress = [](const std::string& s) {
-    std::cerr << "\rlearn cds: slave " << s << "            " << std::flush;
-  };
+  ProgressLine progress;
+  opt.cds.master.progress = [&](const std::string& s) { progress.Update("learn cds: master " + s); };
+  opt.cds.slave.progress = [&](const std::string& s) { progress.Update("learn cds: slave " + s); };
   std::string error;
   if (!opt.cds.IsValid(&error)) throw ArgumentError(error);
   const CdsResult res = LearnCds(set.demos, opt.cds);

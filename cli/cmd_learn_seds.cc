@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "cli/command_registry.h"
+#include "cli/progress_line.h"
 #include "learn/demos_io/demo_csv.h"
 #include "learn/seds/seds_learner.h"
 #include "learn/seds/seds_plot.h"
@@ -78,9 +79,8 @@ int Run(const Options& opt) {
   so.optimize_gating = opt.optimize_gating;
   so.relative_margin = opt.margin;
   so.seed = opt.seed;
-  so.progress = [](const std::string& stage) {
-    std::cerr << "\rlearn seds: " << stage << "            " << std::flush;
-  };
+  ProgressLine progress;
+  so.progress = [&](const std::string& stage) { progress.Update("learn seds: " + stage); };
   std::string error;
   if (!so.IsValid(&error)) throw ArgumentError(error);
   std::cerr << "learn seds: " << set.demos.size() << " demos of dimension " << set.dim() << " from "

@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "cli/command_registry.h"
+#include "cli/progress_line.h"
 #include "models/kitchenware.h"
 #include "models/mesh_export.h"
 #include "models/piece_coverage.h"
@@ -55,8 +56,9 @@ void PrintPieceCoverage(const std::vector<KitchenObject>& objects, int samples) 
             << "union/solid" << std::setw(10) << "+/- 1sd" << std::setw(16) << "union outside %"
             << std::setw(13) << "uncovered %" << std::setw(15) << "cavities open"
             << "\n";
+  ProgressLine progress;
   for (const KitchenObject& obj : objects) {
-    std::cerr << "\rchecking " << obj.name << "        " << std::flush;
+    progress.Update("checking " + obj.name);
     PieceCoverageOptions options;
     options.samples = samples;
     const PieceCoverage c = EstimatePieceCoverage(obj.mesh, obj.convex_pieces, options);
@@ -76,7 +78,7 @@ void PrintPieceCoverage(const std::vector<KitchenObject>& objects, int samples) 
               << "\n";
     std::cout.unsetf(std::ios::fixed);
   }
-  std::cerr << "\n";
+  progress.Finish();
 }
 
 int Run(const Options& opt) {
@@ -88,12 +90,12 @@ int Run(const Options& opt) {
   }
   // Build every object before writing, so a failure leaves no partial output.
   std::vector<KitchenObject> objects;
+  ProgressLine progress;
   for (size_t k = 0; k < names.size(); ++k) {
-    std::cerr << "\r[" << k + 1 << "/" << names.size() << "] building " << names[k] << "        "
-              << std::flush;
+    progress.Update("[" + std::to_string(k + 1) + "/" + std::to_string(names.size()) + "] building " + names[k]);
     objects.push_back(MakeKitchenObject(names[k]));
   }
-  std::cerr << "\n";
+  progress.Finish();
   MakeFolder(opt.output);
   if (!opt.bundles.empty()) MakeFolder(opt.bundles);
 

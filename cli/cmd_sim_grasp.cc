@@ -15,6 +15,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/command_registry.h"
+#include "cli/progress_line.h"
 #include "runtime/arm/kuka_lwr4.h"
 #include "runtime/bundle/bundle_reader.h"
 #include "runtime/common/atomic_file.h"
@@ -107,19 +108,20 @@ int Run(const Options& opt) {
   }
   nlohmann::json results = nlohmann::json::array();
   std::map<std::string, int> counts;
+  ProgressLine progress;
   for (int k = first; k <= last; ++k) {
     SimWorld world(scene, arm, world_options);
     const GraspTrialResult r = RunGraspTrial(world, object, set[k], trial, rng);
     ++counts[ToString(r.outcome)];
     results.push_back(ResultJson(k, set[k], r));
     if (opt.all) {
-      std::cerr << "\rgrasp " << k + 1 - first << "/" << last + 1 - first << ": " << counts["lifted"] << " lifted"
-                << std::flush;
+      progress.Update("grasp " + std::to_string(k + 1 - first) + "/" + std::to_string(last + 1 - first) + ": " +
+                      std::to_string(counts["lifted"]) + " lifted");
     }
     std::cout << opt.object << " grasp " << k << " (score " << std::setprecision(3) << set[k].score
               << "): " << ToString(r.outcome) << " -- " << r.reason << "\n";
   }
-  if (opt.all) std::cerr << "\n";
+  progress.Finish();
   const int tried = last - first + 1;
   if (opt.all) {
     std::cout << opt.object << ": " << counts["lifted"] << " of " << tried << " grasps lifted, " << counts["tilted"]

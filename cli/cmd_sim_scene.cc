@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "cli/command_registry.h"
+#include "cli/progress_line.h"
 #include "runtime/camera/sim_camera.h"
 #include "runtime/cloud_io/point_cloud_file.h"
 #include "runtime/common/error.h"
@@ -137,13 +138,14 @@ int Run(const Options& opt) {
   PointCloud cloud;
   std::vector<int> labels;
   std::vector<double> ms, cpu_ms;
+  ProgressLine progress;
   for (int f = 0; f < opt.frames; ++f) {
     camera.CaptureLabelled(cloud, labels);
     ms.push_back(camera.last_capture().ray_cast_ms);
     cpu_ms.push_back(camera.last_capture().cpu_ms);
-    if (opt.frames > 1) std::cerr << "\rframe " << f + 1 << "/" << opt.frames << std::flush;
+    if (opt.frames > 1) progress.Update("frame " + std::to_string(f + 1) + "/" + std::to_string(opt.frames));
   }
-  if (opt.frames > 1) std::cerr << "\n";
+  progress.Finish();
   std::sort(ms.begin(), ms.end());
   std::sort(cpu_ms.begin(), cpu_ms.end());
 
