@@ -96,12 +96,14 @@ std::vector<int> Detector::ModelsFor(double extent) const {
 DetectionResult Detector::Detect(const PointCloud& cloud, const std::vector<int>* indices,
                                  DetectorWorkspace& ws) const {
   const auto t0 = ThreadMs();
-  // The finite input points, for the size gate.
+  // The finite input points: the size gate measures them, and scene
+  // preparation takes them instead of filtering the input again.
   ws.finite.clear();
   const Eigen::Index n = indices ? static_cast<Eigen::Index>(indices->size()) : cloud.size();
   for (Eigen::Index k = 0; k < n; ++k) {
     const int i = indices ? (*indices)[k] : static_cast<int>(k);
-    if (i >= 0 && i < cloud.size() && cloud.valid(i)) ws.finite.push_back(i);
+    KG_CHECK_ARG(i >= 0 && i < cloud.size(), "index ", i, " out of range [0, ", cloud.size(), ")");
+    if (cloud.valid(i)) ws.finite.push_back(i);
   }
   const double extent = ExtentLowerBound(static_cast<int>(ws.finite.size()),
                                          [&](int k) -> Eigen::Vector3f { return cloud.points.col(ws.finite[k]); });
@@ -112,7 +114,7 @@ DetectionResult Detector::Detect(const PointCloud& cloud, const std::vector<int>
     for (int m : models) smallest = std::min(smallest, models_[m]->diameter());
     prep_options.sampling_step = options_.scene_sampling_rel * smallest;
   }
-  const ScenePrepSummary prep = PrepareSceneSurflets(cloud, indices, prep_options, ws.prep, &ws.scene);
+  const ScenePrepSummary prep = PrepareSceneSurflets(cloud, &ws.finite, prep_options, ws.prep, &ws.scene);
   const auto t1 = ThreadMs();
   DetectionResult result = DetectWith(models, ws.scene, ws);
   result.scene = prep;
