@@ -1,6 +1,7 @@
 // kgrasp sim grasp --scene FILE --object NAME --grasp K: executes grasp K of
 // the object's grasp set kinematically in the MuJoCo world of the scene (IK
-// to the pre-grasp, approach, close, lift 10 cm) and reports whether the
+// to the pre-grasp, approach, close, lift by the LiftRule: 10 cm, more when
+// the object could swing down about the fingers) and reports whether the
 // object came up with the gripper. --all runs every grasp of the set (each
 // in a fresh world) and counts the successes.
 
@@ -55,6 +56,7 @@ nlohmann::json ResultJson(int k, const Grasp& g, const GraspTrialResult& r) {
           {"outcome", ToString(r.outcome)},
           {"lifted", r.lifted()},
           {"reason", r.reason},
+          {"lift_height_m", r.lift_height},
           {"object_rise_m", r.object_rise},
           {"origin_rise_m", r.origin_rise},
           {"tilt_deg", r.tilt * 180.0 / M_PI},
@@ -97,7 +99,7 @@ int Run(const Options& opt) {
   const SimWorldOptions world_options;
   const ArmModel arm = KukaLwr4(world_options.gripper.X_GF().inverse());
   GraspTrialOptions trial;
-  trial.lift_height = opt.lift;
+  trial.lift.min_height = opt.lift;
   trial.grip_force = opt.force;
   std::mt19937 rng(opt.seed);
   int first = opt.grasp, last = opt.grasp;
@@ -138,7 +140,7 @@ int Run(const Options& opt) {
                         {"tilted", counts["tilted"]},
                         {"not_lifted", counts["not lifted"]},
                         {"unreachable", counts["unreachable"]},
-                        {"lift_m", opt.lift},
+                        {"min_lift_m", opt.lift},
                         {"grip_force_n", opt.force},
                         {"seed", opt.seed},
                         {"results", results}};
@@ -163,7 +165,7 @@ const Registrar kReg(
       app.add_option("--bundles", opt->bundles, "folder of <name>.h5 bundles (collision geometry, grasps)")
           ->capture_default_str();
       app.add_option("--grasps", opt->grasps, "bundle holding the /grasps section (default <bundles>/<object>.h5)");
-      app.add_option("--lift", opt->lift, "lift height, metres")->capture_default_str()->check(CLI::PositiveNumber);
+      app.add_option("--lift", opt->lift, "least lift height, metres (more when the object could swing down to the table)")->capture_default_str()->check(CLI::PositiveNumber);
       app.add_option("--force", opt->force, "grip force per finger, newtons (WSG 50: up to 80)")
           ->capture_default_str()
           ->check(CLI::Range(0.1, 80.0));

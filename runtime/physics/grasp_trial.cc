@@ -94,7 +94,8 @@ bool GraspTrialOptions::IsValid(std::string* error) const {
     return false;
   };
   auto positive = [](double v) { return std::isfinite(v) && v > 0.0; };
-  if (!positive(lift_height)) return fail("lift_height must be positive");
+  std::string why;
+  if (!lift.IsValid(&why)) return fail(why);
   if (!(min_standoff >= 0.0)) return fail("min_standoff must not be negative");
   if (!positive(approach_speed)) return fail("approach_speed must be positive");
   if (!positive(joint_speed_fraction) || joint_speed_fraction > 1.0)
@@ -106,7 +107,6 @@ bool GraspTrialOptions::IsValid(std::string* error) const {
   if (!positive(waypoint_spacing) || !positive(max_joint_jump))
     return fail("waypoint_spacing and max_joint_jump must be positive");
   if (!positive(lifted_fraction) || lifted_fraction > 1.0) return fail("lifted_fraction must be in (0, 1]");
-  std::string why;
   if (!ik.IsValid(&why)) return fail("ik: " + why);
   return true;
 }
@@ -155,7 +155,9 @@ GraspTrialResult RunGraspTrial(SimWorld& world, int object, const Grasp& grasp, 
   const Pose X_WG = X_WO * grasp.X_OG;
   const double standoff = std::max(grasp.standoff, opt.min_standoff);
   const Pose X_WP = X_WG * Translation(Eigen::Vector3d(0.0, 0.0, -standoff));
-  const Pose X_WL = Translation(Eigen::Vector3d(0.0, 0.0, opt.lift_height)) * X_WG;
+  result.lift_height = LiftHeight(opt.lift, SwingRadius(world.scene().objects[object].geometry, grasp.X_OG.translation()),
+                                  X_WG.translation().z() - world.scene().table.height);
+  const Pose X_WL = Translation(Eigen::Vector3d(0.0, 0.0, result.lift_height)) * X_WG;
   const IkSolver ik(arm.kinematics(), opt.ik);
   IkOptions tracking = opt.ik;
   tracking.max_restarts = 0;
@@ -207,7 +209,7 @@ GraspTrialResult RunGraspTrial(SimWorld& world, int object, const Grasp& grasp, 
   msg << std::fixed << "object rose " << result.object_rise << " m at the grasp with the gripper's "
       << result.gripper_rise << " m (tilt " << result.tilt * 180.0 / M_PI << " deg); fingers at " << 1000.0 * result.width_final << " mm, " << result.finger_contacts
       << " finger contacts";
-  const bool lifted = result.object_rise >= opt.lifted_fraction * opt.lift_height;
+  const bool lifted = result.object_rise >= opt.lifted_fraction * result.lift_height;
   if (!lifted && result.width_closed <= 0.001) msg << "; the fingers closed on nothing";
   if (result.table_contact) msg << "; the robot touched the table";
   if (result.object_on_table) msg << "; the object still touches the table";

@@ -11,12 +11,13 @@
 
 #include "runtime/arm/ik_solver.h"
 #include "runtime/grasp/grasp.h"
+#include "runtime/grasp/lift_rule.h"
 #include "runtime/physics/sim_world.h"
 
 namespace kg {
 
 struct GraspTrialOptions {
-  double lift_height = 0.10;            // m, straight up in W once closed
+  LiftRule lift;                        // straight up in W once closed, this high for the grasp
   double min_standoff = 0.08;           // m, pre-grasp distance along -z_G when the grasp's is shorter
   double approach_speed = 0.05;         // m/s of the tool on the approach and the lift
   double joint_speed_fraction = 0.3;    // of each joint's velocity limit, free move to the pre-grasp
@@ -28,7 +29,7 @@ struct GraspTrialOptions {
   double waypoint_spacing = 0.005;      // m between IK waypoints on straight tool paths
   double max_joint_jump = 0.25;         // rad between neighbouring waypoints (more: IK changed branch)
   double lifted_fraction = 0.9;         // the object's point at the grasp centre must rise by this
-                                        // fraction of lift_height
+                                        // fraction of the lift height
   IkOptions ik;                         // solver for the pre-grasp (restarts) and the waypoints
 
   bool IsValid(std::string* error = nullptr) const;
@@ -51,6 +52,7 @@ struct GraspTrialResult {
                                       // (after the lift minus before it): what decides "lifted"
                                       // together with object_on_table
   double origin_rise = 0.0;           // m, rise of the object frame's origin (less when it tilts)
+  double lift_height = 0.0;           // m, the LiftRule's for this grasp
   double tilt = 0.0;                  // rad, rotation of the object over the lift
   double gripper_rise = 0.0;          // m, measured tool origin z over the same interval
   double object_shift = 0.0;          // m, object displacement during approach and closing (pushing)

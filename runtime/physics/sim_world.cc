@@ -31,7 +31,7 @@ mjModel* CompileMjcf(const std::string& xml) {
 }  // namespace
 
 SimWorld::SimWorld(const Scene& scene, const ArmModel& arm, const SimWorldOptions& options)
-    : options_(options), mjcf_(WorldMjcf(scene, arm, options)) {
+    : options_(options), scene_(scene), mjcf_(WorldMjcf(scene, arm, options)) {
   const Pose X_FT_expected = options.gripper.X_GF().inverse();
   KG_CHECK_ARG((arm.X_FT.matrix() - X_FT_expected.matrix()).norm() < 1e-9,
                "the arm's tool frame X_FT must be the gripper's grasp centre (options.gripper.X_GF().inverse())");

@@ -51,6 +51,8 @@ class SimWorld {
   SimGripper& gripper() { return *gripper_; }
   const SimGripper& gripper() const { return *gripper_; }
   const SimWorldOptions& options() const { return options_; }
+  // The scene the world was built from (its initial object poses).
+  const Scene& scene() const { return scene_; }
 
   // One physics step of options().timestep seconds (arm gravity
   // compensation and finger controller applied within it).
@@ -91,6 +93,7 @@ class SimWorld {
 
  private:
   SimWorldOptions options_;
+  Scene scene_;
   std::string mjcf_;
   mjModel_* m_ = nullptr;
   mjData_* d_ = nullptr;

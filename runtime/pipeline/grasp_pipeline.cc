@@ -58,7 +58,7 @@ bool PipelineOptions::IsValid(std::string* error) const {
   if (!tracking_ik.IsValid(&why)) return fail("tracking_ik: " + why);
   for (double v : {reach_timeout, reach_tolerance, reach_angle_tolerance, settle_timeout, push_threshold,
                    contact_threshold, ik_error_limit, ik_error_time, grip_force, close_timeout, stop_window,
-                   stop_width_change, width_tolerance, min_closed_width, slip_width, lift_height, lift_speed}) {
+                   stop_width_change, width_tolerance, min_closed_width, slip_width, lift_speed}) {
     if (!(v > 0.0)) return fail("reach, gripper and lift settings must be positive");
   }
   if (!(opening_margin >= 0.0) || !(hold_time >= 0.0)) {
@@ -311,21 +311,23 @@ bool GraspPipeline::Close(Episode& e) {
   return true;
 }
 
-// The grip is lost when the fingers close further than slip_width below the
-// width they stopped at (the object slid out from between them).
-bool GraspPipeline::GripLost(const Episode& e) const {
-  return e.gripper.width() < e.closed_width - options_.slip_width || e.gripper.width() <= options_.min_closed_width;
+// The grip is lost when the fingers close further than slip_width below
+// `reference_width` (the object slides out from between them) or meet.
+bool GraspPipeline::GripLost(const Episode& e, double reference_width) const {
+  const double width = e.gripper.width();
+  return width < reference_width - options_.slip_width || width <= options_.min_closed_width;
 }
 
 bool GraspPipeline::Lift(Episode& e) {
   e.Begin(EpisodeState::kLift);
   const Pose X_BW = X_WB_.inverse();
   const Pose X_WT0 = e.arm.ForwardKinematics(e.q_cmd);
-  const double duration = options_.lift_height / options_.lift_speed;
+  const double height = e.result.grasp->lift_height;
+  const double duration = height / options_.lift_speed;
   const double t0 = e.clock.Now();
   while (true) {
     const double s = std::min(1.0, (e.clock.Now() - t0) / duration);
-    const double h = options_.lift_height * (0.5 - 0.5 * std::cos(M_PI * s));
+    const double h = height * (0.5 - 0.5 * std::cos(M_PI * s));
     const Pose X_WT = Translation(h * Eigen::Vector3d::UnitZ()) * X_WT0;
     const IkResult ik = tracker_.Solve(X_BW * X_WT, e.q_cmd, e.rng);
     if (ik.position_error > options_.ik_error_limit) {
@@ -333,22 +335,25 @@ bool GraspPipeline::Lift(Episode& e) {
     }
     e.q_cmd = ik.q;
     e.Tick(e.q_cmd, X_WT.translation(), options_.trajectory_decimation);
-    if (GripLost(e)) {
-      return e.Fail(FailureCause::kSlip, "lost the grip " + Mm(h) + " up (fingers at " + Mm(e.gripper.width()) + ")");
+    if (e.gripper.width() <= options_.min_closed_width) {
+      return e.Fail(FailureCause::kSlip, "dropped the object " + Mm(h) + " up (the fingers met)");
     }
     if (s >= 1.0) break;
   }
-  e.End("lifted " + Mm(options_.lift_height) + ", fingers at " + Mm(e.gripper.width()));
+  const double turned = e.closed_width - e.gripper.width();
+  e.End("lifted " + Mm(height) + ", fingers at " + Mm(e.gripper.width()) +
+        (turned > options_.slip_width ? " (" + Mm(turned) + " narrower: the object turned in the fingers)" : ""));
   return true;
 }
 
 bool GraspPipeline::Hold(Episode& e) {
   e.Begin(EpisodeState::kHold);
   const Eigen::Vector3d p_ref = e.arm.ForwardKinematics(e.q_cmd).translation();
+  const double width0 = e.gripper.width();
   const double t0 = e.clock.Now();
   while (e.clock.Now() - t0 < options_.hold_time) {
     e.Tick(e.q_cmd, p_ref, options_.trajectory_decimation);
-    if (GripLost(e)) {
+    if (GripLost(e, width0)) {
       return e.Fail(FailureCause::kSlip, "lost the grip after " + Seconds(e.clock.Now() - t0) + " (fingers at " +
                                               Mm(e.gripper.width()) + ")");
     }

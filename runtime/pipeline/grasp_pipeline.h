@@ -20,9 +20,12 @@
 //             closing (deflected on the final approach, or stopped short)
 //   close     fingers to zero at the grip force until they stop; the width
 //             they stop at must match the grasp's.          wrong detection
-//   lift      straight up in W by lift_height; the fingers must stay where
-//             they stopped (closing further: the object slid out).     slip
-//   hold      still for hold_time, watched the same way.               slip
+//   lift      straight up in W by the selected grasp's lift height (its
+//             LiftRule). The object may turn in the fingers as it comes up
+//             (a plate pinched at its rim swings down to hang from it), so
+//             the fingers may close further; they must not meet.       slip
+//   hold      still for hold_time; the fingers must stay where they were
+//             at the top (closing further: the object slides out).     slip
 //
 // The grip is judged by the finger width, not only by Gripper::holding():
 // a thin wall (a rim) stops the fingers before the simulated WSG 50's
@@ -73,9 +76,8 @@ struct PipelineOptions {
   double stop_width_change = 0.0002;   // m: by less than this over stop_window (or holding())
   double width_tolerance = 0.015;      // m: closed width vs the grasp's contact width
   double min_closed_width = 0.002;     // m: narrower means the fingers met nothing
-  double slip_width = 0.003;           // m the fingers may close beyond where they stopped before it is a slip
-  // Lift and hold.
-  double lift_height = 0.10;           // m straight up in W
+  double slip_width = 0.003;           // m the fingers may close during the hold before it is a slip
+  // Lift (its height: selection.lift) and hold.
   double lift_speed = 0.05;            // m/s mean
   double hold_time = 2.0;              // s
   int trajectory_decimation = 10;      // record every n-th control tick
@@ -113,7 +115,7 @@ class GraspPipeline {
   bool Close(Episode& e);
   bool Lift(Episode& e);
   bool Hold(Episode& e);
-  bool GripLost(const Episode& e) const;
+  bool GripLost(const Episode& e, double reference_width) const;
 
   const ModelLibrary* library_;
   ArmKinematics kinematics_;

@@ -63,7 +63,8 @@ bool GraspSelectorOptions::IsValid(std::string* error) const {
   };
   if (yaw_samples < 1) return fail("yaw_samples must be at least 1");
   if (!(approach_bin_rad > 0.0)) return fail("approach_bin_rad must be positive");
-  if (!(min_standoff >= 0.0) || !(lift_height >= 0.0)) return fail("min_standoff and lift_height must not be negative");
+  if (!(min_standoff >= 0.0)) return fail("min_standoff must not be negative");
+  if (!lift.IsValid(error)) return false;
   if (!(table_clearance >= 0.0) || !(clutter_margin >= 0.0)) return fail("clearances must not be negative");
   if (!(joint_margin >= 0.0)) return fail("joint_margin must not be negative");
   if (max_ik_candidates < 1) return fail("max_ik_candidates must be at least 1");
@@ -146,6 +147,7 @@ GraspSelection GraspSelector::Select(const ObjectModel& model, const Pose& X_WO,
   st.candidates = static_cast<int>(candidates.size());
 
   const Pose X_BW = X_WB_.inverse();
+  const Pose X_OW = X_WO.inverse();
   for (const Candidate& c : candidates) {
     if (st.ik_checks >= options_.max_ik_candidates) break;
     const Grasp& stored = set[c.grasp];
@@ -160,7 +162,9 @@ GraspSelection GraspSelector::Select(const ObjectModel& model, const Pose& X_WO,
     }
     ++st.ik_checks;
     const Pose X_WP = c.X_WG * Translation(Eigen::Vector3d(0.0, 0.0, -standoff));
-    const Pose X_WL = Translation(options_.lift_height * Eigen::Vector3d::UnitZ()) * c.X_WG;
+    const double lift = LiftHeight(options_.lift, SwingRadius(model.collision, X_OW * c.X_WG.translation()),
+                                   table_W.signedDistance(c.X_WG.translation()));
+    const Pose X_WL = Translation(lift * Eigen::Vector3d::UnitZ()) * c.X_WG;
     SelectedGrasp s;
     if (!ik_.WithinWorkspace(X_BW * c.X_WG) || !ik_.WithinWorkspace(X_BW * X_WP)) {
       ++st.rejected_ik;
@@ -185,6 +189,7 @@ GraspSelection GraspSelector::Select(const ObjectModel& model, const Pose& X_WO,
     s.X_WP = X_WP;
     s.X_WL = X_WL;
     s.standoff = standoff;
+    s.lift_height = lift;
     s.approach_angle = c.approach_angle;
     s.q_pregrasp = pre.q;
     out.selected = s;

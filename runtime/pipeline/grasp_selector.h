@@ -6,7 +6,9 @@
 //     stays clear of the table plane;
 //   - no point of the rest of the scene (other clusters) lies in that volume;
 //   - IK finds joint positions inside the joint limits (shrunk by a margin)
-//     for the pre-grasp, the grasp and the lift pose, on one IK branch.
+//     for the pre-grasp, the grasp and the lift pose, on one IK branch; the
+//     lift is the LiftRule's for the grasp (high enough for the object to
+//     clear the table however it swings about the fingers).
 // For an object symmetric about z, the yaw of a grasp about the object axis
 // is free: each grasp is tried at yaw_samples yaws.
 //
@@ -23,6 +25,7 @@
 #include <Eigen/Geometry>
 
 #include "runtime/arm/ik_solver.h"
+#include "runtime/grasp/lift_rule.h"
 #include "runtime/grasp/wsg50_geometry.h"
 #include "runtime/pipeline/object_model.h"
 
@@ -36,7 +39,7 @@ struct GraspSelectorOptions {
   int yaw_samples = 12;              // yaws tried per grasp of a z-symmetric object (>= 1)
   double approach_bin_rad = 0.17;    // ranking bin of the approach angle to -n, radians (10 deg)
   double min_standoff = 0.08;        // m: pre-grasp distance when the grasp's own is shorter
-  double lift_height = 0.10;         // m straight up in W: the lift pose must be reachable too
+  LiftRule lift;                     // how high the lift goes: its end pose must be reachable too
   double table_clearance = 0.005;    // m the gripper keeps above the table plane
   double clutter_margin = 0.005;     // m around the gripper boxes for scene points of other objects
   double joint_margin = 0.05;        // rad the selected configurations keep inside each joint limit
@@ -57,6 +60,7 @@ struct SelectedGrasp {
   Grasp grasp;                   // the stored grasp turned by `yaw`, object frame
   Pose X_WG, X_WP, X_WL;         // grasp, pre-grasp and lift tool poses in W
   double standoff = 0.0;         // m, |X_WP - X_WG|
+  double lift_height = 0.0;      // m, X_WL above X_WG (LiftRule)
   double approach_angle = 0.0;   // rad between the approach z_G and -n
   JointVector q_pregrasp, q_grasp, q_lift;  // rad, inside the shrunk limits
 };

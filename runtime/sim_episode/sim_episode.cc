@@ -122,8 +122,8 @@ SimEpisodeResult RunSimEpisode(const Scene& scene, GraspPipeline& pipeline, cons
   }
 
   // Ground truth over the pipeline's verdict.
-  const double lift = pipeline.options().lift_height;
   const bool selected = r.grasp.has_value();
+  const double lift = selected ? r.grasp->lift_height : 0.0;
   if (r.success) {
     const bool risen = out.true_object >= 0 && out.object_rise >= options.lifted_fraction * lift &&
                        world.FingerContacts(out.true_object) > 0;

@@ -7,8 +7,9 @@
 // Ground truth and the final failure cause: the pipeline's own verdict is
 // checked against physics and, where the simulation knows better, replaced:
 //   - a pipeline success whose object did not rise by lifted_fraction x the
-//     lift height, is not between the fingers, or still touches the table (a
-//     plate pivoting about a rim pinch, its far edge dragging) is a slip;
+//     selected grasp's lift height, is not between the fingers, or still
+//     touches the table (a plate pivoting about a rim pinch, its far edge
+//     dragging) is a slip;
 //   - a failure after selection whose target detection was wrong (another
 //     object, or a pose outside the detection tolerances) is a wrong detection;
 //   - a "wrong detection" of a correctly detected object that was pushed away

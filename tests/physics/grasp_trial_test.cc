@@ -42,7 +42,7 @@ GraspTrialResult RunTrial(const Scene& scene, const Grasp& grasp) {
   const SimWorldOptions opt;
   SimWorld world(scene, KukaLwr4(opt.gripper.X_GF().inverse()), opt);
   GraspTrialOptions trial;
-  trial.lift_height = kLift;
+  trial.lift.min_height = kLift;
   std::mt19937 rng(17);
   const GraspTrialResult r = RunGraspTrial(world, 0, grasp, trial, rng);
   EXPECT_EQ(world.warnings().total(), 0);
@@ -55,6 +55,7 @@ TEST(GraspTrialTest, GoodGraspLiftsTheCup) {
   EXPECT_GE(r.object_rise, 0.09) << r.reason;
   EXPECT_GE(r.origin_rise, 0.09) << r.reason;
   EXPECT_LT(r.tilt, 0.05);
+  EXPECT_EQ(r.lift_height, kLift);  // a side grasp 70 mm up the 100 mm cup: no swing below the table
   EXPECT_NEAR(r.gripper_rise, kLift, 0.005);
   EXPECT_TRUE(r.holding);
   EXPECT_FALSE(r.object_on_table);

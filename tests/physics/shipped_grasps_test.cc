@@ -1,17 +1,16 @@
 // Every shipped object has at least 10 grasps of its grasp set that lift it
 // in the simulated world, executed as `kgrasp sim grasp` does (object 0.65 m
-// ahead of the arm base, yaw 0, fresh world per grasp, 10 cm lift). The grasp
+// ahead of the arm base, yaw 0, fresh world per grasp, the LiftRule's lift:
+// 10 cm, or more where the object can swing down about the fingers). The grasp
 // set is built as the bundle compiler builds it (grasp database with the
 // compiler's seed, then the yaw-robustness filter for objects symmetric
 // about z). Grasps are tried best first until 10 have lifted; every lift
 // must also be reported by the gripper as holding.
 //
-// The plate is the exception. Pinched at its 3-6 mm rim, it pivots about the
-// fingers (the pads cannot hold the moment of its 13 cm overhang). It comes
-// up tilted, with its far edge still on the table. For the plate the test
-// asks for 10 grasps that raise the rim (GraspOutcome::kTilted), and for
-// none that clears the table. The day one does, the test fails and this
-// note has to go.
+// The plate, pinched at its 3-6 mm rim, turns about the fingers (the pads
+// cannot hold the moment of its 13 cm overhang) and comes up hanging from
+// the pinch, clear of the table only because the LiftRule lifts it by its
+// 26 cm swing: at 10 cm its far edge would still be on the table.
 
 #include <gtest/gtest.h>
 
@@ -34,8 +33,6 @@ class ShippedGraspsTest : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(ShippedGraspsTest, AtLeastTenGraspsLift) {
   const KitchenObject object = MakeKitchenObject(GetParam());
-  const bool pivots = object.name == "plate";
-  const GraspOutcome wanted = pivots ? GraspOutcome::kTilted : GraspOutcome::kLifted;
   const GraspDatabaseOptions db_options;
   GraspSet set = BuildGraspDatabase(object.mesh, object.name, db_options).grasps;
   if (object.symmetry == Symmetry::kContinuousZ) {
@@ -58,8 +55,7 @@ TEST_P(ShippedGraspsTest, AtLeastTenGraspsLift) {
     SimWorld world(scene, arm, world_options);
     const GraspTrialResult r = RunGraspTrial(world, 0, set[k], trial, rng);
     EXPECT_EQ(world.warnings().total(), 0) << "grasp " << k;
-    if (pivots) EXPECT_FALSE(r.lifted()) << "plate grasp " << k << " cleared the table: " << r.reason;
-    if (r.outcome == wanted) {
+    if (r.lifted()) {
       ++lifted;
       holding += r.holding;
     }
@@ -70,8 +66,8 @@ TEST_P(ShippedGraspsTest, AtLeastTenGraspsLift) {
                              << " of the " << lifted << " lifts";
   RecordProperty("tried", tried);
   RecordProperty("holding", holding);
-  std::printf("%s: %d of %d grasps tried %s, %d of them with holding()\n", object.name.c_str(), lifted, tried,
-              ToString(wanted), holding);
+  std::printf("%s: %d of %d grasps tried lifted, %d of them with holding()\n", object.name.c_str(), lifted, tried,
+              holding);
 }
 
 INSTANTIATE_TEST_SUITE_P(Shipped, ShippedGraspsTest,

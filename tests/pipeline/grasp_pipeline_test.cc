@@ -75,14 +75,10 @@ ModelLibrary* GraspPipelineTest::library_ = nullptr;
 GraspPipeline* GraspPipelineTest::pipeline_ = nullptr;
 
 // The paper's reach (CDS) for every object; the line baseline is tested
-// below on one. The plate is left out, a known gap: its grasps that lift in
-// `kgrasp sim grasp` are tilted rim pinches about which the plate pivots,
-// and in the pipeline the fingers close on as it turns, which the lift
-// check takes for a slip (0 of 20 episodes in `kgrasp experiment --objects
-// plate`).
+// below on one. The plate turns in the fingers as it comes up and hangs from
+// its rim, so its lift is the LiftRule's swing clearance, not 10 cm.
 TEST_F(GraspPipelineTest, OneEpisodePerShippedObjectSucceeds) {
   for (const std::string& name : KitchenwareNames()) {
-    if (name == "plate") continue;
     ExperimentOptions ex;
     ex.objects = {name};
     ex.trials = 1;
@@ -94,6 +90,9 @@ TEST_F(GraspPipelineTest, OneEpisodePerShippedObjectSucceeds) {
     EXPECT_TRUE(e.detection_correct) << name;
     EXPECT_GT(e.lift_s, 0.0) << name;
     EXPECT_GT(e.hold_s, 1.9) << name;
+    if (name == "plate") {
+      EXPECT_GT(e.lift_s, 4.0) << "a plate lift of at least 20 cm at 5 cm/s";
+    }
   }
 }
 
