@@ -34,14 +34,15 @@ namespace {
 constexpr int kChunk = 128;              // targets looked up (and prefetched) before their votes are cast
 constexpr std::size_t kBankBytes = 40960;  // accumulator copies must fit the L1 data cache together
 constexpr int kGroup = 8;                // entries turned into votes per step (one AVX2 register)
+constexpr int kWideGroup = 16;           // the same with AVX-512
 constexpr int kFlush = 2048;             // votes buffered before they are added to the accumulator
-static_assert(PpfHashTable::kEntryPadding >= kGroup, "a group may read kGroup - 1 entries past a range");
+static_assert(PpfHashTable::kEntryPadding >= kWideGroup, "a group may read kWideGroup - 1 entries past a range");
 
 // How CastVotes turns an entry into an accumulator cell.
 struct VoteLayout {
   std::uint32_t num_alpha;         // alpha bins per row
   int bank_mask;                   // banks - 1 (banks: 1, 2 or 4)
-  std::uint32_t bank_offset[16];   // (i & bank_mask) x cells: the bank of the vote at buffer position i
+  std::uint32_t bank_offset[32];   // (i & bank_mask) x cells: the bank of the vote at buffer position i
 };
 
 // Adds the buffered votes to the accumulator.
@@ -56,11 +57,14 @@ inline void Scatter(const std::uint32_t* cells, const std::uint32_t* weights, in
 // into the table's padding; the surplus is overwritten by the next hit)
 // into `cells` / `weights`, which are added to the accumulator whenever
 // kFlush votes are buffered, so that the loop that adds has no branches
-// per hit. `cells` and `weights` hold kFlush + the largest range + kGroup.
-// The two versions compute the same cells (integer arithmetic).
-__attribute__((target("default"))) void CastVotes(const PpfHashTable::Range* hits, const std::uint16_t* phis,
-                                                  int count, const VoteLayout& v, std::uint32_t* acc,
-                                                  std::uint32_t* cells, std::uint32_t* weights) {
+// per hit. `cells` and `weights` hold kFlush + the largest range + kWideGroup.
+// Returns the number of votes cast. The versions compute the same cells
+// (integer arithmetic).
+__attribute__((target("default"))) std::int64_t CastVotes(const PpfHashTable::Range* hits,
+                                                          const std::uint16_t* phis, int count, const VoteLayout& v,
+                                                          std::uint32_t* acc, std::uint32_t* cells,
+                                                          std::uint32_t* weights) {
+  std::int64_t votes = 0;
   int n = 0;
   for (int h = 0; h < count; ++h) {
     const PpfEntry* e = hits[h].begin;
@@ -74,20 +78,23 @@ __attribute__((target("default"))) void CastVotes(const PpfHashTable::Range* hit
     n += size;
     if (n >= kFlush) {
       Scatter(cells, weights, n, acc);
+      votes += n;
       n = 0;
     }
   }
   Scatter(cells, weights, n, acc);
+  return votes + n;
 }
 
-__attribute__((target("avx2"))) void CastVotes(const PpfHashTable::Range* hits, const std::uint16_t* phis, int count,
-                                               const VoteLayout& v, std::uint32_t* acc, std::uint32_t* cells,
-                                               std::uint32_t* weights) {
+__attribute__((target("avx2"))) std::int64_t CastVotes(const PpfHashTable::Range* hits, const std::uint16_t* phis,
+                                                       int count, const VoteLayout& v, std::uint32_t* acc,
+                                                       std::uint32_t* cells, std::uint32_t* weights) {
   static_assert(sizeof(PpfEntry) == 8 && offsetof(PpfEntry, phi) == 4 && offsetof(PpfEntry, weight) == 6,
                 "CastVotes reads an entry as (row, phi | weight << 16)");
   const __m256i na = _mm256_set1_epi32(static_cast<int>(v.num_alpha));
   const __m256i low16 = _mm256_set1_epi32(0xFFFF);
   const __m256i deinterleave = _mm256_setr_epi32(0, 2, 4, 6, 1, 3, 5, 7);
+  std::int64_t votes = 0;
   int n = 0;
   for (int h = 0; h < count; ++h) {
     const PpfEntry* e = hits[h].begin;
@@ -111,10 +118,56 @@ __attribute__((target("avx2"))) void CastVotes(const PpfHashTable::Range* hits, 
     n += size;
     if (n >= kFlush) {
       Scatter(cells, weights, n, acc);
+      votes += n;
       n = 0;
     }
   }
   Scatter(cells, weights, n, acc);
+  return votes + n;
+}
+
+// kWideGroup entries per step with AVX-512 (the first group of a hit
+// without a loop test: most ranges of a symmetry-pruned model fit in one).
+__attribute__((target("avx512f"))) std::int64_t CastVotes(const PpfHashTable::Range* hits,
+                                                          const std::uint16_t* phis, int count, const VoteLayout& v,
+                                                          std::uint32_t* acc, std::uint32_t* cells,
+                                                          std::uint32_t* weights) {
+  static_assert(sizeof(PpfEntry) == 8 && offsetof(PpfEntry, phi) == 4 && offsetof(PpfEntry, weight) == 6,
+                "CastVotes reads an entry as (row, phi | weight << 16)");
+  const __m512i na = _mm512_set1_epi32(static_cast<int>(v.num_alpha));
+  const __m512i low16 = _mm512_set1_epi32(0xFFFF);
+  const __m512i even = _mm512_setr_epi32(0, 2, 4, 6, 8, 10, 12, 14, 16, 18, 20, 22, 24, 26, 28, 30);
+  const __m512i odd = _mm512_setr_epi32(1, 3, 5, 7, 9, 11, 13, 15, 17, 19, 21, 23, 25, 27, 29, 31);
+  std::int64_t votes = 0;
+  int n = 0;
+  for (int h = 0; h < count; ++h) {
+    const PpfEntry* e = hits[h].begin;
+    const int size = static_cast<int>(hits[h].end - e);
+    const __m512i phi_s = _mm512_set1_epi32(phis[h]);
+    int k = 0;
+    do {
+      // Entries k .. k + 15 as (row, phi | weight << 16) words.
+      const __m512i a = _mm512_loadu_si512(e + k);
+      const __m512i b = _mm512_loadu_si512(e + k + 8);
+      const __m512i rows = _mm512_permutex2var_epi32(a, even, b);
+      const __m512i phi_weight = _mm512_permutex2var_epi32(a, odd, b);
+      const __m512i diff = _mm512_and_si512(_mm512_sub_epi32(phi_s, _mm512_and_si512(phi_weight, low16)), low16);
+      const __m512i bin = _mm512_maskz_srli_epi32(0xFFFF, _mm512_mullo_epi32(diff, na), 16);
+      const __m512i bank = _mm512_loadu_si512(v.bank_offset + ((n + k) & v.bank_mask));
+      const __m512i cell = _mm512_add_epi32(_mm512_add_epi32(_mm512_mullo_epi32(rows, na), bin), bank);
+      _mm512_storeu_si512(cells + n + k, cell);
+      _mm512_storeu_si512(weights + n + k, _mm512_maskz_srli_epi32(0xFFFF, phi_weight, 16));
+      k += kWideGroup;
+    } while (k < size);
+    n += size;
+    if (n >= kFlush) {
+      Scatter(cells, weights, n, acc);
+      votes += n;
+      n = 0;
+    }
+  }
+  Scatter(cells, weights, n, acc);
+  return votes + n;
 }
 
 // Adds banks 1 .. banks - 1 of the accumulator into bank 0 and zeroes
@@ -250,8 +303,8 @@ PpfVoteStats VotePoses(const PpfModel& model, const SceneSurflets& scene, const 
   VoteLayout layout;
   layout.num_alpha = static_cast<std::uint32_t>(num_alpha);
   layout.bank_mask = banks - 1;
-  for (int i = 0; i < 16; ++i) layout.bank_offset[i] = static_cast<std::uint32_t>((i & (banks - 1)) * cells);
-  const std::size_t buffer = kFlush + table.largest_range() + kGroup;
+  for (int i = 0; i < 32; ++i) layout.bank_offset[i] = static_cast<std::uint32_t>((i & (banks - 1)) * cells);
+  const std::size_t buffer = kFlush + table.largest_range() + kWideGroup;
   if (ws.vote_cells.size() < buffer) {
     ws.vote_cells.resize(buffer);
     ws.vote_weights.resize(buffer);
@@ -280,10 +333,8 @@ PpfVoteStats VotePoses(const PpfModel& model, const SceneSurflets& scene, const 
           const int found =
               table.FindHits(&ws.keys[chunk], &ws.phis[chunk], stop - chunk, ws.hits.data(), ws.hit_phis.data());
           stats.hits += found;
-          stats.hits += found;
-          for (int h = 0; h < found; ++h) stats.matches += static_cast<std::int64_t>(ws.hits[h].size());
-          CastVotes(ws.hits.data(), ws.hit_phis.data(), found, layout, acc, ws.vote_cells.data(),
-                    ws.vote_weights.data());
+          stats.matches += CastVotes(ws.hits.data(), ws.hit_phis.data(), found, layout, acc, ws.vote_cells.data(),
+                                     ws.vote_weights.data());
         }
       }
     }

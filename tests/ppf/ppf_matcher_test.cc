@@ -15,12 +15,14 @@ namespace {
 // The voting of Drost et al. written the slow way: every scene point is a
 // reference, paired with every other point, each pair's key looked up and
 // every entry's weight added to a fresh accumulator. Returns each
-// reference's peak value (0 when nothing voted) and the entries visited.
-std::vector<std::uint32_t> BruteForcePeaks(const PpfModel& model, const SceneSurflets& scene,
+// reference's peak value (0 when nothing voted), the pairs whose key the
+// model holds and the entries visited.
+std::vector<std::uint32_t> BruteForcePeaks(const PpfModel& model, const SceneSurflets& scene, std::int64_t* hits,
                                            std::int64_t* matches) {
   const PpfQuantisation& q = model.quantisation();
   const std::uint32_t alpha_bins = static_cast<std::uint32_t>(q.num_alpha_bins);
   std::vector<std::uint32_t> peaks;
+  *hits = 0;
   *matches = 0;
   for (int r = 0; r < scene.size(); ++r) {
     std::vector<std::uint32_t> acc(static_cast<std::size_t>(model.num_rows()) * alpha_bins, 0);
@@ -29,6 +31,7 @@ std::vector<std::uint32_t> BruteForcePeaks(const PpfModel& model, const SceneSur
       if (t == r) continue;
       const PpfPairFeature f = ComputePairFeature(ref, scene.point(t), scene.normal(t), q);
       const PpfHashTable::Range hit = model.table().Find(f.key);
+      *hits += hit.empty() ? 0 : 1;
       *matches += static_cast<std::int64_t>(hit.size());
       for (const PpfEntry* e = hit.begin; e != hit.end; ++e) {
         const std::uint32_t diff = static_cast<std::uint16_t>(f.phi - e->phi);
@@ -78,10 +81,11 @@ TEST(PpfMatcher, VotesEqualTheBruteForceVoter) {
       PpfVoteWorkspace ws;
       std::vector<PoseHypothesis> hyps;
       const PpfVoteStats stats = VotePoses(*model, scene, vo, ws, &hyps);
-      std::int64_t matches = 0;
-      std::vector<std::uint32_t> expected = BruteForcePeaks(*model, scene, &matches);
+      std::int64_t hits = 0, matches = 0;
+      std::vector<std::uint32_t> expected = BruteForcePeaks(*model, scene, &hits, &matches);
       expected.erase(std::remove(expected.begin(), expected.end(), 0u), expected.end());
       ASSERT_EQ(stats.reference_points, scene.size());
+      EXPECT_EQ(stats.hits, hits) << ToString(model->mode()) << " seed " << seed;
       EXPECT_EQ(stats.matches, matches) << ToString(model->mode()) << " seed " << seed;
       EXPECT_GT(matches, 1000);
       std::vector<std::uint32_t> got;
