@@ -20,7 +20,8 @@ KdTree3f::KdTree3f(const Eigen::Matrix3Xf& points, const Eigen::Matrix3Xf& norma
   points_ = points;
   if (index_.empty()) return;
   nodes_.reserve(2 * index_.size() / leaf_size + 2);
-  Build(0, static_cast<int>(index_.size()), leaf_size);
+  std::vector<KeyedIndex> scratch(index_.size());
+  Build(0, static_cast<int>(index_.size()), leaf_size, scratch);
   Eigen::Matrix3Xf ordered(3, points.cols());
   for (Eigen::Index i = 0; i < points.cols(); ++i) ordered.col(i) = points.col(index_[i]);
   points_ = std::move(ordered);
@@ -30,7 +31,7 @@ KdTree3f::KdTree3f(const Eigen::Matrix3Xf& points, const Eigen::Matrix3Xf& norma
   }
 }
 
-int KdTree3f::Build(int begin, int end, int leaf_size) {
+int KdTree3f::Build(int begin, int end, int leaf_size, std::vector<KeyedIndex>& scratch) {
   const int id = static_cast<int>(nodes_.size());
   nodes_.push_back(Node{});
   if (end - begin <= leaf_size) {
@@ -46,11 +47,15 @@ int KdTree3f::Build(int begin, int end, int leaf_size) {
   int axis = 0;
   (hi - lo).maxCoeff(&axis);
   const int mid = begin + (end - begin) / 2;
-  std::nth_element(index_.begin() + begin, index_.begin() + mid, index_.begin() + end,
-                   [&](int a, int b) { return points_(axis, a) < points_(axis, b); });
-  const float split = points_(axis, index_[mid]);
-  const int left = Build(begin, mid, leaf_size);
-  const int right = Build(mid, end, leaf_size);
+  // The median split on (coordinate, index) pairs: the same comparisons, hence
+  // the same order, as on the indices themselves, without the indirection.
+  for (int i = begin; i < end; ++i) scratch[i] = KeyedIndex{points_(axis, index_[i]), index_[i]};
+  std::nth_element(scratch.begin() + begin, scratch.begin() + mid, scratch.begin() + end,
+                   [](const KeyedIndex& a, const KeyedIndex& b) { return a.key < b.key; });
+  for (int i = begin; i < end; ++i) index_[i] = scratch[i].index;
+  const float split = scratch[mid].key;
+  const int left = Build(begin, mid, leaf_size, scratch);
+  const int right = Build(mid, end, leaf_size, scratch);
   nodes_[id].axis = axis;
   nodes_[id].split = split;
   nodes_[id].left = left;

@@ -40,7 +40,12 @@ class KdTree3f {
     std::int32_t left = 0;   // inner: child index; leaf: first point
     std::int32_t right = 0;  // inner: child index; leaf: one past the last point
   };
-  int Build(int begin, int end, int leaf_size);
+  struct KeyedIndex {
+    float key;  // the point's coordinate on the axis being split
+    int index;
+  };
+  // Builds the subtree of index_[begin, end); `scratch` holds size() elements.
+  int Build(int begin, int end, int leaf_size, std::vector<KeyedIndex>& scratch);
   template <bool kWithNormal>
   void NearestIn(int node, const Eigen::Vector3f& q, const Eigen::Vector3f& normal, float min_cos, float* best2,
                  int* best) const;
