@@ -1,5 +1,5 @@
-// kgrasp experiment --objects LIST --trials N --seed S --json FILE [--bundles DIR]
-//   [--push-fraction F] [--no-noise] [--reach cds|line]
+// kgrasp experiment --objects LIST --trials N --seed S --json FILE [--png FILE]
+//   [--bundles DIR] [--push-fraction F] [--no-noise] [--reach cds|line]
 // Randomised simulated grasping episodes (object pose, camera noise, optional
 // pushes mid-reach) and their statistics: success rate per object with 95%
 // Wilson intervals, failure causes, detection accuracy, time per stage.
@@ -17,6 +17,7 @@
 #include "runtime/common/error.h"
 #include "runtime/pipeline/reach_generator.h"
 #include "runtime/sim_episode/experiment.h"
+#include "runtime/sim_episode/experiment_figure.h"
 
 namespace kg::cli {
 namespace {
@@ -26,6 +27,7 @@ struct Options {
   int trials = 20;
   unsigned seed = 1;
   std::string json;
+  std::string png;
   std::string bundles = "out/bundles";
   std::string reach = "cds";
   double push_fraction = 0.0;
@@ -62,6 +64,10 @@ int Run(const Options& opt) {
     WriteFileAtomically(opt.json, s.ToJson(ex));
     std::cout << "wrote " << opt.json << "\n";
   }
+  if (!opt.png.empty()) {
+    WriteExperimentFigure(s, opt.png);
+    std::cout << "wrote " << opt.png << "\n";
+  }
   return 0;
 }
 
@@ -77,6 +83,7 @@ const Registrar kReg(
       app.add_option("--trials", opt->trials, "episodes")->capture_default_str()->check(CLI::PositiveNumber);
       app.add_option("--seed", opt->seed, "seed of the whole experiment")->capture_default_str();
       app.add_option("--json", opt->json, "write the summary and every episode as JSON");
+      app.add_option("--png", opt->png, "write a picture: success rates, failure causes, latency, stage times");
       app.add_option("--reach", opt->reach, "reach generator: cds (the paper's) or line (baseline)")
           ->capture_default_str()
           ->check(CLI::IsMember(ReachGeneratorNames()));

@@ -22,4 +22,4 @@ echo "== one episode, with pictures in $out/demo"
 
 echo "== experiment: 20 episodes on mug and wine glass, camera noise on"
 "$kgrasp" experiment --objects mug,wine_glass --trials 20 --seed 1 --bundles "$out/bundles" \
-  --json "$out/demo/experiment.json"
+  --json "$out/demo/experiment.json" --png "$out/demo/experiment.png"
