@@ -47,6 +47,7 @@ struct VoteLayout {
 
 // Adds the buffered votes to the accumulator.
 inline void Scatter(const std::uint32_t* cells, const std::uint32_t* weights, int n, std::uint32_t* acc) {
+#pragma GCC unroll 8
   for (int i = 0; i < n; ++i) acc[cells[i]] += weights[i];
 }
 
