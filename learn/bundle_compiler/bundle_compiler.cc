@@ -17,6 +17,7 @@
 #include "runtime/common/hash.h"
 #include "runtime/dynamics/stability_verification.h"
 #include "runtime/grasp/grasp_set_reader.h"
+#include "runtime/ppf/ppf_model_io.h"
 
 namespace kg {
 namespace {
@@ -112,9 +113,12 @@ nlohmann::json PpfOptionsJson(const PpfBuildOptions& o) {
   return j;
 }
 
+// The cache key of a bundle: everything its content depends on, including
+// the PPF format version, which changes with the feature keys.
 std::string HashOf(const LoadedSource& loaded, const LoadedDemos& demos, const BundleCompilerOptions& options) {
   std::uint64_t h = Fnv1a64(kToolVersion);
   h = Fnv1a64(std::to_string(kBundleSchemaVersion), h);
+  h = Fnv1a64(std::to_string(kPpfFormatVersion), h);
   h = Fnv1a64(loaded.source_json, h);
   h = Fnv1a64(demos.hash, h);
   h = Fnv1a64(options.ToJson(), h);
