@@ -37,7 +37,8 @@ int Run(const Options& opt) {
   options.force = opt.force;
   ProgressLine progress;
   const BundleBuildSummary s = CompileBundle(src, options, opt.output, [&](const std::string& stage, double f) {
-    progress.Update("  building: " + stage + " " + std::to_string(static_cast<int>(100.0 * f)) + "%");
+    // A stage reports 0 as it starts; the percentage shows only within it.
+    progress.Update("  building: " + stage + (f > 0.0 ? " " + std::to_string(static_cast<int>(100.0 * f)) + "%" : ""));
   });
   progress.Finish();
   std::cout << s.BriefReport() << "\n" << (s.cached ? "kept " : "wrote ") << opt.output << "\n";
