@@ -167,7 +167,9 @@ bool GraspPipeline::Perceive(Episode& e) {
   if (p.table_status == TableTopStatus::kNoPlane) return e.Fail(FailureCause::kNoCluster, "no table plane; " + d.str());
   if (p.clusters.empty()) return e.Fail(FailureCause::kNoCluster, "nothing on the table; " + d.str());
   if (p.detections.empty()) return e.Fail(FailureCause::kNoDetection, "no model matched; " + d.str());
-  for (const ObjectDetection& od : p.detections) d << "; " << od.object << " " << od.score;
+  for (const ObjectDetection& od : p.detections) {
+    d << "; " << od.object << " " << od.score << (od.turned_over ? " (turned over)" : "");
+  }
   e.End(d.str());
   return true;
 }

@@ -80,12 +80,28 @@ ScenePerception ScenePerceiver::Perceive(const PointCloud& cloud_C, const Pose& 
     const DetectionResult r = detector_.Detect(cloud_C, &out.clusters[c], workspace_);
     if (r.detections.empty()) continue;
     // The best hypothesis, or the best upright one if it scores well enough.
+    const double good_enough = options_.upright_score_ratio * r.detections.front().score;
     const Detection* chosen = &r.detections.front();
     for (const Detection& h : r.detections) {
-      if (h.score < options_.upright_score_ratio * r.detections.front().score) break;
+      if (h.score < good_enough) break;
       if (StandsOnTable(X_WC * h.X_SO, out.table_W, options_)) {
         chosen = &h;
         break;
+      }
+    }
+    // An object symmetric about z standing on its top (a can, nearly alike
+    // at both ends) whose upright pose the votes missed: turned over about
+    // its centre and refined, it wins if it stands and scores well enough.
+    Detection flipped;
+    if (!StandsOnTable(X_WC * chosen->X_SO, out.table_W, options_) &&
+        detector_.models()[chosen->model_index]->symmetry() == Symmetry::kContinuousZ &&
+        AngleBetween((X_WC * chosen->X_SO).linear().col(2), -out.table_W.normal()) <= options_.snap_max_tilt) {
+      const Eigen::Vector3d c_O = detector_.centre_O(chosen->model_index).cast<double>();
+      const Pose X_OF = Translation(c_O) * MakePose(AxisAngle(Eigen::Vector3d::UnitX(), M_PI), Eigen::Vector3d::Zero()) *
+                        Translation(-c_O);
+      flipped = detector_.Evaluate(chosen->model_index, chosen->X_SO * X_OF, workspace_.scene, workspace_);
+      if (flipped.score >= good_enough && StandsOnTable(X_WC * flipped.X_SO, out.table_W, options_)) {
+        chosen = &flipped;
       }
     }
     const Detection& d = *chosen;
@@ -96,6 +112,7 @@ ScenePerception ScenePerceiver::Perceive(const PointCloud& cloud_C, const Pose& 
     od.X_WO_detected = X_WC * d.X_SO;
     od.X_WO = od.X_WO_detected;
     od.score = d.score;
+    od.turned_over = chosen == &flipped;
     if (options_.snap_to_table && StandsOnTable(od.X_WO, out.table_W, options_)) {
       // Keep the detected x axis as far as the new z allows; origin onto the plane.
       const Eigen::Matrix3d R = FrameFromZ(n_W.normalized(), od.X_WO.linear().col(0));

@@ -10,7 +10,11 @@
 // overlap suppression is off for perception) the best one that stands
 // upright on the table wins when it scores at least upright_score_ratio of
 // the best hypothesis; otherwise the best. This settles the pose flips that
-// PPF scores alike, such as a can seen upside down.
+// PPF scores alike, such as a can seen upside down. When no hypothesis
+// stands and the best one of an object symmetric about z stands on its
+// top, that pose turned over about the model's centre is refined and scored
+// (Detector::Evaluate) and wins on the same terms: the votes may not have
+// proposed the upright pose at all.
 
 #include <string>
 #include <vector>
@@ -45,6 +49,7 @@ struct ObjectDetection {
   Pose X_WO_detected;      // the detector's pose in W, before snapping
   double score = 0;        // detector score in [0, 1]
   bool snapped = false;
+  bool turned_over = false;  // the upright prior turned the detector's best pose over
 };
 
 struct ScenePerception {

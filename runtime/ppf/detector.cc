@@ -202,42 +202,59 @@ void Detector::DetectModel(int m, const SceneSurflets& scene, DetectorWorkspace&
   }
   std::stable_sort(ws.scored.begin(), ws.scored.end(),
                    [](const Detection& a, const Detection& b) { return a.score > b.score; });
-  IcpOptions icp;
-  icp.max_iterations = options_.icp_iterations;
-  icp.initial_distance = options_.icp_initial_rel * diameter;
-  icp.final_distance = options_.icp_final_rel * diameter;
-  const float search = radii_[m] + static_cast<float>(options_.inlier_distance_rel * diameter);
   const std::size_t kept = options_.refine ? std::min<std::size_t>(ws.scored.size(), options_.clusters_refined)
                                             : ws.scored.size();
   for (std::size_t k = 0; k < kept; ++k) {
     Detection d = ws.scored[k];
-    if (options_.refine) {
-      const Eigen::Vector3f centre = (d.X_SO * centres_O_[m].cast<double>()).cast<float>();
-      ws.local.clear();
-      ws.scene_tree.Radius(centre, search, &ws.local);
-      const int count = static_cast<int>(ws.local.size());
-      const int stride = std::max(1, (count + options_.icp_max_points - 1) / options_.icp_max_points);
-      const int used = (count + stride - 1) / stride;
-      ws.icp_points.resize(3, used);
-      ws.icp_normals.resize(3, used);
-      for (int j = 0; j < used; ++j) {
-        const int i = ws.local[j * stride];
-        ws.icp_points.col(j) = scene.point(i);
-        ws.icp_normals.col(j) = scene.normal(i);
-      }
-      const IcpResult r = RefinePose(model, ws.icp_points, ws.icp_normals, d.X_SO, icp);
-      if (!r.failed) {
-        d.X_SO = model.symmetry() == Symmetry::kContinuousZ ? CollapseYaw(r.X_SO) : r.X_SO;
-        d.refined = true;
-        Score(model, m, scene, ws, &d);
-      }
-    }
+    if (options_.refine) Refine(model, m, scene, ws, &d);
     ws.candidates.push_back(d);
   }
   const auto t3 = ThreadMs();
   result->timings.vote_ms += t1 - t0;
   result->timings.cluster_ms += t2 - t1;
   result->timings.refine_ms += t3 - t2;
+}
+
+void Detector::Refine(const PpfModel& model, int m, const SceneSurflets& scene, DetectorWorkspace& ws,
+                      Detection* d) const {
+  const double diameter = model.diameter();
+  IcpOptions icp;
+  icp.max_iterations = options_.icp_iterations;
+  icp.initial_distance = options_.icp_initial_rel * diameter;
+  icp.final_distance = options_.icp_final_rel * diameter;
+  const float search = radii_[m] + static_cast<float>(options_.inlier_distance_rel * diameter);
+  const Eigen::Vector3f centre = (d->X_SO * centres_O_[m].cast<double>()).cast<float>();
+  ws.local.clear();
+  ws.scene_tree.Radius(centre, search, &ws.local);
+  const int count = static_cast<int>(ws.local.size());
+  const int stride = std::max(1, (count + options_.icp_max_points - 1) / options_.icp_max_points);
+  const int used = (count + stride - 1) / stride;
+  ws.icp_points.resize(3, used);
+  ws.icp_normals.resize(3, used);
+  for (int j = 0; j < used; ++j) {
+    const int i = ws.local[j * stride];
+    ws.icp_points.col(j) = scene.point(i);
+    ws.icp_normals.col(j) = scene.normal(i);
+  }
+  const IcpResult r = RefinePose(model, ws.icp_points, ws.icp_normals, d->X_SO, icp);
+  if (!r.failed) {
+    d->X_SO = model.symmetry() == Symmetry::kContinuousZ ? CollapseYaw(r.X_SO) : r.X_SO;
+    d->refined = true;
+    Score(model, m, scene, ws, d);
+  }
+}
+
+Detection Detector::Evaluate(int m, const Pose& X_SO, const SceneSurflets& scene, DetectorWorkspace& ws) const {
+  KG_CHECK_ARG(m >= 0 && m < static_cast<int>(models_.size()), "model index ", m, " out of range [0, ",
+               models_.size(), ")");
+  const PpfModel& model = *models_[m];
+  Detection d;
+  d.object = model.name();
+  d.model_index = m;
+  d.X_SO = X_SO;
+  Score(model, m, scene, ws, &d);
+  if (options_.refine) Refine(model, m, scene, ws, &d);
+  return d;
 }
 
 void Detector::Score(const PpfModel& model, int m, const SceneSurflets& scene, DetectorWorkspace& ws,

@@ -119,7 +119,17 @@ class Detector {
   // Detects in already prepared scene surflets (ws.scene is not used).
   DetectionResult Detect(const SceneSurflets& scene, DetectorWorkspace& ws) const;
 
+  // Scores the pose X_SO of model `m`, refined by ICP when
+  // options().refine, against `scene`, as the detections are: for a pose
+  // the votes did not propose (perception's flip check). `scene` and `ws`
+  // must be those of the last Detect call (its scene k-d tree is reused;
+  // after the cloud overload the scene is ws.scene). Throws
+  // kg::ArgumentError for `m` out of range.
+  Detection Evaluate(int m, const Pose& X_SO, const SceneSurflets& scene, DetectorWorkspace& ws) const;
+
   const std::vector<std::shared_ptr<const PpfModel>>& models() const { return models_; }
+  // Bounding-box centre of model m's surflets, object frame, metres.
+  const Eigen::Vector3f& centre_O(int m) const { return centres_O_[m]; }
   const DetectorOptions& options() const { return options_; }
 
  private:
@@ -131,6 +141,10 @@ class Detector {
   bool OverlapsKept(const Detection& c, const std::vector<Detection>& kept) const;
   void Score(const PpfModel& model, int m, const SceneSurflets& scene, DetectorWorkspace& ws,
              Detection* d) const;
+  // Point-to-plane ICP from d->X_SO on the scene surflets near it; on
+  // convergence (or the iteration limit) the pose is replaced and scored again.
+  void Refine(const PpfModel& model, int m, const SceneSurflets& scene, DetectorWorkspace& ws,
+              Detection* d) const;
 
   std::vector<std::shared_ptr<const PpfModel>> models_;
   DetectorOptions options_;

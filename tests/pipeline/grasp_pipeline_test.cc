@@ -140,6 +140,23 @@ TEST_F(GraspPipelineTest, TheCompilerRejectsMissingOrWrongDemonstrations) {
   std::filesystem::remove_all(dir);
 }
 
+// The soda can of `kgrasp run --random --seed 660026491 --objects soda_can`
+// (episode 242 of the 300-episode experiment, seed 1): PPF scored it upside
+// down and proposed no upright pose, so the upright prior turns the best pose
+// over about the can's centre, refines and scores it.
+TEST_F(GraspPipelineTest, ACanDetectedUpsideDownIsTurnedOver) {
+  const unsigned seed = 660026491;
+  const ExperimentOptions ex;
+  const Scene scene = RandomReachableScene(*pipeline_, {"soda_can"}, ex, seed);
+  std::mt19937 rng(seed);
+  const SimEpisodeResult r = RunSimEpisode(scene, *pipeline_, ex.episode, rng);
+  ASSERT_FALSE(r.pipeline.stages.empty());
+  EXPECT_NE(r.pipeline.stages[0].detail.find("(turned over)"), std::string::npos) << r.pipeline.stages[0].detail;
+  EXPECT_TRUE(r.success) << ToString(r.cause) << " -- " << r.detail;
+  EXPECT_TRUE(r.detection_correct) << r.axis_error << " rad, " << r.translation_error << " m";
+  EXPECT_LT(r.axis_error, 0.05);
+}
+
 TEST_F(GraspPipelineTest, AnEmptyTableEndsWithNoClusterAndNoMotion) {
   std::mt19937 rng(1);
   const SimEpisodeResult r = RunSimEpisode(SceneWith("", {0, 0}), *pipeline_, ExperimentOptions().episode, rng);

@@ -194,6 +194,41 @@ TEST_F(PpfDetection, SizeGateSkipsModelsSmallerThanTheScene) {
   EXPECT_EQ(Detector({pruned_, big}, off).Detect(View(big_mesh, X_big, 5), ws).models_tried, 2);
 }
 
+// Evaluate scores a pose the votes did not propose as detections are scored:
+// the true pose of the frustum, turned over about the model centre, or shifted
+// well off the object.
+TEST_F(PpfDetection, EvaluateScoresAndRefinesAGivenPose) {
+  const Pose X_SO = ObjectPose(0.7, 0.4, Eigen::Vector3d(0.01, 0.02, 0.6));
+  const SceneSurflets scene = View(*frustum_, X_SO, 21);
+  const Detector det({pruned_});
+  DetectorWorkspace ws;
+  const DetectionResult r = det.Detect(scene, ws);
+  ASSERT_FALSE(r.detections.empty());
+
+  // Started 1 cm and 3 deg off, ICP brings it back onto the object.
+  const Pose start = X_SO * MakePose(AxisAngle(Eigen::Vector3d::UnitX(), 0.05), Eigen::Vector3d(0.01, 0.0, 0.0));
+  const Detection near = det.Evaluate(0, start, scene, ws);
+  EXPECT_EQ(near.object, "frustum");
+  EXPECT_TRUE(near.refined);
+  EXPECT_LT(AxisDeg(near.X_SO, X_SO), 1.0);
+  EXPECT_LT(Distance(near.X_SO, X_SO), 0.0015);
+  EXPECT_NEAR(near.score, r.detections[0].score, 0.05);
+
+  // The frustum turned over (narrow end where the wide one is) explains less.
+  const Eigen::Vector3d c = det.centre_O(0).cast<double>();
+  const Pose flip = Translation(c) * MakePose(AxisAngle(Eigen::Vector3d::UnitX(), M_PI), Eigen::Vector3d::Zero()) *
+                    Translation(-c);
+  DetectorOptions vote_pose;
+  vote_pose.refine = false;
+  const Detector unrefined({pruned_}, vote_pose);
+  unrefined.Detect(scene, ws);
+  EXPECT_LT(unrefined.Evaluate(0, X_SO * flip, scene, ws).score, 0.9 * r.detections[0].score);
+  EXPECT_LT(unrefined.Evaluate(0, Translation(Eigen::Vector3d(0.3, 0.0, 0.0)) * X_SO, scene, ws).score, 0.05);
+
+  EXPECT_THROW(det.Evaluate(1, X_SO, scene, ws), ArgumentError);
+  EXPECT_THROW(det.Evaluate(-1, X_SO, scene, ws), ArgumentError);
+}
+
 TEST_F(PpfDetection, EmptyAndTinyScenesGiveNoDetections) {
   const Detector det({pruned_});
   DetectorWorkspace ws;
