@@ -38,7 +38,8 @@ int Run(const Options& opt) {
   ProgressLine progress;
   const BundleBuildSummary s = CompileBundle(src, options, opt.output, [&](const std::string& stage, double f) {
     // A stage reports 0 as it starts; the percentage shows only within it.
-    progress.Update("  building: " + stage + (f > 0.0 ? " " + std::to_string(static_cast<int>(100.0 * f)) + "%" : ""));
+    const std::string percent = f > 0.0 ? " " + std::to_string(static_cast<int>(100.0 * f)) + "%" : "";
+    progress.Update("  building: " + stage + percent);
   });
   progress.Finish();
   std::cout << s.BriefReport() << "\n" << (s.cached ? "kept " : "wrote ") << opt.output << "\n";

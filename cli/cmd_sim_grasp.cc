@@ -165,7 +165,9 @@ const Registrar kReg(
       app.add_option("--bundles", opt->bundles, "folder of <name>.h5 bundles (collision geometry, grasps)")
           ->capture_default_str();
       app.add_option("--grasps", opt->grasps, "bundle holding the /grasps section (default <bundles>/<object>.h5)");
-      app.add_option("--lift", opt->lift, "least lift height, metres (more when the object could swing down to the table)")->capture_default_str()->check(CLI::PositiveNumber);
+      app.add_option("--lift", opt->lift, "least lift height, metres (more when the object could swing down to the table)")
+          ->capture_default_str()
+          ->check(CLI::PositiveNumber);
       app.add_option("--force", opt->force, "grip force per finger, newtons (WSG 50: up to 80)")
           ->capture_default_str()
           ->check(CLI::Range(0.1, 80.0));

@@ -155,8 +155,9 @@ GraspTrialResult RunGraspTrial(SimWorld& world, int object, const Grasp& grasp, 
   const Pose X_WG = X_WO * grasp.X_OG;
   const double standoff = std::max(grasp.standoff, opt.min_standoff);
   const Pose X_WP = X_WG * Translation(Eigen::Vector3d(0.0, 0.0, -standoff));
-  result.lift_height = LiftHeight(opt.lift, SwingRadius(world.scene().objects[object].geometry, grasp.X_OG.translation()),
-                                  X_WG.translation().z() - world.scene().table.height);
+  const Scene& scene = world.scene();
+  result.lift_height = LiftHeight(opt.lift, SwingRadius(scene.objects[object].geometry, grasp.X_OG.translation()),
+                                  X_WG.translation().z() - scene.table.height);
   const Pose X_WL = Translation(Eigen::Vector3d(0.0, 0.0, result.lift_height)) * X_WG;
   const IkSolver ik(arm.kinematics(), opt.ik);
   IkOptions tracking = opt.ik;

@@ -97,8 +97,8 @@ ScenePerception ScenePerceiver::Perceive(const PointCloud& cloud_C, const Pose& 
         detector_.models()[chosen->model_index]->symmetry() == Symmetry::kContinuousZ &&
         AngleBetween((X_WC * chosen->X_SO).linear().col(2), -out.table_W.normal()) <= options_.snap_max_tilt) {
       const Eigen::Vector3d c_O = detector_.centre_O(chosen->model_index).cast<double>();
-      const Pose X_OF = Translation(c_O) * MakePose(AxisAngle(Eigen::Vector3d::UnitX(), M_PI), Eigen::Vector3d::Zero()) *
-                        Translation(-c_O);
+      const Pose turn = MakePose(AxisAngle(Eigen::Vector3d::UnitX(), M_PI), Eigen::Vector3d::Zero());
+      const Pose X_OF = Translation(c_O) * turn * Translation(-c_O);
       flipped = detector_.Evaluate(chosen->model_index, chosen->X_SO * X_OF, workspace_.scene, workspace_);
       if (flipped.score >= good_enough && StandsOnTable(X_WC * flipped.X_SO, out.table_W, options_)) {
         chosen = &flipped;

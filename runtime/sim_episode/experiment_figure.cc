@@ -28,7 +28,9 @@ void SuccessPanel(viz::Panel& p, const ExperimentSummary& s) {
     const Interval ci = c.wilson();
     p.Bars({x}, {100.0 * c.rate()}, 0.6, viz::Palette(static_cast<int>(i)));
     p.Line({x, x}, {100.0 * ci.low, 100.0 * ci.high}, viz::kBlack, 2.0);
-    for (const double end : {ci.low, ci.high}) p.Line({x - 0.12, x + 0.12}, {100.0 * end, 100.0 * end}, viz::kBlack, 2.0);
+    for (const double end : {ci.low, ci.high}) {
+      p.Line({x - 0.12, x + 0.12}, {100.0 * end, 100.0 * end}, viz::kBlack, 2.0);
+    }
     p.Text(x - 0.3, 4.0, rows[i].first, viz::Color{1, 1, 1, 1}, 10.0);
     p.Text(x - 0.3, 104.0,
            std::to_string(c.successes) + "/" + std::to_string(c.episodes) + " " + Percent(c.rate()), viz::kBlack,
@@ -45,7 +47,10 @@ void CausePanel(viz::Panel& p, const ExperimentSummary& s) {
   for (const auto& [cause, count] : s.failure_causes) most = std::max(most, count);
   double y = static_cast<double>(s.failure_causes.size()) - 1.0;
   for (const auto& [cause, count] : s.failure_causes) {
-    if (count > 0) p.Polygon({0.0, 1.0 * count, 1.0 * count, 0.0}, {y - 0.3, y - 0.3, y + 0.3, y + 0.3}, viz::Palette(3), viz::Palette(3));
+    if (count > 0) {
+      p.Polygon({0.0, 1.0 * count, 1.0 * count, 0.0}, {y - 0.3, y - 0.3, y + 0.3, y + 0.3}, viz::Palette(3),
+                viz::Palette(3));
+    }
     p.Text(-0.75 * most, y - 0.1, cause, viz::kBlack, 10.0);
     p.Text(count + 0.02 * most, y - 0.1, std::to_string(count), viz::kBlack, 10.0);
     y -= 1.0;
