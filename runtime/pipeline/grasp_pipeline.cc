@@ -144,6 +144,8 @@ EpisodeResult GraspPipeline::Run(Camera& camera, Arm& arm, Gripper& gripper, Con
   Episode e(camera, arm, gripper, clock, rng, on_stage);
   e.dt = 1.0 / options_.control_rate_hz;
   e.q_cmd = arm.positions();
+  // Startup, not perception: the buffers for the camera's frames (a no-op after the first run).
+  perceiver_.Reserve(camera.intrinsics().width * camera.intrinsics().height);
   const bool ok = Perceive(e) && SelectTarget(e) && Reach(e) && Close(e) && Lift(e) && Hold(e);
   e.result.success = ok;
   if (ok) e.result.detail = "held the " + e.result.perception.detections[e.result.target].object;

@@ -69,6 +69,9 @@ class ScenePerceiver {
 
   // Perceives the organised camera-frame cloud `cloud_C` taken from X_WC.
   ScenePerception Perceive(const PointCloud& cloud_C, const Pose& X_WC);
+  // Allocates the segmentation buffers for frames of `points` points ahead
+  // of the first frame (TableTopSegmenter::Reserve).
+  void Reserve(int points) { segmenter_.Reserve(points); }
 
   // The points of every cluster except `cluster`, in W, at most
   // options.max_obstacle_points (evenly strided): what the grasp must avoid.

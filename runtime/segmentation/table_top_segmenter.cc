@@ -75,6 +75,7 @@ struct TableTopSegmenter::Buffers {
   pcl::IndicesPtr above{new pcl::Indices};                                           // cloud indices above the plane
   pcl::IndicesPtr cluster_input{new pcl::Indices};                                   // into `points`
   std::vector<int> plane_sample;                                                     // subset rows near the plane
+  int reserved = 0;                                                                  // points Reserve() sized for
 };
 
 TableTopSegmenter::TableTopSegmenter(const TableTopOptions& options)
@@ -85,6 +86,25 @@ TableTopSegmenter::TableTopSegmenter(const TableTopOptions& options)
 TableTopSegmenter::~TableTopSegmenter() = default;
 TableTopSegmenter::TableTopSegmenter(TableTopSegmenter&&) noexcept = default;
 TableTopSegmenter& TableTopSegmenter::operator=(TableTopSegmenter&&) noexcept = default;
+
+void TableTopSegmenter::Reserve(int points) {
+  KG_CHECK_ARG(points >= 0, "Reserve: negative point count ", points);
+  Buffers& b = *buffers_;
+  if (points <= b.reserved) return;
+  b.reserved = points;
+  const auto touch = [](auto& v, int n) {  // writes every element, then keeps the capacity
+    v.resize(n);
+    v.clear();
+  };
+  const int subset = std::min(points, options_.ransac_points);
+  touch(b.valid, points);
+  touch(*b.above, points);
+  touch(*b.cluster_input, points);
+  touch(b.plane_sample, subset);
+  b.points->resize(points);
+  b.sample->resize(subset);
+  b.sample->clear();
+}
 
 TableTopResult SegmentTableTop(const PointCloud& cloud, const TableTopOptions& options) {
   return TableTopSegmenter(options).Segment(cloud);

@@ -64,6 +64,12 @@ class TableTopSegmenter {
   // Throws kg::ArgumentError for an organised cloud whose size is not
   // width x height.
   TableTopResult Segment(const PointCloud& cloud);
+  // Sizes and touches the per-point buffers for clouds of up to `points`
+  // points, so that the first frame does not pay for allocating them and
+  // faulting their pages in (about 20 ms for 640 x 480 on the 2-core VM).
+  // A camera loop calls it once at startup; later calls with no more points
+  // do nothing.
+  void Reserve(int points);
   const TableTopOptions& options() const { return options_; }
 
  private:

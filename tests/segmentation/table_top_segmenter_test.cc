@@ -105,6 +105,29 @@ TEST(TableTopSegmenter, ReuseAcrossFramesChangesNothing) {
   }
 }
 
+// Reserve (startup allocation) changes no result, whether it covers the
+// frame or not, on organised and unorganised clouds.
+TEST(TableTopSegmenter, ReservingBuffersChangesNothing) {
+  const Scene defaults;
+  const Rendered two = Render({defaults.table.centre + Eigen::Vector2d(-0.1, -0.12),
+                               defaults.table.centre + Eigen::Vector2d(-0.05, 0.12)});
+  PointCloud unorganised = two.cloud;
+  unorganised.width = unorganised.height = 0;
+  const PointCloud* clouds[] = {&two.cloud, &unorganised};
+  for (const int reserved : {static_cast<int>(two.cloud.size()), 1000}) {
+    TableTopSegmenter segmenter;
+    segmenter.Reserve(reserved);
+    segmenter.Reserve(reserved / 2);  // smaller: nothing to do
+    for (const PointCloud* cloud : clouds) {
+      const TableTopResult reused = segmenter.Segment(*cloud);
+      const TableTopResult fresh = SegmentTableTop(*cloud);
+      EXPECT_EQ(reused.status, TableTopStatus::kOk);
+      EXPECT_EQ(reused.plane_inliers, fresh.plane_inliers);
+      EXPECT_EQ(reused.clusters, fresh.clusters);
+    }
+  }
+}
+
 TEST(TableTopSegmenter, ReportsAnEmptyTableAndAMissingTable) {
   const TableTopResult empty = SegmentTableTop(Render({}).cloud);
   EXPECT_EQ(empty.status, TableTopStatus::kEmptyScene);
@@ -135,6 +158,8 @@ TEST(TableTopSegmenter, RejectsBadArguments) {
   EXPECT_THROW(SegmentTableTop(c), ArgumentError);
   EXPECT_THROW(ExtractPoints(c, {50}), ArgumentError);
   EXPECT_EQ(ExtractPoints(c, {1, 2, 3}).size(), 3);
+  TableTopSegmenter segmenter;
+  EXPECT_THROW(segmenter.Reserve(-1), ArgumentError);
 }
 
 }  // namespace
