@@ -45,10 +45,14 @@ struct VoteLayout {
   std::uint32_t bank_offset[32];   // (i & bank_mask) x cells: the bank of the vote at buffer position i
 };
 
-// Adds the buffered votes to the accumulator.
-inline void Scatter(const std::uint32_t* cells, const std::uint32_t* weights, int n, std::uint32_t* acc) {
+// Adds the n buffered votes to the accumulator, counts them into `votes`
+// and empties the buffer.
+inline void Flush(const std::uint32_t* cells, const std::uint32_t* weights, std::uint32_t* acc, int& n,
+                  std::int64_t& votes) {
 #pragma GCC unroll 8
   for (int i = 0; i < n; ++i) acc[cells[i]] += weights[i];
+  votes += n;
+  n = 0;
 }
 
 // Casts the votes of `count` hits (hits[h] voted with the scene planar
@@ -77,14 +81,10 @@ __attribute__((target("default"))) std::int64_t CastVotes(const PpfHashTable::Ra
       weights[n + k] = e[k].weight;
     }
     n += size;
-    if (n >= kFlush) {
-      Scatter(cells, weights, n, acc);
-      votes += n;
-      n = 0;
-    }
+    if (n >= kFlush) Flush(cells, weights, acc, n, votes);
   }
-  Scatter(cells, weights, n, acc);
-  return votes + n;
+  Flush(cells, weights, acc, n, votes);
+  return votes;
 }
 
 __attribute__((target("avx2"))) std::int64_t CastVotes(const PpfHashTable::Range* hits, const std::uint16_t* phis,
@@ -117,14 +117,10 @@ __attribute__((target("avx2"))) std::int64_t CastVotes(const PpfHashTable::Range
       _mm256_storeu_si256(reinterpret_cast<__m256i*>(weights + n + k), _mm256_srli_epi32(phi_weight, 16));
     }
     n += size;
-    if (n >= kFlush) {
-      Scatter(cells, weights, n, acc);
-      votes += n;
-      n = 0;
-    }
+    if (n >= kFlush) Flush(cells, weights, acc, n, votes);
   }
-  Scatter(cells, weights, n, acc);
-  return votes + n;
+  Flush(cells, weights, acc, n, votes);
+  return votes;
 }
 
 // kWideGroup entries per step with AVX-512 (the first group of a hit
@@ -161,14 +157,10 @@ __attribute__((target("avx512f"))) std::int64_t CastVotes(const PpfHashTable::Ra
       k += kWideGroup;
     } while (k < size);
     n += size;
-    if (n >= kFlush) {
-      Scatter(cells, weights, n, acc);
-      votes += n;
-      n = 0;
-    }
+    if (n >= kFlush) Flush(cells, weights, acc, n, votes);
   }
-  Scatter(cells, weights, n, acc);
-  return votes + n;
+  Flush(cells, weights, acc, n, votes);
+  return votes;
 }
 
 // Adds banks 1 .. banks - 1 of the accumulator into bank 0 and zeroes
