@@ -21,12 +21,16 @@ endif()
 include(cmake/kg.cmake)
 include(cmake/dependencies.cmake)
 
-add_subdirectory(runtime)
 add_subdirectory(viz)
+add_subdirectory(runtime)
 add_subdirectory(models)
 add_subdirectory(learn)
 add_subdirectory(grasp_db)
+add_subdirectory(sim)
+add_subdirectory(bench)
 add_subdirectory(cli)
 
 enable_testing()
 add_subdirectory(tests)
+
+kg_write_target_manifest(${CMAKE_BINARY_DIR}/kg_targets.txt)

@@ -119,7 +119,7 @@ int Run(const Options& opt) {
   if (!png.empty()) {
     viz::Figure fig(1000, 900, 2, 2);
     PlotCdsReaches(fig, set.demos, shown, "CDS bench: demos and 12 rollouts from random starts");
-    fig.Save(png);
+    WriteFileAtomically(png, fig.EncodePng());
     std::printf("wrote %s\n", png.c_str());
   }
   return 0;

@@ -13,7 +13,7 @@
 
 #include "cli/command_registry.h"
 #include "cli/progress_line.h"
-#include "grasp_db/build/grasp_database.h"
+#include "grasp_db/database/grasp_database.h"
 #include "models/kitchenware.h"
 #include "runtime/common/atomic_file.h"
 #include "runtime/common/error.h"
@@ -79,7 +79,7 @@ void DrawBench(const std::vector<Entry>& entries, const std::string& png) {
   c.Bars(xl, kept, 0.36, viz::Palette(2), "kept");
   c.Bars(xr, fc, 0.36, viz::Palette(4), "force closure");
   label(c, kept);
-  fig.Save(png);
+  WriteFileAtomically(png, fig.EncodePng());
 }
 
 int Run(const Options& opt) {

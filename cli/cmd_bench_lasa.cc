@@ -9,7 +9,7 @@
 
 #include "cli/command_registry.h"
 #include "cli/progress_line.h"
-#include "learn/seds/lasa_benchmark.h"
+#include "bench/lasa/lasa_benchmark.h"
 #include "learn/seds/seds_plot.h"
 #include "runtime/common/atomic_file.h"
 #include "runtime/common/error.h"
@@ -198,7 +198,7 @@ int Run(const Options& opt) {
       PlotSedsModel(fig.panel(static_cast<int>(i) / cols, static_cast<int>(i) % cols),
                     SedsDs(r.model), r.demos, po);
     }
-    fig.Save(png);
+    WriteFileAtomically(png, fig.EncodePng());
     std::printf("wrote %s\n", png.c_str());
   }
   return 0;

@@ -13,7 +13,7 @@
 
 #include "cli/command_registry.h"
 #include "cli/progress_line.h"
-#include "learn/ppf_bench/ppf_benchmark.h"
+#include "bench/ppf/ppf_benchmark.h"
 #include "runtime/common/atomic_file.h"
 #include "runtime/common/error.h"
 

@@ -21,11 +21,11 @@
 #include "runtime/arm/ik_solver.h"
 #include "runtime/arm/kdl_lma_ik.h"
 #include "runtime/arm/kuka_lwr4.h"
-#include "runtime/camera/sim_camera.h"
+#include "sim/camera/sim_camera.h"
 #include "runtime/common/atomic_file.h"
 #include "runtime/common/error.h"
-#include "runtime/physics/grasp_trial.h"
-#include "runtime/scene/camera_placement.h"
+#include "sim/physics/grasp_trial.h"
+#include "sim/scene/camera_placement.h"
 #include "viz/figure.h"
 
 namespace kg::cli {
@@ -256,7 +256,7 @@ int Run(const Options& opt) {
     p1.Line(sorted_lma, ys, viz::Palette(1), 1.5, "KDL LMA (ignores limits)");
     p1.SetLabels("ms", "fraction of poses solved within");
     p1.SetLimits(0.0, 2.0 * std::max(Percentile(ik_ms, 0.95), Percentile(lma_ms, 0.95)), 0.0, 1.02);
-    fig.Save(opt.png);
+    WriteFileAtomically(opt.png, fig.EncodePng());
   }
   if (!opt.json.empty()) WriteFileAtomically(opt.json, j.dump(2) + "\n");
   return 0;

@@ -10,6 +10,7 @@
 #include "cli/command_registry.h"
 #include "learn/cds/cds_plot.h"
 #include "runtime/bundle/bundle_reader.h"
+#include "runtime/common/atomic_file.h"
 #include "runtime/common/error.h"
 #include "runtime/dynamics/cds_controller.h"
 #include "viz/figure.h"
@@ -75,7 +76,7 @@ int Run(const Options& opt) {
   PlotCdsReaches(
       fig, {}, {r.positions},
       "CDS rollout from " + opt.from + (opt.perturb.empty() ? "" : ", push " + opt.perturb));
-  fig.Save(png);
+  WriteFileAtomically(png, fig.EncodePng());
   std::cout << "wrote " << png << "\n";
   return r.converged ? 0 : 2;
 }

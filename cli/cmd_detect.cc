@@ -14,6 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/command_registry.h"
+#include "cli/command_table.h"
 #include "runtime/bundle/bundle_reader.h"
 #include "runtime/cloud_io/point_cloud_file.h"
 #include "runtime/common/error.h"
@@ -161,7 +162,7 @@ int Run(const Options& opt) {
   return 0;
 }
 
-const Registrar kReg("detect", "Segment a point cloud and detect object poses with the bundles' PPF models",
+const Registrar kReg("detect", TopLevelDescription("detect"),
                      [](CLI::App& app) -> RunFn {
                        auto opt = std::make_shared<Options>();
                        app.add_option("--bundles", opt->bundles, "folder of model bundles (*.h5)")->required();

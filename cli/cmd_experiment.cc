@@ -11,13 +11,14 @@
 #include <memory>
 
 #include "cli/command_registry.h"
+#include "cli/command_table.h"
 #include "cli/progress_line.h"
 #include "runtime/arm/kuka_lwr4.h"
 #include "runtime/common/atomic_file.h"
 #include "runtime/common/error.h"
 #include "runtime/pipeline/reach_generator.h"
-#include "runtime/sim_episode/experiment.h"
-#include "runtime/sim_episode/experiment_figure.h"
+#include "bench/experiment/experiment.h"
+#include "bench/experiment/experiment_figure.h"
 
 namespace kg::cli {
 namespace {
@@ -73,8 +74,7 @@ int Run(const Options& opt) {
 
 const Registrar kReg(
     "experiment",
-    "Run N randomised simulated grasping episodes and print success rates (95% Wilson intervals), failure "
-    "causes, detection accuracy and time per stage",
+    TopLevelDescription("experiment"),
     [](CLI::App& app) -> RunFn {
       auto opt = std::make_shared<Options>();
       app.add_option("--objects", opt->objects, "objects, comma-separated; episode k grasps object k mod n")

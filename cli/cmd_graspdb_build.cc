@@ -9,9 +9,9 @@
 
 #include "cli/command_registry.h"
 #include "cli/progress_line.h"
-#include "grasp_db/build/grasp_database.h"
-#include "grasp_db/build/grasp_figure.h"
-#include "grasp_db/build/grasp_set_writer.h"
+#include "grasp_db/database/grasp_database.h"
+#include "grasp_db/database/grasp_figure.h"
+#include "grasp_db/database/grasp_set_writer.h"
 #include "models/kitchenware.h"
 #include "models/mesh_import.h"
 #include "runtime/bundle/bundle_writer.h"

@@ -14,6 +14,7 @@
 #include "learn/cds/cds_plot.h"
 #include "learn/demos_io/demo_csv.h"
 #include "runtime/bundle/bundle_writer.h"
+#include "runtime/common/atomic_file.h"
 #include "runtime/common/error.h"
 #include "runtime/common/hash.h"
 #include "runtime/dynamics/cds_controller.h"
@@ -84,7 +85,7 @@ int Run(Options opt) {
       opt.png.empty() ? std::filesystem::path(opt.out).replace_extension(".png").string() : opt.png;
   viz::Figure fig(1000, 900, 2, 2);
   PlotCdsReaches(fig, set.demos, rollouts, meta.name + ": CDS rollouts from the demo starts");
-  fig.Save(png);
+  WriteFileAtomically(png, fig.EncodePng());
   std::cout << "wrote " << png << "\n";
   return 0;
 }

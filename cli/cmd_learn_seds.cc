@@ -13,6 +13,7 @@
 #include "learn/seds/seds_learner.h"
 #include "learn/seds/seds_plot.h"
 #include "runtime/bundle/bundle_writer.h"
+#include "runtime/common/atomic_file.h"
 #include "runtime/common/error.h"
 #include "runtime/common/hash.h"
 #include "runtime/dynamics/stability_verification.h"
@@ -125,7 +126,7 @@ int Run(const Options& opt) {
   po.title = meta.name + ": SEDS (K = " + std::to_string(res.summary.num_components) +
              ") streamlines and demonstrations";
   PlotSedsModel(fig.panel(), SedsDs(res.model), set.demos, po);
-  fig.Save(png);
+  WriteFileAtomically(png, fig.EncodePng());
   std::cout << "wrote " << png << "\n";
   return 0;
 }

@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "cli/command_registry.h"
+#include "cli/command_table.h"
 #include "cli/progress_line.h"
 #include "models/kitchenware.h"
 #include "models/mesh_export.h"
@@ -136,8 +137,7 @@ int Run(const Options& opt) {
 
 const Registrar kReg(
     "models",
-    "Generate the shipped kitchenware (mug, wine_glass, soda_can, tapered_cup, bowl, plate): "
-    "closed meshes and convex pieces as OBJ, optionally one model bundle each",
+    TopLevelDescription("models"),
     [](CLI::App& app) -> RunFn {
       auto opt = std::make_shared<Options>();
       app.add_option("-o,--output", opt->output, "folder for <name>.obj and <name>_pieces.obj")

@@ -12,12 +12,14 @@
 #include <random>
 
 #include "cli/command_registry.h"
+#include "cli/command_table.h"
 #include "runtime/arm/kuka_lwr4.h"
+#include "runtime/common/atomic_file.h"
 #include "runtime/common/error.h"
 #include "runtime/pipeline/reach_generator.h"
-#include "runtime/scene/scene_geometry.h"
-#include "runtime/scene/scene_io.h"
-#include "runtime/sim_episode/experiment.h"
+#include "sim/scene/scene_geometry.h"
+#include "sim/scene/scene_io.h"
+#include "bench/experiment/experiment.h"
 #include "viz/figure.h"
 
 namespace kg::cli {
@@ -73,7 +75,7 @@ void CameraFigure(const Scene& scene, const SimEpisodeOptions& eo, const ModelLi
     project(r.pipeline.grasp->X_WG.translation(), us, vs);
     p.Scatter(us, vs, viz::Color{1, 0, 0, 1}, 5.0, "grasp centre");
   }
-  fig.Save(png);
+  WriteFileAtomically(png, fig.EncodePng());
 }
 
 void TrajectoryFigure(const SimEpisodeResult& r, const std::filesystem::path& png) {
@@ -99,7 +101,7 @@ void TrajectoryFigure(const SimEpisodeResult& r, const std::filesystem::path& pn
   height.SetLabels("t (s)", "z (m)");
   height.Line(t, zr, viz::kGrey, 1.0, "reference");
   height.Line(t, z, viz::Palette(0), 1.5, "measured");
-  fig.Save(png);
+  WriteFileAtomically(png, fig.EncodePng());
 }
 
 int Run(const Options& opt) {
@@ -158,8 +160,7 @@ int Run(const Options& opt) {
 }
 
 const Registrar kReg("run",
-                     "Run one simulated grasping episode (perceive, select, reach, close, lift, hold), logging "
-                     "every stage with its timing; optionally write the camera view and the trajectory as PNG",
+                     TopLevelDescription("run"),
                      [](CLI::App& app) -> RunFn {
                        auto opt = std::make_shared<Options>();
                        app.add_option("--scene", opt->scene, "scene file (JSON)");

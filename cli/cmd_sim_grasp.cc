@@ -22,9 +22,9 @@
 #include "runtime/common/atomic_file.h"
 #include "runtime/common/error.h"
 #include "runtime/grasp/grasp_set_reader.h"
-#include "runtime/physics/grasp_trial.h"
-#include "runtime/scene/scene_geometry.h"
-#include "runtime/scene/scene_io.h"
+#include "sim/physics/grasp_trial.h"
+#include "sim/scene/scene_geometry.h"
+#include "sim/scene/scene_io.h"
 
 namespace kg::cli {
 namespace {

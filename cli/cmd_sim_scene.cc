@@ -15,12 +15,13 @@
 
 #include "cli/command_registry.h"
 #include "cli/progress_line.h"
-#include "runtime/camera/sim_camera.h"
+#include "runtime/common/atomic_file.h"
+#include "sim/camera/sim_camera.h"
 #include "runtime/cloud_io/point_cloud_file.h"
 #include "runtime/common/error.h"
-#include "runtime/scene/random_scene.h"
-#include "runtime/scene/scene_geometry.h"
-#include "runtime/scene/scene_io.h"
+#include "sim/scene/random_scene.h"
+#include "sim/scene/scene_geometry.h"
+#include "sim/scene/scene_io.h"
 #include "viz/figure.h"
 
 namespace kg::cli {
@@ -114,7 +115,7 @@ void SaveFigure(const std::string& png, const PointCloud& cloud, const std::vect
   right.SetLabels("u (px)", "-v (px)");
   right.SetEqualAspect(true);
   right.Image(label_image, 0, w, -h, 0, 0, std::max<double>(1, scene.objects.size()));
-  fig.Save(png);
+  WriteFileAtomically(png, fig.EncodePng());
 }
 
 int Run(const Options& opt) {

@@ -1,5 +1,5 @@
 #pragma once
-// Git-style subcommands of the `kgrasp` executable. Each cli/cmd_*.cc file
+// Git-style subcommands of the kgrasp executables. Each cli/cmd_*.cc file
 // registers one command with a static Registrar:
 //
 //   const kg::cli::Registrar kReg("bundle inspect", "Print what a bundle holds",
@@ -9,10 +9,12 @@
 //         return [opt] { return Run(*opt); };
 //       });
 //
-// Multi-word paths ("learn seds") create the parent groups on demand. A run
+// Multi-word paths ("learn seds") create the parent groups on demand, with
+// their descriptions from the command table (cli/command_table.h). A run
 // function returns the process exit code; kg::InputError and
 // kg::ArgumentError thrown from it are printed as "kgrasp: error: ..." with
-// exit code 1.
+// exit code 1, any other exception as an internal error with exit code 3, a
+// usage error exits 2.
 
 #include <functional>
 #include <string>
@@ -31,14 +33,16 @@ struct Command {
   SetupFn setup;
 };
 
-// All registered commands, in registration order.
+// All commands registered in this executable, in registration order.
 std::vector<Command>& Registry();
 
 struct Registrar {
   Registrar(std::string path, std::string description, SetupFn setup);
 };
 
-// Descriptions of the command groups ("learn", "bench", ...) for --help.
-std::string GroupDescription(const std::string& group);
+// Parses argv against the registered commands and runs the chosen one.
+// `placeholders` are top-level names handled by other executables: they are
+// listed in --help but never run here. Returns the process exit code.
+int RunRegisteredCommands(int argc, char** argv, const std::vector<Command>& placeholders = {});
 
 }  // namespace kg::cli

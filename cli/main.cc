@@ -1,99 +1,50 @@
-// kgrasp: reaching and grasping kitchenware. One executable, git-style
-// subcommands; each lives in its own cli/cmd_*.cc file.
+// kgrasp: reaching and grasping kitchenware. Git-style subcommands, each in
+// its own cli/cmd_*.cc file. This executable runs the lean runtime's commands
+// itself and hands every other command line to the helper executable beside
+// it that holds that command (cli/command_table.h), so that it starts without
+// loading the offline tools, the simulator or the benchmarks.
 
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
 #include <iostream>
-#include <map>
-#include <memory>
-#include <sstream>
+#include <string>
+#include <vector>
 
 #include "cli/command_registry.h"
-#include "runtime/bundle/bundle_meta.h"
-#include "runtime/common/error.h"
-
-namespace kg::cli {
-
-std::vector<Command>& Registry() {
-  static std::vector<Command> commands;
-  return commands;
-}
-
-Registrar::Registrar(std::string path, std::string description, SetupFn setup) {
-  Registry().push_back({std::move(path), std::move(description), std::move(setup)});
-}
-
-std::string GroupDescription(const std::string& group) {
-  static const std::map<std::string, std::string> kGroups = {
-      {"bench", "Benchmarks and experiments that print figures (and write JSON/PNG)"},
-      {"bundle", "Build and inspect versioned model bundles (HDF5)"},
-      {"cds", "Run learned coupled dynamical systems"},
-      {"demos", "Generate synthetic demonstrations"},
-      {"graspdb", "Build grasp databases from meshes (BADGr boxes, WSG 50, FCL)"},
-      {"learn", "Learn dynamical systems from demonstration CSVs (SEDS, CDS) and verify them"},
-      {"mesh", "Import and check users' mesh files"},
-      {"sim", "Simulated hardware: camera, arm, gripper, MuJoCo world"},
-  };
-  const auto it = kGroups.find(group);
-  return it == kGroups.end() ? group + " commands" : it->second;
-}
+#include "cli/command_table.h"
 
 namespace {
 
-std::vector<std::string> Split(const std::string& path) {
-  std::vector<std::string> parts;
-  std::istringstream in(path);
-  for (std::string w; in >> w;) parts.push_back(w);
-  return parts;
-}
-
-CLI::App* FindOrAddGroup(CLI::App* parent, const std::string& name) {
-  for (CLI::App* sub : parent->get_subcommands([](CLI::App*) { return true; })) {
-    if (sub->get_name() == name) return sub;
+// Replaces this process by `program` from this executable's folder, with the
+// same arguments. Returns only on failure, with the exit code.
+int ExecHelper(const kg::cli::TopLevelCommand& command, char** argv) {
+  std::error_code ec;
+  const std::filesystem::path self = std::filesystem::read_symlink("/proc/self/exe", ec);
+  if (ec) {
+    std::cerr << "kgrasp: error: cannot find this executable's folder: " << ec.message() << "\n";
+    return 1;
   }
-  CLI::App* g = parent->add_subcommand(name, GroupDescription(name));
-  g->require_subcommand(1);
-  return g;
+  const std::filesystem::path helper = self.parent_path() / command.program;
+  execv(helper.c_str(), argv);
+  std::cerr << "kgrasp: error: the '" << command.name << "' commands are in " << helper.string()
+            << ", which cannot be run (" << std::strerror(errno) << "); build it with `make build`\n";
+  return 1;
 }
 
 }  // namespace
-}  // namespace kg::cli
 
 int main(int argc, char** argv) {
   using namespace kg::cli;
-  CLI::App app{"kgrasp: reach and grasp kitchenware with a 7-DOF arm and a two-finger gripper.\n"
-               "Offline: learn SEDS/CDS reaching, build grasp databases and PPF models, pack bundles.\n"
-               "Online: detect objects in a depth camera's cloud, select a grasp, reach, grasp, lift.",
-               "kgrasp"};
-  app.set_version_flag("--version", std::string("kgrasp ") + kg::kToolVersion);
-  app.require_subcommand(1);
-  std::map<CLI::App*, RunFn> runs;
-  for (const Command& c : Registry()) {
-    const auto parts = Split(c.path);
-    CLI::App* parent = &app;
-    for (size_t i = 0; i + 1 < parts.size(); ++i) parent = FindOrAddGroup(parent, parts[i]);
-    CLI::App* leaf = parent->add_subcommand(parts.back(), c.description);
-    runs[leaf] = c.setup(*leaf);
+  if (argc > 1) {
+    const TopLevelCommand* command = FindTopLevelCommand(argv[1]);
+    if (command && std::string(command->program) != "kgrasp") return ExecHelper(*command, argv);
   }
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+  std::vector<Command> placeholders;
+  for (const TopLevelCommand& c : TopLevelCommands()) {
+    if (std::string(c.program) != "kgrasp") placeholders.push_back({c.name, c.description, nullptr});
   }
-  for (const auto& [sub, run] : runs) {
-    if (sub->parsed()) {
-      try {
-        return run();
-      } catch (const kg::InputError& e) {
-        std::cerr << "kgrasp: error: " << e.what() << "\n";
-        return 1;
-      } catch (const kg::ArgumentError& e) {
-        std::cerr << "kgrasp: error: " << e.what() << "\n";
-        return 1;
-      } catch (const std::exception& e) {
-        std::cerr << "kgrasp: internal error: " << e.what() << "\n";
-        return 3;
-      }
-    }
-  }
-  std::cerr << app.help();
-  return 2;
+  return RunRegisteredCommands(argc, argv, placeholders);
 }

@@ -25,12 +25,17 @@ find_package(embree 3 REQUIRED CONFIG)       # embree         (depth camera)
 find_package(orocos_kdl REQUIRED CONFIG)     # orocos-kdl     (arm kinematics)
 find_package(PCL 1.12 REQUIRED COMPONENTS common io search kdtree sample_consensus segmentation features registration)
 
-# PCL's exported flags and includes, as one target. Link it only from the few
-# translation units that include PCL headers (they compile slowly).
+# PCL as two targets. Link them only from the few translation units that
+# include PCL headers (they compile slowly). kg_pcl holds the algorithms the
+# runtime uses (segmentation, search, features); kg_pcl_io adds PCL's file io,
+# which links VTK (29 shared libraries): the runtime does not link it.
 add_library(kg_pcl INTERFACE)
 target_include_directories(kg_pcl SYSTEM INTERFACE ${PCL_INCLUDE_DIRS})
-target_link_libraries(kg_pcl INTERFACE ${PCL_LIBRARIES})
+target_link_libraries(kg_pcl INTERFACE pcl_common pcl_search pcl_kdtree pcl_sample_consensus pcl_segmentation
+                                       pcl_features)
 target_compile_definitions(kg_pcl INTERFACE ${PCL_DEFINITIONS})
+add_library(kg_pcl_io INTERFACE)
+target_link_libraries(kg_pcl_io INTERFACE kg_pcl pcl_io pcl_registration)
 
 # OpenCV's surface_matching (PPF baseline in `kgrasp bench ppf`). Debian's
 # libopencv-contrib-dev ships no CMake config: find the libraries directly.

@@ -1,5 +1,6 @@
-# kg::viz: PNG figures with cairo, for the CLI and benchmarks (not the runtime).
+# kg::viz: PNG figures with cairo, for the offline tools, the CLI and the
+# benchmarks (never the runtime). It uses nothing else of the project.
 kg_add_library(NAME viz
   SOURCES figure.cc
-  PUBLIC_DEPS kg::common Eigen3::Eigen
+  PUBLIC_DEPS Eigen3::Eigen
   PRIVATE_DEPS PkgConfig::CAIRO)

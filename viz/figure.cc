@@ -8,10 +8,28 @@
 #include <limits>
 #include <memory>
 
-#include "runtime/common/atomic_file.h"
-#include "runtime/common/error.h"
+#include <sstream>
+#include <stdexcept>
 
 namespace kg::viz {
+namespace {
+
+// Throws std::invalid_argument("<function>: <parts...>") unless `ok`.
+template <typename... Parts>
+void Check(const char* function, bool ok, const Parts&... parts) {
+  if (ok) return;
+  std::ostringstream message;
+  message << function << ": ";
+  (message << ... << parts);
+  throw std::invalid_argument(message.str());
+}
+
+cairo_status_t AppendToString(void* closure, const unsigned char* data, unsigned int length) {
+  static_cast<std::string*>(closure)->append(reinterpret_cast<const char*>(data), length);
+  return CAIRO_STATUS_SUCCESS;
+}
+
+}  // namespace
 
 Color Palette(int i) {
   static const Color kTab10[] = {{0.12, 0.47, 0.71}, {1.00, 0.50, 0.05}, {0.17, 0.63, 0.17}, {0.84, 0.15, 0.16},
@@ -22,25 +40,25 @@ Color Palette(int i) {
 
 void Panel::Line(const std::vector<double>& x, const std::vector<double>& y, Color c, double width_px,
                  const std::string& label) {
-  KG_CHECK_ARG(x.size() == y.size(), "x and y differ in length");
+  Check(__func__, x.size() == y.size(), "x and y differ in length");
   items_.push_back({Kind::kLine, x, y, {}, {}, c, c, width_px, 1, "", label, {}, 0, 1});
 }
 
 void Panel::Scatter(const std::vector<double>& x, const std::vector<double>& y, Color c, double radius_px,
                     const std::string& label) {
-  KG_CHECK_ARG(x.size() == y.size(), "x and y differ in length");
+  Check(__func__, x.size() == y.size(), "x and y differ in length");
   items_.push_back({Kind::kScatter, x, y, {}, {}, c, c, radius_px, 1, "", label, {}, 0, 1});
 }
 
 void Panel::Arrows(const std::vector<double>& x, const std::vector<double>& y, const std::vector<double>& u,
                    const std::vector<double>& v, Color c, double scale, double width_px) {
-  KG_CHECK_ARG(x.size() == y.size() && x.size() == u.size() && x.size() == v.size(), "arrays differ in length");
+  Check(__func__, x.size() == y.size() && x.size() == u.size() && x.size() == v.size(), "arrays differ in length");
   items_.push_back({Kind::kArrows, x, y, u, v, c, c, width_px, scale, "", "", {}, 0, 1});
 }
 
 void Panel::Polygon(const std::vector<double>& x, const std::vector<double>& y, Color fill, Color stroke,
                     double width_px) {
-  KG_CHECK_ARG(x.size() == y.size(), "x and y differ in length");
+  Check(__func__, x.size() == y.size(), "x and y differ in length");
   items_.push_back({Kind::kPolygon, x, y, {}, {}, fill, stroke, width_px, 1, "", "", {}, 0, 1});
 }
 
@@ -55,18 +73,18 @@ void Panel::Image(const Eigen::MatrixXf& values, double x0, double x1, double y0
 
 void Panel::Bars(const std::vector<double>& x, const std::vector<double>& y, double width, Color c,
                  const std::string& label) {
-  KG_CHECK_ARG(x.size() == y.size(), "x and y differ in length");
+  Check(__func__, x.size() == y.size(), "x and y differ in length");
   items_.push_back({Kind::kBars, x, y, {}, {}, c, c, width, 1, "", label, {}, 0, 1});
 }
 
 Figure::Figure(int width_px, int height_px, int rows, int cols)
     : width_(width_px), height_(height_px), rows_(rows), cols_(cols), panels_(rows * cols) {
-  KG_CHECK_ARG(width_px > 0 && height_px > 0, "figure size must be positive");
-  KG_CHECK_ARG(rows > 0 && cols > 0, "rows and cols must be positive");
+  Check(__func__, width_px > 0 && height_px > 0, "figure size must be positive");
+  Check(__func__, rows > 0 && cols > 0, "rows and cols must be positive");
 }
 
 Panel& Figure::panel(int row, int col) {
-  KG_CHECK_ARG(row >= 0 && row < rows_ && col >= 0 && col < cols_, "panel (", row, ", ", col, ") out of range");
+  Check(__func__, row >= 0 && row < rows_ && col >= 0 && col < cols_, "panel (", row, ", ", col, ") out of range");
   return panels_[row * cols_ + col];
 }
 
@@ -122,7 +140,7 @@ struct Mapping {
 
 }  // namespace
 
-void Figure::Save(const std::filesystem::path& png) const {
+std::string Figure::EncodePng() const {
   std::unique_ptr<cairo_surface_t, decltype(&cairo_surface_destroy)> surface(
       cairo_image_surface_create(CAIRO_FORMAT_ARGB32, width_, height_), cairo_surface_destroy);
   std::unique_ptr<cairo_t, decltype(&cairo_destroy)> ctx(cairo_create(surface.get()), cairo_destroy);
@@ -395,11 +413,11 @@ void Figure::Save(const std::filesystem::path& png) const {
     }
   }
   cairo_surface_flush(surface.get());
-  WriteAtomically(png, [&](const std::filesystem::path& tmp) {
-    if (cairo_surface_write_to_png(surface.get(), tmp.c_str()) != CAIRO_STATUS_SUCCESS) {
-      throw InputError(png.string() + ": cannot write PNG");
-    }
-  });
+  std::string png;
+  if (cairo_surface_write_to_png_stream(surface.get(), AppendToString, &png) != CAIRO_STATUS_SUCCESS) {
+    throw std::runtime_error("Figure::EncodePng: cairo could not encode the PNG");
+  }
+  return png;
 }
 
 }  // namespace kg::viz

@@ -1,11 +1,10 @@
 #pragma once
 // PNG figures with cairo: a grid of 2-D panels with axes, lines, points,
 // arrows, polygons, text and false-colour images. Panels record what is
-// drawn; Figure::Save() fits the axes to the data (unless limits are set) and
+// drawn; Figure::EncodePng() fits the axes to the data (unless limits are set) and
 // renders. Used by the CLI and benchmarks for the pictures that come with
 // their JSON figures.
 
-#include <filesystem>
 #include <optional>
 #include <string>
 #include <vector>
@@ -76,8 +75,10 @@ class Figure {
   Figure(int width_px, int height_px, int rows = 1, int cols = 1);
   Panel& panel(int row = 0, int col = 0);
   void SetTitle(std::string title) { title_ = std::move(title); }
-  // Renders and writes a PNG. Throws kg::InputError naming the file on failure.
-  void Save(const std::filesystem::path& png) const;
+  // Renders the figure and returns it encoded as a PNG file's bytes (write
+  // them with kg::WriteFileAtomically). Throws std::invalid_argument for bad
+  // arguments anywhere in this header.
+  std::string EncodePng() const;
 
  private:
   int width_, height_, rows_, cols_;

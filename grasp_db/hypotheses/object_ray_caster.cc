@@ -1,6 +1,6 @@
 #include "grasp_db/hypotheses/object_ray_caster.h"
 
-#include "runtime/camera/ray_caster.h"
+#include "runtime/raycast/ray_caster.h"
 
 namespace kg {
 namespace {

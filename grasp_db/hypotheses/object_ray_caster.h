@@ -1,7 +1,7 @@
 #pragma once
 // Ray queries against one object mesh in its own frame O: first hits (for
 // closing fingers) and an inside test. Built on the camera's Embree ray
-// caster (runtime/camera/ray_caster.h); thread-safe after construction.
+// caster (runtime/raycast/ray_caster.h); thread-safe after construction.
 
 #include <Eigen/Core>
 #include <memory>

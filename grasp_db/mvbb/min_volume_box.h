@@ -12,7 +12,7 @@
 // the chosen axes, so it always contains every point. The result is a local
 // optimum of a sampled search, not a certified minimum; on random point sets
 // it came out 0.5-2.6% smaller than the best of 1e5 random rotations
-// (tests/grasp_db/min_volume_box_test.cc asserts at most 5% larger).
+// (tests/grasp_db/mvbb/min_volume_box_test.cc asserts at most 5% larger).
 
 #include <Eigen/Core>
 #include <string>

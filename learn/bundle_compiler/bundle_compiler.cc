@@ -6,7 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "grasp_db/build/grasp_set_writer.h"
+#include "grasp_db/database/grasp_set_writer.h"
 #include "learn/demos_io/demo_csv.h"
 #include "learn/ppf/ppf_model_writer.h"
 #include "models/kitchenware.h"

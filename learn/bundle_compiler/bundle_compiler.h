@@ -24,7 +24,7 @@
 #include <string>
 #include <vector>
 
-#include "grasp_db/build/grasp_database.h"
+#include "grasp_db/database/grasp_database.h"
 #include "learn/cds/cds_learner.h"
 #include "learn/bundle_compiler/voxel_convex_pieces.h"
 #include "learn/bundle_compiler/yaw_robust_grasps.h"

@@ -1,8 +1,7 @@
 # SEDS learning: the stable parametrisation, MSE and likelihood objectives
 # with analytic gradients, the learner (EM init + NLopt L-BFGS), accuracy
-# metrics, model pictures and the LASA benchmark.
+# metrics and model pictures.
 kg_add_library(NAME seds
   SOURCES seds_parameters.cc seds_objective.cc seds_learner.cc ds_metrics.cc seds_plot.cc
-          lasa_benchmark.cc
   PUBLIC_DEPS kg::demos_io kg::gmm kg::dynamics kg::viz Eigen3::Eigen Threads::Threads
   PRIVATE_DEPS NLopt::nlopt)

@@ -3,4 +3,4 @@
 kg_add_library(NAME cloud_io
   SOURCES point_cloud_file.cc
   PUBLIC_DEPS kg::geometry
-  PRIVATE_DEPS kg_pcl)
+  PRIVATE_DEPS kg_pcl_io)

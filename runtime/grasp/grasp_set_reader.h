@@ -1,6 +1,6 @@
 #pragma once
 // Reads the /grasps section of a model bundle into a GraspSet, validating
-// every dataset. The writer is grasp_db/build/grasp_set_writer.h.
+// every dataset. The writer is grasp_db/database/grasp_set_writer.h.
 //
 // Layout (schema version 1). N grasps sorted by descending score, B boxes;
 // matrices are (rows x cols) float64 unless stated; all in the object frame

@@ -1,7 +1,7 @@
 #pragma once
 // The pipeline's notion of time: it commands the hardware, then asks the
 // clock to advance one control period. In simulation the clock steps the
-// physics (runtime/sim_episode); with real hardware it waits for the next
+// physics (sim/episode); with real hardware it waits for the next
 // period of the control loop.
 
 namespace kg {

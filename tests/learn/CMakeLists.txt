@@ -1,5 +1,1 @@
-kg_add_test(demo_csv_test.cc DEPS kg::demos_io)
-kg_add_test(gmm_em_test.cc DEPS kg::gmm)
-kg_add_test(seds_objective_test.cc DEPS kg::seds)
-kg_add_test(seds_learner_test.cc DEPS kg::seds)
-kg_add_test(learn_cli_test.cc DEPS kg::dynamics)
+kg_add_subdirectories()

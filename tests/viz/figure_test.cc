@@ -1,17 +1,14 @@
 #include "viz/figure.h"
 
 #include <cmath>
-#include <fstream>
+#include <stdexcept>
 
 #include <gtest/gtest.h>
-
-#include "runtime/common/error.h"
-#include "tests/testing/test_paths.h"
 
 namespace kg::viz {
 namespace {
 
-TEST(FigureTest, WritesPngWithEveryPrimitive) {
+TEST(FigureTest, EncodesPngWithEveryPrimitive) {
   Figure fig(640, 320, 1, 2);
   fig.SetTitle("figure test");
   std::vector<double> x, y;
@@ -31,22 +28,17 @@ TEST(FigureTest, WritesPngWithEveryPrimitive) {
   img(3, 4) = NAN;
   b.Image(img, 0, 3, 0, 2, -1, 1);
   b.SetEqualAspect(true);
-  const auto dir = testing::FreshTempDir("viz");
-  const auto png = dir / "fig.png";
-  fig.Save(png);
-  std::ifstream in(png, std::ios::binary);
-  char sig[8] = {};
-  in.read(sig, 8);
-  EXPECT_EQ(std::string(sig + 1, 3), "PNG");
-  EXPECT_FALSE(std::filesystem::exists(dir / "fig.png.tmp"));
+  const std::string png = fig.EncodePng();
+  ASSERT_GT(png.size(), 8u);
+  EXPECT_EQ(png.substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8));
+  EXPECT_GT(png.size(), 2000u);  // more than an empty canvas's few hundred bytes
 }
 
 TEST(FigureTest, RejectsBadArguments) {
-  EXPECT_THROW(Figure(0, 10), ArgumentError);
+  EXPECT_THROW(Figure(0, 10), std::invalid_argument);
   Figure fig(100, 100);
-  EXPECT_THROW(fig.panel(1, 0), ArgumentError);
-  EXPECT_THROW(fig.panel().Line({1, 2}, {1}, kBlack), ArgumentError);
-  EXPECT_THROW(fig.Save("/nonexistent_dir_kg/x.png"), InputError);
+  EXPECT_THROW(fig.panel(1, 0), std::invalid_argument);
+  EXPECT_THROW(fig.panel().Line({1, 2}, {1}, kBlack), std::invalid_argument);
 }
 
 }  // namespace

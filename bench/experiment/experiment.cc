@@ -1,0 +1,312 @@
+#include "bench/experiment/experiment.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <numeric>
+#include <random>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "runtime/arm/kuka_lwr4.h"
+#include "runtime/common/error.h"
+
+namespace kg {
+namespace {
+
+nlohmann::json SpreadJson(const Spread& s) {
+  return {{"count", s.count}, {"median", s.median}, {"mean", s.mean}, {"p95", s.p95}, {"max", s.max}};
+}
+
+std::string Percent(double f) {
+  char buf[32];
+  std::snprintf(buf, sizeof(buf), "%.1f%%", 100.0 * f);
+  return buf;
+}
+
+std::string RateLine(const std::string& name, const SuccessCount& c) {
+  const Interval w = c.wilson();
+  char buf[160];
+  std::snprintf(buf, sizeof(buf), "  %-14s %8d %9d %8s   [%5.1f%%, %5.1f%%]\n", name.c_str(), c.episodes,
+                c.successes, Percent(c.rate()).c_str(), 100.0 * w.low, 100.0 * w.high);
+  return buf;
+}
+
+std::string SpreadLine(const std::string& name, const Spread& s, const char* unit) {
+  char buf[160];
+  std::snprintf(buf, sizeof(buf), "  %-28s %9.2f %9.2f %9.2f %9.2f  %s (n = %d)\n", name.c_str(), s.median, s.mean,
+                s.p95, s.max, unit, s.count);
+  return buf;
+}
+
+}  // namespace
+
+Scene RandomReachableScene(const GraspPipeline& pipeline, const std::vector<std::string>& objects,
+                           const ExperimentOptions& options, unsigned seed) {
+  const ModelLibrary& library = pipeline.library();
+  const ArmModel arm = KukaLwr4(options.episode.world.gripper.X_GF().inverse());
+  const GraspSelector reachability(arm, options.scene.X_WB, options.episode.world.gripper,
+                                   pipeline.options().selection);
+  const TablePlane table_W(Eigen::Vector3d::UnitZ(), Eigen::Vector3d(0.0, 0.0, options.scene.table.height));
+  const Eigen::Matrix3Xf no_obstacles(3, 0);
+  std::vector<SceneObject> scene_objects;
+  std::vector<const ObjectModel*> models;
+  for (const std::string& name : objects) {
+    const int m = library.Find(name);
+    KG_CHECK_ARG(m >= 0, "object '", name, "' is not in the model library");
+    models.push_back(&library[m]);
+    SceneObject o;
+    o.name = name;
+    o.geometry = library[m].collision;
+    o.symmetry = library[m].symmetry();
+    scene_objects.push_back(o);
+  }
+  RandomSceneOptions scene_options = options.scene;
+  scene_options.seed = seed;
+  std::mt19937 rng(seed);
+  try {
+    return GenerateRandomScene(scene_objects, scene_options, [&](int i, const Pose& X_WO) {
+      return reachability.Select(*models[i], X_WO, table_W, arm.home, no_obstacles, rng).selected.has_value();
+    });
+  } catch (const ArgumentError&) {
+    // Hardly any pose of the reach region has a reachable grasp (a flat
+    // plate's): place without the filter and let the pipeline find out.
+    return GenerateRandomScene(scene_objects, scene_options);
+  }
+}
+
+Spread SpreadOf(std::vector<double> values) {
+  Spread s;
+  s.count = static_cast<int>(values.size());
+  if (values.empty()) return s;
+  std::sort(values.begin(), values.end());
+  const size_t n = values.size();
+  s.median = n % 2 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
+  s.mean = std::accumulate(values.begin(), values.end(), 0.0) / static_cast<double>(n);
+  s.p95 = values[std::min(n - 1, static_cast<size_t>(std::ceil(0.95 * static_cast<double>(n))) - 1)];
+  s.max = values.back();
+  return s;
+}
+
+bool ExperimentOptions::IsValid(std::string* error) const {
+  auto fail = [&](const std::string& why) {
+    if (error) *error = why;
+    return false;
+  };
+  std::string why;
+  if (objects.empty()) return fail("objects must not be empty");
+  if (trials < 1) return fail("trials must be at least 1");
+  if (!(push_fraction >= 0.0 && push_fraction <= 1.0)) return fail("push_fraction must be in [0, 1]");
+  if (!scene.IsValid(&why)) return fail("scene: " + why);
+  if (!episode.IsValid(&why)) return fail("episode: " + why);
+  return true;
+}
+
+std::string ExperimentSummary::Table() const {
+  std::ostringstream s;
+  s << "success rate (95% Wilson interval)\n"
+    << "  object         episodes successes     rate   interval\n";
+  for (const auto& [name, c] : per_object) s << RateLine(name, c);
+  s << RateLine("all", total);
+  if (pushed.episodes > 0) s << RateLine("pushed", pushed);
+  s << "failure causes\n";
+  for (const auto& [cause, n] : failure_causes) {
+    char buf[96];
+    std::snprintf(buf, sizeof(buf), "  %-26s %5d\n", cause.c_str(), n);
+    s << buf;
+  }
+  s << "detection accuracy: " << detections_correct << " of " << detections << " target detections correct ("
+    << Percent(detection_accuracy()) << ")\n";
+  std::map<std::pair<std::string, std::string>, int> confusions;  // (object, detected as) -> episodes
+  for (const EpisodeRecord& e : episodes) {
+    if (e.detected && e.detected_object != e.object) ++confusions[{e.object, e.detected_object}];
+  }
+  for (const auto& [pair, n] : confusions) {
+    s << "  " << pair.first << " detected as " << pair.second << ": " << n << " episode(s)\n";
+  }
+  s << "time per stage                  median      mean       p95       max\n"
+    << SpreadLine("capture (not in latency)", capture_ms, "ms")
+    << SpreadLine("segmentation", segmentation_ms, "ms") << SpreadLine("detection", detection_ms, "ms")
+    << SpreadLine("selection", selection_ms, "ms")
+    << SpreadLine("perception-to-motion latency", perception_ms, "ms")
+    << SpreadLine("  same, thread CPU time", perception_cpu_ms, "ms")
+    << SpreadLine("reach (simulated)", reach_s, "s") << SpreadLine("close (simulated)", close_s, "s")
+    << SpreadLine("lift (simulated)", lift_s, "s") << SpreadLine("hold (simulated)", hold_s, "s")
+    << SpreadLine("episode wall clock", episode_wall_s, "s");
+  char buf[96];
+  std::snprintf(buf, sizeof(buf), "total wall clock %.1f s\n", wall_s);
+  s << buf;
+  return s.str();
+}
+
+std::string ExperimentSummary::ToJson(const ExperimentOptions& options) const {
+  nlohmann::json per = nlohmann::json::object();
+  for (const auto& [name, c] : per_object) {
+    per[name] = {{"episodes", c.episodes},
+                 {"successes", c.successes},
+                 {"success_rate", c.rate()},
+                 {"wilson_95", {c.wilson().low, c.wilson().high}}};
+  }
+  nlohmann::json summary = {
+      {"episodes", total.episodes},
+      {"successes", total.successes},
+      {"success_rate", total.rate()},
+      {"wilson_95", {total.wilson().low, total.wilson().high}},
+      {"per_object", per},
+      {"failure_causes", failure_causes},
+      {"detections", detections},
+      {"detections_correct", detections_correct},
+      {"detection_accuracy", detection_accuracy()},
+      {"pushed_episodes", pushed.episodes},
+      {"pushed_successes", pushed.successes},
+      {"median_perception_ms", perception_ms.median},
+      {"max_perception_ms", perception_ms.max},
+      {"median_perception_cpu_ms", perception_cpu_ms.median},
+      {"stages",
+       {{"capture_ms", SpreadJson(capture_ms)},
+        {"segmentation_ms", SpreadJson(segmentation_ms)},
+        {"detection_ms", SpreadJson(detection_ms)},
+        {"selection_ms", SpreadJson(selection_ms)},
+        {"perception_ms", SpreadJson(perception_ms)},
+        {"perception_cpu_ms", SpreadJson(perception_cpu_ms)},
+        {"reach_s", SpreadJson(reach_s)},
+        {"close_s", SpreadJson(close_s)},
+        {"lift_s", SpreadJson(lift_s)},
+        {"hold_s", SpreadJson(hold_s)},
+        {"episode_wall_s", SpreadJson(episode_wall_s)}}},
+      {"wall_s", wall_s},
+      {"seed", options.seed},
+      {"objects", options.objects},
+      {"push_fraction", options.push_fraction},
+      {"camera_noise", options.episode.camera.noise.enabled}};
+  nlohmann::json eps = nlohmann::json::array();
+  for (const EpisodeRecord& e : episodes) {
+    nlohmann::json stages = nlohmann::json::array();
+    for (const StageRecord& st : e.stages) {
+      stages.push_back({{"state", ToString(st.state)},
+                        {"wall_ms", st.wall_ms},
+                        {"sim_s", st.clock_s},
+                        {"failed", st.failed},
+                        {"detail", st.detail}});
+    }
+    eps.push_back({{"index", e.index},
+                   {"object", e.object},
+                   {"seed", e.seed},
+                   {"pushed", e.pushed},
+                   {"success", e.success},
+                   {"cause", ToString(e.cause)},
+                   {"detail", e.detail},
+                   {"detected_object", e.detected_object},
+                   {"detection_correct", e.detection_correct},
+                   {"translation_error_m", e.translation_error},
+                   {"axis_error_rad", e.axis_error},
+                   {"perception_ms", e.perception_ms},
+                   {"perception_cpu_ms", e.perception_cpu_ms},
+                   {"segmentation_ms", e.segmentation_ms},
+                   {"detection_ms", e.detection_ms},
+                   {"selection_ms", e.selection_ms},
+                   {"reach_s", e.reach_s},
+                   {"push_deflection_m", e.push_deflection},
+                   {"wall_s", e.wall_s},
+                   {"stages", stages}});
+  }
+  return nlohmann::json({{"summary", summary}, {"episodes", eps}}).dump(2);
+}
+
+ExperimentSummary RunExperiment(GraspPipeline& pipeline, const ExperimentOptions& options,
+                                const ExperimentProgress& progress) {
+  std::string why;
+  KG_CHECK_ARG(options.IsValid(&why), "invalid ExperimentOptions: ", why);
+  const ModelLibrary& library = pipeline.library();
+  for (const std::string& name : options.objects) {
+    KG_CHECK_ARG(library.Find(name) >= 0, "object '", name, "' is not in the model library");
+  }
+  const auto wall0 = std::chrono::steady_clock::now();
+  ExperimentSummary sum;
+  for (FailureCause c : AllFailureCauses()) sum.failure_causes[ToString(c)] = 0;
+  std::vector<double> capture, seg, det, sel, perc, perc_cpu, reach, close, lift, hold, wall;
+  for (int k = 0; k < options.trials; ++k) {
+    std::seed_seq seq{options.seed, static_cast<unsigned>(k)};
+    std::mt19937 rng(seq);
+    EpisodeRecord rec;
+    rec.index = k;
+    rec.object = options.objects[k % options.objects.size()];
+    rec.seed = static_cast<unsigned>(rng());
+    const Scene scene = RandomReachableScene(pipeline, {rec.object}, options, rec.seed);
+    SimEpisodeOptions episode = options.episode;
+    rec.pushed = std::uniform_real_distribution<double>(0.0, 1.0)(rng) < options.push_fraction;
+    if (rec.pushed) episode.push = options.push;
+    const SimEpisodeResult r = RunSimEpisode(scene, pipeline, episode, rng);
+
+    const EpisodeResult& p = r.pipeline;
+    rec.success = r.success;
+    rec.cause = r.cause;
+    rec.detail = r.detail;
+    rec.detected = p.target >= 0;
+    if (rec.detected) rec.detected_object = p.perception.detections[p.target].object;
+    rec.stages = p.stages;
+    rec.detection_correct = r.detection_correct;
+    rec.translation_error = r.translation_error;
+    rec.axis_error = r.axis_error;
+    rec.capture_ms = p.capture_ms;
+    rec.segmentation_ms = p.perception.segmentation_ms;
+    rec.detection_ms = p.perception.detection_ms;
+    rec.selection_ms = p.perception_ms - rec.segmentation_ms - rec.detection_ms;
+    rec.perception_ms = p.perception_ms;
+    rec.perception_cpu_ms = p.perception_cpu_ms;
+    auto sim_s = [&](EpisodeState s) { return p.Stage(s) ? p.Stage(s)->clock_s : 0.0; };
+    rec.reach_s = sim_s(EpisodeState::kReach);
+    rec.close_s = sim_s(EpisodeState::kClose);
+    rec.lift_s = sim_s(EpisodeState::kLift);
+    rec.hold_s = sim_s(EpisodeState::kHold);
+    rec.push_deflection = r.push_deflection;
+    rec.wall_s = r.wall_s;
+
+    SuccessCount& per = sum.per_object[rec.object];
+    ++per.episodes;
+    ++sum.total.episodes;
+    per.successes += rec.success;
+    sum.total.successes += rec.success;
+    if (rec.pushed) {
+      ++sum.pushed.episodes;
+      sum.pushed.successes += rec.success;
+    }
+    if (!rec.success) ++sum.failure_causes[ToString(rec.cause)];
+    sum.detections += rec.detected;
+    sum.detections_correct += rec.detected && rec.detection_correct;
+    capture.push_back(rec.capture_ms);
+    if (p.Stage(EpisodeState::kPerceive)) {
+      seg.push_back(rec.segmentation_ms);
+      det.push_back(rec.detection_ms);
+    }
+    if (p.Stage(EpisodeState::kSelect)) {
+      sel.push_back(rec.selection_ms);
+      perc.push_back(rec.perception_ms);
+      perc_cpu.push_back(rec.perception_cpu_ms);
+    }
+    if (p.Stage(EpisodeState::kReach)) reach.push_back(rec.reach_s);
+    if (p.Stage(EpisodeState::kClose)) close.push_back(rec.close_s);
+    if (p.Stage(EpisodeState::kLift)) lift.push_back(rec.lift_s);
+    if (p.Stage(EpisodeState::kHold)) hold.push_back(rec.hold_s);
+    wall.push_back(rec.wall_s);
+    sum.episodes.push_back(rec);
+    if (progress) progress(k + 1, options.trials, rec);
+  }
+  sum.capture_ms = SpreadOf(capture);
+  sum.segmentation_ms = SpreadOf(seg);
+  sum.detection_ms = SpreadOf(det);
+  sum.selection_ms = SpreadOf(sel);
+  sum.perception_ms = SpreadOf(perc);
+  sum.perception_cpu_ms = SpreadOf(perc_cpu);
+  sum.reach_s = SpreadOf(reach);
+  sum.close_s = SpreadOf(close);
+  sum.lift_s = SpreadOf(lift);
+  sum.hold_s = SpreadOf(hold);
+  sum.episode_wall_s = SpreadOf(wall);
+  sum.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  return sum;
+}
+
+}  // namespace kg

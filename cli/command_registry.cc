@@ -1,0 +1,84 @@
+#include "cli/command_registry.h"
+
+#include <iostream>
+#include <map>
+#include <sstream>
+
+#include "cli/command_table.h"
+#include "runtime/bundle/bundle_meta.h"
+#include "runtime/common/error.h"
+
+namespace kg::cli {
+
+std::vector<Command>& Registry() {
+  static std::vector<Command> commands;
+  return commands;
+}
+
+Registrar::Registrar(std::string path, std::string description, SetupFn setup) {
+  Registry().push_back({std::move(path), std::move(description), std::move(setup)});
+}
+
+namespace {
+
+std::vector<std::string> Split(const std::string& path) {
+  std::vector<std::string> parts;
+  std::istringstream in(path);
+  for (std::string w; in >> w;) parts.push_back(w);
+  return parts;
+}
+
+CLI::App* FindOrAddGroup(CLI::App* parent, const std::string& name) {
+  for (CLI::App* sub : parent->get_subcommands([](CLI::App*) { return true; })) {
+    if (sub->get_name() == name) return sub;
+  }
+  CLI::App* g = parent->add_subcommand(name, TopLevelDescription(name));
+  g->require_subcommand(1);
+  return g;
+}
+
+}  // namespace
+
+int RunRegisteredCommands(int argc, char** argv, const std::vector<Command>& placeholders) {
+  CLI::App app{"kgrasp: reach and grasp kitchenware with a 7-DOF arm and a two-finger gripper.\n"
+               "Offline: learn SEDS/CDS reaching, build grasp databases and PPF models, pack bundles.\n"
+               "Online: detect objects in a depth camera's cloud, select a grasp, reach, grasp, lift.",
+               "kgrasp"};
+  app.set_version_flag("--version", std::string("kgrasp ") + kg::kToolVersion);
+  app.require_subcommand(1);
+  std::map<CLI::App*, RunFn> runs;
+  for (const Command& c : Registry()) {
+    const auto parts = Split(c.path);
+    CLI::App* parent = &app;
+    for (size_t i = 0; i + 1 < parts.size(); ++i) parent = FindOrAddGroup(parent, parts[i]);
+    CLI::App* leaf = parent->add_subcommand(parts.back(), c.description);
+    runs[leaf] = c.setup(*leaf);
+  }
+  for (const Command& c : placeholders) app.add_subcommand(c.path, c.description);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? 0 : 2;
+  }
+  for (const auto& [sub, run] : runs) {
+    if (sub->parsed()) {
+      try {
+        return run();
+      } catch (const kg::InputError& e) {
+        std::cerr << "kgrasp: error: " << e.what() << "\n";
+        return 1;
+      } catch (const kg::ArgumentError& e) {
+        std::cerr << "kgrasp: error: " << e.what() << "\n";
+        return 1;
+      } catch (const std::exception& e) {
+        std::cerr << "kgrasp: internal error: " << e.what() << "\n";
+        return 3;
+      }
+    }
+  }
+  std::cerr << app.help();
+  return 2;
+}
+
+}  // namespace kg::cli

@@ -1,0 +1,83 @@
+#pragma once
+// One grasping episode in simulation: the scene's MuJoCo world and
+// simulated Xtion behind the hardware interfaces, the pipeline run against
+// them, and the ground truth the simulation knows and the pipeline does not
+// (where the objects really are, whether the object really came up).
+//
+// Ground truth and the final failure cause: the pipeline's own verdict is
+// checked against physics and, where the simulation knows better, replaced:
+//   - a pipeline success whose object did not rise by lifted_fraction x the
+//     selected grasp's lift height, is not between the fingers, or still
+//     touches the table (a plate pivoting about a rim pinch, its far edge
+//     dragging) is a slip;
+//   - a failure after selection whose target detection was wrong (another
+//     object, or a pose outside the detection tolerances) is a wrong detection;
+//   - a "wrong detection" of a correctly detected object that was pushed away
+//     (moved_tolerance) before the fingers closed, or while the robot touched
+//     the table, is a collision before closing.
+
+#include <optional>
+#include <random>
+#include <string>
+
+#include "sim/camera/sim_camera.h"
+#include "sim/physics/sim_world_options.h"
+#include "runtime/pipeline/grasp_pipeline.h"
+#include "sim/scene/scene.h"
+#include "sim/episode/sim_clock.h"
+
+namespace kg {
+
+// A push on the gripper some time after the reach begins.
+struct PushOptions {
+  double delay = 0.8;      // s after the reach begins
+  double duration = 0.15;  // s
+  double force = 250.0;    // N, horizontal, in a direction drawn from the episode's rng
+};
+
+struct SimEpisodeOptions {
+  SimWorldOptions world = [] {  // physics stepped at the 1 kHz control rate
+    SimWorldOptions o;
+    o.timestep = 0.001;
+    return o;
+  }();
+  SimCameraOptions camera;           // Xtion PRO with its noise model on
+  double settle_time = 0.2;          // s of physics before the camera frame (objects at rest)
+  std::optional<PushOptions> push;   // none: no push
+  // Ground truth.
+  double lifted_fraction = 0.9;      // the object must rise by this fraction of the lift height
+  double axis_tolerance = 0.087;     // rad (5 deg): detected vs true object axis (symmetric objects)
+  double translation_tolerance_rel = 0.05;  // x diameter: detected vs true origin (symmetric objects)
+  double add_tolerance_rel = 0.1;    // x diameter: mean model-point distance (objects without symmetry)
+  double moved_tolerance = 0.01;     // m the target may move before closing
+
+  bool IsValid(std::string* error) const;
+};
+
+struct SimEpisodeResult {
+  EpisodeResult pipeline;       // what the pipeline did and said
+  bool success = false;         // pipeline success confirmed by physics
+  FailureCause cause = FailureCause::kNone;  // after the ground-truth checks
+  std::string detail;           // one line
+  int true_object = -1;         // scene object the pipeline targeted (nearest to its detection), or -1
+  std::string true_name;        // its name
+  bool detection_correct = false;  // right object, pose within tolerance
+  double translation_error = 0;    // m, detected vs true origin (snapped pose)
+  double axis_error = 0;           // rad, detected vs true z axis
+  double object_rise = 0;       // m, rise of the target's point at the grasp centre, end minus start
+  bool object_on_table = false;  // the target touches the table at the end
+  double moved_before_close = 0;  // m the target moved before the fingers closed
+  bool robot_table_contact = false;  // the arm or gripper touched the table during the episode
+  double push_deflection = 0;   // m, largest tool deflection the push caused (0 without one)
+  double sim_time = 0;          // s of simulated time
+  double wall_s = 0;            // s of wall-clock time, world building included
+};
+
+// Runs one episode. `scene` must have its objects' geometry loaded; the
+// pipeline's library must hold every object of the scene and its arm base
+// must be scene.X_WB. `rng` feeds the push direction and the pipeline's IK.
+// Throws kg::ArgumentError for invalid options.
+SimEpisodeResult RunSimEpisode(const Scene& scene, GraspPipeline& pipeline, const SimEpisodeOptions& options,
+                               std::mt19937& rng, const StageCallback& on_stage = {});
+
+}  // namespace kg

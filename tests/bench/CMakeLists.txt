@@ -1,0 +1,1 @@
+kg_add_subdirectories()

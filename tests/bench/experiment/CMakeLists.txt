@@ -1,0 +1,1 @@
+kg_add_test(experiment_figure_test.cc DEPS kg::bench_experiment)

@@ -1,0 +1,1 @@
+kg_add_test(gmm_em_test.cc DEPS kg::gmm)

@@ -1,0 +1,161 @@
+// SEDS learning end to end: fit demos generated here from known nonlinear
+// systems (1-D, 2-D, 3-D; both objectives; fixed and optimised gating) and
+// every LASA shape when ../shared/data/lasa is present, then verify: any
+// instability fails the test.
+
+#include "learn/seds/seds_learner.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "learn/seds/ds_metrics.h"
+#include "bench/lasa/lasa_benchmark.h"
+#include "runtime/common/error.h"
+#include "runtime/dynamics/seds_ds.h"
+#include "runtime/dynamics/stability_verification.h"
+#include "tests/testing/test_paths.h"
+
+namespace kg {
+namespace {
+
+// Demos of xdot = -x + 1.5 w(x) S x (S a rotation generator in the (x1, x2)
+// plane, w a bump), a curved flow into the origin, with sensor noise.
+std::vector<Demo> CurvedDemos(int D, int count, std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::normal_distribution<double> noise(0.0, 0.002);
+  std::uniform_real_distribution<double> angle(0.0, 2 * M_PI);
+  std::vector<Demo> demos;
+  for (int m = 0; m < count; ++m) {
+    Eigen::VectorXd x(D);
+    for (int i = 0; i < D; ++i) x(i) = std::cos(angle(rng) + i);
+    x *= 1.0 / x.norm();
+    std::vector<Eigen::VectorXd> xs, vs;
+    const double dt = 0.01;
+    for (int step = 0; step < 600; ++step) {
+      Eigen::VectorXd v = -x;
+      if (D >= 2) {
+        const double w = 1.5 * std::exp(-2.0 * (x.squaredNorm() - 0.3) * (x.squaredNorm() - 0.3));
+        v(0) += w * x(1);
+        v(1) -= w * x(0);
+      }
+      xs.push_back(x);
+      vs.push_back(v);
+      x += dt * v;
+    }
+    Demo d;
+    d.id = m;
+    d.t = Eigen::VectorXd::LinSpaced(static_cast<int>(xs.size()), 0.0, dt * (xs.size() - 1));
+    d.x.resize(D, static_cast<int>(xs.size()));
+    d.xdot.resize(D, static_cast<int>(xs.size()));
+    for (size_t i = 0; i < xs.size(); ++i) {
+      for (int j = 0; j < D; ++j) {
+        d.x(j, static_cast<int>(i)) = xs[i](j) + noise(rng);
+        d.xdot(j, static_cast<int>(i)) = vs[i](j);
+      }
+    }
+    demos.push_back(d);
+  }
+  return demos;
+}
+
+struct Case {
+  int dim;
+  SedsObjective objective;
+  bool optimize_gating;
+};
+
+std::string CaseName(const ::testing::TestParamInfo<Case>& info) {
+  return "D" + std::to_string(info.param.dim) +
+         (info.param.objective == SedsObjective::kMse ? "Mse" : "Likelihood") +
+         (info.param.optimize_gating ? "FreeGating" : "FixedGating");
+}
+
+class SedsLearnerTest : public ::testing::TestWithParam<Case> {};
+
+TEST_P(SedsLearnerTest, LearnsAStableAccurateModelOfGeneratedDemos) {
+  const Case c = GetParam();
+  const std::vector<Demo> train = CurvedDemos(c.dim, 5, 100 + c.dim);
+  const std::vector<Demo> test = CurvedDemos(c.dim, 3, 200 + c.dim);
+  SedsOptions o;
+  o.num_components = 4;
+  o.objective = c.objective;
+  o.optimize_gating = c.optimize_gating;
+  const SedsResult r = LearnSeds(train, Eigen::VectorXd::Zero(c.dim), o);
+  EXPECT_EQ(r.model.num_components(), 4);
+  EXPECT_LT(r.summary.final_cost, r.summary.initial_cost);
+  std::string error;
+  EXPECT_TRUE(PassesEigenvalueCheck(r.model, &error)) << error;
+  VerificationOptions vo;
+  vo.grid_points = 5000;
+  vo.random_points = 5000;
+  const VerificationReport report = VerifyStability(r.model, vo);
+  EXPECT_TRUE(report.passed()) << report.Text();
+  const SedsDs ds(r.model);
+  Eigen::MatrixXd X, V;
+  StackSamples(test, 5, &X, &V);
+  const double speed = V.colwise().norm().mean();
+  EXPECT_LT(VelocityRmse(ds, X, V), 0.15 * speed) << r.summary.BriefReport();
+  EXPECT_LT(EdotError(ds, X, V), 0.05);
+}
+
+INSTANTIATE_TEST_SUITE_P(Generated, SedsLearnerTest,
+                         ::testing::Values(Case{1, SedsObjective::kMse, false},
+                                           Case{2, SedsObjective::kMse, false},
+                                           Case{2, SedsObjective::kMse, true},
+                                           Case{2, SedsObjective::kLikelihood, false},
+                                           Case{3, SedsObjective::kMse, false},
+                                           Case{3, SedsObjective::kLikelihood, true}),
+                         CaseName);
+
+TEST(SedsLearnerTest, ChoosesKByBicAndReportsIt) {
+  SedsOptions o;
+  o.num_components = 0;
+  o.bic_k_min = 1;
+  o.bic_k_max = 4;
+  const SedsResult r = LearnSeds(CurvedDemos(2, 4, 7), Eigen::VectorXd::Zero(2), o);
+  EXPECT_EQ(r.summary.bic_k, (std::vector<int>{1, 2, 3, 4}));
+  ASSERT_EQ(r.summary.bic.size(), 4u);
+  const int k = r.model.num_components();
+  EXPECT_GE(k, 1);
+  EXPECT_LE(k, 4);
+  for (double b : r.summary.bic) EXPECT_GE(b, r.summary.bic[k - 1]);
+}
+
+TEST(SedsLearnerTest, RejectsBadOptions) {
+  SedsOptions o;
+  o.relative_margin = 0;
+  EXPECT_THROW(LearnSeds(CurvedDemos(2, 2, 1), Eigen::VectorXd::Zero(2), o), ArgumentError);
+  EXPECT_THROW(LearnSeds({}, Eigen::VectorXd::Zero(2), SedsOptions()), ArgumentError);
+}
+
+// Stability regression on the real benchmark: every LASA shape, learned with
+// the benchmark's settings, must pass all four checks, and rollouts from all
+// 7 demo starts must end within 0.1 dataset units of the target.
+TEST(SedsLasaRegressionTest, EveryShapeLearnsAVerifiedModel) {
+  const auto lasa = testing::LasaDirOrEmpty();
+  if (lasa.empty()) {
+    GTEST_SKIP() << "LASA data not found at " << (testing::SharedDir() / "data" / "lasa")
+                 << " (its licence forbids shipping it); skipping the LASA regression";
+  }
+  LasaBenchmarkOptions o;
+  o.data_dir = lasa;
+  o.seds.num_components = 10;
+  o.verification.grid_points = 10000;
+  o.verification.random_points = 5000;
+  o.compute_dtw = false;
+  const LasaBenchmarkResult r = RunLasaBenchmark(o);
+  ASSERT_EQ(r.shapes.size(), 30u);
+  for (const auto& s : r.shapes) {
+    EXPECT_TRUE(s.verified) << s.name << ":\n" << s.verification_text;
+    EXPECT_EQ(s.starts_converged, 7) << s.name << ": worst end distance " << s.max_final_distance;
+  }
+  EXPECT_EQ(r.single_pattern.shapes, 26);
+  // Accuracy guard (loose: the benchmark prints the real figures).
+  EXPECT_LT(r.single_pattern.mean_rmse_test, 6.0);
+  EXPECT_LT(r.single_pattern.mean_edot_test, 0.11);
+}
+
+}  // namespace
+}  // namespace kg

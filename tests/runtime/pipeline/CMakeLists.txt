@@ -1,0 +1,1 @@
+kg_add_test(cds_reach_generator_test.cc DEPS kg::pipeline kg::cds)

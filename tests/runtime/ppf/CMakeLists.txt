@@ -1,0 +1,8 @@
+kg_add_test(ppf_feature_test.cc DEPS kg::ppf)
+kg_add_test(ppf_hash_table_test.cc DEPS kg::ppf)
+kg_add_test(ppf_matcher_test.cc DEPS kg::ppf kg::learn_ppf kg_ppf_test_shapes)
+kg_add_test(ppf_detector_test.cc DEPS kg::ppf kg::learn_ppf kg_ppf_test_shapes)
+kg_add_test(kd_tree_test.cc DEPS kg::ppf)
+kg_add_test(pose_clustering_test.cc DEPS kg::ppf)
+kg_add_test(point_to_plane_icp_test.cc DEPS kg::ppf kg::learn_ppf kg_ppf_test_shapes)
+kg_add_test(scene_surflets_test.cc DEPS kg::ppf)

@@ -1,0 +1,166 @@
+#include "runtime/segmentation/table_top_segmenter.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+#include <gtest/gtest.h>
+
+#include "sim/camera/sim_camera.h"
+#include "runtime/common/error.h"
+#include "sim/scene/camera_placement.h"
+#include "tests/testing/ppf_test_shapes.h"
+
+namespace kg {
+namespace {
+
+// Objects on the default table, seen by the default (noisy) simulated Xtion.
+struct Rendered {
+  PointCloud cloud;
+  std::vector<int> labels;
+  Eigen::Vector3f up_C;  // table normal in the camera frame
+};
+
+Rendered Render(const std::vector<Eigen::Vector2d>& spots, bool table = true) {
+  Scene scene;
+  scene.X_WC = DefaultCameraPose(scene.table, scene.X_WB);
+  for (std::size_t k = 0; k < spots.size(); ++k) {
+    SceneObject o;
+    o.name = "frustum" + std::to_string(k);
+    o.geometry.mesh = testing::MakeFrustum(0.03, 0.042, 0.10);
+    o.X_WO = Translation(Eigen::Vector3d(spots[k].x(), spots[k].y(), scene.table.height));
+    scene.objects.push_back(o);
+  }
+  SimCameraOptions opt;
+  opt.render_table = table;
+  SimCamera camera(scene, opt);
+  Rendered r;
+  camera.CaptureLabelled(r.cloud, r.labels);
+  r.up_C = (scene.X_WC.linear().transpose() * Eigen::Vector3d::UnitZ()).cast<float>();
+  return r;
+}
+
+TEST(TableTopSegmenter, FindsTheTableAndOneClusterPerObject) {
+  const Scene defaults;
+  const Eigen::Vector2d c = defaults.table.centre;
+  const Rendered r = Render({c + Eigen::Vector2d(-0.1, -0.12), c + Eigen::Vector2d(-0.05, 0.12)});
+  const TableTopResult t = SegmentTableTop(r.cloud);
+  ASSERT_EQ(t.status, TableTopStatus::kOk);
+  EXPECT_GT(t.normal.dot(r.up_C), 0.999f);  // table "up", towards the camera
+  ASSERT_EQ(t.clusters.size(), 2u);
+  std::map<int, int> owner;
+  for (const auto& cluster : t.clusters) {
+    std::map<int, int> votes;
+    for (int i : cluster) ++votes[r.labels[i]];
+    const auto best = std::max_element(votes.begin(), votes.end(),
+                                       [](const auto& a, const auto& b) { return a.second < b.second; });
+    EXPECT_GE(best->first, 0);                                                   // an object, not the table
+    EXPECT_GT(best->second, static_cast<int>(0.97 * cluster.size()));           // and only that object
+    const int pixels = static_cast<int>(std::count(r.labels.begin(), r.labels.end(), best->first));
+    EXPECT_GT(static_cast<int>(cluster.size()), pixels * 8 / 10);              // most of it
+    ++owner[best->first];
+  }
+  EXPECT_EQ(owner.size(), 2u);
+}
+
+// The organised fast path (image-space neighbour search) against the k-d
+// tree over the same points given as an unorganised cloud.
+TEST(TableTopSegmenter, OrganisedAndUnorganisedCloudsGiveTheSameClusters) {
+  const Scene defaults;
+  const Eigen::Vector2d c = defaults.table.centre;
+  const Rendered r = Render({c + Eigen::Vector2d(-0.1, -0.12), c + Eigen::Vector2d(0.0, 0.1)});
+  std::vector<int> valid;
+  for (Eigen::Index i = 0; i < r.cloud.size(); ++i) {
+    if (r.cloud.valid(i)) valid.push_back(static_cast<int>(i));
+  }
+  const PointCloud flat = ExtractPoints(r.cloud, valid);
+  ASSERT_FALSE(flat.organised());
+  const TableTopResult a = SegmentTableTop(r.cloud);
+  const TableTopResult b = SegmentTableTop(flat);
+  ASSERT_EQ(a.status, TableTopStatus::kOk);
+  ASSERT_EQ(b.status, TableTopStatus::kOk);
+  EXPECT_EQ(a.plane_inliers, b.plane_inliers);
+  ASSERT_EQ(a.clusters.size(), b.clusters.size());
+  for (std::size_t k = 0; k < a.clusters.size(); ++k) {
+    std::vector<int> mapped;
+    for (int i : b.clusters[k]) mapped.push_back(valid[i]);
+    std::sort(mapped.begin(), mapped.end());
+    EXPECT_EQ(a.clusters[k], mapped) << "cluster " << k;
+  }
+}
+
+// A segmenter reused over frames gives what a fresh one gives on each.
+TEST(TableTopSegmenter, ReuseAcrossFramesChangesNothing) {
+  const Scene defaults;
+  const Eigen::Vector2d c = defaults.table.centre;
+  const Rendered two = Render({c + Eigen::Vector2d(-0.1, -0.12), c + Eigen::Vector2d(-0.05, 0.12)});
+  const Rendered none = Render({});
+  TableTopSegmenter segmenter;
+  for (const Rendered* frame : {&two, &none, &two}) {
+    const TableTopResult reused = segmenter.Segment(frame->cloud);
+    const TableTopResult fresh = SegmentTableTop(frame->cloud);
+    EXPECT_EQ(reused.status, fresh.status);
+    EXPECT_EQ(reused.plane_inliers, fresh.plane_inliers);
+    EXPECT_EQ(reused.clusters, fresh.clusters);
+  }
+}
+
+// Reserve (startup allocation) changes no result, whether it covers the
+// frame or not, on organised and unorganised clouds.
+TEST(TableTopSegmenter, ReservingBuffersChangesNothing) {
+  const Scene defaults;
+  const Rendered two = Render({defaults.table.centre + Eigen::Vector2d(-0.1, -0.12),
+                               defaults.table.centre + Eigen::Vector2d(-0.05, 0.12)});
+  PointCloud unorganised = two.cloud;
+  unorganised.width = unorganised.height = 0;
+  const PointCloud* clouds[] = {&two.cloud, &unorganised};
+  for (const int reserved : {static_cast<int>(two.cloud.size()), 1000}) {
+    TableTopSegmenter segmenter;
+    segmenter.Reserve(reserved);
+    segmenter.Reserve(reserved / 2);  // smaller: nothing to do
+    for (const PointCloud* cloud : clouds) {
+      const TableTopResult reused = segmenter.Segment(*cloud);
+      const TableTopResult fresh = SegmentTableTop(*cloud);
+      EXPECT_EQ(reused.status, TableTopStatus::kOk);
+      EXPECT_EQ(reused.plane_inliers, fresh.plane_inliers);
+      EXPECT_EQ(reused.clusters, fresh.clusters);
+    }
+  }
+}
+
+TEST(TableTopSegmenter, ReportsAnEmptyTableAndAMissingTable) {
+  const TableTopResult empty = SegmentTableTop(Render({}).cloud);
+  EXPECT_EQ(empty.status, TableTopStatus::kEmptyScene);
+  EXPECT_TRUE(empty.clusters.empty());
+  EXPECT_GT(empty.plane_inliers, 10000);
+
+  const Scene defaults;
+  const TableTopResult object_only = SegmentTableTop(Render({defaults.table.centre}, false).cloud);
+  EXPECT_EQ(object_only.status, TableTopStatus::kNoPlane);
+
+  PointCloud nan;
+  nan.width = 64;
+  nan.height = 48;
+  nan.points = Eigen::Matrix3Xf::Constant(3, 64 * 48, std::nanf(""));
+  const TableTopResult none = SegmentTableTop(nan);
+  EXPECT_EQ(none.status, TableTopStatus::kEmptyScene);
+  EXPECT_EQ(none.valid_points, 0);
+}
+
+TEST(TableTopSegmenter, RejectsBadArguments) {
+  TableTopOptions o;
+  o.max_height = o.min_height;
+  EXPECT_THROW(SegmentTableTop(PointCloud{}, o), ArgumentError);
+  PointCloud c;
+  c.width = 10;
+  c.height = 10;
+  c.points = Eigen::Matrix3Xf::Zero(3, 50);
+  EXPECT_THROW(SegmentTableTop(c), ArgumentError);
+  EXPECT_THROW(ExtractPoints(c, {50}), ArgumentError);
+  EXPECT_EQ(ExtractPoints(c, {1, 2, 3}).size(), 3);
+  TableTopSegmenter segmenter;
+  EXPECT_THROW(segmenter.Reserve(-1), ArgumentError);
+}
+
+}  // namespace
+}  // namespace kg

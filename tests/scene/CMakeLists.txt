@@ -1,6 +1,0 @@
-kg_add_test(table_mesh_test.cc DEPS kg::scene)
-kg_add_test(camera_placement_test.cc DEPS kg::scene)
-kg_add_test(scene_io_test.cc DEPS kg::scene)
-kg_add_test(scene_geometry_test.cc DEPS kg::scene kg::bundle)
-kg_add_test(random_scene_test.cc DEPS kg::scene kg::hardware)
-kg_add_test(reach_region_test.cc DEPS kg::scene kg::arm kg::grasp)

@@ -1,0 +1,226 @@
+// End-to-end tests of the grasping pipeline in simulation. The shipped
+// objects' bundles are built once for the whole binary (in a temp folder).
+
+#include "runtime/pipeline/grasp_pipeline.h"
+
+#include <fstream>
+#include <memory>
+
+#include <gtest/gtest.h>
+
+#include "learn/bundle_compiler/bundle_compiler.h"
+#include "models/kitchenware.h"
+#include "runtime/arm/kuka_lwr4.h"
+#include "runtime/bundle/bundle_writer.h"
+#include "runtime/common/error.h"
+#include "runtime/pipeline/cds_reach_generator.h"
+#include "runtime/pipeline/line_reach.h"
+#include "sim/scene/camera_placement.h"
+#include "bench/experiment/experiment.h"
+#include "tests/testing/test_paths.h"
+
+namespace kg {
+namespace {
+
+const BundleCompilerOptions kDefaults;  // the compiler's defaults, as `kgrasp bundle build` uses them
+
+class GraspPipelineTest : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    dir_ = new std::filesystem::path(testing::FreshTempDir("pipeline_bundles"));
+    for (const std::string& name : KitchenwareNames()) {
+      const BundleBuildSummary s = CompileBundle(BundleSource::Kitchenware(name, testing::SourceDir() / "demos"), kDefaults,
+                                                 *dir_ / (name + ".h5"));
+      ASSERT_FALSE(s.cached);
+      ASSERT_GT(s.grasps_stored, 0) << name;
+    }
+    library_ = new ModelLibrary(ModelLibrary::LoadFolder(*dir_));
+    const ExperimentOptions ex;
+    pipeline_ = new GraspPipeline(*library_, KukaLwr4(ex.episode.world.gripper.X_GF().inverse()), ex.scene.X_WB,
+                                  ex.episode.world.gripper, std::make_unique<CdsReachGenerator>());
+  }
+  static void TearDownTestSuite() {
+    delete pipeline_;
+    delete library_;
+    std::filesystem::remove_all(*dir_);
+    delete dir_;
+  }
+
+  // A scene with `name` (or nothing) at `p_xy` on the experiment's table.
+  static Scene SceneWith(const std::string& name, const Eigen::Vector2d& p_xy) {
+    const ExperimentOptions ex;
+    Scene scene;
+    scene.table = ex.scene.table;
+    scene.X_WB = ex.scene.X_WB;
+    scene.X_WC = DefaultCameraPose(scene.table, scene.X_WB);
+    scene.seed = 3;
+    if (!name.empty()) {
+      const ObjectModel& m = (*library_)[library_->Find(name)];
+      SceneObject o;
+      o.name = name;
+      o.X_WO = Translation(Eigen::Vector3d(p_xy.x(), p_xy.y(), scene.table.height));
+      o.geometry = m.collision;
+      o.symmetry = m.symmetry();
+      scene.objects.push_back(o);
+    }
+    return scene;
+  }
+
+  static std::filesystem::path* dir_;
+  static ModelLibrary* library_;
+  static GraspPipeline* pipeline_;
+};
+std::filesystem::path* GraspPipelineTest::dir_ = nullptr;
+ModelLibrary* GraspPipelineTest::library_ = nullptr;
+GraspPipeline* GraspPipelineTest::pipeline_ = nullptr;
+
+// The paper's reach (CDS) for every object; the line baseline is tested
+// below on one. The plate turns in the fingers as it comes up and hangs from
+// its rim, so its lift is the LiftRule's swing clearance, not 10 cm.
+TEST_F(GraspPipelineTest, OneEpisodePerShippedObjectSucceeds) {
+  for (const std::string& name : KitchenwareNames()) {
+    ExperimentOptions ex;
+    ex.objects = {name};
+    ex.trials = 1;
+    ex.seed = 1;
+    const ExperimentSummary s = RunExperiment(*pipeline_, ex);
+    ASSERT_EQ(s.episodes.size(), 1u);
+    const EpisodeRecord& e = s.episodes[0];
+    EXPECT_TRUE(e.success) << name << ": " << ToString(e.cause) << " -- " << e.detail;
+    EXPECT_TRUE(e.detection_correct) << name;
+    EXPECT_GT(e.lift_s, 0.0) << name;
+    EXPECT_GT(e.hold_s, 1.9) << name;
+    if (name == "plate") {
+      EXPECT_GT(e.lift_s, 4.0) << "a plate lift of at least 20 cm at 5 cm/s";
+    }
+  }
+}
+
+TEST_F(GraspPipelineTest, TheLineBaselineReachAlsoGraspsTheMug) {
+  const ExperimentOptions ex0;
+  GraspPipeline line(*library_, KukaLwr4(ex0.episode.world.gripper.X_GF().inverse()), ex0.scene.X_WB,
+                     ex0.episode.world.gripper, std::make_unique<LineReach>());
+  ExperimentOptions ex;
+  ex.objects = {"mug"};
+  ex.trials = 1;
+  ex.seed = 2;
+  const ExperimentSummary s = RunExperiment(line, ex);
+  ASSERT_EQ(s.episodes.size(), 1u);
+  EXPECT_TRUE(s.episodes[0].success) << ToString(s.episodes[0].cause) << " -- " << s.episodes[0].detail;
+}
+
+TEST_F(GraspPipelineTest, EveryBundleCarriesStableReachDynamics) {
+  for (const ObjectModel& m : library_->models()) {
+    std::string why;
+    EXPECT_TRUE(IsValid(m.cds, &why)) << m.name() << ": " << why;
+    EXPECT_GT(m.cds.master.num_components(), 0) << m.name();
+  }
+}
+
+TEST_F(GraspPipelineTest, TheCompilerRejectsMissingOrWrongDemonstrations) {
+  const auto dir = testing::FreshTempDir("pipeline_bad_demos");
+  auto message = [&](const std::filesystem::path& demos) -> std::string {
+    try {
+      CompileBundle(BundleSource::Kitchenware("soda_can", demos), kDefaults, dir / "can.h5");
+    } catch (const InputError& e) {
+      return e.what();
+    }
+    return "";
+  };
+  EXPECT_NE(message(dir / "nowhere").find("nowhere"), std::string::npos);
+  EXPECT_NE(message(dir).find("no demonstration CSV"), std::string::npos);  // an empty folder
+  {
+    std::ofstream f(dir / "flat.csv");
+    f << "demo,t,x,y\n0,0,1,1\n0,0.1,0.5,0.5\n0,0.2,0,0\n";
+  }
+  const std::string flat = message(dir);
+  EXPECT_NE(flat.find("flat.csv"), std::string::npos) << flat;
+  EXPECT_NE(flat.find("2-D"), std::string::npos) << flat;
+  EXPECT_FALSE(std::filesystem::exists(dir / "can.h5"));
+  std::filesystem::remove_all(dir);
+}
+
+// The soda can of `kgrasp run --random --seed 660026491 --objects soda_can`
+// (episode 242 of the 300-episode experiment, seed 1): PPF scored it upside
+// down and proposed no upright pose, so the upright prior turns the best pose
+// over about the can's centre, refines and scores it.
+TEST_F(GraspPipelineTest, ACanDetectedUpsideDownIsTurnedOver) {
+  const unsigned seed = 660026491;
+  const ExperimentOptions ex;
+  const Scene scene = RandomReachableScene(*pipeline_, {"soda_can"}, ex, seed);
+  std::mt19937 rng(seed);
+  const SimEpisodeResult r = RunSimEpisode(scene, *pipeline_, ex.episode, rng);
+  ASSERT_FALSE(r.pipeline.stages.empty());
+  EXPECT_NE(r.pipeline.stages[0].detail.find("(turned over)"), std::string::npos) << r.pipeline.stages[0].detail;
+  EXPECT_TRUE(r.success) << ToString(r.cause) << " -- " << r.detail;
+  EXPECT_TRUE(r.detection_correct) << r.axis_error << " rad, " << r.translation_error << " m";
+  EXPECT_LT(r.axis_error, 0.05);
+}
+
+TEST_F(GraspPipelineTest, AnEmptyTableEndsWithNoClusterAndNoMotion) {
+  std::mt19937 rng(1);
+  const SimEpisodeResult r = RunSimEpisode(SceneWith("", {0, 0}), *pipeline_, ExperimentOptions().episode, rng);
+  EXPECT_FALSE(r.success);
+  EXPECT_EQ(r.cause, FailureCause::kNoCluster) << r.detail;
+  EXPECT_EQ(r.pipeline.cause, FailureCause::kNoCluster);
+  EXPECT_FALSE(r.pipeline.arm_moved);
+  EXPECT_TRUE(r.pipeline.trajectory.empty());
+  ASSERT_EQ(r.pipeline.stages.size(), 1u);
+  EXPECT_EQ(r.pipeline.stages[0].state, EpisodeState::kPerceive);
+}
+
+TEST_F(GraspPipelineTest, AnObjectOutOfReachEndsWithNoReachableGraspWithoutMoving) {
+  std::mt19937 rng(1);
+  const SimEpisodeResult r =
+      RunSimEpisode(SceneWith("soda_can", {1.0, 0.1}), *pipeline_, ExperimentOptions().episode, rng);
+  EXPECT_EQ(r.cause, FailureCause::kNoReachableGrasp) << r.detail;
+  EXPECT_FALSE(r.pipeline.arm_moved);
+  EXPECT_GT(r.pipeline.selection.rejected_ik, 0);
+}
+
+TEST_F(GraspPipelineTest, RebuildingAnUpToDateBundleIsSkipped) {
+  const BundleSource src = BundleSource::Kitchenware("mug", testing::SourceDir() / "demos");
+  const BundleBuildSummary s = CompileBundle(src, kDefaults, *dir_ / "mug.h5");
+  EXPECT_TRUE(s.cached);
+  EXPECT_EQ(s.source_hash, library_->models()[library_->Find("mug")].meta.source_hash);
+  BundleCompilerOptions other;
+  other.seed = 2;
+  EXPECT_NE(BundleSourceHash(src, other), s.source_hash);
+}
+
+TEST_F(GraspPipelineTest, TheLibraryRefusesBadBundles) {
+  const auto dir = testing::FreshTempDir("pipeline_bad_bundles");
+  EXPECT_THROW(ModelLibrary::LoadFolder(dir), InputError);  // no bundles at all
+  {
+    BundleMeta meta;
+    meta.name = "mug";
+    BundleWriter writer(dir / "mug.h5", meta);  // /meta only: no /ppf, /grasps, /collision
+    writer.Commit();
+  }
+  try {
+    ModelLibrary::LoadFolder(dir);
+    ADD_FAILURE() << "a bundle without sections was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("mug.h5"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("ppf"), std::string::npos) << e.what();
+  }
+  std::filesystem::copy_file(*dir_ / "bowl.h5", dir / "plate.h5");  // a bowl's bundle under another name
+  EXPECT_THROW(ModelLibrary::LoadFolder(dir, {"plate"}), InputError);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(WilsonIntervalTest, MatchesTabulatedValues) {
+  const Interval a = WilsonInterval(50, 100);
+  EXPECT_NEAR(a.low, 0.4038, 1e-4);
+  EXPECT_NEAR(a.high, 0.5962, 1e-4);
+  const Interval b = WilsonInterval(10, 10);
+  EXPECT_NEAR(b.low, 0.7225, 1e-4);
+  EXPECT_DOUBLE_EQ(b.high, 1.0);
+  const Interval c = WilsonInterval(0, 10);
+  EXPECT_DOUBLE_EQ(c.low, 0.0);
+  EXPECT_NEAR(c.high, 0.2775, 1e-4);
+  EXPECT_THROW(WilsonInterval(3, 2), ArgumentError);
+}
+
+}  // namespace
+}  // namespace kg

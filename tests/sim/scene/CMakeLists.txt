@@ -1,0 +1,6 @@
+kg_add_test(table_mesh_test.cc DEPS kg::sim_scene)
+kg_add_test(camera_placement_test.cc DEPS kg::sim_scene)
+kg_add_test(scene_io_test.cc DEPS kg::sim_scene)
+kg_add_test(scene_geometry_test.cc DEPS kg::sim_scene kg::bundle)
+kg_add_test(random_scene_test.cc DEPS kg::sim_scene kg::hardware)
+kg_add_test(reach_region_test.cc DEPS kg::sim_scene kg::arm kg::grasp)
