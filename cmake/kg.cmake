@@ -50,8 +50,9 @@ function(kg_add_test FILE)
     PROPERTIES TIMEOUT ${ARG_TIMEOUT} LABELS "${ARG_LABELS}")
 endfunction()
 
-# kg_write_target_manifest(<file>): one line per project target,
-# "<target> <source folder> <linked targets...>" (aliases resolved), for the
+# kg_write_target_manifest(<file>): for each project target a line
+# "target <name> <source folder> <linked targets...>" (aliases resolved) and
+# a line "source <name> <file>" per source file, for the
 # layering test (tests/layering_test.cc), which checks every #include of the
 # tree against the folder table and the targets each folder's target links.
 function(kg_write_target_manifest FILE)
@@ -84,7 +85,15 @@ function(kg_write_target_manifest FILE)
         set(_rel ".")
       endif()
       string(REPLACE ";" " " _resolved "${_resolved}")
-      string(APPEND _lines "${_t} ${_rel} ${_resolved}\n")
+      string(APPEND _lines "target ${_t} ${_rel} ${_resolved}\n")
+      get_target_property(_sources ${_t} SOURCES)
+      if(_sources)
+        foreach(_s ${_sources})
+          get_filename_component(_abs ${_s} ABSOLUTE BASE_DIR ${_dir})
+          file(RELATIVE_PATH _s ${PROJECT_SOURCE_DIR} ${_abs})
+          string(APPEND _lines "source ${_t} ${_s}\n")
+        endforeach()
+      endif()
     endforeach()
   endwhile()
   file(GENERATE OUTPUT ${FILE} CONTENT "${_lines}")

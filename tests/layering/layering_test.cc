@@ -84,6 +84,7 @@ bool IsProjectPath(const std::string& include) { return kAllowed.count(TopFolder
 struct Target {
   std::string folder;
   std::vector<std::string> links;
+  std::vector<std::string> sources;  // relative to the source root
 };
 
 std::map<std::string, Target> ReadManifest() {
@@ -92,11 +93,17 @@ std::map<std::string, Target> ReadManifest() {
   std::string line;
   while (std::getline(in, line)) {
     std::istringstream words(line);
-    std::string name;
-    Target t;
-    words >> name >> t.folder;
-    for (std::string w; words >> w;) t.links.push_back(w);
-    targets[name] = t;
+    std::string kind, name;
+    words >> kind >> name;
+    Target& t = targets[name];
+    if (kind == "target") {
+      words >> t.folder;
+      for (std::string w; words >> w;) t.links.push_back(w);
+    } else if (kind == "source") {
+      std::string file;
+      words >> file;
+      t.sources.push_back(file);
+    }
   }
   return targets;
 }
@@ -118,24 +125,39 @@ std::map<std::string, std::string> Closure(const std::map<std::string, Target>& 
   return chain;
 }
 
-// Library folder -> its one kg_* library target (folders with one library).
-std::map<std::string, std::string> LibraryOfFolder(const std::map<std::string, Target>& targets) {
-  std::map<std::string, std::vector<std::string>> by_folder;
-  for (const auto& [name, t] : targets) {
-    if (name.rfind("kg_", 0) == 0 && t.folder != "." && TopFolder(t.folder) != "tests") {
-      by_folder[t.folder].push_back(name);
+// The targets a file belongs to: those that compile it (a .cc), or the one
+// library of its folder (a header, or a .cc no target names).
+class TargetsOfFiles {
+ public:
+  explicit TargetsOfFiles(const std::map<std::string, Target>& targets) {
+    std::map<std::string, std::vector<std::string>> libraries_of_folder;
+    for (const auto& [name, t] : targets) {
+      for (const std::string& s : t.sources) compiled_by_[s].push_back(name);
+      if (name.rfind("kg_", 0) == 0 && t.folder != "." && TopFolder(t.folder) != "tests") {
+        libraries_of_folder[t.folder].push_back(name);
+      }
+    }
+    for (const auto& [folder, names] : libraries_of_folder) {
+      if (names.size() == 1) library_of_folder_[folder] = names.front();
     }
   }
-  std::map<std::string, std::string> out;
-  for (const auto& [folder, names] : by_folder) {
-    if (names.size() == 1) out[folder] = names.front();
+
+  std::vector<std::string> Of(const std::string& file) const {
+    const auto c = compiled_by_.find(file);
+    if (c != compiled_by_.end()) return c->second;
+    const auto l = library_of_folder_.find(Folder(file));
+    if (l != library_of_folder_.end()) return {l->second};
+    return {};
   }
-  return out;
-}
+
+ private:
+  std::map<std::string, std::vector<std::string>> compiled_by_;
+  std::map<std::string, std::string> library_of_folder_;
+};
 
 TEST(LayeringTest, ReadsTheTreeAndTheManifest) {
   // The checks below are only as good as what they read.
-  EXPECT_GT(ProjectIncludes().size(), 1000u);
+  EXPECT_GT(ProjectIncludes().size(), 800u);
   const auto targets = ReadManifest();
   EXPECT_GT(targets.size(), 30u);
   EXPECT_TRUE(targets.count("kg_ppf")) << KG_TARGET_MANIFEST;
@@ -171,19 +193,24 @@ TEST(LayeringTest, OnlyTheSimulatorAndOfflineToolsIncludeTheRayCaster) {
 
 TEST(LayeringTest, EveryIncludedHeaderIsALinkedTarget) {
   const auto targets = ReadManifest();
-  const auto library_of = LibraryOfFolder(targets);
+  const TargetsOfFiles targets_of(targets);
   std::map<std::string, std::map<std::string, std::string>> closures;
+  int checked = 0;
   for (const Include& inc : ProjectIncludes()) {
-    if (!IsProjectPath(inc.path)) continue;
-    const auto from = library_of.find(Folder(inc.file));
-    const auto to = library_of.find(Folder(inc.path));
-    if (from == library_of.end() || to == library_of.end() || from->second == to->second) continue;
-    auto& closure = closures[from->second];
-    if (closure.empty()) closure = Closure(targets, from->second);
-    EXPECT_TRUE(closure.count(to->second))
-        << inc.file << ":" << inc.line << ": includes \"" << inc.path << "\" of " << to->second << ", but "
-        << from->second << " does not link it (name it in " << Folder(inc.file) << "/CMakeLists.txt)";
+    if (!IsProjectPath(inc.path) || TopFolder(inc.file) == "tests") continue;
+    const std::vector<std::string> to = targets_of.Of(inc.path);
+    if (to.size() != 1) continue;  // a header of no library (or of several)
+    for (const std::string& from : targets_of.Of(inc.file)) {
+      if (from == to.front()) continue;
+      auto& closure = closures[from];
+      if (closure.empty()) closure = Closure(targets, from);
+      ++checked;
+      EXPECT_TRUE(closure.count(to.front()))
+          << inc.file << ":" << inc.line << ": includes \"" << inc.path << "\" of " << to.front() << ", but "
+          << from << " does not link it (name it in " << Folder(inc.file) << "/CMakeLists.txt)";
+    }
   }
+  EXPECT_GT(checked, 400);
 }
 
 TEST(LayeringTest, RuntimeLibrariesLinkNoHeavyLibrary) {

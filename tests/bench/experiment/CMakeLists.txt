@@ -1,1 +1,2 @@
 kg_add_test(experiment_figure_test.cc DEPS kg::bench_experiment)
+kg_add_test(wilson_interval_test.cc DEPS kg::bench_experiment)

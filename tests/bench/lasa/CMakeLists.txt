@@ -1,0 +1,1 @@
+kg_add_test(lasa_benchmark_test.cc DEPS kg::bench_lasa kg::testing)
