@@ -31,11 +31,11 @@ find_package(PCL 1.12 REQUIRED COMPONENTS common io search kdtree sample_consens
 # which links VTK (29 shared libraries): the runtime does not link it.
 add_library(kg_pcl INTERFACE)
 target_include_directories(kg_pcl SYSTEM INTERFACE ${PCL_INCLUDE_DIRS})
-target_link_libraries(kg_pcl INTERFACE pcl_common pcl_search pcl_kdtree pcl_sample_consensus pcl_segmentation
-                                       pcl_features)
+target_link_libraries(kg_pcl INTERFACE pcl_common FLANN::FLANN)
 target_compile_definitions(kg_pcl INTERFACE ${PCL_DEFINITIONS})
 add_library(kg_pcl_io INTERFACE)
-target_link_libraries(kg_pcl_io INTERFACE kg_pcl pcl_io pcl_registration)
+target_link_libraries(kg_pcl_io INTERFACE kg_pcl pcl_io pcl_search pcl_kdtree pcl_sample_consensus pcl_segmentation
+                                          pcl_features pcl_registration)
 
 # OpenCV's surface_matching (PPF baseline in `kgrasp bench ppf`). Debian's
 # libopencv-contrib-dev ships no CMake config: find the libraries directly.

@@ -7,6 +7,10 @@
 #include <sstream>
 
 #include <Eigen/Eigenvalues>
+// PCL's algorithms are compiled here from their template headers rather than
+// taken from libpcl_segmentation/libpcl_features, whose symbol relocations
+// alone cost about 90 ms at every process start; only libpcl_common is linked.
+#define PCL_NO_PRECOMPILE
 #include <pcl/ModelCoefficients.h>
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
