@@ -165,13 +165,14 @@ void WriteRaw(hid_t loc, const std::string& where, const std::string& name, cons
   size_t total = 1;
   for (hsize_t d : dims) total *= d;
   if (total > 4096) {
-    // Chunked + deflate for large arrays (hash tables compress well).
+    // Large arrays are chunked with a Fletcher-32 checksum per chunk, so a
+    // damaged array is refused when read. They are not compressed: inflating
+    // the PPF tables cost about 10 ms per model at every start of the runtime.
     std::vector<hsize_t> chunk = dims;
     const hsize_t rows = std::max<hsize_t>(1, std::min<hsize_t>(dims[0], (1 << 16) / std::max<hsize_t>(1, total / dims[0])));
     chunk[0] = rows;
     H5Pset_chunk(plist.id(), static_cast<int>(chunk.size()), chunk.data());
-    H5Pset_shuffle(plist.id());
-    H5Pset_deflate(plist.id(), 4);
+    H5Pset_fletcher32(plist.id());
   }
   Handle ds(H5Dcreate2(loc, name.c_str(), NativeType<T>(), space.id(), H5P_DEFAULT, plist.id(), H5P_DEFAULT),
             kDataset);
