@@ -1,0 +1,28 @@
+# Fails when a C++ file of the tree differs from what the committed
+# .clang-format makes of it. Run by ctest (tests/format/CMakeLists.txt):
+#   cmake -DSOURCE_DIR=<root> -DCLANG_FORMAT=<exe> -P check_format.cmake
+set(_folders bench cli grasp_db learn models runtime sim tests viz)
+set(_files "")
+foreach(_f ${_folders})
+  file(GLOB_RECURSE _found ${SOURCE_DIR}/${_f}/*.h ${SOURCE_DIR}/${_f}/*.cc)
+  list(APPEND _files ${_found})
+endforeach()
+list(LENGTH _files _count)
+if(_count LESS 100)
+  message(FATAL_ERROR "found only ${_count} C++ files under ${SOURCE_DIR}: wrong source folder?")
+endif()
+set(_bad "")
+foreach(_file ${_files})
+  execute_process(COMMAND ${CLANG_FORMAT} --style=file --dry-run --Werror ${_file}
+                  WORKING_DIRECTORY ${SOURCE_DIR} RESULT_VARIABLE _rc OUTPUT_QUIET ERROR_QUIET)
+  if(NOT _rc EQUAL 0)
+    file(RELATIVE_PATH _rel ${SOURCE_DIR} ${_file})
+    list(APPEND _bad ${_rel})
+  endif()
+endforeach()
+if(_bad)
+  list(LENGTH _bad _n)
+  string(REPLACE ";" "\n  " _list "${_bad}")
+  message(FATAL_ERROR "${_n} of ${_count} files are not clang-formatted (run clang-format -i on them):\n  ${_list}")
+endif()
+message(STATUS "${_count} files clang-formatted")
