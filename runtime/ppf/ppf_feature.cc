@@ -2,6 +2,9 @@
 
 #include <sstream>
 
+#include "runtime/ppf/simd/ppf_pair_loops.h"
+#include "runtime/ppf/simd/ppf_vote_kernels.h"
+
 namespace kg {
 
 bool PpfQuantisation::IsValid(std::string* error) const {
@@ -50,18 +53,9 @@ PpfReference MakeReference(const Eigen::Vector3f& p, const Eigen::Vector3f& n) {
   return PpfReference{p, n, AlignNormalToX(n)};
 }
 
-namespace {
+namespace ppf_simd {
 
-// The reference surflet and the quantisation as plain floats, so the batch
-// loop has no aliasing questions and vectorises.
-struct PairConstants {
-  float px, py, pz, nx, ny, nz;
-  float b1x, b1y, b1z, b2x, b2y, b2z;
-  float inv_distance_step, angle_scale, max_distance_bins;
-  int num_distance_bins, num_angle_bins, last_angle_bin;
-};
-
-PairConstants MakeConstants(const PpfReference& ref, const PpfQuantisation& q) {
+PairConstants MakePairConstants(const PpfReference& ref, const PpfQuantisation& q) {
   PairConstants c;
   c.px = ref.p.x(), c.py = ref.p.y(), c.pz = ref.p.z();
   c.nx = ref.n.x(), c.ny = ref.n.y(), c.nz = ref.n.z();
@@ -76,53 +70,22 @@ PairConstants MakeConstants(const PpfReference& ref, const PpfQuantisation& q) {
   return c;
 }
 
-inline int AngleBin(float cosine, const PairConstants& c) {
-  const int bin = static_cast<int>(FastAcos(cosine) * c.angle_scale);
-  return bin < c.last_angle_bin ? bin : c.last_angle_bin;
-}
+}  // namespace ppf_simd
 
-inline void PairCore(const PairConstants& c, float x, float y, float z, float tx, float ty, float tz,
-                     std::uint32_t* key, std::uint16_t* phi) {
-  const float dx = x - c.px, dy = y - c.py, dz = z - c.pz;
-  const float dist = std::sqrt(dx * dx + dy * dy + dz * dz);
-  const bool separated = dist > 1e-9f;
-  const float inv = 1.0f / (separated ? dist : 1.0f);
-  const float c1 = (c.nx * dx + c.ny * dy + c.nz * dz) * inv;
-  const float c2 = (tx * dx + ty * dy + tz * dz) * inv;
-  const float c3 = c.nx * tx + c.ny * ty + c.nz * tz;
-  const int a1 = AngleBin(c1, c), a2 = AngleBin(c2, c), a3 = AngleBin(c3, c);
-  float fd = dist * c.inv_distance_step;
-  fd = fd < c.max_distance_bins ? fd : c.max_distance_bins;
-  const int db = static_cast<int>(fd);
-  const bool ok = separated && db < c.num_distance_bins;
-  const int na = c.num_angle_bins;
-  const std::uint32_t k = static_cast<std::uint32_t>(((db * na + a1) * na + a2) * na + a3);
-  *key = ok ? k : kInvalidPpfKey;
-  const float gy = c.b1x * dx + c.b1y * dy + c.b1z * dz;
-  const float gz = c.b2x * dx + c.b2y * dy + c.b2z * dz;
-  *phi = QuantisePhi(FastAtan2(gz, gy));
-}
-
-}  // namespace
-
-PpfPairFeature ComputePairFeature(const PpfReference& ref, const Eigen::Vector3f& p_t, const Eigen::Vector3f& n_t,
-                                  const PpfQuantisation& q) {
-  const PairConstants c = MakeConstants(ref, q);
+PpfPairFeature ComputePairFeature(const PpfReference& ref, const Eigen::Vector3f& p_t,
+                                  const Eigen::Vector3f& n_t, const PpfQuantisation& q) {
+  const ppf_simd::PairConstants c = ppf_simd::MakePairConstants(ref, q);
   PpfPairFeature f;
-  PairCore(c, p_t.x(), p_t.y(), p_t.z(), n_t.x(), n_t.y(), n_t.z(), &f.key, &f.phi);
+  ppf_simd::PairCore(c, p_t.x(), p_t.y(), p_t.z(), n_t.x(), n_t.y(), n_t.z(), &f.key, &f.phi);
   return f;
 }
 
-// Cloned for AVX2 (8 pairs per instruction instead of SSE2's 4) and picked
-// at load time by the CPU. AVX2 without FMA: no contraction, so every clone
-// computes the same bits as ComputePairFeature.
-__attribute__((target_clones("avx2", "default"))) void ComputePairFeatures(const PpfReference& ref,
-                                                                           const float* __restrict x, const float* __restrict y,
-                         const float* __restrict z, const float* __restrict nx, const float* __restrict ny,
-                         const float* __restrict nz, int count, const PpfQuantisation& q,
-                         std::uint32_t* __restrict keys, std::uint16_t* __restrict phis) {
-  const PairConstants c = MakeConstants(ref, q);
-  for (int i = 0; i < count; ++i) PairCore(c, x[i], y[i], z[i], nx[i], ny[i], nz[i], keys + i, phis + i);
+void ComputePairFeatures(const PpfReference& ref, const float* x, const float* y, const float* z,
+                         const float* nx, const float* ny, const float* nz, int count,
+                         const PpfQuantisation& q, std::uint32_t* keys, std::uint16_t* phis,
+                         PpfSimdLevel simd) {
+  ppf_simd::VoteKernelsFor(simd).pair_features(ppf_simd::MakePairConstants(ref, q), x, y, z, nx, ny,
+                                               nz, count, keys, phis);
 }
 
 }  // namespace kg

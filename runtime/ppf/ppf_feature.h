@@ -2,7 +2,8 @@
 // Point pair features (Drost et al. 2010) and their discretisation, in float.
 //
 // For two surflets (p_r, n_r) and (p_t, n_t) the feature is
-//   F = (|d|, angle(n_r, d), angle(n_t, d), angle(n_r, n_t)),  d = p_t - p_r. It is discretised into one integer key
+//   F = (|d|, angle(n_r, d), angle(n_t, d), angle(n_r, n_t)),  d = p_t - p_r.
+// It is discretised into one integer key
 //   key = ((dist_bin * A + a1) * A + a2) * A + a3,  A = num_angle_bins.
 // Each surflet also has a local frame g: R_gS maps n_r onto +x, and the
 // planar angle phi of a pair is the polar angle of R_gS (p_t - p_r) in the
@@ -13,11 +14,12 @@
 // The model builder and the matcher share these functions, so a model pair
 // and a scene pair that describe the same geometry get bit-identical keys.
 
+#include <Eigen/Core>
 #include <cmath>
 #include <cstdint>
 #include <string>
 
-#include <Eigen/Core>
+#include "runtime/ppf/ppf_simd.h"
 
 namespace kg {
 
@@ -93,7 +95,8 @@ inline float FastAtan2(float y, float x) {
 
 // Quantised planar angle of `phi` radians in [-pi, pi]: round(phi * 65536 / 2 pi) mod 65536.
 inline std::uint16_t QuantisePhi(float phi) {
-  return static_cast<std::uint16_t>(static_cast<std::int32_t>(phi * kPhiUnitsPerRadian + 65536.5f) & 0xFFFF);
+  return static_cast<std::uint16_t>(static_cast<std::int32_t>(phi * kPhiUnitsPerRadian + 65536.5f) &
+                                    0xFFFF);
 }
 // Radians of a quantised angle, in [0, 2 pi).
 inline float PhiRadians(std::uint16_t phi) { return static_cast<float>(phi) / kPhiUnitsPerRadian; }
@@ -106,8 +109,8 @@ Eigen::Matrix3f AlignNormalToX(const Eigen::Vector3f& n);
 
 // Everything the batch feature loop needs about one reference surflet.
 struct PpfReference {
-  Eigen::Vector3f p;   // point, metres, frame of the cloud
-  Eigen::Vector3f n;   // unit normal
+  Eigen::Vector3f p;     // point, metres, frame of the cloud
+  Eigen::Vector3f n;     // unit normal
   Eigen::Matrix3f R_gS;  // AlignNormalToX(n)
 };
 PpfReference MakeReference(const Eigen::Vector3f& p, const Eigen::Vector3f& n);
@@ -118,14 +121,17 @@ struct PpfPairFeature {
   std::uint32_t key;
   std::uint16_t phi;
 };
-PpfPairFeature ComputePairFeature(const PpfReference& ref, const Eigen::Vector3f& p_t, const Eigen::Vector3f& n_t,
-                                  const PpfQuantisation& q);
+PpfPairFeature ComputePairFeature(const PpfReference& ref, const Eigen::Vector3f& p_t,
+                                  const Eigen::Vector3f& n_t, const PpfQuantisation& q);
 
 // The same for `count` targets stored as structure-of-arrays (x, y, z,
 // nx, ny, nz: each `count` floats). Writes keys[i] and phis[i]. The loop
-// vectorises; results equal ComputePairFeature bit for bit.
-void ComputePairFeatures(const PpfReference& ref, const float* x, const float* y, const float* z, const float* nx,
-                         const float* ny, const float* nz, int count, const PpfQuantisation& q, std::uint32_t* keys,
-                         std::uint16_t* phis);
+// vectorises; `simd` picks the variant (ppf_simd.h), and every variant's
+// results equal ComputePairFeature bit for bit. Throws kg::ArgumentError
+// for a level this CPU does not run.
+void ComputePairFeatures(const PpfReference& ref, const float* x, const float* y, const float* z,
+                         const float* nx, const float* ny, const float* nz, int count,
+                         const PpfQuantisation& q, std::uint32_t* keys, std::uint16_t* phis,
+                         PpfSimdLevel simd = PpfSimdLevel::kAuto);
 
 }  // namespace kg

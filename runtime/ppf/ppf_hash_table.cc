@@ -3,23 +3,31 @@
 #include <algorithm>
 
 #include "runtime/common/error.h"
+#include "runtime/ppf/simd/ppf_vote_kernels.h"
 
 namespace kg {
 
 PpfHashTable::PpfHashTable(std::vector<std::uint32_t> keys, std::vector<std::uint32_t> offsets,
                            std::vector<PpfEntry> entries, std::uint64_t key_space)
-    : keys_(std::move(keys)), offsets_(std::move(offsets)), entries_(std::move(entries)), key_space_(key_space) {
-  KG_CHECK_ARG(key_space_ > 0 && key_space_ < (1ull << 31), "key_space must be in (0, 2^31), got ", key_space_);
-  KG_CHECK_ARG(offsets_.size() == keys_.size() + 1, "offsets must have keys.size() + 1 = ", keys_.size() + 1,
-               " elements, got ", offsets_.size());
+    : keys_(std::move(keys)),
+      offsets_(std::move(offsets)),
+      entries_(std::move(entries)),
+      key_space_(key_space) {
+  KG_CHECK_ARG(key_space_ > 0 && key_space_ < (1ull << 31), "key_space must be in (0, 2^31), got ",
+               key_space_);
+  KG_CHECK_ARG(offsets_.size() == keys_.size() + 1,
+               "offsets must have keys.size() + 1 = ", keys_.size() + 1, " elements, got ",
+               offsets_.size());
   KG_CHECK_ARG(offsets_.front() == 0, "offsets must start at 0, got ", offsets_.front());
-  KG_CHECK_ARG(offsets_.back() == entries_.size(), "offsets must end at entries.size() = ", entries_.size(),
-               ", got ", offsets_.back());
+  KG_CHECK_ARG(offsets_.back() == entries_.size(),
+               "offsets must end at entries.size() = ", entries_.size(), ", got ", offsets_.back());
   for (std::size_t s = 0; s < keys_.size(); ++s) {
-    KG_CHECK_ARG(keys_[s] < key_space_, "keys[", s, "] = ", keys_[s], " is not below the key space ", key_space_);
-    KG_CHECK_ARG(s == 0 || keys_[s] > keys_[s - 1], "keys must be strictly increasing (keys[", s, "] = ", keys_[s],
-                 " after ", keys_[s - 1], ")");
-    KG_CHECK_ARG(offsets_[s + 1] > offsets_[s], "offsets must be strictly increasing (slot ", s, " is empty)");
+    KG_CHECK_ARG(keys_[s] < key_space_, "keys[", s, "] = ", keys_[s],
+                 " is not below the key space ", key_space_);
+    KG_CHECK_ARG(s == 0 || keys_[s] > keys_[s - 1], "keys must be strictly increasing (keys[", s,
+                 "] = ", keys_[s], " after ", keys_[s - 1], ")");
+    KG_CHECK_ARG(offsets_[s + 1] > offsets_[s], "offsets must be strictly increasing (slot ", s,
+                 " is empty)");
     largest_range_ = std::max<std::size_t>(largest_range_, offsets_[s + 1] - offsets_[s]);
   }
   absent_slot_ = static_cast<std::uint32_t>(keys_.size());
@@ -31,35 +39,13 @@ PpfHashTable::PpfHashTable(std::vector<std::uint32_t> keys, std::vector<std::uin
   std::uint32_t rank = 0;
   for (Block& b : blocks_) {
     b.rank = rank;
-    rank += PopCount(b.bits);
+    rank += Index::PopCount(b.bits);
   }
 }
 
-// Each key is looked up branch-free and every range is written, but only
-// hits advance the output. (A first pass prefetching the blocks was slower:
-// they are in L2, and the loop has no dependency between keys.)
-template <bool kHardwarePopCount>
-__attribute__((always_inline)) inline int PpfHashTable::FindHitsLoop(const std::uint32_t* keys, const std::uint16_t* phis, int count, Range* hits,
-                               std::uint16_t* hit_phis) const {
-  int found = 0;
-  for (int i = 0; i < count; ++i) {
-    const Range hit = FindImpl<kHardwarePopCount>(keys[i]);
-    __builtin_prefetch(hit.begin);
-    hits[found] = hit;
-    hit_phis[found] = phis[i];
-    found += hit.empty() ? 0 : 1;
-  }
-  return found;
-}
-
-__attribute__((target("default"))) int PpfHashTable::FindHits(const std::uint32_t* keys, const std::uint16_t* phis,
-                                                              int count, Range* hits, std::uint16_t* hit_phis) const {
-  return FindHitsLoop<false>(keys, phis, count, hits, hit_phis);
-}
-
-__attribute__((target("popcnt"))) int PpfHashTable::FindHits(const std::uint32_t* keys, const std::uint16_t* phis,
-                                                             int count, Range* hits, std::uint16_t* hit_phis) const {
-  return FindHitsLoop<true>(keys, phis, count, hits, hit_phis);
+int PpfHashTable::FindHits(const std::uint32_t* keys, const std::uint16_t* phis, int count,
+                           Range* hits, std::uint16_t* hit_phis, PpfSimdLevel simd) const {
+  return ppf_simd::VoteKernelsFor(simd).find_hits(index(), keys, phis, count, hits, hit_phis);
 }
 
 std::size_t PpfHashTable::MemoryBytes() const {

@@ -1,15 +1,13 @@
 #include "runtime/ppf/ppf_matcher.h"
 
-#include <immintrin.h>
-
-#include <cstddef>
-
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <random>
 #include <sstream>
 
 #include "runtime/common/error.h"
+#include "runtime/ppf/simd/ppf_vote_kernels.h"
 
 namespace kg {
 
@@ -23,6 +21,8 @@ bool PpfVoteOptions::IsValid(std::string* error) const {
     why << "peaks_per_reference must be in [1, 16], got " << peaks_per_reference;
   } else if (!(peak_ratio > 0) || peak_ratio > 1) {
     why << "peak_ratio must be in (0, 1], got " << peak_ratio;
+  } else if (!IsPpfSimdLevelSupported(simd)) {
+    why << "simd level " << ToString(simd) << " is not supported by this build and CPU";
   }
   if (why.tellp() == 0) return true;
   if (error) *error = why.str();
@@ -31,152 +31,8 @@ bool PpfVoteOptions::IsValid(std::string* error) const {
 
 namespace {
 
-constexpr int kChunk = 128;              // targets looked up (and prefetched) before their votes are cast
+constexpr int kChunk = 128;  // targets looked up (and prefetched) before their votes are cast
 constexpr std::size_t kBankBytes = 40960;  // accumulator copies must fit the L1 data cache together
-constexpr int kGroup = 8;                // entries turned into votes per step (one AVX2 register)
-constexpr int kWideGroup = 16;           // the same with AVX-512
-constexpr int kFlush = 2048;             // votes buffered before they are added to the accumulator
-static_assert(PpfHashTable::kEntryPadding >= kWideGroup, "a group may read kWideGroup - 1 entries past a range");
-
-// How CastVotes turns an entry into an accumulator cell.
-struct VoteLayout {
-  std::uint32_t num_alpha;         // alpha bins per row
-  int bank_mask;                   // banks - 1 (banks: 1, 2 or 4)
-  std::uint32_t bank_offset[32];   // (i & bank_mask) x cells: the bank of the vote at buffer position i
-};
-
-// Adds the n buffered votes to the accumulator, counts them into `votes`
-// and empties the buffer.
-inline void Flush(const std::uint32_t* cells, const std::uint32_t* weights, std::uint32_t* acc, int& n,
-                  std::int64_t& votes) {
-#pragma GCC unroll 8
-  for (int i = 0; i < n; ++i) acc[cells[i]] += weights[i];
-  votes += n;
-  n = 0;
-}
-
-// Casts the votes of `count` hits (hits[h] voted with the scene planar
-// angle phis[h]): entry e of a hit votes e.weight into cell
-// e.row * num_alpha + bin(phi - e.phi) of the bank of its position in the
-// vote sequence. The cells are computed kGroup entries at a time (reading
-// into the table's padding; the surplus is overwritten by the next hit)
-// into `cells` / `weights`, which are added to the accumulator whenever
-// kFlush votes are buffered, so that the loop that adds has no branches
-// per hit. `cells` and `weights` hold kFlush + the largest range + kWideGroup.
-// Returns the number of votes cast. The versions compute the same cells
-// (integer arithmetic).
-__attribute__((target("default"))) std::int64_t CastVotes(const PpfHashTable::Range* hits,
-                                                          const std::uint16_t* phis, int count, const VoteLayout& v,
-                                                          std::uint32_t* acc, std::uint32_t* cells,
-                                                          std::uint32_t* weights) {
-  std::int64_t votes = 0;
-  int n = 0;
-  for (int h = 0; h < count; ++h) {
-    const PpfEntry* e = hits[h].begin;
-    const int size = static_cast<int>(hits[h].end - e);
-    const std::uint32_t phi_s = phis[h];
-    for (int k = 0; k < size; ++k) {
-      const std::uint32_t diff = (phi_s - e[k].phi) & 0xFFFFu;
-      cells[n + k] = e[k].row * v.num_alpha + ((diff * v.num_alpha) >> 16) + v.bank_offset[(n + k) & v.bank_mask];
-      weights[n + k] = e[k].weight;
-    }
-    n += size;
-    if (n >= kFlush) Flush(cells, weights, acc, n, votes);
-  }
-  Flush(cells, weights, acc, n, votes);
-  return votes;
-}
-
-__attribute__((target("avx2"))) std::int64_t CastVotes(const PpfHashTable::Range* hits, const std::uint16_t* phis,
-                                                       int count, const VoteLayout& v, std::uint32_t* acc,
-                                                       std::uint32_t* cells, std::uint32_t* weights) {
-  static_assert(sizeof(PpfEntry) == 8 && offsetof(PpfEntry, phi) == 4 && offsetof(PpfEntry, weight) == 6,
-                "CastVotes reads an entry as (row, phi | weight << 16)");
-  const __m256i na = _mm256_set1_epi32(static_cast<int>(v.num_alpha));
-  const __m256i low16 = _mm256_set1_epi32(0xFFFF);
-  const __m256i deinterleave = _mm256_setr_epi32(0, 2, 4, 6, 1, 3, 5, 7);
-  std::int64_t votes = 0;
-  int n = 0;
-  for (int h = 0; h < count; ++h) {
-    const PpfEntry* e = hits[h].begin;
-    const int size = static_cast<int>(hits[h].end - e);
-    const __m256i phi_s = _mm256_set1_epi32(phis[h]);
-    for (int k = 0; k < size; k += kGroup) {
-      // Entries k .. k + 7 as (row, phi | weight << 16) words.
-      const __m256i a = _mm256_permutevar8x32_epi32(_mm256_loadu_si256(reinterpret_cast<const __m256i*>(e + k)),
-                                                    deinterleave);
-      const __m256i b = _mm256_permutevar8x32_epi32(
-          _mm256_loadu_si256(reinterpret_cast<const __m256i*>(e + k + 4)), deinterleave);
-      const __m256i rows = _mm256_permute2x128_si256(a, b, 0x20);
-      const __m256i phi_weight = _mm256_permute2x128_si256(a, b, 0x31);
-      const __m256i diff = _mm256_and_si256(_mm256_sub_epi32(phi_s, _mm256_and_si256(phi_weight, low16)), low16);
-      const __m256i bin = _mm256_srli_epi32(_mm256_mullo_epi32(diff, na), 16);
-      const __m256i bank = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(v.bank_offset + ((n + k) & v.bank_mask)));
-      const __m256i cell = _mm256_add_epi32(_mm256_add_epi32(_mm256_mullo_epi32(rows, na), bin), bank);
-      _mm256_storeu_si256(reinterpret_cast<__m256i*>(cells + n + k), cell);
-      _mm256_storeu_si256(reinterpret_cast<__m256i*>(weights + n + k), _mm256_srli_epi32(phi_weight, 16));
-    }
-    n += size;
-    if (n >= kFlush) Flush(cells, weights, acc, n, votes);
-  }
-  Flush(cells, weights, acc, n, votes);
-  return votes;
-}
-
-// kWideGroup entries per step with AVX-512 (the first group of a hit
-// without a loop test: most ranges of a symmetry-pruned model fit in one).
-__attribute__((target("avx512f"))) std::int64_t CastVotes(const PpfHashTable::Range* hits,
-                                                          const std::uint16_t* phis, int count, const VoteLayout& v,
-                                                          std::uint32_t* acc, std::uint32_t* cells,
-                                                          std::uint32_t* weights) {
-  static_assert(sizeof(PpfEntry) == 8 && offsetof(PpfEntry, phi) == 4 && offsetof(PpfEntry, weight) == 6,
-                "CastVotes reads an entry as (row, phi | weight << 16)");
-  const __m512i na = _mm512_set1_epi32(static_cast<int>(v.num_alpha));
-  const __m512i low16 = _mm512_set1_epi32(0xFFFF);
-  const __m512i even = _mm512_setr_epi32(0, 2, 4, 6, 8, 10, 12, 14, 16, 18, 20, 22, 24, 26, 28, 30);
-  const __m512i odd = _mm512_setr_epi32(1, 3, 5, 7, 9, 11, 13, 15, 17, 19, 21, 23, 25, 27, 29, 31);
-  std::int64_t votes = 0;
-  int n = 0;
-  for (int h = 0; h < count; ++h) {
-    const PpfEntry* e = hits[h].begin;
-    const int size = static_cast<int>(hits[h].end - e);
-    const __m512i phi_s = _mm512_set1_epi32(phis[h]);
-    int k = 0;
-    do {
-      // Entries k .. k + 15 as (row, phi | weight << 16) words.
-      const __m512i a = _mm512_loadu_si512(e + k);
-      const __m512i b = _mm512_loadu_si512(e + k + 8);
-      const __m512i rows = _mm512_permutex2var_epi32(a, even, b);
-      const __m512i phi_weight = _mm512_permutex2var_epi32(a, odd, b);
-      const __m512i diff = _mm512_and_si512(_mm512_sub_epi32(phi_s, _mm512_and_si512(phi_weight, low16)), low16);
-      const __m512i bin = _mm512_maskz_srli_epi32(0xFFFF, _mm512_mullo_epi32(diff, na), 16);
-      const __m512i bank = _mm512_loadu_si512(v.bank_offset + ((n + k) & v.bank_mask));
-      const __m512i cell = _mm512_add_epi32(_mm512_add_epi32(_mm512_mullo_epi32(rows, na), bin), bank);
-      _mm512_storeu_si512(cells + n + k, cell);
-      _mm512_storeu_si512(weights + n + k, _mm512_maskz_srli_epi32(0xFFFF, phi_weight, 16));
-      k += kWideGroup;
-    } while (k < size);
-    n += size;
-    if (n >= kFlush) Flush(cells, weights, acc, n, votes);
-  }
-  Flush(cells, weights, acc, n, votes);
-  return votes;
-}
-
-// Adds banks 1 .. banks - 1 of the accumulator into bank 0 and zeroes
-// them; returns the largest count of bank 0. (Vectorised; integer
-// arithmetic, so every clone gives the same result.)
-__attribute__((target_clones("avx2", "default"))) std::uint32_t FoldBanks(std::uint32_t* __restrict acc, int banks,
-                                                                         std::size_t cells) {
-  for (int b = 1; b < banks; ++b) {
-    std::uint32_t* __restrict const bank = acc + b * cells;
-    for (std::size_t c = 0; c < cells; ++c) acc[c] += bank[c];
-    std::fill(bank, bank + cells, 0u);
-  }
-  std::uint32_t best = 0;
-  for (std::size_t c = 0; c < cells; ++c) best = std::max(best, acc[c]);
-  return best;
-}
 
 // Neighbour grid over the scene with cells of the model's pair range.
 struct Grid {
@@ -234,7 +90,8 @@ Pose PoseFromVote(const PpfModel& model, const PpfReference& ref, int row, doubl
   const double c = std::cos(alpha), s = std::sin(alpha);
   Eigen::Matrix3d Rx;
   Rx << 1, 0, 0, 0, c, -s, 0, s, c;
-  const Eigen::Matrix3d R_SO = ref.R_gS.cast<double>().transpose() * Rx * model.row_R_gO(row).cast<double>();
+  const Eigen::Matrix3d R_SO =
+      ref.R_gS.cast<double>().transpose() * Rx * model.row_R_gO(row).cast<double>();
   const Eigen::Vector3d t = ref.p.cast<double>() - R_SO * model.row_p_O(row).cast<double>();
   return MakePose(R_SO, t);
 }
@@ -251,8 +108,9 @@ double PeakAlpha(const std::uint32_t* row_cells, int bin, int num_bins) {
 
 }  // namespace
 
-PpfVoteStats VotePoses(const PpfModel& model, const SceneSurflets& scene, const PpfVoteOptions& options,
-                       PpfVoteWorkspace& ws, std::vector<PoseHypothesis>* out) {
+PpfVoteStats VotePoses(const PpfModel& model, const SceneSurflets& scene,
+                       const PpfVoteOptions& options, PpfVoteWorkspace& ws,
+                       std::vector<PoseHypothesis>* out) {
   std::string why;
   KG_CHECK_ARG(options.IsValid(&why), "options: ", why);
   KG_CHECK_ARG(out != nullptr, "out must not be null");
@@ -265,7 +123,8 @@ PpfVoteStats VotePoses(const PpfModel& model, const SceneSurflets& scene, const 
   const Grid g = SortIntoGrid(scene, range, ws);
 
   // Reference points: a seeded random subset of the sorted positions.
-  const int wanted = std::max(options.min_references, static_cast<int>(std::lround(options.reference_fraction * n)));
+  const int wanted = std::max(options.min_references,
+                              static_cast<int>(std::lround(options.reference_fraction * n)));
   const int num_refs = std::min(n, wanted);
   ws.references.resize(n);
   for (int i = 0; i < n; ++i) ws.references[i] = i;
@@ -293,19 +152,26 @@ PpfVoteStats VotePoses(const PpfModel& model, const SceneSurflets& scene, const 
   ws.hit_phis.resize(kChunk);
   std::uint32_t* const acc = ws.accumulator.data();
   const PpfHashTable& table = model.table();
-  VoteLayout layout;
+  const PpfHashTable::Index index = table.index();
+  // The kernels are picked once (and the pair constants once per reference):
+  // the loops below call those of ComputePairFeatures and
+  // PpfHashTable::FindHits directly.
+  const ppf_simd::VoteKernels& kernels = ppf_simd::VoteKernelsFor(options.simd);
+  ppf_simd::VoteLayout layout;
   layout.num_alpha = static_cast<std::uint32_t>(num_alpha);
   layout.bank_mask = banks - 1;
-  for (int i = 0; i < 32; ++i) layout.bank_offset[i] = static_cast<std::uint32_t>((i & (banks - 1)) * cells);
-  const std::size_t buffer = kFlush + table.largest_range() + kWideGroup;
+  for (int i = 0; i < 32; ++i)
+    layout.bank_offset[i] = static_cast<std::uint32_t>((i & (banks - 1)) * cells);
+  const std::size_t buffer = ppf_simd::kFlush + table.largest_range() + ppf_simd::kWideGroup;
   if (ws.vote_cells.size() < buffer) {
     ws.vote_cells.resize(buffer);
     ws.vote_weights.resize(buffer);
   }
 
   for (int r : ws.references) {
-    const PpfReference ref =
-        MakeReference(Eigen::Vector3f(ws.x[r], ws.y[r], ws.z[r]), Eigen::Vector3f(ws.nx[r], ws.ny[r], ws.nz[r]));
+    const PpfReference ref = MakeReference(Eigen::Vector3f(ws.x[r], ws.y[r], ws.z[r]),
+                                           Eigen::Vector3f(ws.nx[r], ws.ny[r], ws.nz[r]));
+    const ppf_simd::PairConstants pair = ppf_simd::MakePairConstants(ref, q);
     const int cx = g.Coord(ws.x[r], g.lo.x(), 0), cy = g.Coord(ws.y[r], g.lo.y(), 1);
     const int cz = g.Coord(ws.z[r], g.lo.z(), 2);
     const int x0 = std::max(cx - 1, 0), x1 = std::min(cx + 1, g.dims[0] - 1);
@@ -314,8 +180,9 @@ PpfVoteStats VotePoses(const PpfModel& model, const SceneSurflets& scene, const 
         const int row_cell = (zz * g.dims[1] + yy) * g.dims[0];
         const int begin = ws.cell_start[row_cell + x0], end = ws.cell_start[row_cell + x1 + 1];
         if (begin == end) continue;
-        ComputePairFeatures(ref, &ws.x[begin], &ws.y[begin], &ws.z[begin], &ws.nx[begin], &ws.ny[begin],
-                            &ws.nz[begin], end - begin, q, &ws.keys[begin], &ws.phis[begin]);
+        kernels.pair_features(pair, &ws.x[begin], &ws.y[begin], &ws.z[begin], &ws.nx[begin],
+                              &ws.ny[begin], &ws.nz[begin], end - begin, &ws.keys[begin],
+                              &ws.phis[begin]);
         stats.pairs += end - begin;
         // In chunks: look every key up and prefetch its entries, then vote,
         // so that the entry loads (the table exceeds the caches) overlap.
@@ -323,25 +190,27 @@ PpfVoteStats VotePoses(const PpfModel& model, const SceneSurflets& scene, const 
         // branch-free: most keys of a noisy scene are absent).
         for (int chunk = begin; chunk < end; chunk += kChunk) {
           const int stop = std::min(end, chunk + kChunk);
-          const int found =
-              table.FindHits(&ws.keys[chunk], &ws.phis[chunk], stop - chunk, ws.hits.data(), ws.hit_phis.data());
+          const int found = kernels.find_hits(index, &ws.keys[chunk], &ws.phis[chunk], stop - chunk,
+                                              ws.hits.data(), ws.hit_phis.data());
           stats.hits += found;
-          stats.matches += CastVotes(ws.hits.data(), ws.hit_phis.data(), found, layout, acc, ws.vote_cells.data(),
-                                     ws.vote_weights.data());
+          stats.matches += kernels.cast_votes(ws.hits.data(), ws.hit_phis.data(), found, layout,
+                                              acc, ws.vote_cells.data(), ws.vote_weights.data());
         }
       }
     }
     // Fold the banks, find the peak(s), clear for the next reference. The
     // peak is the first cell holding the largest count.
-    const std::uint32_t best = FoldBanks(acc, banks, cells);
-    const std::size_t best_cell = best > 0 ? static_cast<std::size_t>(std::find(acc, acc + cells, best) - acc) : 0;
+    const std::uint32_t best = kernels.fold_banks(acc, banks, cells);
+    const std::size_t best_cell =
+        best > 0 ? static_cast<std::size_t>(std::find(acc, acc + cells, best) - acc) : 0;
     if (best > 0) {
       ws.peaks.clear();
       ws.peaks.push_back(static_cast<std::uint32_t>(best_cell));
       if (options.peaks_per_reference > 1) {
         const double threshold = options.peak_ratio * best;
         for (std::size_t c = 0; c < cells; ++c) {
-          if (c != best_cell && acc[c] >= threshold) ws.peaks.push_back(static_cast<std::uint32_t>(c));
+          if (c != best_cell && acc[c] >= threshold)
+            ws.peaks.push_back(static_cast<std::uint32_t>(c));
         }
         const std::size_t k = std::min<std::size_t>(ws.peaks.size(), options.peaks_per_reference);
         std::partial_sort(ws.peaks.begin() + 1, ws.peaks.begin() + k, ws.peaks.end(),
@@ -349,9 +218,12 @@ PpfVoteStats VotePoses(const PpfModel& model, const SceneSurflets& scene, const 
         ws.peaks.resize(k);
       }
       for (std::uint32_t cell : ws.peaks) {
-        const int row = static_cast<int>(cell / num_alpha), bin = static_cast<int>(cell % num_alpha);
-        const double alpha = PeakAlpha(acc + static_cast<std::size_t>(row) * num_alpha, bin, num_alpha);
-        out->push_back(PoseHypothesis{PoseFromVote(model, ref, row, alpha), static_cast<double>(acc[cell])});
+        const int row = static_cast<int>(cell / num_alpha),
+                  bin = static_cast<int>(cell % num_alpha);
+        const double alpha =
+            PeakAlpha(acc + static_cast<std::size_t>(row) * num_alpha, bin, num_alpha);
+        out->push_back(
+            PoseHypothesis{PoseFromVote(model, ref, row, alpha), static_cast<double>(acc[cell])});
       }
     }
     std::fill(acc, acc + cells, 0u);

@@ -17,6 +17,7 @@
 
 #include "runtime/ppf/pose_clustering.h"
 #include "runtime/ppf/ppf_model.h"
+#include "runtime/ppf/ppf_simd.h"
 #include "runtime/ppf/scene_surflets.h"
 
 namespace kg {
@@ -27,37 +28,40 @@ struct PpfVoteOptions {
   int peaks_per_reference = 1;       // hypotheses per reference point (1: Drost's single peak)
   double peak_ratio = 0.8;           // further peaks must reach this fraction of the best one
   std::uint32_t seed = 1;            // choice of the reference points
-  bool IsValid(std::string* error) const;
+  PpfSimdLevel simd = PpfSimdLevel::kAuto;  // kernel variant (same votes at every level; kAuto: the
+                                            // best this CPU runs, see ppf_simd.h)
+  bool IsValid(std::string* error) const;   // false also for a level this CPU does not run
 };
 
 // What one vote did (counts, not times).
 struct PpfVoteStats {
-  int scene_points = 0;         // |S|
-  int reference_points = 0;     // |Rs|
-  std::int64_t pairs = 0;       // scene pairs formed (reference x neighbour-grid candidates)
-  std::int64_t hits = 0;        // scene pairs whose key the model holds
-  std::int64_t matches = 0;     // model entries visited (votes cast)
+  int scene_points = 0;      // |S|
+  int reference_points = 0;  // |Rs|
+  std::int64_t pairs = 0;    // scene pairs formed (reference x neighbour-grid candidates)
+  std::int64_t hits = 0;     // scene pairs whose key the model holds
+  std::int64_t matches = 0;  // model entries visited (votes cast)
 };
 
 // Reusable buffers of VotePoses (never shrunk).
 struct PpfVoteWorkspace {
-  std::vector<float> x, y, z, nx, ny, nz;  // (N) scene surflets sorted by grid cell
-  std::vector<int> cell_start;             // (cells + 1) first sorted point of each cell
-  std::vector<int> cell_of;                // (N) cell of each scene surflet (input order)
-  std::vector<int> references;             // (|Rs|) sorted positions of the reference points
-  std::vector<std::uint32_t> keys;         // (N) pair keys of the current reference
-  std::vector<std::uint16_t> phis;         // (N) pair planar angles of the current reference
-  std::vector<PpfHashTable::Range> hits;   // (chunk) table entries of the targets being voted (hits only)
-  std::vector<std::uint16_t> hit_phis;     // (chunk) their scene planar angles
-  std::vector<std::uint32_t> vote_cells;   // (buffer) accumulator cells of the votes being cast
-  std::vector<std::uint32_t> vote_weights; // (buffer) their weights
-  std::vector<std::uint32_t> accumulator;  // (banks x rows x alpha bins), zero between references
-  std::vector<std::uint32_t> peaks;        // cells of the current reference's extra peaks
+  std::vector<float> x, y, z, nx, ny, nz;   // (N) scene surflets sorted by grid cell
+  std::vector<int> cell_start;              // (cells + 1) first sorted point of each cell
+  std::vector<int> cell_of;                 // (N) cell of each scene surflet (input order)
+  std::vector<int> references;              // (|Rs|) sorted positions of the reference points
+  std::vector<std::uint32_t> keys;          // (N) pair keys of the current reference
+  std::vector<std::uint16_t> phis;          // (N) pair planar angles of the current reference
+  std::vector<PpfHashTable::Range> hits;    // (chunk) table entries of the chunk's hits
+  std::vector<std::uint16_t> hit_phis;      // (chunk) their scene planar angles
+  std::vector<std::uint32_t> vote_cells;    // (buffer) accumulator cells of the votes being cast
+  std::vector<std::uint32_t> vote_weights;  // (buffer) their weights
+  std::vector<std::uint32_t> accumulator;   // (banks x rows x alpha bins), zero between references
+  std::vector<std::uint32_t> peaks;         // cells of the current reference's extra peaks
 };
 
 // Appends hypotheses (object pose in the frame of `scene`) to `out` and
 // returns the counts. Throws kg::ArgumentError for invalid options.
-PpfVoteStats VotePoses(const PpfModel& model, const SceneSurflets& scene, const PpfVoteOptions& options,
-                       PpfVoteWorkspace& ws, std::vector<PoseHypothesis>* out);
+PpfVoteStats VotePoses(const PpfModel& model, const SceneSurflets& scene,
+                       const PpfVoteOptions& options, PpfVoteWorkspace& ws,
+                       std::vector<PoseHypothesis>* out);
 
 }  // namespace kg

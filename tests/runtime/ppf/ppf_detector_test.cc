@@ -1,12 +1,13 @@
-#include "runtime/ppf/detector.h"
-
-#include <cmath>
-#include <memory>
-
 #include <gtest/gtest.h>
 
-#include "runtime/common/error.h"
+#include <cmath>
+#include <cstring>
+#include <memory>
+
 #include "learn/ppf/ppf_model_builder.h"
+#include "runtime/common/error.h"
+#include "runtime/ppf/detector.h"
+#include "tests/testing/ppf_simd_levels.h"
 #include "tests/testing/ppf_test_shapes.h"
 
 namespace kg {
@@ -27,7 +28,9 @@ void Append(SceneSurflets* scene, const SceneSurflets& more) {
 // An object pose about 0.6 m in front of a camera at the scene origin,
 // tilted towards it like an object on a table seen from above.
 Pose ObjectPose(double yaw, double tilt, const Eigen::Vector3d& t) {
-  return MakePose(AxisAngle(Eigen::Vector3d::UnitX(), -M_PI / 2 - tilt) * AxisAngle(Eigen::Vector3d::UnitZ(), yaw), t);
+  return MakePose(AxisAngle(Eigen::Vector3d::UnitX(), -M_PI / 2 - tilt) *
+                      AxisAngle(Eigen::Vector3d::UnitZ(), yaw),
+                  t);
 }
 
 // What the camera at the origin sees of `mesh` at X_SO.
@@ -38,7 +41,9 @@ SceneSurflets View(const TriangleMesh& mesh, const Pose& X_SO, unsigned seed, in
 double AxisDeg(const Pose& a, const Pose& b) {
   return AngleBetween(a.linear().col(2), b.linear().col(2)) * 180.0 / M_PI;
 }
-double RotationDeg(const Pose& a, const Pose& b) { return RotationAngle(a.linear(), b.linear()) * 180.0 / M_PI; }
+double RotationDeg(const Pose& a, const Pose& b) {
+  return RotationAngle(a.linear(), b.linear()) * 180.0 / M_PI;
+}
 double Distance(const Pose& a, const Pose& b) { return (a.translation() - b.translation()).norm(); }
 
 class PpfDetection : public ::testing::Test {
@@ -48,11 +53,14 @@ class PpfDetection : public ::testing::Test {
     prism_ = new TriangleMesh(testing::MakeIrregularPrism());
     PpfBuildOptions o;
     o.sampling_step_rel = 0.06;  // small models keep the tests fast
-    pruned_ = std::make_shared<const PpfModel>(BuildPpfModel(*frustum_, Symmetry::kContinuousZ, "frustum", o).model);
+    pruned_ = std::make_shared<const PpfModel>(
+        BuildPpfModel(*frustum_, Symmetry::kContinuousZ, "frustum", o).model);
     o.mode = PpfMode::kDrost;
-    full_ = std::make_shared<const PpfModel>(BuildPpfModel(*frustum_, Symmetry::kContinuousZ, "frustum", o).model);
+    full_ = std::make_shared<const PpfModel>(
+        BuildPpfModel(*frustum_, Symmetry::kContinuousZ, "frustum", o).model);
     o.mode.reset();
-    prism_model_ = std::make_shared<const PpfModel>(BuildPpfModel(*prism_, Symmetry::kNone, "prism", o).model);
+    prism_model_ =
+        std::make_shared<const PpfModel>(BuildPpfModel(*prism_, Symmetry::kNone, "prism", o).model);
   }
   static void TearDownTestSuite() {
     delete frustum_;
@@ -65,7 +73,8 @@ class PpfDetection : public ::testing::Test {
 };
 TriangleMesh* PpfDetection::frustum_ = nullptr;
 TriangleMesh* PpfDetection::prism_ = nullptr;
-std::shared_ptr<const PpfModel> PpfDetection::pruned_, PpfDetection::full_, PpfDetection::prism_model_;
+std::shared_ptr<const PpfModel> PpfDetection::pruned_, PpfDetection::full_,
+    PpfDetection::prism_model_;
 
 // Noiseless scenes: the vote pose is exact up to the discretisation (half
 // an alpha bin of rotation, a distance step of translation), the refined
@@ -76,7 +85,8 @@ TEST_F(PpfDetection, RecoversKnownPosesOnNoiselessScenes) {
     const TriangleMesh& mesh = symmetric ? *frustum_ : *prism_;
     const double half_bin_deg = 180.0 / model->quantisation().num_alpha_bins;
     for (int trial = 0; trial < 4; ++trial) {
-      const Pose X_SO = ObjectPose(1.3 * trial + 0.2, 0.25 + 0.1 * trial, Eigen::Vector3d(0.03 * trial - 0.04, 0.02, 0.6));
+      const Pose X_SO = ObjectPose(1.3 * trial + 0.2, 0.25 + 0.1 * trial,
+                                   Eigen::Vector3d(0.03 * trial - 0.04, 0.02, 0.6));
       const SceneSurflets scene = View(mesh, X_SO, 10 + trial);
       for (bool refine : {false, true}) {
         DetectorOptions opt;
@@ -137,7 +147,8 @@ TEST_F(PpfDetection, PrunedModelGivesTheSamePeakPosesAsTheFullOne) {
 TEST_F(PpfDetection, FindsSeveralInstancesOfSeveralModels) {
   const Pose A = ObjectPose(0.3, 0.3, Eigen::Vector3d(-0.15, 0.02, 0.65));
   const Pose B = ObjectPose(2.0, 0.3, Eigen::Vector3d(0.0, 0.02, 0.65));
-  const Pose C = MakePose(AxisAngle(Eigen::Vector3d(1, 2, 3), 1.1), Eigen::Vector3d(0.15, 0.0, 0.62));
+  const Pose C =
+      MakePose(AxisAngle(Eigen::Vector3d(1, 2, 3), 1.1), Eigen::Vector3d(0.15, 0.0, 0.62));
   SceneSurflets scene = View(*frustum_, A, 1);
   Append(&scene, View(*frustum_, B, 2));
   Append(&scene, View(*prism_, C, 3));
@@ -160,6 +171,43 @@ TEST_F(PpfDetection, FindsSeveralInstancesOfSeveralModels) {
   EXPECT_EQ(found_c, 1);
 }
 
+class PpfDetectionAtLevel : public testing::PpfSimdLevelTest<PpfDetection> {};
+
+// At every kernel level the detector finds what it finds at the scalar
+// level, bit for bit: two objects of two models, votes and ICP.
+TEST_P(PpfDetectionAtLevel, DetectionsEqualTheScalarOnesBitForBit) {
+  SceneSurflets scene =
+      View(*frustum_, ObjectPose(0.3, 0.3, Eigen::Vector3d(-0.15, 0.02, 0.65)), 1, 3000);
+  Append(&scene,
+         View(*prism_,
+              MakePose(AxisAngle(Eigen::Vector3d(1, 2, 3), 1.1), Eigen::Vector3d(0.15, 0.0, 0.62)),
+              3, 3000));
+  DetectorOptions opt;
+  opt.vote.simd = PpfSimdLevel::kScalar;
+  DetectorWorkspace ws;
+  const DetectionResult expected = Detector({pruned_, prism_model_}, opt).Detect(scene, ws);
+  opt.vote.simd = GetParam();
+  const DetectionResult r = Detector({pruned_, prism_model_}, opt).Detect(scene, ws);
+  EXPECT_EQ(r.vote.pairs, expected.vote.pairs);
+  EXPECT_EQ(r.vote.hits, expected.vote.hits);
+  EXPECT_EQ(r.vote.matches, expected.vote.matches);
+  ASSERT_GE(expected.detections.size(), 2u);
+  ASSERT_EQ(r.detections.size(), expected.detections.size());
+  for (std::size_t k = 0; k < r.detections.size(); ++k) {
+    const Detection& a = r.detections[k];
+    const Detection& b = expected.detections[k];
+    EXPECT_EQ(a.model_index, b.model_index) << k;
+    EXPECT_EQ(std::memcmp(a.X_SO.matrix().data(), b.X_SO.matrix().data(), 16 * sizeof(double)), 0)
+        << k;
+    EXPECT_EQ(a.score, b.score) << k;
+    EXPECT_EQ(a.votes, b.votes) << k;
+    EXPECT_EQ(a.refined, b.refined) << k;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Levels, PpfDetectionAtLevel, testing::AllPpfSimdLevels(),
+                         testing::PpfSimdLevelName);
+
 // The size gate: a scene larger than a model (x 1.25 + 1 cm) is not matched
 // against it; a scene larger than every model (several objects) is matched
 // against all of them.
@@ -167,7 +215,8 @@ TEST_F(PpfDetection, SizeGateSkipsModelsSmallerThanTheScene) {
   PpfBuildOptions o;
   o.sampling_step_rel = 0.06;
   const TriangleMesh big_mesh = testing::MakeFrustum(0.09, 0.126, 0.30);
-  const auto big = std::make_shared<const PpfModel>(BuildPpfModel(big_mesh, Symmetry::kContinuousZ, "big", o).model);
+  const auto big = std::make_shared<const PpfModel>(
+      BuildPpfModel(big_mesh, Symmetry::kContinuousZ, "big", o).model);
   ASSERT_GT(big->diameter(), 1.25 * pruned_->diameter() + 0.01);
   const Detector det({pruned_, big});
   DetectorWorkspace ws;
@@ -187,7 +236,8 @@ TEST_F(PpfDetection, SizeGateSkipsModelsSmallerThanTheScene) {
 
   SceneSurflets spread = View(big_mesh, X_big, 7);
   Append(&spread, View(big_mesh, ObjectPose(0.4, 0.5, Eigen::Vector3d(0.5, 0.05, 0.9)), 8));
-  EXPECT_EQ(det.Detect(spread, ws).models_tried, 2) << "no model is as large as two big objects apart";
+  EXPECT_EQ(det.Detect(spread, ws).models_tried, 2)
+      << "no model is as large as two big objects apart";
 
   DetectorOptions off;
   off.size_gate_rel = 0;
@@ -206,7 +256,8 @@ TEST_F(PpfDetection, EvaluateScoresAndRefinesAGivenPose) {
   ASSERT_FALSE(r.detections.empty());
 
   // Started 1 cm and 3 deg off, ICP brings it back onto the object.
-  const Pose start = X_SO * MakePose(AxisAngle(Eigen::Vector3d::UnitX(), 0.05), Eigen::Vector3d(0.01, 0.0, 0.0));
+  const Pose start =
+      X_SO * MakePose(AxisAngle(Eigen::Vector3d::UnitX(), 0.05), Eigen::Vector3d(0.01, 0.0, 0.0));
   const Detection near = det.Evaluate(0, start, scene, ws);
   EXPECT_EQ(near.object, "frustum");
   EXPECT_TRUE(near.refined);
@@ -216,14 +267,17 @@ TEST_F(PpfDetection, EvaluateScoresAndRefinesAGivenPose) {
 
   // The frustum turned over (narrow end where the wide one is) explains less.
   const Eigen::Vector3d c = det.centre_O(0).cast<double>();
-  const Pose flip = Translation(c) * MakePose(AxisAngle(Eigen::Vector3d::UnitX(), M_PI), Eigen::Vector3d::Zero()) *
+  const Pose flip = Translation(c) *
+                    MakePose(AxisAngle(Eigen::Vector3d::UnitX(), M_PI), Eigen::Vector3d::Zero()) *
                     Translation(-c);
   DetectorOptions vote_pose;
   vote_pose.refine = false;
   const Detector unrefined({pruned_}, vote_pose);
   unrefined.Detect(scene, ws);
   EXPECT_LT(unrefined.Evaluate(0, X_SO * flip, scene, ws).score, 0.9 * r.detections[0].score);
-  EXPECT_LT(unrefined.Evaluate(0, Translation(Eigen::Vector3d(0.3, 0.0, 0.0)) * X_SO, scene, ws).score, 0.05);
+  EXPECT_LT(
+      unrefined.Evaluate(0, Translation(Eigen::Vector3d(0.3, 0.0, 0.0)) * X_SO, scene, ws).score,
+      0.05);
 
   EXPECT_THROW(det.Evaluate(1, X_SO, scene, ws), ArgumentError);
   EXPECT_THROW(det.Evaluate(-1, X_SO, scene, ws), ArgumentError);

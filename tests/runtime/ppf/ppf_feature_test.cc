@@ -1,11 +1,13 @@
 #include "runtime/ppf/ppf_feature.h"
 
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
 #include <cmath>
 #include <random>
 #include <vector>
 
-#include <Eigen/Geometry>
-#include <gtest/gtest.h>
+#include "tests/testing/ppf_simd_levels.h"
 
 namespace kg {
 namespace {
@@ -68,7 +70,9 @@ TEST(PpfFeature, KeyPartsAreTheDiscretisedFeature) {
     const PpfKeyParts k = SplitKey(f.key, q);
     // Away from bin edges the bins are exactly floor(angle / step).
     const auto away = [&](double a) { return std::abs(a / step - std::round(a / step)) > 1e-3; };
-    if (!away(a1) || !away(a2) || !away(a3) || std::abs(d.norm() / q.distance_step - std::round(d.norm() / q.distance_step)) < 1e-3) continue;
+    if (!away(a1) || !away(a2) || !away(a3) ||
+        std::abs(d.norm() / q.distance_step - std::round(d.norm() / q.distance_step)) < 1e-3)
+      continue;
     ++checked;
     EXPECT_EQ(k.distance_bin, static_cast<int>(d.norm() / q.distance_step));
     EXPECT_EQ(k.angle_nd1, std::min(q.num_angle_bins - 1, static_cast<int>(a1 / step)));
@@ -87,7 +91,13 @@ TEST(PpfFeature, FarAndCoincidentPairsHaveNoKey) {
   EXPECT_NE(ComputePairFeature(ref, Eigen::Vector3f(0.1f, 0, 0), n, q).key, kInvalidPpfKey);
 }
 
-TEST(PpfFeature, BatchEqualsScalarBitForBit) {
+class PpfFeatureAtLevel : public testing::PpfSimdLevelTest<> {};
+
+// At every level the batch equals ComputePairFeature bit for bit, and the
+// scalar level's batch (planar angles of invalid pairs included): many
+// references, batch lengths 0 .. 39 (about the vector widths) and longer
+// ones, unaligned starts.
+TEST_P(PpfFeatureAtLevel, BatchEqualsScalarBitForBit) {
   const PpfQuantisation q = DefaultQuantisation();
   std::mt19937 rng(11);
   std::uniform_real_distribution<float> u(-0.08f, 0.08f);
@@ -98,22 +108,40 @@ TEST(PpfFeature, BatchEqualsScalarBitForBit) {
     const Eigen::Vector3f m = RandomUnit(rng);
     nx[i] = m.x(), ny[i] = m.y(), nz[i] = m.z();
   }
-  x[5] = y[5] = z[5] = 0.0f;  // coincides with the reference
-  const PpfReference ref = MakeReference(Eigen::Vector3f::Zero(), RandomUnit(rng));
-  std::vector<std::uint32_t> keys(n);
-  std::vector<std::uint16_t> phis(n);
-  ComputePairFeatures(ref, x.data(), y.data(), z.data(), nx.data(), ny.data(), nz.data(), n, q, keys.data(),
-                      phis.data());
-  for (int i = 0; i < n; ++i) {
-    const PpfPairFeature f =
-        ComputePairFeature(ref, Eigen::Vector3f(x[i], y[i], z[i]), Eigen::Vector3f(nx[i], ny[i], nz[i]), q);
-    EXPECT_EQ(keys[i], f.key) << i;
-    if (f.key != kInvalidPpfKey) {
-      EXPECT_EQ(phis[i], f.phi) << i;
+  x[5] = y[5] = z[5] = 0.0f;  // coincides with the first reference
+  std::vector<std::uint32_t> keys(n), scalar_keys(n);
+  std::vector<std::uint16_t> phis(n), scalar_phis(n);
+  for (int trial = 0; trial < 80; ++trial) {
+    const Eigen::Vector3f p =
+        trial == 0 ? Eigen::Vector3f::Zero() : Eigen::Vector3f(u(rng), u(rng), u(rng));
+    const PpfReference ref = MakeReference(p, RandomUnit(rng));
+    const int begin = trial == 0 ? 0 : static_cast<int>(rng() % 16);
+    const int count = trial == 0 ? n : (trial < 40 ? trial : static_cast<int>(rng() % (n - begin)));
+    SCOPED_TRACE(::testing::Message()
+                 << "trial " << trial << " begin " << begin << " count " << count);
+    ComputePairFeatures(ref, &x[begin], &y[begin], &z[begin], &nx[begin], &ny[begin], &nz[begin],
+                        count, q, keys.data(), phis.data(), GetParam());
+    ComputePairFeatures(ref, &x[begin], &y[begin], &z[begin], &nx[begin], &ny[begin], &nz[begin],
+                        count, q, scalar_keys.data(), scalar_phis.data(), PpfSimdLevel::kScalar);
+    for (int i = 0; i < count; ++i) {
+      const int t = begin + i;
+      const PpfPairFeature f = ComputePairFeature(ref, Eigen::Vector3f(x[t], y[t], z[t]),
+                                                  Eigen::Vector3f(nx[t], ny[t], nz[t]), q);
+      ASSERT_EQ(keys[i], f.key) << i;
+      if (f.key != kInvalidPpfKey) {
+        ASSERT_EQ(phis[i], f.phi) << i;
+      }
+      ASSERT_EQ(keys[i], scalar_keys[i]) << i;
+      ASSERT_EQ(phis[i], scalar_phis[i]) << i;
+    }
+    if (trial == 0) {
+      EXPECT_EQ(keys[5], kInvalidPpfKey);
     }
   }
-  EXPECT_EQ(keys[5], kInvalidPpfKey);
 }
+
+INSTANTIATE_TEST_SUITE_P(Levels, PpfFeatureAtLevel, testing::AllPpfSimdLevels(),
+                         testing::PpfSimdLevelName);
 
 // The feature is invariant under rigid motions, and the planar angles of the
 // moved and the original pair give the rotation about x that aligns them.
@@ -124,7 +152,8 @@ TEST(PpfFeature, AlphaAlignsAMovedPair) {
   for (int i = 0; i < 500; ++i) {
     const Eigen::Vector3f p1(u(rng), u(rng), u(rng)), p2(u(rng), u(rng), u(rng));
     const Eigen::Vector3f n1 = RandomUnit(rng), n2 = RandomUnit(rng);
-    const Eigen::Matrix3f R = Eigen::AngleAxisf(2.0f * u(rng) * 40.0f, RandomUnit(rng)).toRotationMatrix();
+    const Eigen::Matrix3f R =
+        Eigen::AngleAxisf(2.0f * u(rng) * 40.0f, RandomUnit(rng)).toRotationMatrix();
     const Eigen::Vector3f t(u(rng), u(rng), u(rng));
     const PpfReference a = MakeReference(p1, n1);
     const PpfReference b = MakeReference(R * p1 + t, R * n1);
@@ -132,7 +161,8 @@ TEST(PpfFeature, AlphaAlignsAMovedPair) {
     const PpfPairFeature fb = ComputePairFeature(b, R * p2 + t, R * n2, q);
     const float alpha = PhiRadians(static_cast<std::uint16_t>(fb.phi - fa.phi));
     // X = T_b^-1 Rx(alpha) T_a must reproduce (R, t) on the pair.
-    const Eigen::Matrix3f X = b.R_gS.transpose() * Eigen::AngleAxisf(alpha, Eigen::Vector3f::UnitX()) * a.R_gS;
+    const Eigen::Matrix3f X =
+        b.R_gS.transpose() * Eigen::AngleAxisf(alpha, Eigen::Vector3f::UnitX()) * a.R_gS;
     EXPECT_LT((X - R).norm(), 2e-3f);
   }
 }
