@@ -24,17 +24,16 @@ kg_add_cli(kgrasp-build
 kg_add_cli(kgrasp-learn
   SOURCES helper_main.cc cmd_learn_seds.cc cmd_learn_cds.cc cmd_learn_verify.cc cmd_demos_reach.cc
           cmd_cds_rollout.cc
-  DEPS kg::seds kg::cds kg::demos_io kg::dynamics kg::bundle kg::viz kg::common)
+  DEPS kg::seds kg::cds kg::demos_io kg::dynamics kg::bundle kg::common)
 kg_add_cli(kgrasp-sim
   SOURCES helper_main.cc cmd_sim_scene.cc cmd_sim_grasp.cc cmd_run.cc
-  DEPS kg::bench_experiment kg::sim_episode kg::sim_physics kg::sim_camera kg::sim_scene kg::pipeline kg::arm
-       kg::grasp kg::bundle kg::cloud_io kg::viz kg::common nlohmann_json::nlohmann_json)
+  DEPS kg::bench_experiment kg::bench_sim kg::sim_episode kg::sim_physics kg::sim_camera kg::sim_scene
+       kg::pipeline kg::arm kg::grasp kg::bundle kg::cloud_io kg::common nlohmann_json::nlohmann_json)
 kg_add_cli(kgrasp-bench
   SOURCES helper_main.cc cmd_experiment.cc cmd_bench_ppf.cc cmd_bench_lasa.cc cmd_bench_cds.cc
           cmd_bench_graspdb.cc cmd_bench_sim.cc
-  DEPS kg::bench_experiment kg::bench_ppf kg::bench_lasa kg::pipeline kg::arm kg::sim_physics kg::sim_camera
-       kg::sim_scene kg::models kg::graspdb kg::cds kg::seds kg::demos_io kg::dynamics kg::viz kg::common
-       nlohmann_json::nlohmann_json)
+  DEPS kg::bench_experiment kg::bench_ppf kg::bench_lasa kg::bench_cds kg::bench_graspdb kg::bench_sim
+       kg::pipeline kg::arm kg::common)
 kg_add_cli(kgrasp
   SOURCES main.cc cmd_detect.cc
   DEPS kg::ppf kg::segmentation kg::cloud_io kg::bundle kg::common nlohmann_json::nlohmann_json)

@@ -13,7 +13,6 @@
 #include "runtime/common/atomic_file.h"
 #include "runtime/common/error.h"
 #include "runtime/dynamics/cds_controller.h"
-#include "viz/figure.h"
 
 namespace kg::cli {
 namespace {
@@ -72,11 +71,9 @@ int Run(const Options& opt) {
   const std::string png =
       opt.png.empty() ? std::filesystem::path(opt.model).replace_extension(".rollout.png").string()
                       : opt.png;
-  viz::Figure fig(1000, 900, 2, 2);
-  PlotCdsReaches(
-      fig, {}, {r.positions},
-      "CDS rollout from " + opt.from + (opt.perturb.empty() ? "" : ", push " + opt.perturb));
-  WriteFileAtomically(png, fig.EncodePng());
+  const viz::Figure figure = CdsReachFigure(
+      {}, {r.positions}, "CDS rollout from " + opt.from + (opt.perturb.empty() ? "" : ", push " + opt.perturb));
+  WriteFileAtomically(png, figure.EncodePng());
   std::cout << "wrote " << png << "\n";
   return r.converged ? 0 : 2;
 }

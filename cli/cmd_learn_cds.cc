@@ -19,7 +19,6 @@
 #include "runtime/common/hash.h"
 #include "runtime/dynamics/cds_controller.h"
 #include "runtime/dynamics/stability_verification.h"
-#include "viz/figure.h"
 
 namespace kg::cli {
 namespace {
@@ -75,17 +74,11 @@ int Run(Options opt) {
   std::cout << "master verification:\n" << vm.Text() << "slave verification:\n" << vs.Text();
   std::cout << "wrote " << opt.out << " (section /cds)\n";
 
-  const CdsController controller(res.model);
-  std::vector<Eigen::MatrixXd> rollouts;
-  for (const Demo& d : set.demos) {
-    rollouts.push_back(
-        RolloutCds(controller, d.x.col(0), Eigen::Quaterniond::Identity(), {}).positions);
-  }
   const std::string png =
       opt.png.empty() ? std::filesystem::path(opt.out).replace_extension(".png").string() : opt.png;
-  viz::Figure fig(1000, 900, 2, 2);
-  PlotCdsReaches(fig, set.demos, rollouts, meta.name + ": CDS rollouts from the demo starts");
-  WriteFileAtomically(png, fig.EncodePng());
+  const viz::Figure figure = CdsDemoRolloutFigure(CdsController(res.model), set.demos,
+                                                  meta.name + ": CDS rollouts from the demo starts");
+  WriteFileAtomically(png, figure.EncodePng());
   std::cout << "wrote " << png << "\n";
   return 0;
 }

@@ -17,7 +17,6 @@
 #include "runtime/common/error.h"
 #include "runtime/common/hash.h"
 #include "runtime/dynamics/stability_verification.h"
-#include "viz/figure.h"
 
 namespace kg::cli {
 namespace {
@@ -121,12 +120,10 @@ int Run(const Options& opt) {
   std::cout << "wrote " << opt.out << " (section /seds)\n";
   const std::string png =
       opt.png.empty() ? std::filesystem::path(opt.out).replace_extension(".png").string() : opt.png;
-  viz::Figure fig(800, 700);
   SedsPlotOptions po;
   po.title = meta.name + ": SEDS (K = " + std::to_string(res.summary.num_components) +
              ") streamlines and demonstrations";
-  PlotSedsModel(fig.panel(), SedsDs(res.model), set.demos, po);
-  WriteFileAtomically(png, fig.EncodePng());
+  WriteFileAtomically(png, SedsModelFigure(SedsDs(res.model), set.demos, po).EncodePng());
   std::cout << "wrote " << png << "\n";
   return 0;
 }

@@ -63,10 +63,7 @@ void PrintPieceCoverage(const std::vector<KitchenObject>& objects, int samples) 
     PieceCoverageOptions options;
     options.samples = samples;
     const PieceCoverage c = EstimatePieceCoverage(obj.mesh, obj.convex_pieces, options);
-    bool open = true;
-    for (const Eigen::Vector3d& p : obj.cavity_probes) {
-      open = open && !IsInside(obj.mesh, p) && !InsideAnyConvexPiece(obj.convex_pieces, p);
-    }
+    const bool open = CavitiesOpen(obj.mesh, obj.convex_pieces, obj.cavity_probes);
     const double v = obj.analytic_volume;
     std::cout << std::left << std::setw(12) << obj.name << std::right << std::fixed
               << std::setprecision(3) << std::setw(13) << c.union_volume / v << std::setw(10)

@@ -2,7 +2,8 @@
 //   [--bundles DIR] [--png DIR] [--push] [--reach cds|line]
 // One simulated grasping episode: every stage logged with its timing, the
 // outcome checked against the simulation's ground truth, and optionally two
-// pictures: the camera view with the detection overlay, and the trajectory.
+// pictures (bench/experiment/episode_figures.h): the camera view with the
+// detection overlay, and the trajectory.
 
 #include <cmath>
 #include <cstdio>
@@ -11,6 +12,8 @@
 #include <memory>
 #include <random>
 
+#include "bench/experiment/episode_figures.h"
+#include "bench/experiment/experiment.h"
 #include "cli/command_registry.h"
 #include "cli/command_table.h"
 #include "runtime/arm/kuka_lwr4.h"
@@ -19,8 +22,6 @@
 #include "runtime/pipeline/reach_generator.h"
 #include "sim/scene/scene_geometry.h"
 #include "sim/scene/scene_io.h"
-#include "bench/experiment/experiment.h"
-#include "viz/figure.h"
 
 namespace kg::cli {
 namespace {
@@ -35,74 +36,6 @@ struct Options {
   std::string png;
   bool push = false;
 };
-
-// The depth image the pipeline saw, with the detected models' points and the
-// selected grasp centre projected onto it.
-void CameraFigure(const Scene& scene, const SimEpisodeOptions& eo, const ModelLibrary& library,
-                  const SimEpisodeResult& r, const std::filesystem::path& png) {
-  SimCamera camera(scene, eo.camera);
-  PointCloud cloud;
-  camera.Capture(cloud);
-  const CameraIntrinsics& K = camera.intrinsics();
-  Eigen::MatrixXf depth(K.height, K.width);
-  for (int v = 0; v < K.height; ++v) {
-    for (int u = 0; u < K.width; ++u) depth(v, u) = cloud.points(2, v * K.width + u);
-  }
-  viz::Figure fig(900, 700);
-  viz::Panel& p = fig.panel();
-  p.SetTitle("camera view (depth) with detections");
-  p.SetEqualAspect(true);
-  p.SetLimits(0, K.width, -K.height, 0);
-  p.Image(depth, 0, K.width, -K.height, 0, 0.6f, 1.4f);
-  const Pose X_CW = camera.pose().inverse();
-  auto project = [&](const Eigen::Vector3d& p_W, std::vector<double>& us, std::vector<double>& vs) {
-    const Eigen::Vector3d p_C = X_CW * p_W;
-    if (p_C.z() <= 0) return;
-    us.push_back(K.fx * p_C.x() / p_C.z() + K.cx);
-    vs.push_back(-(K.fy * p_C.y() / p_C.z() + K.cy));
-  };
-  const auto& detections = r.pipeline.perception.detections;
-  for (size_t k = 0; k < detections.size(); ++k) {
-    const ObjectModel& m = library[detections[k].model];
-    std::vector<double> us, vs;
-    for (Eigen::Index i = 0; i < m.ppf->points().cols(); ++i) {
-      project(detections[k].X_WO * m.ppf->points().col(i).cast<double>(), us, vs);
-    }
-    p.Scatter(us, vs, viz::Palette(static_cast<int>(k) + 1), 1.5, detections[k].object);
-  }
-  if (r.pipeline.grasp) {
-    std::vector<double> us, vs;
-    project(r.pipeline.grasp->X_WG.translation(), us, vs);
-    p.Scatter(us, vs, viz::Color{1, 0, 0, 1}, 5.0, "grasp centre");
-  }
-  WriteFileAtomically(png, fig.EncodePng());
-}
-
-void TrajectoryFigure(const SimEpisodeResult& r, const std::filesystem::path& png) {
-  viz::Figure fig(1200, 500, 1, 2);
-  std::vector<double> t, z, zr, x, y, xr, yr;
-  for (const TrajectorySample& s : r.pipeline.trajectory) {
-    t.push_back(s.t);
-    x.push_back(s.p_WT.x());
-    y.push_back(s.p_WT.y());
-    z.push_back(s.p_WT.z());
-    xr.push_back(s.p_WT_ref.x());
-    yr.push_back(s.p_WT_ref.y());
-    zr.push_back(s.p_WT_ref.z());
-  }
-  viz::Panel& top = fig.panel(0, 0);
-  top.SetTitle("tool path, top view (W)");
-  top.SetLabels("x (m)", "y (m)");
-  top.SetEqualAspect(true);
-  top.Line(xr, yr, viz::kGrey, 1.0, "reference");
-  top.Line(x, y, viz::Palette(0), 1.5, "measured");
-  viz::Panel& height = fig.panel(0, 1);
-  height.SetTitle("tool height over time");
-  height.SetLabels("t (s)", "z (m)");
-  height.Line(t, zr, viz::kGrey, 1.0, "reference");
-  height.Line(t, z, viz::Palette(0), 1.5, "measured");
-  WriteFileAtomically(png, fig.EncodePng());
-}
 
 int Run(const Options& opt) {
   if (opt.scene.empty() == !opt.random) throw ArgumentError("give exactly one of --scene FILE and --random");
@@ -151,9 +84,9 @@ int Run(const Options& opt) {
             << (r.success ? r.detail : std::string(ToString(r.cause)) + " -- " + r.detail) << "\n";
   if (!opt.png.empty()) {
     std::filesystem::create_directories(opt.png);
-    Scene seen = scene;
-    CameraFigure(seen, eo, library, r, std::filesystem::path(opt.png) / "camera.png");
-    TrajectoryFigure(r, std::filesystem::path(opt.png) / "trajectory.png");
+    WriteFileAtomically(std::filesystem::path(opt.png) / "camera.png",
+                        EpisodeCameraFigure(scene, eo, library, r).EncodePng());
+    WriteFileAtomically(std::filesystem::path(opt.png) / "trajectory.png", EpisodeTrajectoryFigure(r).EncodePng());
     std::cout << "wrote " << opt.png << "/camera.png and " << opt.png << "/trajectory.png\n";
   }
   return r.success ? 0 : 4;

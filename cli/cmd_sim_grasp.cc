@@ -3,13 +3,12 @@
 // to the pre-grasp, approach, close, lift by the LiftRule: 10 cm, more when
 // the object could swing down about the fingers) and reports whether the
 // object came up with the gripper. --all runs every grasp of the set (each
-// in a fresh world) and counts the successes.
+// in a fresh world, sim/physics/grasp_trial.h) and counts the successes.
 
+#include <algorithm>
 #include <filesystem>
-#include <fstream>
 #include <iomanip>
 #include <iostream>
-#include <map>
 #include <memory>
 #include <random>
 
@@ -17,7 +16,6 @@
 
 #include "cli/command_registry.h"
 #include "cli/progress_line.h"
-#include "runtime/arm/kuka_lwr4.h"
 #include "runtime/bundle/bundle_reader.h"
 #include "runtime/common/atomic_file.h"
 #include "runtime/common/error.h"
@@ -96,8 +94,6 @@ int Run(const Options& opt) {
                      " grasps (0.." + std::to_string(set.size() - 1) + ")");
   }
 
-  const SimWorldOptions world_options;
-  const ArmModel arm = KukaLwr4(world_options.gripper.X_GF().inverse());
   GraspTrialOptions trial;
   trial.lift.min_height = opt.lift;
   trial.grip_force = opt.force;
@@ -108,38 +104,39 @@ int Run(const Options& opt) {
     last = static_cast<int>(set.size()) - 1;
     if (opt.limit > 0) last = std::min(last, opt.limit - 1);
   }
-  nlohmann::json results = nlohmann::json::array();
-  std::map<std::string, int> counts;
   ProgressLine progress;
-  for (int k = first; k <= last; ++k) {
-    SimWorld world(scene, arm, world_options);
-    const GraspTrialResult r = RunGraspTrial(world, object, set[k], trial, rng);
-    ++counts[ToString(r.outcome)];
-    results.push_back(ResultJson(k, set[k], r));
-    if (opt.all) {
-      progress.Update("grasp " + std::to_string(k + 1 - first) + "/" + std::to_string(last + 1 - first) + ": " +
-                      std::to_string(counts["lifted"]) + " lifted");
-    }
-    std::cout << opt.object << " grasp " << k << " (score " << std::setprecision(3) << set[k].score
-              << "): " << ToString(r.outcome) << " -- " << r.reason << "\n";
-  }
+  const GraspTrials trials =
+      RunGraspTrials(scene, object, set, first, last, SimWorldOptions(), trial, rng, [&](const GraspTrials& so_far) {
+        const int k = so_far.first + static_cast<int>(so_far.results.size()) - 1;
+        const GraspTrialResult& r = so_far.results.back();
+        if (opt.all) {
+          progress.Update("grasp " + std::to_string(k + 1 - first) + "/" + std::to_string(last + 1 - first) + ": " +
+                          std::to_string(so_far.count(GraspOutcome::kLifted)) + " lifted");
+        }
+        std::cout << opt.object << " grasp " << k << " (score " << std::setprecision(3) << set[k].score
+                  << "): " << ToString(r.outcome) << " -- " << r.reason << "\n";
+      });
   progress.Finish();
   const int tried = last - first + 1;
+  const int lifted = trials.count(GraspOutcome::kLifted), tilted = trials.count(GraspOutcome::kTilted),
+            not_lifted = trials.count(GraspOutcome::kNotLifted),
+            unreachable = trials.count(GraspOutcome::kUnreachable);
   if (opt.all) {
-    std::cout << opt.object << ": " << counts["lifted"] << " of " << tried << " grasps lifted, " << counts["tilted"]
-              << " tilted (still on the table), " << counts["not lifted"] << " not lifted, " << counts["unreachable"]
-              << " unreachable\n";
+    std::cout << opt.object << ": " << lifted << " of " << tried << " grasps lifted, " << tilted
+              << " tilted (still on the table), " << not_lifted << " not lifted, " << unreachable << " unreachable\n";
   }
   if (!opt.json.empty()) {
+    nlohmann::json results = nlohmann::json::array();
+    for (int i = 0; i < tried; ++i) results.push_back(ResultJson(first + i, set[first + i], trials.results[i]));
     nlohmann::json j = {{"scene", opt.scene},
                         {"object", opt.object},
                         {"grasp_file", grasp_file.string()},
                         {"grasps_in_set", set.size()},
                         {"tried", tried},
-                        {"lifted", counts["lifted"]},
-                        {"tilted", counts["tilted"]},
-                        {"not_lifted", counts["not lifted"]},
-                        {"unreachable", counts["unreachable"]},
+                        {"lifted", lifted},
+                        {"tilted", tilted},
+                        {"not_lifted", not_lifted},
+                        {"unreachable", unreachable},
                         {"min_lift_m", opt.lift},
                         {"grip_force_n", opt.force},
                         {"seed", opt.seed},

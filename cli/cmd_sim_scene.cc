@@ -1,11 +1,9 @@
 // kgrasp sim scene --scene FILE --png OUT.png [--pcd OUT.pcd]: renders the
 // simulated Xtion's view of a scene (depth as a false-colour picture, the
 // organised cloud as PCD or PLY). --random NAMES makes a seeded random scene
-// instead of reading one (--save-scene writes it out).
+// instead of reading one (--save-scene writes it out). The frames and the
+// picture: bench/sim/scene_frames.h.
 
-#include <algorithm>
-#include <cmath>
-#include <filesystem>
 #include <iomanip>
 #include <iostream>
 #include <memory>
@@ -13,16 +11,16 @@
 #include <sstream>
 #include <vector>
 
+#include "bench/sim/scene_frames.h"
 #include "cli/command_registry.h"
 #include "cli/progress_line.h"
-#include "runtime/common/atomic_file.h"
-#include "sim/camera/sim_camera.h"
 #include "runtime/cloud_io/point_cloud_file.h"
+#include "runtime/common/atomic_file.h"
 #include "runtime/common/error.h"
+#include "sim/camera/sim_camera.h"
 #include "sim/scene/random_scene.h"
 #include "sim/scene/scene_geometry.h"
 #include "sim/scene/scene_io.h"
-#include "viz/figure.h"
 
 namespace kg::cli {
 namespace {
@@ -79,45 +77,6 @@ Scene MakeScene(const Options& opt) {
   }
 }
 
-void SaveFigure(const std::string& png, const PointCloud& cloud, const std::vector<int>& labels,
-                const Scene& scene) {
-  const int w = cloud.width, h = cloud.height;
-  Eigen::MatrixXf depth(h, w), label_image(h, w);
-  float zmin = INFINITY, zmax = -INFINITY;
-  for (int v = 0; v < h; ++v) {
-    for (int u = 0; u < w; ++u) {
-      const int i = v * w + u;
-      depth(v, u) = cloud.points(2, i);
-      label_image(v, u) = labels[i] == SimCamera::kNoReturnLabel ? NAN : labels[i] + 1.0f;
-      if (std::isfinite(depth(v, u))) {
-        zmin = std::min(zmin, depth(v, u));
-        zmax = std::max(zmax, depth(v, u));
-      }
-    }
-  }
-  if (!(zmax > zmin)) zmin = 0, zmax = 1;
-  viz::Figure fig(1320, 560, 1, 2);
-  std::ostringstream title;
-  title << std::fixed << std::setprecision(2) << "Simulated Xtion PRO, " << w << " x " << h << ", "
-        << scene.objects.size() << " objects";
-  fig.SetTitle(title.str());
-  viz::Panel& left = fig.panel(0, 0);
-  std::ostringstream depth_title;
-  depth_title << std::fixed << std::setprecision(3) << "depth z, " << zmin << " m (dark) to "
-              << zmax << " m (bright); black: no return";
-  left.SetTitle(depth_title.str());
-  left.SetLabels("u (px)", "-v (px)");
-  left.SetEqualAspect(true);
-  left.Image(depth, 0, w, -h, 0, zmin, zmax);
-  viz::Panel& right = fig.panel(0, 1);
-  right.SetTitle("source: table (dark) and objects 0.." +
-                 std::to_string(std::max<int>(0, scene.objects.size() - 1)));
-  right.SetLabels("u (px)", "-v (px)");
-  right.SetEqualAspect(true);
-  right.Image(label_image, 0, w, -h, 0, 0, std::max<double>(1, scene.objects.size()));
-  WriteFileAtomically(png, fig.EncodePng());
-}
-
 int Run(const Options& opt) {
   if (opt.scene.empty() == opt.random.empty()) {
     throw InputError("give exactly one of --scene FILE and --random NAMES");
@@ -136,22 +95,15 @@ int Run(const Options& opt) {
   camera_options.threads = opt.threads;
   SimCamera camera(scene, camera_options);
 
-  PointCloud cloud;
-  std::vector<int> labels;
-  std::vector<double> ms, cpu_ms;
   ProgressLine progress;
-  for (int f = 0; f < opt.frames; ++f) {
-    camera.CaptureLabelled(cloud, labels);
-    ms.push_back(camera.last_capture().ray_cast_ms);
-    cpu_ms.push_back(camera.last_capture().cpu_ms);
-    if (opt.frames > 1) progress.Update("frame " + std::to_string(f + 1) + "/" + std::to_string(opt.frames));
-  }
+  const SceneFrames frames = CaptureSceneFrames(camera, opt.frames, [&](int done, int total) {
+    if (total > 1) progress.Update("frame " + std::to_string(done) + "/" + std::to_string(total));
+  });
   progress.Finish();
-  std::sort(ms.begin(), ms.end());
-  std::sort(cpu_ms.begin(), cpu_ms.end());
+  const PointCloud& cloud = frames.cloud;
 
   if (!opt.save_scene.empty()) WriteSceneFile(scene, opt.save_scene);
-  if (!opt.png.empty()) SaveFigure(opt.png, cloud, labels, scene);
+  if (!opt.png.empty()) WriteFileAtomically(opt.png, SceneFrameFigure(cloud, frames.labels, scene).EncodePng());
   if (!opt.pcd.empty()) {
     CloudWriteOptions write;
     write.unit = *unit;
@@ -159,12 +111,6 @@ int Run(const Options& opt) {
     WritePointCloud(opt.pcd, cloud, write);
   }
 
-  std::vector<int> per_object(scene.objects.size(), 0);
-  int table_points = 0;
-  for (int l : labels) {
-    if (l >= 0) ++per_object[l];
-    if (l == SimCamera::kTableLabel) ++table_points;
-  }
   const Eigen::Vector3d p = scene.X_WC.translation();
   std::cout << std::fixed << std::setprecision(3) << "scene        "
             << (opt.scene.empty() ? "random (seed " + std::to_string(opt.seed) + ")" : opt.scene)
@@ -174,15 +120,15 @@ int Run(const Options& opt) {
             << ", " << p.z() << ") m, noise " << (opt.no_noise ? "off" : "on") << " (scale "
             << opt.noise_scale << "), seed " << scene.seed << "\n"
             << "returns      " << camera.last_capture().valid_points << " of " << cloud.size()
-            << " pixels (table " << table_points << ")\n";
+            << " pixels (table " << frames.table_points << ")\n";
   for (size_t i = 0; i < scene.objects.size(); ++i) {
     const Eigen::Vector3d q = scene.objects[i].X_WO.translation();
     std::cout << "  object " << i << "   " << scene.objects[i].name << " at (" << q.x() << ", "
-              << q.y() << ", " << q.z() << "): " << per_object[i] << " points\n";
+              << q.y() << ", " << q.z() << "): " << frames.object_points[i] << " points\n";
   }
-  std::cout << std::setprecision(2) << "frame time   median " << ms[ms.size() / 2]
-            << " ms wall (min " << ms.front() << "), " << cpu_ms[cpu_ms.size() / 2]
-            << " ms CPU (min " << cpu_ms.front() << ") over " << opt.frames << " frame(s), "
+  std::cout << std::setprecision(2) << "frame time   median " << frames.median_wall_ms
+            << " ms wall (min " << frames.min_wall_ms << "), " << frames.median_cpu_ms
+            << " ms CPU (min " << frames.min_cpu_ms << ") over " << opt.frames << " frame(s), "
             << camera_options.threads << " thread(s)\n";
   if (!opt.save_scene.empty()) std::cout << "wrote        " << opt.save_scene << "\n";
   if (!opt.png.empty()) std::cout << "wrote        " << opt.png << "\n";

@@ -88,4 +88,12 @@ PieceCoverage EstimatePieceCoverage(const TriangleMesh& mesh,
   return c;
 }
 
+bool CavitiesOpen(const TriangleMesh& mesh, const std::vector<TriangleMesh>& pieces,
+                  const std::vector<Eigen::Vector3d>& probes) {
+  for (const Eigen::Vector3d& p : probes) {
+    if (IsInside(mesh, p) || InsideAnyConvexPiece(pieces, p)) return false;
+  }
+  return true;
+}
+
 }  // namespace kg

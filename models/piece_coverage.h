@@ -39,4 +39,10 @@ PieceCoverage EstimatePieceCoverage(const TriangleMesh& mesh,
 // True when `p` is inside (or on) any of the convex `pieces`.
 bool InsideAnyConvexPiece(const std::vector<TriangleMesh>& pieces, const Eigen::Vector3d& p);
 
+// True when every probe point (same frame) is outside the solid bounded by
+// `mesh` and outside every convex piece: the pieces leave the cavities
+// (a cup's inside) open. True for no probes.
+bool CavitiesOpen(const TriangleMesh& mesh, const std::vector<TriangleMesh>& pieces,
+                  const std::vector<Eigen::Vector3d>& probes);
+
 }  // namespace kg

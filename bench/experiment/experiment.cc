@@ -2,14 +2,13 @@
 
 #include <algorithm>
 #include <chrono>
-#include <cmath>
 #include <cstdio>
-#include <numeric>
 #include <random>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
 
+#include "bench/stats/sample_stats.h"
 #include "runtime/arm/kuka_lwr4.h"
 #include "runtime/common/error.h"
 
@@ -82,10 +81,9 @@ Spread SpreadOf(std::vector<double> values) {
   s.count = static_cast<int>(values.size());
   if (values.empty()) return s;
   std::sort(values.begin(), values.end());
-  const size_t n = values.size();
-  s.median = n % 2 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
-  s.mean = std::accumulate(values.begin(), values.end(), 0.0) / static_cast<double>(n);
-  s.p95 = values[std::min(n - 1, static_cast<size_t>(std::ceil(0.95 * static_cast<double>(n))) - 1)];
+  s.median = Median(values);
+  s.mean = Mean(values);
+  s.p95 = NearestRankPercentile(values, 0.95);
   s.max = values.back();
   return s;
 }

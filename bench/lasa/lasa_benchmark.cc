@@ -3,13 +3,17 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <mutex>
 #include <sstream>
 #include <thread>
 
+#include "bench/stats/sample_stats.h"
 #include "learn/demos_io/demo_csv.h"
 #include "learn/seds/ds_metrics.h"
+#include "learn/seds/seds_plot.h"
 #include "runtime/common/error.h"
 #include "runtime/dynamics/ds_rollout.h"
 
@@ -124,13 +128,6 @@ LasaShapeResult RunShape(const std::filesystem::path& file, const LasaBenchmarkO
   return r;
 }
 
-double Median(std::vector<double> v) {
-  if (v.empty()) return 0;
-  std::sort(v.begin(), v.end());
-  const size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
-
 }  // namespace
 
 LasaSummary Summarise(const std::vector<const LasaShapeResult*>& shapes) {
@@ -201,6 +198,9 @@ LasaBenchmarkResult RunLasaBenchmark(
     if (!std::filesystem::exists(f)) throw InputError(f.string() + ": shape file not found");
   }
   LasaBenchmarkResult result;
+  result.options = options;
+  const std::filesystem::path anchor_file = options.data_dir / "anchors_seds.csv";
+  if (std::filesystem::exists(anchor_file)) result.anchors = ReadLasaAnchors(anchor_file);
   result.shapes.resize(files.size());
   std::vector<std::string> errors(files.size());
   std::atomic<int> next{0};
@@ -239,13 +239,12 @@ LasaBenchmarkResult RunLasaBenchmark(
   return result;
 }
 
-std::map<std::string, std::map<std::string, double>> ReadLasaAnchors(
-    const std::filesystem::path& file) {
+LasaAnchors ReadLasaAnchors(const std::filesystem::path& file) {
   std::ifstream in(file);
   if (!in) throw InputError(file.string() + ": cannot open the anchors file");
   std::string line;
   std::vector<std::string> header;
-  std::map<std::string, std::map<std::string, double>> out;
+  LasaAnchors out;
   int line_no = 0;
   while (std::getline(in, line)) {
     ++line_no;
@@ -276,6 +275,151 @@ std::map<std::string, std::map<std::string, double>> ReadLasaAnchors(
     }
   }
   return out;
+}
+
+namespace {
+
+template <typename... Args>
+std::string Format(const char* format, Args... args) {
+  char text[512];
+  std::snprintf(text, sizeof(text), format, args...);
+  return text;
+}
+
+nlohmann::json SummaryJson(const LasaSummary& s, double total_s) {
+  return {{"shapes", s.shapes},
+          {"mean_rmse_train", s.mean_rmse_train},
+          {"mean_rmse_test", s.mean_rmse_test},
+          {"median_rmse_test", s.median_rmse_test},
+          {"mean_edot_train", s.mean_edot_train},
+          {"mean_edot_test", s.mean_edot_test},
+          {"median_edot_test", s.median_edot_test},
+          {"mean_dtw_test", s.mean_dtw_test},
+          {"mean_k", s.mean_k},
+          {"verified_fraction", s.verified_fraction},
+          {"converged_fraction", s.converged_fraction},
+          {"median_train_s", s.median_train_s},
+          {"median_train_cpu_s", s.median_train_cpu_s},
+          {"max_train_cpu_s", s.max_train_cpu_s},
+          {"max_train_s", s.max_train_s},
+          {"total_s", total_s}};
+}
+
+}  // namespace
+
+nlohmann::json LasaBenchJson(const LasaBenchmarkResult& res) {
+  nlohmann::json shapes = nlohmann::json::array();
+  for (const LasaShapeResult& r : res.shapes) {
+    nlohmann::json j = {{"name", r.name},
+                        {"single_pattern", r.single_pattern},
+                        {"K", r.num_components},
+                        {"rmse_train", r.rmse_train},
+                        {"rmse_test", r.rmse_test},
+                        {"edot_train", r.edot_train},
+                        {"edot_test", r.edot_test},
+                        {"dtw_train", r.dtw_train},
+                        {"dtw_test", r.dtw_test},
+                        {"train_s", r.train_seconds},
+                        {"train_cpu_s", r.summary.cpu_seconds},
+                        {"em_s", r.summary.em_seconds},
+                        {"lbfgs_s", r.summary.optimisation_seconds},
+                        {"evaluations", r.summary.evaluations},
+                        {"termination", r.summary.termination},
+                        {"verified", r.verified},
+                        {"starts_converged", r.starts_converged},
+                        {"max_final_distance", r.max_final_distance}};
+    const auto a = res.anchors.find(r.name);
+    if (a != res.anchors.end()) j["anchor"] = a->second;
+    if (!r.verified) j["verification"] = r.verification_text;
+    shapes.push_back(j);
+  }
+  nlohmann::json j;
+  j["summary"] = SummaryJson(res.single_pattern, res.total_seconds);
+  j["summary"]["median_train_s"] = res.all.median_train_s;
+  j["summary"]["max_train_s"] = res.all.max_train_s;
+  j["summary"]["median_train_cpu_s"] = res.all.median_train_cpu_s;
+  j["summary"]["max_train_cpu_s"] = res.all.max_train_cpu_s;
+  j["summary"]["all_shapes"] = SummaryJson(res.all, res.total_seconds);
+  j["summary"]["threads"] = res.options.threads;
+  j["summary"]["objective"] = ToString(res.options.seds.objective);
+  j["shapes"] = shapes;
+  return j;
+}
+
+std::vector<std::string> LasaBenchReport(const LasaBenchmarkResult& res) {
+  const SedsOptions& seds = res.options.seds;
+  const std::string k = seds.num_components > 0
+                            ? std::to_string(seds.num_components)
+                            : "by BIC " + std::to_string(seds.bic_k_min) + ":" + std::to_string(seds.bic_k_max);
+  std::string text = Format("LASA benchmark: SEDS-%s, K %s, train demos 0-3, test 4-6, every 2nd sample\n",
+                            ToString(seds.objective), k.c_str());
+  text += Format("%-17s %3s %8s %8s %7s %7s %9s %9s %7s %6s %5s | %6s %8s %7s\n", "shape", "K", "rmse_tr",
+                 "rmse_te", "edot_tr", "edot_te", "dtw_tr", "dtw_te", "train_s", "verif", "conv", "ref_K",
+                 "ref_rmse", "ref_edot");
+  for (const LasaShapeResult& r : res.shapes) {
+    const auto a = res.anchors.find(r.name);
+    const bool has = a != res.anchors.end();
+    auto ref = [&](const char* key) { return has ? a->second.at(key) : std::nan(""); };
+    text += Format("%-17s %3d %8.3f %8.3f %7.4f %7.4f %9.1f %9.1f %7.3f %6s %3d/7 | %6.1f %8.3f %7.4f\n",
+                   r.name.c_str(), r.num_components, r.rmse_train, r.rmse_test, r.edot_train, r.edot_test,
+                   r.dtw_train, r.dtw_test, r.train_seconds, r.verified ? "yes" : "NO", r.starts_converged,
+                   ref("dsopt_seds_K_mean"), ref("dsopt_seds_rmse_test"), ref("dsopt_seds_edot_test"));
+  }
+  for (const LasaShapeResult& r : res.shapes) {
+    if (!r.verified) text += "\n" + r.name + " failed verification:\n" + r.verification_text;
+  }
+  const LasaSummary& s = res.single_pattern;
+  double ref_rmse_tr = 0, ref_rmse = 0, ref_edot = 0, py_rmse = 0;
+  int nref = 0;
+  for (const LasaShapeResult& r : res.shapes) {
+    const auto a = res.anchors.find(r.name);
+    if (!r.single_pattern || a == res.anchors.end()) continue;
+    ref_rmse_tr += a->second.at("dsopt_seds_rmse_train");
+    ref_rmse += a->second.at("dsopt_seds_rmse_test");
+    ref_edot += a->second.at("dsopt_seds_edot_test");
+    py_rmse += a->second.at("pyref_K5_rmse_test");
+    ++nref;
+  }
+  text += Format(
+      "\nOver the %d single-pattern shapes            this run   stored SEDS (ds-opt)   Python K=5\n", s.shapes);
+  if (nref > 0) {
+    text += Format("  mean velocity RMSE, train             %8.3f   %8.3f\n", s.mean_rmse_train, ref_rmse_tr / nref);
+    text += Format("  mean velocity RMSE, test              %8.3f   %8.3f               %8.3f\n", s.mean_rmse_test,
+                   ref_rmse / nref, py_rmse / nref);
+    text += Format("  mean edot, test                       %8.4f   %8.4f\n", s.mean_edot_test, ref_edot / nref);
+  } else {
+    text += Format("  mean velocity RMSE train/test %.3f / %.3f, mean edot test %.4f (no anchors file)\n",
+                   s.mean_rmse_train, s.mean_rmse_test, s.mean_edot_test);
+  }
+  text += Format("  median RMSE test %.3f, median edot test %.4f, mean K %.2f, mean DTW test %.1f\n",
+                 s.median_rmse_test, s.median_edot_test, s.mean_k, s.mean_dtw_test);
+  text += Format("  verified %.0f%%, demo-start rollouts within %.2g of the target %.0f%%\n",
+                 100 * s.verified_fraction, res.options.convergence_tolerance, 100 * s.converged_fraction);
+  text += Format(
+      "All %d shapes: verified %.0f%%, converged %.0f%%; training per shape: median %.3f s, max %.3f s wall (CPU "
+      "median %.3f s, max %.3f s); benchmark wall time %.1f s (%d threads)\n",
+      res.all.shapes, 100 * res.all.verified_fraction, 100 * res.all.converged_fraction, res.all.median_train_s,
+      res.all.max_train_s, res.all.median_train_cpu_s, res.all.max_train_cpu_s, res.total_seconds,
+      res.options.threads);
+  std::vector<std::string> lines;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) lines.push_back(line);
+  return lines;
+}
+
+viz::Figure LasaBenchFigure(const LasaBenchmarkResult& res) {
+  const int cols = 6;
+  const int rows = static_cast<int>((res.shapes.size() + cols - 1) / cols);
+  viz::Figure fig(cols * 300, rows * 300, rows, cols);
+  fig.SetTitle("SEDS on LASA: streamlines (blue) and demonstrations (black)");
+  for (size_t i = 0; i < res.shapes.size(); ++i) {
+    const LasaShapeResult& r = res.shapes[i];
+    SedsPlotOptions po;
+    po.seeds_per_side = 10;
+    po.title = r.name + " (K=" + std::to_string(r.num_components) + ")";
+    PlotSedsModel(fig.panel(static_cast<int>(i) / cols, static_cast<int>(i) % cols), SedsDs(r.model), r.demos, po);
+  }
+  return fig;
 }
 
 }  // namespace kg

@@ -13,9 +13,12 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "learn/demos_io/demo_set.h"
 #include "learn/seds/seds_learner.h"
 #include "runtime/dynamics/stability_verification.h"
+#include "viz/figure.h"
 
 namespace kg {
 
@@ -61,23 +64,45 @@ struct LasaSummary {
   double median_train_cpu_s = 0, max_train_cpu_s = 0;  // CPU time of the training thread
 };
 
+// anchors_seds.csv: shape -> column -> value.
+using LasaAnchors = std::map<std::string, std::map<std::string, double>>;
+
 struct LasaBenchmarkResult {
+  LasaBenchmarkOptions options;         // as run
   std::vector<LasaShapeResult> shapes;  // in the order of the shape names
   LasaSummary single_pattern;           // over the single-pattern shapes
   LasaSummary all;                      // over every shape run
+  LasaAnchors anchors;                  // the stored SEDS results (data_dir/anchors_seds.csv), or
+                                        // empty when the folder has no such file
   double total_seconds = 0;             // wall time of the whole run
 };
 
 // progress(done, total, name) is called after each shape (from worker threads,
-// serialised). Throws kg::InputError for a missing folder or bad files.
+// serialised). Throws kg::ArgumentError for invalid options, kg::InputError
+// for a missing folder or bad files.
 LasaBenchmarkResult RunLasaBenchmark(
     const LasaBenchmarkOptions& options,
     const std::function<void(int, int, const std::string&)>& progress = nullptr);
 
+// {"summary": {the single-pattern figures, with the training times of every
+// shape, "all_shapes": {the figures over every shape}, threads, objective},
+// "shapes": [{name, K, rmse_*, edot_*, dtw_*, train_s, verified, ...,
+// "anchor" when stored, "verification" when it failed}]}.
+nlohmann::json LasaBenchJson(const LasaBenchmarkResult& result);
+
+// The lines the CLI prints: a header, a row per shape against the stored
+// SEDS results, the verification of every model that failed, and the
+// summaries against the stored and the Python reference figures.
+std::vector<std::string> LasaBenchReport(const LasaBenchmarkResult& result);
+
+// A grid of 6 columns, 300 x 300 pixels per shape: each learned model's
+// streamlines with its 7 demonstrations.
+viz::Figure LasaBenchFigure(const LasaBenchmarkResult& result);
+
 LasaSummary Summarise(const std::vector<const LasaShapeResult*>& shapes);
 
-// anchors_seds.csv: shape -> column -> value.
-std::map<std::string, std::map<std::string, double>> ReadLasaAnchors(
-    const std::filesystem::path& file);
+// Reads an anchors_seds.csv file (header "shape,<column>,...", one row per
+// shape). Throws kg::InputError naming the file and line.
+LasaAnchors ReadLasaAnchors(const std::filesystem::path& file);
 
 }  // namespace kg

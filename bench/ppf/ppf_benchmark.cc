@@ -15,6 +15,7 @@
 #include "bench/ppf/opencv_ppf_baseline.h"
 #include "bench/ppf/pcl_ppf_baseline.h"
 #include "bench/ppf/pose_error.h"
+#include "bench/stats/sample_stats.h"
 #include "runtime/common/atomic_file.h"
 #include "runtime/common/error.h"
 #include "runtime/hardware/camera.h"
@@ -55,13 +56,6 @@ double CpuMs() {
   timespec t;
   clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
   return 1e3 * static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_nsec);
-}
-
-double Median(std::vector<double> v) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
 const char* kSymmetric = "symmetric";

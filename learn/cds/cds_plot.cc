@@ -15,8 +15,9 @@ void Draw(viz::Panel& panel, const Eigen::MatrixXd& x, int mode, viz::Color c, d
 
 }  // namespace
 
-void PlotCdsReaches(viz::Figure& figure, const std::vector<Demo>& demos,
-                    const std::vector<Eigen::MatrixXd>& rollouts, const std::string& title) {
+viz::Figure CdsReachFigure(const std::vector<Demo>& demos, const std::vector<Eigen::MatrixXd>& rollouts,
+                           const std::string& title) {
+  viz::Figure figure(1000, 900, 2, 2);
   figure.SetTitle(title);
   const char* titles[4] = {"x-z", "y-z", "x-y", "approach xi_A vs |xi_T|"};
   const char* xl[4] = {"x (m)", "y (m)", "x (m)", "|xi_T| (m)"};
@@ -35,6 +36,16 @@ void PlotCdsReaches(viz::Figure& figure, const std::vector<Demo>& demos,
     }
     p.Scatter({0.0}, {0.0}, viz::kBlack, 4.0, mode == 0 ? "grasp point" : "");
   }
+  return figure;
+}
+
+viz::Figure CdsDemoRolloutFigure(const CdsController& controller, const std::vector<Demo>& demos,
+                                 const std::string& title) {
+  std::vector<Eigen::MatrixXd> rollouts;
+  for (const Demo& d : demos) {
+    rollouts.push_back(RolloutCds(controller, d.x.col(0), Eigen::Quaterniond::Identity(), {}).positions);
+  }
+  return CdsReachFigure(demos, rollouts, title);
 }
 
 }  // namespace kg

@@ -7,13 +7,19 @@
 #include <vector>
 
 #include "learn/demos_io/demo_set.h"
+#include "runtime/dynamics/cds_controller.h"
 #include "viz/figure.h"
 
 namespace kg {
 
-// demos: 3-D positions in G; rollouts: (3 x N) positions in G. Draws into a
-// figure made with 2 x 2 panels.
-void PlotCdsReaches(viz::Figure& figure, const std::vector<Demo>& demos,
-                    const std::vector<Eigen::MatrixXd>& rollouts, const std::string& title);
+// A 1000 x 900 figure of 2 x 2 panels. demos: 3-D positions in G;
+// rollouts: (3 x N) positions in G.
+viz::Figure CdsReachFigure(const std::vector<Demo>& demos, const std::vector<Eigen::MatrixXd>& rollouts,
+                           const std::string& title);
+
+// CdsReachFigure of `demos` against rollouts of `controller` from each
+// demo's first position (identity start orientation, no push).
+viz::Figure CdsDemoRolloutFigure(const CdsController& controller, const std::vector<Demo>& demos,
+                                 const std::string& title);
 
 }  // namespace kg

@@ -264,7 +264,7 @@ SedsResult LearnSeds(const std::vector<Demo>& demos, const Eigen::VectorXd& targ
   }
   m.target = target;
   m.margin = eps * rate;
-  m.objective = options.objective == SedsObjective::kMse ? "mse" : "likelihood";
+  m.objective = ToString(options.objective);
   Eigen::MatrixXd all = demos.front().x;
   m.data_min = m.data_max = all.col(0);
   m.demo_starts.resize(D, static_cast<int>(demos.size()));

@@ -110,4 +110,8 @@ void StableFactors(const Eigen::MatrixXd& A, double eps, double floor, Eigen::Ma
   *C = Eigen::MatrixXd(0.5 * (A - A.transpose())).triangularView<Eigen::StrictlyLower>();
 }
 
+const char* ToString(SedsObjective objective) {
+  return objective == SedsObjective::kMse ? "mse" : "likelihood";
+}
+
 }  // namespace kg

@@ -22,6 +22,9 @@ enum class SedsObjective {
   kLikelihood,  // negative log-likelihood of the joint (x, xdot) mixture
 };
 
+// "mse" or "likelihood" (the names of SedsModel::objective and the CLI).
+const char* ToString(SedsObjective objective);
+
 // Which scalars the parameter vector holds.
 struct SedsLayout {
   int dim = 2;             // D, 1..6

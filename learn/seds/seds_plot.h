@@ -24,4 +24,7 @@ struct SedsPlotOptions {
 void PlotSedsModel(viz::Panel& panel, const SedsDs& ds, const std::vector<Demo>& demos,
                    const SedsPlotOptions& options);
 
+// PlotSedsModel in the one panel of an 800 x 700 figure.
+viz::Figure SedsModelFigure(const SedsDs& ds, const std::vector<Demo>& demos, const SedsPlotOptions& options);
+
 }  // namespace kg

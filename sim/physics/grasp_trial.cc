@@ -6,6 +6,7 @@
 #include <sstream>
 #include <vector>
 
+#include "runtime/arm/kuka_lwr4.h"
 #include "runtime/common/error.h"
 
 namespace kg {
@@ -217,6 +218,28 @@ GraspTrialResult RunGraspTrial(SimWorld& world, int object, const Grasp& grasp, 
   const GraspOutcome outcome =
       !lifted ? GraspOutcome::kNotLifted : (result.object_on_table ? GraspOutcome::kTilted : GraspOutcome::kLifted);
   return finish(outcome, msg.str());
+}
+
+int GraspTrials::count(GraspOutcome outcome) const {
+  return static_cast<int>(std::count_if(results.begin(), results.end(),
+                                        [&](const GraspTrialResult& r) { return r.outcome == outcome; }));
+}
+
+GraspTrials RunGraspTrials(const Scene& scene, int object, const GraspSet& grasps, int first, int last,
+                           const SimWorldOptions& world_options, const GraspTrialOptions& options,
+                           std::mt19937& rng, const GraspTrialsProgress& progress) {
+  KG_CHECK_ARG(first >= 0 && first <= last && last < static_cast<int>(grasps.size()), "grasp range [", first,
+               ", ", last, "] outside the set's [0, ", grasps.size(), ")");
+  const ArmModel arm = KukaLwr4(world_options.gripper.X_GF().inverse());
+  GraspTrials trials;
+  trials.first = first;
+  trials.last = last;
+  for (int k = first; k <= last; ++k) {
+    SimWorld world(scene, arm, world_options);
+    trials.results.push_back(RunGraspTrial(world, object, grasps[k], options, rng));
+    if (progress) progress(trials);
+  }
+  return trials;
 }
 
 }  // namespace kg

@@ -6,11 +6,14 @@
 // reaching dynamics); MuJoCo does the contacts, friction and lifting.
 
 #include <cstdint>
+#include <functional>
 #include <random>
 #include <string>
+#include <vector>
 
 #include "runtime/arm/ik_solver.h"
 #include "runtime/grasp/grasp.h"
+#include "runtime/grasp/grasp_set.h"
 #include "runtime/grasp/lift_rule.h"
 #include "sim/physics/sim_world.h"
 
@@ -77,5 +80,26 @@ struct GraspTrialResult {
 // stroke.
 GraspTrialResult RunGraspTrial(SimWorld& world, int object, const Grasp& grasp, const GraspTrialOptions& options,
                                std::mt19937& rng);
+
+// Trials of a range of grasps of one object's set.
+struct GraspTrials {
+  int first = 0;                          // index into the set of the first grasp tried
+  int last = -1;                          // index of the last one
+  std::vector<GraspTrialResult> results;  // grasp first + i at i, in the order tried
+
+  int count(GraspOutcome outcome) const;
+};
+
+// Called after each trial with the trials so far (the last one at the back).
+using GraspTrialsProgress = std::function<void(const GraspTrials& so_far)>;
+
+// Runs RunGraspTrial for grasps first..last of `grasps` on scene object
+// `object`, each in a fresh SimWorld of `scene` with the KUKA LWR 4 carrying
+// world_options.gripper, from the arm's home configuration; `rng` feeds every
+// trial's IK restarts in turn. Throws kg::ArgumentError unless
+// 0 <= first <= last < grasps.size(), and for what RunGraspTrial rejects.
+GraspTrials RunGraspTrials(const Scene& scene, int object, const GraspSet& grasps, int first, int last,
+                           const SimWorldOptions& world_options, const GraspTrialOptions& options,
+                           std::mt19937& rng, const GraspTrialsProgress& progress = {});
 
 }  // namespace kg

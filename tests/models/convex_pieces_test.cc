@@ -150,6 +150,22 @@ TEST(PieceCoverage, MeasuresOverlapAndGaps) {
   EXPECT_THROW(EstimatePieceCoverage(cube, {}, options), ArgumentError);
 }
 
+TEST(PieceCoverage, CavitiesAreOpenWhenEveryProbeIsOutsideSolidAndPieces) {
+  // Solid: the unit cube; one piece: a box above it, from z = 1.5 to 2.
+  Eigen::Matrix3Xd pts(3, 8);
+  for (int k = 0; k < 8; ++k) pts.col(k) << (k & 1), (k >> 1) & 1, (k >> 2) & 1;
+  const TriangleMesh cube = ConvexHull(pts);
+  pts.row(2) = pts.row(2) * 0.5 + Eigen::RowVectorXd::Constant(8, 1.5);
+  const std::vector<TriangleMesh> pieces = {ConvexHull(pts)};
+  const Eigen::Vector3d outside(0.5, 0.5, 1.25), in_solid(0.5, 0.5, 0.5), in_piece(0.5, 0.5, 1.75);
+  EXPECT_TRUE(CavitiesOpen(cube, pieces, {outside}));
+  EXPECT_TRUE(CavitiesOpen(cube, pieces, {}));
+  EXPECT_FALSE(CavitiesOpen(cube, pieces, {outside, in_solid}));
+  EXPECT_FALSE(CavitiesOpen(cube, pieces, {in_piece, outside}));
+  const KitchenObject mug = MakeKitchenObject("mug");
+  EXPECT_TRUE(CavitiesOpen(mug.mesh, mug.convex_pieces, mug.cavity_probes));
+}
+
 TEST(ConvexHull, CubeWithInteriorPoints) {
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> u(0.1, 0.9);

@@ -1,11 +1,13 @@
 #include "sim/physics/grasp_trial.h"
 
 #include <random>
+#include <vector>
 
 #include <gtest/gtest.h>
 
 #include "models/kitchenware.h"
 #include "runtime/arm/kuka_lwr4.h"
+#include "runtime/common/error.h"
 
 namespace kg {
 namespace {
@@ -104,6 +106,48 @@ TEST(GraspTrialTest, OutOfReachIsUnreachable) {
   const GraspTrialResult r = RunTrial(CupScene({1.4, 0.0, 0.75}), SideGrasp(0.0));
   EXPECT_EQ(r.outcome, GraspOutcome::kUnreachable);
   EXPECT_NE(r.reason.find("pre-grasp"), std::string::npos) << r.reason;
+}
+
+// A grasp set of `grasps` (scores best first), each from one placeholder box.
+GraspSet SetOf(std::vector<Grasp> grasps) {
+  for (size_t i = 0; i < grasps.size(); ++i) {
+    grasps[i].score = 0.9 - 0.1 * static_cast<double>(i);
+    grasps[i].box = 0;
+    grasps[i].face = 0;
+  }
+  return GraspSet(grasps, {OrientedBox()}, GraspSetInfo());
+}
+
+TEST(GraspTrialTest, GraspTrialsRunEachGraspOfTheRangeInAFreshWorld) {
+  const GraspSet set = SetOf({SideGrasp(0.0), SideGrasp(0.06)});
+  const SimWorldOptions world;
+  GraspTrialOptions trial;
+  trial.lift.min_height = kLift;
+  std::mt19937 rng(17);
+  std::vector<int> done;
+  const GraspTrials trials = RunGraspTrials(CupScene({0.7, 0.0, 0.75}), 0, set, 0, 1, world, trial, rng,
+                                            [&](const GraspTrials& so_far) {
+                                              done.push_back(static_cast<int>(so_far.results.size()));
+                                            });
+  EXPECT_EQ(done, (std::vector<int>{1, 2}));
+  EXPECT_EQ(trials.first, 0);
+  EXPECT_EQ(trials.last, 1);
+  ASSERT_EQ(trials.results.size(), 2u);
+  // Each grasp's outcome is the one it has alone (the two tests above).
+  EXPECT_EQ(trials.results[0].outcome, GraspOutcome::kLifted) << trials.results[0].reason;
+  EXPECT_EQ(trials.results[1].outcome, GraspOutcome::kNotLifted) << trials.results[1].reason;
+  EXPECT_EQ(trials.count(GraspOutcome::kLifted), 1);
+  EXPECT_EQ(trials.count(GraspOutcome::kNotLifted), 1);
+  EXPECT_EQ(trials.count(GraspOutcome::kUnreachable), 0);
+}
+
+TEST(GraspTrialTest, GraspTrialsRejectARangeOutsideTheSet) {
+  const GraspSet set = SetOf({SideGrasp(0.0)});
+  std::mt19937 rng(17);
+  const Scene scene = CupScene({0.7, 0.0, 0.75});
+  EXPECT_THROW(RunGraspTrials(scene, 0, set, 0, 1, SimWorldOptions(), GraspTrialOptions(), rng), ArgumentError);
+  EXPECT_THROW(RunGraspTrials(scene, 0, set, 1, 0, SimWorldOptions(), GraspTrialOptions(), rng), ArgumentError);
+  EXPECT_THROW(RunGraspTrials(scene, 0, set, -1, 0, SimWorldOptions(), GraspTrialOptions(), rng), ArgumentError);
 }
 
 }  // namespace
