@@ -65,7 +65,8 @@ int Run(const Options& opt) {
     std::printf("wrote %s\n", opt.json.c_str());
   }
   std::string png = opt.png;
-  if (png.empty() && !opt.json.empty()) png = std::filesystem::path(opt.json).replace_extension(".png").string();
+  if (png.empty() && !opt.json.empty())
+    png = std::filesystem::path(opt.json).replace_extension(".png").string();
   if (!png.empty()) {
     WriteFileAtomically(png, LasaBenchFigure(res).EncodePng());
     std::printf("wrote %s\n", png.c_str());

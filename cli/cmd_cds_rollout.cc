@@ -72,7 +72,8 @@ int Run(const Options& opt) {
       opt.png.empty() ? std::filesystem::path(opt.model).replace_extension(".rollout.png").string()
                       : opt.png;
   const viz::Figure figure = CdsReachFigure(
-      {}, {r.positions}, "CDS rollout from " + opt.from + (opt.perturb.empty() ? "" : ", push " + opt.perturb));
+      {}, {r.positions},
+      "CDS rollout from " + opt.from + (opt.perturb.empty() ? "" : ", push " + opt.perturb));
   WriteFileAtomically(png, figure.EncodePng());
   std::cout << "wrote " << png << "\n";
   return r.converged ? 0 : 2;

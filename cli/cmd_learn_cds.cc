@@ -39,7 +39,9 @@ int Run(Options opt) {
                      std::to_string(set.dim()) + "-D");
   }
   ProgressLine progress;
-  opt.cds.master.progress = [&](const std::string& s) { progress.Update("learn cds: master " + s); };
+  opt.cds.master.progress = [&](const std::string& s) {
+    progress.Update("learn cds: master " + s);
+  };
   opt.cds.slave.progress = [&](const std::string& s) { progress.Update("learn cds: slave " + s); };
   std::string error;
   if (!opt.cds.IsValid(&error)) throw ArgumentError(error);
@@ -76,8 +78,8 @@ int Run(Options opt) {
 
   const std::string png =
       opt.png.empty() ? std::filesystem::path(opt.out).replace_extension(".png").string() : opt.png;
-  const viz::Figure figure = CdsDemoRolloutFigure(CdsController(res.model), set.demos,
-                                                  meta.name + ": CDS rollouts from the demo starts");
+  const viz::Figure figure = CdsDemoRolloutFigure(
+      CdsController(res.model), set.demos, meta.name + ": CDS rollouts from the demo starts");
   WriteFileAtomically(png, figure.EncodePng());
   std::cout << "wrote " << png << "\n";
   return 0;

@@ -90,7 +90,8 @@ int Run(const Options& opt) {
   std::vector<KitchenObject> objects;
   ProgressLine progress;
   for (size_t k = 0; k < names.size(); ++k) {
-    progress.Update("[" + std::to_string(k + 1) + "/" + std::to_string(names.size()) + "] building " + names[k]);
+    progress.Update("[" + std::to_string(k + 1) + "/" + std::to_string(names.size()) +
+                    "] building " + names[k]);
     objects.push_back(MakeKitchenObject(names[k]));
   }
   progress.Finish();
@@ -132,23 +133,20 @@ int Run(const Options& opt) {
   return 0;
 }
 
-const Registrar kReg(
-    "models",
-    TopLevelDescription("models"),
-    [](CLI::App& app) -> RunFn {
-      auto opt = std::make_shared<Options>();
-      app.add_option("-o,--output", opt->output, "folder for <name>.obj and <name>_pieces.obj")
-          ->required();
-      app.add_option("--objects", opt->objects, "comma-separated subset (default: all)")
-          ->delimiter(',');
-      app.add_option("--bundles", opt->bundles,
-                     "also write <name>.h5 model bundles (meta + collision) here");
-      app.add_option("--check-pieces", opt->check_pieces,
-                     "also estimate how well the convex pieces cover each solid, with this many "
-                     "Monte Carlo samples (slow: samples x triangles)")
-          ->check(CLI::NonNegativeNumber);
-      return [opt] { return Run(*opt); };
-    });
+const Registrar kReg("models", TopLevelDescription("models"), [](CLI::App& app) -> RunFn {
+  auto opt = std::make_shared<Options>();
+  app.add_option("-o,--output", opt->output, "folder for <name>.obj and <name>_pieces.obj")
+      ->required();
+  app.add_option("--objects", opt->objects, "comma-separated subset (default: all)")
+      ->delimiter(',');
+  app.add_option("--bundles", opt->bundles,
+                 "also write <name>.h5 model bundles (meta + collision) here");
+  app.add_option("--check-pieces", opt->check_pieces,
+                 "also estimate how well the convex pieces cover each solid, with this many "
+                 "Monte Carlo samples (slow: samples x triangles)")
+      ->check(CLI::NonNegativeNumber);
+  return [opt] { return Run(*opt); };
+});
 
 }  // namespace
 }  // namespace kg::cli

@@ -10,9 +10,8 @@
 #include <iomanip>
 #include <iostream>
 #include <memory>
-#include <random>
-
 #include <nlohmann/json.hpp>
+#include <random>
 
 #include "cli/command_registry.h"
 #include "cli/progress_line.h"
@@ -42,7 +41,8 @@ struct Options {
 };
 
 nlohmann::json ResultJson(int k, const Grasp& g, const GraspTrialResult& r) {
-  const Eigen::Vector3d p = g.X_OG.translation(), a = g.X_OG.linear().col(2), x = g.X_OG.linear().col(0);
+  const Eigen::Vector3d p = g.X_OG.translation(), a = g.X_OG.linear().col(2),
+                        x = g.X_OG.linear().col(0);
   return {{"grasp", k},
           {"score", g.score},
           {"p_OG_m", {p.x(), p.y(), p.z()}},
@@ -70,7 +70,6 @@ nlohmann::json ResultJson(int k, const Grasp& g, const GraspTrialResult& r) {
           {"wall_time_s", r.wall_time}};
 }
 
-
 int Run(const Options& opt) {
   if (opt.all == (opt.grasp >= 0)) throw InputError("give exactly one of --grasp K and --all");
   Scene scene = ReadSceneFile(opt.scene);
@@ -82,16 +81,19 @@ int Run(const Options& opt) {
   if (object < 0) {
     std::string names;
     for (const SceneObject& o : scene.objects) names += (names.empty() ? "" : ", ") + o.name;
-    throw InputError(opt.scene + ": no object '" + opt.object + "' in the scene (it has: " + names + ")");
+    throw InputError(opt.scene + ": no object '" + opt.object + "' in the scene (it has: " + names +
+                     ")");
   }
   const std::filesystem::path grasp_file =
-      opt.grasps.empty() ? std::filesystem::path(opt.bundles) / (opt.object + ".h5") : std::filesystem::path(opt.grasps);
+      opt.grasps.empty() ? std::filesystem::path(opt.bundles) / (opt.object + ".h5")
+                         : std::filesystem::path(opt.grasps);
   const BundleReader reader(grasp_file);
   const GraspSet set = ReadGraspSet(reader.Section(kGraspSectionName));
   if (set.empty()) throw InputError(grasp_file.string() + ":/grasps: the grasp set is empty");
   if (opt.grasp >= static_cast<int>(set.size())) {
-    throw InputError("--grasp " + std::to_string(opt.grasp) + ": the set has " + std::to_string(set.size()) +
-                     " grasps (0.." + std::to_string(set.size() - 1) + ")");
+    throw InputError("--grasp " + std::to_string(opt.grasp) + ": the set has " +
+                     std::to_string(set.size()) + " grasps (0.." + std::to_string(set.size() - 1) +
+                     ")");
   }
 
   GraspTrialOptions trial;
@@ -105,29 +107,34 @@ int Run(const Options& opt) {
     if (opt.limit > 0) last = std::min(last, opt.limit - 1);
   }
   ProgressLine progress;
-  const GraspTrials trials =
-      RunGraspTrials(scene, object, set, first, last, SimWorldOptions(), trial, rng, [&](const GraspTrials& so_far) {
+  const GraspTrials trials = RunGraspTrials(
+      scene, object, set, first, last, SimWorldOptions(), trial, rng,
+      [&](const GraspTrials& so_far) {
         const int k = so_far.first + static_cast<int>(so_far.results.size()) - 1;
         const GraspTrialResult& r = so_far.results.back();
         if (opt.all) {
-          progress.Update("grasp " + std::to_string(k + 1 - first) + "/" + std::to_string(last + 1 - first) + ": " +
+          progress.Update("grasp " + std::to_string(k + 1 - first) + "/" +
+                          std::to_string(last + 1 - first) + ": " +
                           std::to_string(so_far.count(GraspOutcome::kLifted)) + " lifted");
         }
-        std::cout << opt.object << " grasp " << k << " (score " << std::setprecision(3) << set[k].score
-                  << "): " << ToString(r.outcome) << " -- " << r.reason << "\n";
+        std::cout << opt.object << " grasp " << k << " (score " << std::setprecision(3)
+                  << set[k].score << "): " << ToString(r.outcome) << " -- " << r.reason << "\n";
       });
   progress.Finish();
   const int tried = last - first + 1;
-  const int lifted = trials.count(GraspOutcome::kLifted), tilted = trials.count(GraspOutcome::kTilted),
+  const int lifted = trials.count(GraspOutcome::kLifted),
+            tilted = trials.count(GraspOutcome::kTilted),
             not_lifted = trials.count(GraspOutcome::kNotLifted),
             unreachable = trials.count(GraspOutcome::kUnreachable);
   if (opt.all) {
     std::cout << opt.object << ": " << lifted << " of " << tried << " grasps lifted, " << tilted
-              << " tilted (still on the table), " << not_lifted << " not lifted, " << unreachable << " unreachable\n";
+              << " tilted (still on the table), " << not_lifted << " not lifted, " << unreachable
+              << " unreachable\n";
   }
   if (!opt.json.empty()) {
     nlohmann::json results = nlohmann::json::array();
-    for (int i = 0; i < tried; ++i) results.push_back(ResultJson(first + i, set[first + i], trials.results[i]));
+    for (int i = 0; i < tried; ++i)
+      results.push_back(ResultJson(first + i, set[first + i], trials.results[i]));
     nlohmann::json j = {{"scene", opt.scene},
                         {"object", opt.object},
                         {"grasp_file", grasp_file.string()},
@@ -148,21 +155,31 @@ int Run(const Options& opt) {
 
 const Registrar kReg(
     "sim grasp",
-    "Execute a grasp of an object's grasp set in the MuJoCo world (IK, approach, close, lift) and report "
+    "Execute a grasp of an object's grasp set in the MuJoCo world (IK, approach, close, lift) and "
+    "report "
     "whether the object came up",
     [](CLI::App& app) -> RunFn {
       auto opt = std::make_shared<Options>();
-      app.add_option("--scene", opt->scene, "scene file (JSON)")->required()->check(CLI::ExistingFile);
-      app.add_option("--object", opt->object, "name of the scene object to grasp (the first of that name)")
+      app.add_option("--scene", opt->scene, "scene file (JSON)")
+          ->required()
+          ->check(CLI::ExistingFile);
+      app.add_option("--object", opt->object,
+                     "name of the scene object to grasp (the first of that name)")
           ->required();
       app.add_option("--grasp", opt->grasp, "index K into the object's grasp set (best first)")
           ->check(CLI::NonNegativeNumber);
-      app.add_flag("--all", opt->all, "try every grasp of the set, each in a fresh world, and count successes");
-      app.add_option("--limit", opt->limit, "with --all: only the first N grasps")->check(CLI::PositiveNumber);
-      app.add_option("--bundles", opt->bundles, "folder of <name>.h5 bundles (collision geometry, grasps)")
+      app.add_flag("--all", opt->all,
+                   "try every grasp of the set, each in a fresh world, and count successes");
+      app.add_option("--limit", opt->limit, "with --all: only the first N grasps")
+          ->check(CLI::PositiveNumber);
+      app.add_option("--bundles", opt->bundles,
+                     "folder of <name>.h5 bundles (collision geometry, grasps)")
           ->capture_default_str();
-      app.add_option("--grasps", opt->grasps, "bundle holding the /grasps section (default <bundles>/<object>.h5)");
-      app.add_option("--lift", opt->lift, "least lift height, metres (more when the object could swing down to the table)")
+      app.add_option("--grasps", opt->grasps,
+                     "bundle holding the /grasps section (default <bundles>/<object>.h5)");
+      app.add_option(
+             "--lift", opt->lift,
+             "least lift height, metres (more when the object could swing down to the table)")
           ->capture_default_str()
           ->check(CLI::PositiveNumber);
       app.add_option("--force", opt->force, "grip force per finger, newtons (WSG 50: up to 80)")

@@ -103,7 +103,8 @@ int Run(const Options& opt) {
   const PointCloud& cloud = frames.cloud;
 
   if (!opt.save_scene.empty()) WriteSceneFile(scene, opt.save_scene);
-  if (!opt.png.empty()) WriteFileAtomically(opt.png, SceneFrameFigure(cloud, frames.labels, scene).EncodePng());
+  if (!opt.png.empty())
+    WriteFileAtomically(opt.png, SceneFrameFigure(cloud, frames.labels, scene).EncodePng());
   if (!opt.pcd.empty()) {
     CloudWriteOptions write;
     write.unit = *unit;

@@ -3,10 +3,9 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <nlohmann/json.hpp>
 #include <random>
 #include <sstream>
-
-#include <nlohmann/json.hpp>
 
 #include "bench/stats/sample_stats.h"
 #include "runtime/arm/kuka_lwr4.h"
@@ -16,7 +15,8 @@ namespace kg {
 namespace {
 
 nlohmann::json SpreadJson(const Spread& s) {
-  return {{"count", s.count}, {"median", s.median}, {"mean", s.mean}, {"p95", s.p95}, {"max", s.max}};
+  return {
+      {"count", s.count}, {"median", s.median}, {"mean", s.mean}, {"p95", s.p95}, {"max", s.max}};
 }
 
 std::string Percent(double f) {
@@ -28,15 +28,15 @@ std::string Percent(double f) {
 std::string RateLine(const std::string& name, const SuccessCount& c) {
   const Interval w = c.wilson();
   char buf[160];
-  std::snprintf(buf, sizeof(buf), "  %-14s %8d %9d %8s   [%5.1f%%, %5.1f%%]\n", name.c_str(), c.episodes,
-                c.successes, Percent(c.rate()).c_str(), 100.0 * w.low, 100.0 * w.high);
+  std::snprintf(buf, sizeof(buf), "  %-14s %8d %9d %8s   [%5.1f%%, %5.1f%%]\n", name.c_str(),
+                c.episodes, c.successes, Percent(c.rate()).c_str(), 100.0 * w.low, 100.0 * w.high);
   return buf;
 }
 
 std::string SpreadLine(const std::string& name, const Spread& s, const char* unit) {
   char buf[160];
-  std::snprintf(buf, sizeof(buf), "  %-28s %9.2f %9.2f %9.2f %9.2f  %s (n = %d)\n", name.c_str(), s.median, s.mean,
-                s.p95, s.max, unit, s.count);
+  std::snprintf(buf, sizeof(buf), "  %-28s %9.2f %9.2f %9.2f %9.2f  %s (n = %d)\n", name.c_str(),
+                s.median, s.mean, s.p95, s.max, unit, s.count);
   return buf;
 }
 
@@ -48,7 +48,8 @@ Scene RandomReachableScene(const GraspPipeline& pipeline, const std::vector<std:
   const ArmModel arm = KukaLwr4(options.episode.world.gripper.X_GF().inverse());
   const GraspSelector reachability(arm, options.scene.X_WB, options.episode.world.gripper,
                                    pipeline.options().selection);
-  const TablePlane table_W(Eigen::Vector3d::UnitZ(), Eigen::Vector3d(0.0, 0.0, options.scene.table.height));
+  const TablePlane table_W(Eigen::Vector3d::UnitZ(),
+                           Eigen::Vector3d(0.0, 0.0, options.scene.table.height));
   const Eigen::Matrix3Xf no_obstacles(3, 0);
   std::vector<SceneObject> scene_objects;
   std::vector<const ObjectModel*> models;
@@ -67,7 +68,8 @@ Scene RandomReachableScene(const GraspPipeline& pipeline, const std::vector<std:
   std::mt19937 rng(seed);
   try {
     return GenerateRandomScene(scene_objects, scene_options, [&](int i, const Pose& X_WO) {
-      return reachability.Select(*models[i], X_WO, table_W, arm.home, no_obstacles, rng).selected.has_value();
+      return reachability.Select(*models[i], X_WO, table_W, arm.home, no_obstacles, rng)
+          .selected.has_value();
     });
   } catch (const ArgumentError&) {
     // Hardly any pose of the reach region has a reachable grasp (a flat
@@ -96,7 +98,8 @@ bool ExperimentOptions::IsValid(std::string* error) const {
   std::string why;
   if (objects.empty()) return fail("objects must not be empty");
   if (trials < 1) return fail("trials must be at least 1");
-  if (!(push_fraction >= 0.0 && push_fraction <= 1.0)) return fail("push_fraction must be in [0, 1]");
+  if (!(push_fraction >= 0.0 && push_fraction <= 1.0))
+    return fail("push_fraction must be in [0, 1]");
   if (!scene.IsValid(&why)) return fail("scene: " + why);
   if (!episode.IsValid(&why)) return fail("episode: " + why);
   return true;
@@ -115,9 +118,10 @@ std::string ExperimentSummary::Table() const {
     std::snprintf(buf, sizeof(buf), "  %-26s %5d\n", cause.c_str(), n);
     s << buf;
   }
-  s << "detection accuracy: " << detections_correct << " of " << detections << " target detections correct ("
-    << Percent(detection_accuracy()) << ")\n";
-  std::map<std::pair<std::string, std::string>, int> confusions;  // (object, detected as) -> episodes
+  s << "detection accuracy: " << detections_correct << " of " << detections
+    << " target detections correct (" << Percent(detection_accuracy()) << ")\n";
+  std::map<std::pair<std::string, std::string>, int>
+      confusions;  // (object, detected as) -> episodes
   for (const EpisodeRecord& e : episodes) {
     if (e.detected && e.detected_object != e.object) ++confusions[{e.object, e.detected_object}];
   }
@@ -126,12 +130,13 @@ std::string ExperimentSummary::Table() const {
   }
   s << "time per stage                  median      mean       p95       max\n"
     << SpreadLine("capture (not in latency)", capture_ms, "ms")
-    << SpreadLine("segmentation", segmentation_ms, "ms") << SpreadLine("detection", detection_ms, "ms")
-    << SpreadLine("selection", selection_ms, "ms")
+    << SpreadLine("segmentation", segmentation_ms, "ms")
+    << SpreadLine("detection", detection_ms, "ms") << SpreadLine("selection", selection_ms, "ms")
     << SpreadLine("perception-to-motion latency", perception_ms, "ms")
     << SpreadLine("  same, thread CPU time", perception_cpu_ms, "ms")
-    << SpreadLine("reach (simulated)", reach_s, "s") << SpreadLine("close (simulated)", close_s, "s")
-    << SpreadLine("lift (simulated)", lift_s, "s") << SpreadLine("hold (simulated)", hold_s, "s")
+    << SpreadLine("reach (simulated)", reach_s, "s")
+    << SpreadLine("close (simulated)", close_s, "s") << SpreadLine("lift (simulated)", lift_s, "s")
+    << SpreadLine("hold (simulated)", hold_s, "s")
     << SpreadLine("episode wall clock", episode_wall_s, "s");
   char buf[96];
   std::snprintf(buf, sizeof(buf), "total wall clock %.1f s\n", wall_s);
@@ -147,38 +152,37 @@ std::string ExperimentSummary::ToJson(const ExperimentOptions& options) const {
                  {"success_rate", c.rate()},
                  {"wilson_95", {c.wilson().low, c.wilson().high}}};
   }
-  nlohmann::json summary = {
-      {"episodes", total.episodes},
-      {"successes", total.successes},
-      {"success_rate", total.rate()},
-      {"wilson_95", {total.wilson().low, total.wilson().high}},
-      {"per_object", per},
-      {"failure_causes", failure_causes},
-      {"detections", detections},
-      {"detections_correct", detections_correct},
-      {"detection_accuracy", detection_accuracy()},
-      {"pushed_episodes", pushed.episodes},
-      {"pushed_successes", pushed.successes},
-      {"median_perception_ms", perception_ms.median},
-      {"max_perception_ms", perception_ms.max},
-      {"median_perception_cpu_ms", perception_cpu_ms.median},
-      {"stages",
-       {{"capture_ms", SpreadJson(capture_ms)},
-        {"segmentation_ms", SpreadJson(segmentation_ms)},
-        {"detection_ms", SpreadJson(detection_ms)},
-        {"selection_ms", SpreadJson(selection_ms)},
-        {"perception_ms", SpreadJson(perception_ms)},
-        {"perception_cpu_ms", SpreadJson(perception_cpu_ms)},
-        {"reach_s", SpreadJson(reach_s)},
-        {"close_s", SpreadJson(close_s)},
-        {"lift_s", SpreadJson(lift_s)},
-        {"hold_s", SpreadJson(hold_s)},
-        {"episode_wall_s", SpreadJson(episode_wall_s)}}},
-      {"wall_s", wall_s},
-      {"seed", options.seed},
-      {"objects", options.objects},
-      {"push_fraction", options.push_fraction},
-      {"camera_noise", options.episode.camera.noise.enabled}};
+  nlohmann::json summary = {{"episodes", total.episodes},
+                            {"successes", total.successes},
+                            {"success_rate", total.rate()},
+                            {"wilson_95", {total.wilson().low, total.wilson().high}},
+                            {"per_object", per},
+                            {"failure_causes", failure_causes},
+                            {"detections", detections},
+                            {"detections_correct", detections_correct},
+                            {"detection_accuracy", detection_accuracy()},
+                            {"pushed_episodes", pushed.episodes},
+                            {"pushed_successes", pushed.successes},
+                            {"median_perception_ms", perception_ms.median},
+                            {"max_perception_ms", perception_ms.max},
+                            {"median_perception_cpu_ms", perception_cpu_ms.median},
+                            {"stages",
+                             {{"capture_ms", SpreadJson(capture_ms)},
+                              {"segmentation_ms", SpreadJson(segmentation_ms)},
+                              {"detection_ms", SpreadJson(detection_ms)},
+                              {"selection_ms", SpreadJson(selection_ms)},
+                              {"perception_ms", SpreadJson(perception_ms)},
+                              {"perception_cpu_ms", SpreadJson(perception_cpu_ms)},
+                              {"reach_s", SpreadJson(reach_s)},
+                              {"close_s", SpreadJson(close_s)},
+                              {"lift_s", SpreadJson(lift_s)},
+                              {"hold_s", SpreadJson(hold_s)},
+                              {"episode_wall_s", SpreadJson(episode_wall_s)}}},
+                            {"wall_s", wall_s},
+                            {"seed", options.seed},
+                            {"objects", options.objects},
+                            {"push_fraction", options.push_fraction},
+                            {"camera_noise", options.episode.camera.noise.enabled}};
   nlohmann::json eps = nlohmann::json::array();
   for (const EpisodeRecord& e : episodes) {
     nlohmann::json stages = nlohmann::json::array();

@@ -348,22 +348,24 @@ nlohmann::json LasaBenchJson(const LasaBenchmarkResult& res) {
 
 std::vector<std::string> LasaBenchReport(const LasaBenchmarkResult& res) {
   const SedsOptions& seds = res.options.seds;
-  const std::string k = seds.num_components > 0
-                            ? std::to_string(seds.num_components)
-                            : "by BIC " + std::to_string(seds.bic_k_min) + ":" + std::to_string(seds.bic_k_max);
-  std::string text = Format("LASA benchmark: SEDS-%s, K %s, train demos 0-3, test 4-6, every 2nd sample\n",
-                            ToString(seds.objective), k.c_str());
-  text += Format("%-17s %3s %8s %8s %7s %7s %9s %9s %7s %6s %5s | %6s %8s %7s\n", "shape", "K", "rmse_tr",
-                 "rmse_te", "edot_tr", "edot_te", "dtw_tr", "dtw_te", "train_s", "verif", "conv", "ref_K",
-                 "ref_rmse", "ref_edot");
+  const std::string k = seds.num_components > 0 ? std::to_string(seds.num_components)
+                                                : "by BIC " + std::to_string(seds.bic_k_min) + ":" +
+                                                      std::to_string(seds.bic_k_max);
+  std::string text =
+      Format("LASA benchmark: SEDS-%s, K %s, train demos 0-3, test 4-6, every 2nd sample\n",
+             ToString(seds.objective), k.c_str());
+  text += Format("%-17s %3s %8s %8s %7s %7s %9s %9s %7s %6s %5s | %6s %8s %7s\n", "shape", "K",
+                 "rmse_tr", "rmse_te", "edot_tr", "edot_te", "dtw_tr", "dtw_te", "train_s", "verif",
+                 "conv", "ref_K", "ref_rmse", "ref_edot");
   for (const LasaShapeResult& r : res.shapes) {
     const auto a = res.anchors.find(r.name);
     const bool has = a != res.anchors.end();
     auto ref = [&](const char* key) { return has ? a->second.at(key) : std::nan(""); };
-    text += Format("%-17s %3d %8.3f %8.3f %7.4f %7.4f %9.1f %9.1f %7.3f %6s %3d/7 | %6.1f %8.3f %7.4f\n",
-                   r.name.c_str(), r.num_components, r.rmse_train, r.rmse_test, r.edot_train, r.edot_test,
-                   r.dtw_train, r.dtw_test, r.train_seconds, r.verified ? "yes" : "NO", r.starts_converged,
-                   ref("dsopt_seds_K_mean"), ref("dsopt_seds_rmse_test"), ref("dsopt_seds_edot_test"));
+    text += Format(
+        "%-17s %3d %8.3f %8.3f %7.4f %7.4f %9.1f %9.1f %7.3f %6s %3d/7 | %6.1f %8.3f %7.4f\n",
+        r.name.c_str(), r.num_components, r.rmse_train, r.rmse_test, r.edot_train, r.edot_test,
+        r.dtw_train, r.dtw_test, r.train_seconds, r.verified ? "yes" : "NO", r.starts_converged,
+        ref("dsopt_seds_K_mean"), ref("dsopt_seds_rmse_test"), ref("dsopt_seds_edot_test"));
   }
   for (const LasaShapeResult& r : res.shapes) {
     if (!r.verified) text += "\n" + r.name + " failed verification:\n" + r.verification_text;
@@ -381,26 +383,34 @@ std::vector<std::string> LasaBenchReport(const LasaBenchmarkResult& res) {
     ++nref;
   }
   text += Format(
-      "\nOver the %d single-pattern shapes            this run   stored SEDS (ds-opt)   Python K=5\n", s.shapes);
+      "\nOver the %d single-pattern shapes            this run   stored SEDS (ds-opt)   Python "
+      "K=5\n",
+      s.shapes);
   if (nref > 0) {
-    text += Format("  mean velocity RMSE, train             %8.3f   %8.3f\n", s.mean_rmse_train, ref_rmse_tr / nref);
-    text += Format("  mean velocity RMSE, test              %8.3f   %8.3f               %8.3f\n", s.mean_rmse_test,
-                   ref_rmse / nref, py_rmse / nref);
-    text += Format("  mean edot, test                       %8.4f   %8.4f\n", s.mean_edot_test, ref_edot / nref);
+    text += Format("  mean velocity RMSE, train             %8.3f   %8.3f\n", s.mean_rmse_train,
+                   ref_rmse_tr / nref);
+    text += Format("  mean velocity RMSE, test              %8.3f   %8.3f               %8.3f\n",
+                   s.mean_rmse_test, ref_rmse / nref, py_rmse / nref);
+    text += Format("  mean edot, test                       %8.4f   %8.4f\n", s.mean_edot_test,
+                   ref_edot / nref);
   } else {
-    text += Format("  mean velocity RMSE train/test %.3f / %.3f, mean edot test %.4f (no anchors file)\n",
-                   s.mean_rmse_train, s.mean_rmse_test, s.mean_edot_test);
+    text += Format(
+        "  mean velocity RMSE train/test %.3f / %.3f, mean edot test %.4f (no anchors file)\n",
+        s.mean_rmse_train, s.mean_rmse_test, s.mean_edot_test);
   }
-  text += Format("  median RMSE test %.3f, median edot test %.4f, mean K %.2f, mean DTW test %.1f\n",
-                 s.median_rmse_test, s.median_edot_test, s.mean_k, s.mean_dtw_test);
+  text +=
+      Format("  median RMSE test %.3f, median edot test %.4f, mean K %.2f, mean DTW test %.1f\n",
+             s.median_rmse_test, s.median_edot_test, s.mean_k, s.mean_dtw_test);
   text += Format("  verified %.0f%%, demo-start rollouts within %.2g of the target %.0f%%\n",
-                 100 * s.verified_fraction, res.options.convergence_tolerance, 100 * s.converged_fraction);
+                 100 * s.verified_fraction, res.options.convergence_tolerance,
+                 100 * s.converged_fraction);
   text += Format(
-      "All %d shapes: verified %.0f%%, converged %.0f%%; training per shape: median %.3f s, max %.3f s wall (CPU "
+      "All %d shapes: verified %.0f%%, converged %.0f%%; training per shape: median %.3f s, max "
+      "%.3f s wall (CPU "
       "median %.3f s, max %.3f s); benchmark wall time %.1f s (%d threads)\n",
-      res.all.shapes, 100 * res.all.verified_fraction, 100 * res.all.converged_fraction, res.all.median_train_s,
-      res.all.max_train_s, res.all.median_train_cpu_s, res.all.max_train_cpu_s, res.total_seconds,
-      res.options.threads);
+      res.all.shapes, 100 * res.all.verified_fraction, 100 * res.all.converged_fraction,
+      res.all.median_train_s, res.all.max_train_s, res.all.median_train_cpu_s,
+      res.all.max_train_cpu_s, res.total_seconds, res.options.threads);
   std::vector<std::string> lines;
   std::istringstream in(text);
   for (std::string line; std::getline(in, line);) lines.push_back(line);
@@ -417,7 +427,8 @@ viz::Figure LasaBenchFigure(const LasaBenchmarkResult& res) {
     SedsPlotOptions po;
     po.seeds_per_side = 10;
     po.title = r.name + " (K=" + std::to_string(r.num_components) + ")";
-    PlotSedsModel(fig.panel(static_cast<int>(i) / cols, static_cast<int>(i) % cols), SedsDs(r.model), r.demos, po);
+    PlotSedsModel(fig.panel(static_cast<int>(i) / cols, static_cast<int>(i) % cols),
+                  SedsDs(r.model), r.demos, po);
   }
   return fig;
 }

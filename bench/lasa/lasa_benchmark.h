@@ -10,10 +10,9 @@
 #include <filesystem>
 #include <functional>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "learn/demos_io/demo_set.h"
 #include "learn/seds/seds_learner.h"
@@ -58,9 +57,9 @@ struct LasaSummary {
   double mean_edot_train = 0, mean_edot_test = 0, median_edot_test = 0;
   double mean_dtw_test = 0;
   double mean_k = 0;
-  double verified_fraction = 0;   // models passing (a)-(d)
-  double converged_fraction = 0;  // demo-start rollouts ending within the tolerance
-  double median_train_s = 0, max_train_s = 0;          // wall time per shape
+  double verified_fraction = 0;                // models passing (a)-(d)
+  double converged_fraction = 0;               // demo-start rollouts ending within the tolerance
+  double median_train_s = 0, max_train_s = 0;  // wall time per shape
   double median_train_cpu_s = 0, max_train_cpu_s = 0;  // CPU time of the training thread
 };
 

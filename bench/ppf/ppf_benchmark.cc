@@ -26,24 +26,31 @@ namespace kg {
 bool PpfBenchOptions::IsValid(std::string* error) const {
   std::ostringstream why;
   std::string sub;
-  if (noise_levels.empty()) why << "noise_levels must not be empty";
-  else if (std::find(noise_levels.begin(), noise_levels.end(), reference_noise) == noise_levels.end())
+  if (noise_levels.empty())
+    why << "noise_levels must not be empty";
+  else if (std::find(noise_levels.begin(), noise_levels.end(), reference_noise) ==
+           noise_levels.end())
     why << "reference_noise " << reference_noise << " is not one of the noise levels";
-  else if (scenes_per_level < 1) why << "scenes_per_level must be >= 1, got " << scenes_per_level;
-  else if (!(max_occlusion >= 0) || max_occlusion >= 1) why << "max_occlusion must be in [0, 1), got " << max_occlusion;
+  else if (scenes_per_level < 1)
+    why << "scenes_per_level must be >= 1, got " << scenes_per_level;
+  else if (!(max_occlusion >= 0) || max_occlusion >= 1)
+    why << "max_occlusion must be in [0, 1), got " << max_occlusion;
   else if (baseline_scenes < 0 || baseline_scenes > scenes_per_level)
     why << "baseline_scenes must be in [0, scenes_per_level], got " << baseline_scenes;
   else if (sweep_scenes < 0 || sweep_scenes > scenes_per_level)
     why << "sweep_scenes must be in [0, scenes_per_level], got " << sweep_scenes;
   else if (sweep_resolution_scale < 1 || sweep_resolution_scale > 4)
     why << "sweep_resolution_scale must be in [1, 4], got " << sweep_resolution_scale;
-  else if (!build.IsValid(&sub)) why << "build: " << sub;
-  else if (!detector.IsValid(&sub)) why << "detector: " << sub;
+  else if (!build.IsValid(&sub))
+    why << "build: " << sub;
+  else if (!detector.IsValid(&sub))
+    why << "detector: " << sub;
   for (int b : size_sweep) {
     if (why.tellp() == 0 && b < 10) why << "size_sweep budgets must be >= 10, got " << b;
   }
   for (double l : noise_levels) {
-    if (why.tellp() == 0 && (!(l >= 0) || l > 10)) why << "noise levels must be in [0, 10], got " << l;
+    if (why.tellp() == 0 && (!(l >= 0) || l > 10))
+      why << "noise levels must be in [0, 10], got " << l;
   }
   if (why.tellp() == 0) return true;
   if (error) *error = why.str();
@@ -71,15 +78,16 @@ struct ObjectSetup {
   std::unique_ptr<PoseEstimator> opencv, pcl;
 };
 
-PpfBenchRecord Evaluate(const ObjectSetup& o, const std::string& method, const std::vector<Pose>& poses,
-                        const Pose& X_CO) {
+PpfBenchRecord Evaluate(const ObjectSetup& o, const std::string& method,
+                        const std::vector<Pose>& poses, const Pose& X_CO) {
   PpfBenchRecord r;
   r.object = o.object.name;
   r.method = method;
   r.symmetric = o.object.symmetry == Symmetry::kContinuousZ;
   r.found = !poses.empty();
   if (r.found) {
-    const PoseError e = EvaluatePose(poses[0], X_CO, o.object.symmetry, o.full->diameter(), o.full->refine_points());
+    const PoseError e = EvaluatePose(poses[0], X_CO, o.object.symmetry, o.full->diameter(),
+                                     o.full->refine_points());
     r.recognised = e.recognised;
     r.axis_deg = e.axis_deg;
     r.translation_mm = 1000.0 * e.translation;
@@ -122,8 +130,8 @@ PpfBenchRecord RunBaseline(const ObjectSetup& o, PoseEstimator& est, const std::
 }
 
 unsigned SceneSeed(std::uint32_t seed, int object, int level, int scene) {
-  return seed * 1000003u + static_cast<unsigned>(object) * 10007u + static_cast<unsigned>(level) * 101u +
-         static_cast<unsigned>(scene);
+  return seed * 1000003u + static_cast<unsigned>(object) * 10007u +
+         static_cast<unsigned>(level) * 101u + static_cast<unsigned>(scene);
 }
 
 // Pixel coordinates of a camera-frame point.
@@ -149,11 +157,13 @@ PpfBenchResult RunPpfBenchmark(const PpfBenchOptions& options, const PpfBenchPro
     objects = all;
   } else {
     for (const std::string& name : options.objects) {
-      const auto it = std::find_if(all.begin(), all.end(), [&](const BenchObject& b) { return b.name == name; });
+      const auto it = std::find_if(all.begin(), all.end(),
+                                   [&](const BenchObject& b) { return b.name == name; });
       if (it == all.end()) {
         std::string names;
         for (const BenchObject& b : all) names += (names.empty() ? "" : ", ") + b.name;
-        throw ArgumentError("RunPpfBenchmark: unknown object '" + name + "' (expected one of " + names + ")");
+        throw ArgumentError("RunPpfBenchmark: unknown object '" + name + "' (expected one of " +
+                            names + ")");
       }
       objects.push_back(*it);
     }
@@ -161,9 +171,11 @@ PpfBenchResult RunPpfBenchmark(const PpfBenchOptions& options, const PpfBenchPro
   std::size_t current = 0;  // object being run
   const auto say = [&](const std::string& s) {
     if (!progress) return;
-    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const double elapsed =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     char head[64];
-    std::snprintf(head, sizeof(head), "[%.0f s, object %zu/%zu] ", elapsed, current + 1, objects.size());
+    std::snprintf(head, sizeof(head), "[%.0f s, object %zu/%zu] ", elapsed, current + 1,
+                  objects.size());
     progress(head + s);
   };
   std::int64_t opencv_pairs = 0, pcl_pairs = 0;
@@ -179,18 +191,22 @@ PpfBenchResult RunPpfBenchmark(const PpfBenchOptions& options, const PpfBenchPro
     build.seed = options.seed;
     build.mode.reset();
     PpfBuildResult pruned = BuildPpfModel(o.object.mesh, o.object.symmetry, o.object.name, build);
-    result.models.push_back({o.object.name, std::string(ToString(pruned.summary.mode)), pruned.summary});
+    result.models.push_back(
+        {o.object.name, std::string(ToString(pruned.summary.mode)), pruned.summary});
     o.pruned = std::make_shared<const PpfModel>(std::move(pruned.model));
     if (symmetric) {
       build.mode = PpfMode::kDrost;
       PpfBuildResult full = BuildPpfModel(o.object.mesh, o.object.symmetry, o.object.name, build);
-      result.models.push_back({o.object.name, std::string(ToString(full.summary.mode)), full.summary});
+      result.models.push_back(
+          {o.object.name, std::string(ToString(full.summary.mode)), full.summary});
       o.full = std::make_shared<const PpfModel>(std::move(full.model));
     } else {
       o.full = o.pruned;
     }
-    o.det_pruned = std::make_unique<Detector>(std::vector<std::shared_ptr<const PpfModel>>{o.pruned}, options.detector);
-    o.det_full = std::make_unique<Detector>(std::vector<std::shared_ptr<const PpfModel>>{o.full}, options.detector);
+    o.det_pruned = std::make_unique<Detector>(
+        std::vector<std::shared_ptr<const PpfModel>>{o.pruned}, options.detector);
+    o.det_full = std::make_unique<Detector>(std::vector<std::shared_ptr<const PpfModel>>{o.full},
+                                            options.detector);
     if (options.baseline_scenes > 0 && options.run_opencv) {
       say(o.object.name + ": training OpenCV surface_matching");
       auto cv = std::make_unique<OpenCvPpfBaseline>(*o.full);
@@ -213,8 +229,8 @@ PpfBenchResult RunPpfBenchmark(const PpfBenchOptions& options, const PpfBenchPro
       const bool reference = level == options.reference_noise;
       for (int k = 0; k < options.scenes_per_level; ++k) {
         char msg[160];
-        std::snprintf(msg, sizeof(msg), "%s noise %.1f: scene %d/%d", o.object.name.c_str(), level, k + 1,
-                      options.scenes_per_level);
+        std::snprintf(msg, sizeof(msg), "%s noise %.1f: scene %d/%d", o.object.name.c_str(), level,
+                      k + 1, options.scenes_per_level);
         say(msg);
         BenchSceneOptions so;
         so.noise_level = level;
@@ -246,7 +262,8 @@ PpfBenchResult RunPpfBenchmark(const PpfBenchOptions& options, const PpfBenchPro
             const CameraIntrinsics intr;
             result.example_depth.resize(intr.height, intr.width);
             for (int v = 0; v < intr.height; ++v) {
-              for (int u = 0; u < intr.width; ++u) result.example_depth(v, u) = bs.cloud_C.points(2, v * intr.width + u);
+              for (int u = 0; u < intr.width; ++u)
+                result.example_depth(v, u) = bs.cloud_C.points(2, v * intr.width + u);
             }
             const Pose X_CO = example.detections[0].X_SO;
             for (Eigen::Index j = 0; j < o.pruned->num_surflets(); ++j) {
@@ -257,8 +274,10 @@ PpfBenchResult RunPpfBenchmark(const PpfBenchOptions& options, const PpfBenchPro
               }
             }
             char cap[200];
-            std::snprintf(cap, sizeof(cap), "%s, noise %.1f, %.0f%% cut: symmetric-mode detection (score %.2f)",
-                          o.object.name.c_str(), level, 100.0 * bs.occlusion, example.detections[0].score);
+            std::snprintf(cap, sizeof(cap),
+                          "%s, noise %.1f, %.0f%% cut: symmetric-mode detection (score %.2f)",
+                          o.object.name.c_str(), level, 100.0 * bs.occlusion,
+                          example.detections[0].score);
             result.example_caption = cap;
           }
         }
@@ -275,7 +294,8 @@ PpfBenchResult RunPpfBenchmark(const PpfBenchOptions& options, const PpfBenchPro
           BenchSceneOptions sweep_so = so;
           sweep_so.resolution_scale = options.sweep_resolution_scale;
           const BenchScene big = MakeBenchScene(o.object, sweep_so);
-          const int largest = *std::max_element(options.size_sweep.begin(), options.size_sweep.end());
+          const int largest =
+              *std::max_element(options.size_sweep.begin(), options.size_sweep.end());
           for (int budget : options.size_sweep) {
             if (big.cluster.empty()) break;
             say(std::string(msg) + ": |S| sweep, budget " + std::to_string(budget));
@@ -285,12 +305,13 @@ PpfBenchResult RunPpfBenchmark(const PpfBenchOptions& options, const PpfBenchPro
             sweep_prep.organised_window *= options.sweep_resolution_scale;
             PrepareSceneSurflets(big.cloud_C, &big.cluster, sweep_prep, prep_ws, &scene);
             const auto add = [&](const PpfBenchRecord& r, const PpfVoteStats& vs) {
-              result.sweep.push_back(PpfSweepRecord{o.object.name, r.method, k, budget, scene.size(),
-                                                    vs.reference_points, vs.pairs, vs.matches, r.total_ms,
-                                                    r.vote_ms, r.cluster_ms, r.refine_ms, r.recognised});
+              result.sweep.push_back(PpfSweepRecord{
+                  o.object.name, r.method, k, budget, scene.size(), vs.reference_points, vs.pairs,
+                  vs.matches, r.total_ms, r.vote_ms, r.cluster_ms, r.refine_ms, r.recognised});
             };
             for (const auto& [method, det] :
-                 {std::pair<const char*, const Detector*>{kSymmetric, o.det_pruned.get()}, {kDrost, o.det_full.get()}}) {
+                 {std::pair<const char*, const Detector*>{kSymmetric, o.det_pruned.get()},
+                  {kDrost, o.det_full.get()}}) {
               DetectionResult dr;
               add(RunOurs(o, *det, method, scene, big.X_CO, ws, &dr), dr.vote);
             }
@@ -331,7 +352,8 @@ struct Group {
 std::vector<std::string> Methods(const PpfBenchResult& r) {
   std::vector<std::string> out;
   for (const char* m : {kSymmetric, kDrost, kOpenCv, kPcl}) {
-    if (std::any_of(r.records.begin(), r.records.end(), [&](const PpfBenchRecord& x) { return x.method == m; })) {
+    if (std::any_of(r.records.begin(), r.records.end(),
+                    [&](const PpfBenchRecord& x) { return x.method == m; })) {
       out.push_back(m);
     }
   }
@@ -481,7 +503,8 @@ nlohmann::json PpfBenchJson(const PpfBenchResult& r) {
     e["method"] = m;
     j["baseline_subset"].push_back(e);
   }
-  // Ratios of median times; symmetric vs drost per scene at the reference noise (symmetric objects).
+  // Ratios of median times; symmetric vs drost per scene at the reference noise (symmetric
+  // objects).
   nlohmann::json ratios = nlohmann::json::object();
   std::vector<double> per_scene;
   std::map<std::string, double> sym_time;
@@ -492,8 +515,8 @@ nlohmann::json PpfBenchJson(const PpfBenchResult& r) {
   }
   for (const PpfBenchRecord& x : r.records) {
     const auto it = sym_time.find(x.object + "/" + std::to_string(x.scene));
-    if (x.symmetric && x.noise == o.reference_noise && x.method == kDrost && x.found && it != sym_time.end() &&
-        it->second > 0) {
+    if (x.symmetric && x.noise == o.reference_noise && x.method == kDrost && x.found &&
+        it != sym_time.end() && it->second > 0) {
       per_scene.push_back(x.total_ms / it->second);
     }
   }
@@ -501,7 +524,8 @@ nlohmann::json PpfBenchJson(const PpfBenchResult& r) {
   if (subset.count(kSymmetric)) {
     const double ours = Median(subset[kSymmetric].total);
     for (const char* m : {kOpenCv, kPcl, kDrost}) {
-      if (subset.count(m) && ours > 0) ratios[std::string(m) + "_over_symmetric_baseline_subset"] = Median(subset[m].total) / ours;
+      if (subset.count(m) && ours > 0)
+        ratios[std::string(m) + "_over_symmetric_baseline_subset"] = Median(subset[m].total) / ours;
     }
   }
   j["ratios"] = ratios;
@@ -515,7 +539,8 @@ nlohmann::json PpfBenchJson(const PpfBenchResult& r) {
         PpfBenchRecord x;
         x.recognised = s.recognised;
         x.found = true;
-        x.total_ms = s.total_ms, x.vote_ms = s.vote_ms, x.cluster_ms = s.cluster_ms, x.refine_ms = s.refine_ms;
+        x.total_ms = s.total_ms, x.vote_ms = s.vote_ms, x.cluster_ms = s.cluster_ms,
+        x.refine_ms = s.refine_ms;
         x.scene_points = s.scene_points;
         g.Add(x);
         refs.push_back(s.reference_points);
@@ -538,17 +563,20 @@ nlohmann::json PpfBenchJson(const PpfBenchResult& r) {
     const int largest = *std::max_element(o.size_sweep.begin(), o.size_sweep.end());
     std::map<std::string, const PpfSweepRecord*> sym;
     for (const PpfSweepRecord& s : r.sweep) {
-      if (s.budget == largest && s.method == kSymmetric) sym[s.object + "/" + std::to_string(s.scene)] = &s;
+      if (s.budget == largest && s.method == kSymmetric)
+        sym[s.object + "/" + std::to_string(s.scene)] = &s;
     }
     nlohmann::json sweep_ratios = nlohmann::json::object();
     for (const char* m : {kDrost, kOpenCv, kPcl}) {
       std::vector<double> total, vote, votes;
       for (const PpfSweepRecord& s : r.sweep) {
         const auto it = sym.find(s.object + "/" + std::to_string(s.scene));
-        if (s.budget != largest || s.method != m || it == sym.end() || it->second->total_ms <= 0) continue;
+        if (s.budget != largest || s.method != m || it == sym.end() || it->second->total_ms <= 0)
+          continue;
         total.push_back(s.total_ms / it->second->total_ms);
         if (it->second->vote_ms > 0) vote.push_back(s.vote_ms / it->second->vote_ms);
-        if (it->second->votes > 0 && s.votes > 0) votes.push_back(static_cast<double>(s.votes) / it->second->votes);
+        if (it->second->votes > 0 && s.votes > 0)
+          votes.push_back(static_cast<double>(s.votes) / it->second->votes);
       }
       if (total.empty()) continue;
       sweep_ratios[std::string(m) + "_over_symmetric_total"] = Median(total);
@@ -562,12 +590,22 @@ nlohmann::json PpfBenchJson(const PpfBenchResult& r) {
   }
   j["records"] = nlohmann::json::array();
   for (const PpfBenchRecord& x : r.records) {
-    j["records"].push_back({{"object", x.object}, {"method", x.method}, {"noise", x.noise}, {"scene", x.scene},
-                            {"occlusion", x.occlusion}, {"segmented", x.segmented}, {"found", x.found},
-                            {"recognised", x.recognised}, {"axis_deg", x.axis_deg},
-                            {"translation_mm", x.translation_mm}, {"add_mm", x.add_mm},
-                            {"scene_points", x.scene_points}, {"total_ms", x.total_ms}, {"vote_ms", x.vote_ms},
-                            {"cluster_ms", x.cluster_ms}, {"refine_ms", x.refine_ms},
+    j["records"].push_back({{"object", x.object},
+                            {"method", x.method},
+                            {"noise", x.noise},
+                            {"scene", x.scene},
+                            {"occlusion", x.occlusion},
+                            {"segmented", x.segmented},
+                            {"found", x.found},
+                            {"recognised", x.recognised},
+                            {"axis_deg", x.axis_deg},
+                            {"translation_mm", x.translation_mm},
+                            {"add_mm", x.add_mm},
+                            {"scene_points", x.scene_points},
+                            {"total_ms", x.total_ms},
+                            {"vote_ms", x.vote_ms},
+                            {"cluster_ms", x.cluster_ms},
+                            {"refine_ms", x.refine_ms},
                             {"baseline_subset", x.baseline_subset}});
   }
   j["seconds"] = r.seconds;
@@ -579,33 +617,41 @@ std::vector<std::string> PpfBenchReport(const PpfBenchResult& r) {
   std::vector<std::string> out;
   char line[400];
   for (const auto& m : j["models"]) {
-    std::snprintf(line, sizeof(line), "model %-12s %-9s %5d surflets %4d rows %9lld of %9lld pairs stored (%5.1f%% discarded)",
-                  m["object"].get<std::string>().c_str(), m["mode"].get<std::string>().c_str(), m["surflets"].get<int>(),
-                  m["rows"].get<int>(), m["pairs_stored"].get<long long>(), m["pairs_total"].get<long long>(),
-                  100.0 * m["pairs_discarded_fraction"].get<double>());
+    std::snprintf(
+        line, sizeof(line),
+        "model %-12s %-9s %5d surflets %4d rows %9lld of %9lld pairs stored (%5.1f%% discarded)",
+        m["object"].get<std::string>().c_str(), m["mode"].get<std::string>().c_str(),
+        m["surflets"].get<int>(), m["rows"].get<int>(), m["pairs_stored"].get<long long>(),
+        m["pairs_total"].get<long long>(), 100.0 * m["pairs_discarded_fraction"].get<double>());
     out.push_back(line);
   }
-  out.push_back("method      scenes  recog  recog(sym,ref)  recog(asym)  median ms (vote/cluster/refine)  |S|  pairs stored  discarded");
+  out.push_back(
+      "method      scenes  recog  recog(sym,ref)  recog(asym)  median ms (vote/cluster/refine)  "
+      "|S|  pairs stored  discarded");
   for (const auto& s : j["summary"]) {
-    std::snprintf(line, sizeof(line), "%-10s %7d  %5.1f%%  %13.1f%%  %10.1f%%  %8.2f (%.2f/%.2f/%.2f)  %6.0f  %12lld  %8.1f%%",
-                  s["method"].get<std::string>().c_str(), s["scenes"].get<int>(),
-                  100.0 * s["recognition_rate"].get<double>(),
-                  100.0 * s["recognition_rate_symmetric_reference_noise"].get<double>(),
-                  100.0 * s["recognition_rate_asymmetric"].get<double>(), s["median_ms"].get<double>(),
-                  s["median_vote_ms"].get<double>(), s["median_cluster_ms"].get<double>(),
-                  s["median_refine_ms"].get<double>(), s["median_scene_points"].get<double>(),
-                  s["pairs_stored"].get<long long>(), 100.0 * s["pairs_discarded_fraction"].get<double>());
+    std::snprintf(
+        line, sizeof(line),
+        "%-10s %7d  %5.1f%%  %13.1f%%  %10.1f%%  %8.2f (%.2f/%.2f/%.2f)  %6.0f  %12lld  %8.1f%%",
+        s["method"].get<std::string>().c_str(), s["scenes"].get<int>(),
+        100.0 * s["recognition_rate"].get<double>(),
+        100.0 * s["recognition_rate_symmetric_reference_noise"].get<double>(),
+        100.0 * s["recognition_rate_asymmetric"].get<double>(), s["median_ms"].get<double>(),
+        s["median_vote_ms"].get<double>(), s["median_cluster_ms"].get<double>(),
+        s["median_refine_ms"].get<double>(), s["median_scene_points"].get<double>(),
+        s["pairs_stored"].get<long long>(), 100.0 * s["pairs_discarded_fraction"].get<double>());
     out.push_back(line);
   }
   for (const auto& n : j["by_noise"]) {
-    std::snprintf(line, sizeof(line), "noise %.1f %-10s %-10s %4d scenes  recognition %5.1f%%  median %.2f ms",
+    std::snprintf(line, sizeof(line),
+                  "noise %.1f %-10s %-10s %4d scenes  recognition %5.1f%%  median %.2f ms",
                   n["noise"].get<double>(), n["objects"].get<std::string>().c_str(),
                   n["method"].get<std::string>().c_str(), n["scenes"].get<int>(),
                   100.0 * n["recognition_rate"].get<double>(), n["median_ms"].get<double>());
     out.push_back(line);
   }
   for (const auto& s : j["baseline_subset"]) {
-    std::snprintf(line, sizeof(line), "baseline subset %-10s %4d scenes  recognition %5.1f%%  median %.2f ms",
+    std::snprintf(line, sizeof(line),
+                  "baseline subset %-10s %4d scenes  recognition %5.1f%%  median %.2f ms",
                   s["method"].get<std::string>().c_str(), s["scenes"].get<int>(),
                   100.0 * s["recognition_rate"].get<double>(), s["median_ms"].get<double>());
     out.push_back(line);
@@ -615,12 +661,15 @@ std::vector<std::string> PpfBenchReport(const PpfBenchResult& r) {
     out.push_back(line);
   }
   for (const auto& s : j["sweep"]) {
-    std::snprintf(line, sizeof(line), "sweep |S| <= %5d  %-10s %3d scenes |S| %6.0f |Rs| %5.0f  votes %9.0f  recognition %5.1f%%  median %.2f ms (vote %.2f, cluster %.2f, refine %.2f)",
-                  s["budget"].get<int>(), s["method"].get<std::string>().c_str(), s["scenes"].get<int>(),
-                  s["median_scene_points"].get<double>(), s["median_reference_points"].get<double>(),
-                  s["median_votes"].get<double>(), 100.0 * s["recognition_rate"].get<double>(),
-                  s["median_ms"].get<double>(), s["median_vote_ms"].get<double>(),
-                  s["median_cluster_ms"].get<double>(), s["median_refine_ms"].get<double>());
+    std::snprintf(line, sizeof(line),
+                  "sweep |S| <= %5d  %-10s %3d scenes |S| %6.0f |Rs| %5.0f  votes %9.0f  "
+                  "recognition %5.1f%%  median %.2f ms (vote %.2f, cluster %.2f, refine %.2f)",
+                  s["budget"].get<int>(), s["method"].get<std::string>().c_str(),
+                  s["scenes"].get<int>(), s["median_scene_points"].get<double>(),
+                  s["median_reference_points"].get<double>(), s["median_votes"].get<double>(),
+                  100.0 * s["recognition_rate"].get<double>(), s["median_ms"].get<double>(),
+                  s["median_vote_ms"].get<double>(), s["median_cluster_ms"].get<double>(),
+                  s["median_refine_ms"].get<double>());
     out.push_back(line);
   }
   if (j.contains("sweep_ratios")) {
@@ -664,8 +713,10 @@ void SavePpfBenchFigure(const PpfBenchResult& r, const std::string& png_path) {
     const std::string m = s["method"].get<std::string>();
     if (m != kOpenCv && m != kPcl) continue;
     const std::vector<double> x = {r.options.reference_noise};
-    rec.Scatter(x, {s["recognition_rate"].get<double>()}, viz::Palette(colour), 6.0, m + " (subset)");
-    time.Scatter(x, {std::max(1e-3, s["median_ms"].get<double>())}, viz::Palette(colour), 6.0, m + " (subset)");
+    rec.Scatter(x, {s["recognition_rate"].get<double>()}, viz::Palette(colour), 6.0,
+                m + " (subset)");
+    time.Scatter(x, {std::max(1e-3, s["median_ms"].get<double>())}, viz::Palette(colour), 6.0,
+                 m + " (subset)");
     ++colour;
   }
   rec.SetLimits(-0.1, r.options.noise_levels.back() + 0.1, 0.0, 1.05);
@@ -704,11 +755,13 @@ void SavePpfBenchFigure(const PpfBenchResult& r, const std::string& png_path) {
     const double margin = 0.4 * std::max(u1 - u0, v1 - v0) + 10;
     u0 = std::max(0.0, u0 - margin), v0 = std::max(0.0, v0 - margin);
     u1 = std::min<double>(r.example_depth.cols(), u1 + margin), v1 = std::min(h, v1 + margin);
-    const int c0 = static_cast<int>(u0), c1 = static_cast<int>(u1), r0 = static_cast<int>(v0), r1 = static_cast<int>(v1);
+    const int c0 = static_cast<int>(u0), c1 = static_cast<int>(u1), r0 = static_cast<int>(v0),
+              r1 = static_cast<int>(v1);
     const Eigen::MatrixXf crop = r.example_depth.block(r0, c0, r1 - r0, c1 - c0);
     float lo = std::numeric_limits<float>::infinity(), hi = -lo;
     for (Eigen::Index k = 0; k < crop.size(); ++k) {
-      if (std::isfinite(crop.data()[k])) lo = std::min(lo, crop.data()[k]), hi = std::max(hi, crop.data()[k]);
+      if (std::isfinite(crop.data()[k]))
+        lo = std::min(lo, crop.data()[k]), hi = std::max(hi, crop.data()[k]);
     }
     ex.Image(crop, c0, c1, h - r1, h - r0, lo, hi > lo ? hi : lo + 1);
     std::vector<double> y(r.example_v.size());

@@ -15,8 +15,8 @@ void Draw(viz::Panel& panel, const Eigen::MatrixXd& x, int mode, viz::Color c, d
 
 }  // namespace
 
-viz::Figure CdsReachFigure(const std::vector<Demo>& demos, const std::vector<Eigen::MatrixXd>& rollouts,
-                           const std::string& title) {
+viz::Figure CdsReachFigure(const std::vector<Demo>& demos,
+                           const std::vector<Eigen::MatrixXd>& rollouts, const std::string& title) {
   viz::Figure figure(1000, 900, 2, 2);
   figure.SetTitle(title);
   const char* titles[4] = {"x-z", "y-z", "x-y", "approach xi_A vs |xi_T|"};
@@ -43,7 +43,8 @@ viz::Figure CdsDemoRolloutFigure(const CdsController& controller, const std::vec
                                  const std::string& title) {
   std::vector<Eigen::MatrixXd> rollouts;
   for (const Demo& d : demos) {
-    rollouts.push_back(RolloutCds(controller, d.x.col(0), Eigen::Quaterniond::Identity(), {}).positions);
+    rollouts.push_back(
+        RolloutCds(controller, d.x.col(0), Eigen::Quaterniond::Identity(), {}).positions);
   }
   return CdsReachFigure(demos, rollouts, title);
 }

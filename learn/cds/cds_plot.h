@@ -14,8 +14,8 @@ namespace kg {
 
 // A 1000 x 900 figure of 2 x 2 panels. demos: 3-D positions in G;
 // rollouts: (3 x N) positions in G.
-viz::Figure CdsReachFigure(const std::vector<Demo>& demos, const std::vector<Eigen::MatrixXd>& rollouts,
-                           const std::string& title);
+viz::Figure CdsReachFigure(const std::vector<Demo>& demos,
+                           const std::vector<Eigen::MatrixXd>& rollouts, const std::string& title);
 
 // CdsReachFigure of `demos` against rollouts of `controller` from each
 // demo's first position (identity start orientation, no push).

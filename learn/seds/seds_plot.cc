@@ -80,7 +80,8 @@ void PlotSedsModel(viz::Panel& panel, const SedsDs& ds, const std::vector<Demo>&
   panel.SetLabels("x1", "x2");
 }
 
-viz::Figure SedsModelFigure(const SedsDs& ds, const std::vector<Demo>& demos, const SedsPlotOptions& options) {
+viz::Figure SedsModelFigure(const SedsDs& ds, const std::vector<Demo>& demos,
+                            const SedsPlotOptions& options) {
   viz::Figure figure(800, 700);
   PlotSedsModel(figure.panel(), ds, demos, options);
   return figure;

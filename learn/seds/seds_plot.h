@@ -25,6 +25,7 @@ void PlotSedsModel(viz::Panel& panel, const SedsDs& ds, const std::vector<Demo>&
                    const SedsPlotOptions& options);
 
 // PlotSedsModel in the one panel of an 800 x 700 figure.
-viz::Figure SedsModelFigure(const SedsDs& ds, const std::vector<Demo>& demos, const SedsPlotOptions& options);
+viz::Figure SedsModelFigure(const SedsDs& ds, const std::vector<Demo>& demos,
+                            const SedsPlotOptions& options);
 
 }  // namespace kg

@@ -16,9 +16,9 @@ namespace {
 // linear, rotation slerped), each solved from the previous one without
 // restarts so the arm stays on one IK branch. False (and `why`) on a failed
 // solve or a jump larger than max_jump.
-bool PlanLine(const IkSolver& tracker, const Pose& X_BT0, const Pose& X_BT1, const JointVector& q_start,
-              const GraspTrialOptions& opt, std::mt19937& rng, std::vector<JointVector>& path,
-              std::string& why) {
+bool PlanLine(const IkSolver& tracker, const Pose& X_BT0, const Pose& X_BT1,
+              const JointVector& q_start, const GraspTrialOptions& opt, std::mt19937& rng,
+              std::vector<JointVector>& path, std::string& why) {
   const double length = (X_BT1.translation() - X_BT0.translation()).norm();
   const int n = std::max(1, static_cast<int>(std::ceil(length / opt.waypoint_spacing)));
   const Eigen::Quaterniond r0(X_BT0.linear()), r1(X_BT1.linear());
@@ -36,7 +36,8 @@ bool PlanLine(const IkSolver& tracker, const Pose& X_BT0, const Pose& X_BT1, con
     }
     if ((r.q - path.back()).cwiseAbs().maxCoeff() > opt.max_joint_jump) {
       std::ostringstream msg;
-      msg << "IK jumps " << (r.q - path.back()).cwiseAbs().maxCoeff() << " rad at " << t * length << " m";
+      msg << "IK jumps " << (r.q - path.back()).cwiseAbs().maxCoeff() << " rad at " << t * length
+          << " m";
       why = msg.str();
       return false;
     }
@@ -60,7 +61,8 @@ struct Monitor {
 
 // Commands the path's waypoints one after the other, `segment_time` seconds
 // each, interpolating linearly at every physics step.
-void FollowPath(SimWorld& world, const std::vector<JointVector>& path, double segment_time, Monitor& monitor) {
+void FollowPath(SimWorld& world, const std::vector<JointVector>& path, double segment_time,
+                Monitor& monitor) {
   const double dt = world.options().timestep;
   const int n = std::max(1, static_cast<int>(std::ceil(segment_time / dt)));
   for (size_t k = 1; k < path.size(); ++k) {
@@ -77,7 +79,8 @@ void FollowPath(SimWorld& world, const std::vector<JointVector>& path, double se
 void MoveJoints(SimWorld& world, const JointVector& q0, const JointVector& q1, double fraction,
                 Monitor& monitor) {
   const JointVector& vmax = world.arm().limits().max_velocity;
-  const double duration = std::max(0.2, ((q1 - q0).cwiseAbs().cwiseQuotient(fraction * vmax)).maxCoeff());
+  const double duration =
+      std::max(0.2, ((q1 - q0).cwiseAbs().cwiseQuotient(fraction * vmax)).maxCoeff());
   const double dt = world.options().timestep;
   const int n = static_cast<int>(std::ceil(duration / dt));
   for (int s = 1; s <= n; ++s) {
@@ -107,30 +110,35 @@ bool GraspTrialOptions::IsValid(std::string* error) const {
     return fail("close_timeout must be positive, settle_time and hold_time not negative");
   if (!positive(waypoint_spacing) || !positive(max_joint_jump))
     return fail("waypoint_spacing and max_joint_jump must be positive");
-  if (!positive(lifted_fraction) || lifted_fraction > 1.0) return fail("lifted_fraction must be in (0, 1]");
+  if (!positive(lifted_fraction) || lifted_fraction > 1.0)
+    return fail("lifted_fraction must be in (0, 1]");
   if (!ik.IsValid(&why)) return fail("ik: " + why);
   return true;
 }
 
 const char* ToString(GraspOutcome outcome) {
   switch (outcome) {
-    case GraspOutcome::kLifted: return "lifted";
-    case GraspOutcome::kTilted: return "tilted";
-    case GraspOutcome::kNotLifted: return "not lifted";
-    case GraspOutcome::kUnreachable: return "unreachable";
+    case GraspOutcome::kLifted:
+      return "lifted";
+    case GraspOutcome::kTilted:
+      return "tilted";
+    case GraspOutcome::kNotLifted:
+      return "not lifted";
+    case GraspOutcome::kUnreachable:
+      return "unreachable";
   }
   return "unknown";
 }
 
-GraspTrialResult RunGraspTrial(SimWorld& world, int object, const Grasp& grasp, const GraspTrialOptions& opt,
-                               std::mt19937& rng) {
+GraspTrialResult RunGraspTrial(SimWorld& world, int object, const Grasp& grasp,
+                               const GraspTrialOptions& opt, std::mt19937& rng) {
   std::string why;
   KG_CHECK_ARG(opt.IsValid(&why), "invalid GraspTrialOptions: ", why);
-  KG_CHECK_ARG(object >= 0 && object < world.num_objects(), "object index ", object, " out of range [0, ",
-               world.num_objects(), ")");
+  KG_CHECK_ARG(object >= 0 && object < world.num_objects(), "object index ", object,
+               " out of range [0, ", world.num_objects(), ")");
   const double stroke = world.gripper().max_width();
-  KG_CHECK_ARG(grasp.opening > 0.0 && grasp.opening <= stroke + 1e-9, "grasp opening ", grasp.opening,
-               " m outside (0, ", stroke, "]");
+  KG_CHECK_ARG(grasp.opening > 0.0 && grasp.opening <= stroke + 1e-9, "grasp opening ",
+               grasp.opening, " m outside (0, ", stroke, "]");
   KG_CHECK_ARG(opt.grip_force <= world.options().gripper.max_force, "grip_force ", opt.grip_force,
                " N above the gripper's ", world.options().gripper.max_force, " N");
   const auto wall_start = std::chrono::steady_clock::now();
@@ -142,7 +150,8 @@ GraspTrialResult RunGraspTrial(SimWorld& world, int object, const Grasp& grasp, 
     result.reason = std::move(reason);
     result.sim_time = world.time() - t_start;
     result.steps = world.steps() - steps_start;
-    result.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+    result.wall_time =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
     return result;
   };
 
@@ -157,15 +166,17 @@ GraspTrialResult RunGraspTrial(SimWorld& world, int object, const Grasp& grasp, 
   const double standoff = std::max(grasp.standoff, opt.min_standoff);
   const Pose X_WP = X_WG * Translation(Eigen::Vector3d(0.0, 0.0, -standoff));
   const Scene& scene = world.scene();
-  result.lift_height = LiftHeight(opt.lift, SwingRadius(scene.objects[object].geometry, grasp.X_OG.translation()),
-                                  X_WG.translation().z() - scene.table.height);
+  result.lift_height =
+      LiftHeight(opt.lift, SwingRadius(scene.objects[object].geometry, grasp.X_OG.translation()),
+                 X_WG.translation().z() - scene.table.height);
   const Pose X_WL = Translation(Eigen::Vector3d(0.0, 0.0, result.lift_height)) * X_WG;
   const IkSolver ik(arm.kinematics(), opt.ik);
   IkOptions tracking = opt.ik;
   tracking.max_restarts = 0;
   const IkSolver tracker(arm.kinematics(), tracking);
   const IkResult pre = ik.Solve(X_BW * X_WP, arm.positions(), rng);
-  if (!pre.success()) return finish(GraspOutcome::kUnreachable, std::string("pre-grasp: ") + ToString(pre.status));
+  if (!pre.success())
+    return finish(GraspOutcome::kUnreachable, std::string("pre-grasp: ") + ToString(pre.status));
   std::vector<JointVector> approach, lift;
   if (!PlanLine(tracker, X_BW * X_WP, X_BW * X_WG, pre.q, opt, rng, approach, why))
     return finish(GraspOutcome::kUnreachable, "approach: " + why);
@@ -183,7 +194,8 @@ GraspTrialResult RunGraspTrial(SimWorld& world, int object, const Grasp& grasp, 
   gripper.Move(0.0, opt.grip_force);
   const double t_close = world.time();
   monitor.StepFor(world, 0.05);
-  while (world.time() - t_close < opt.close_timeout && !gripper.holding() && gripper.width() > 0.001) {
+  while (world.time() - t_close < opt.close_timeout && !gripper.holding() &&
+         gripper.width() > 0.001) {
     monitor.Step(world);
   }
   monitor.StepFor(world, opt.settle_time);
@@ -191,7 +203,8 @@ GraspTrialResult RunGraspTrial(SimWorld& world, int object, const Grasp& grasp, 
   const Pose X_WO_closed = world.ObjectPose(object);
   const Eigen::Vector3d p_closed = X_WO_closed.translation();
   result.object_shift = (p_closed - p_before).norm();
-  const Eigen::Vector3d p_OG = X_WO_closed.inverse() * X_WG.translation();  // grasp centre on the object
+  const Eigen::Vector3d p_OG =
+      X_WO_closed.inverse() * X_WG.translation();  // grasp centre on the object
   const double tool_z0 = arm.ForwardKinematics(arm.positions()).translation().z();
   FollowPath(world, lift, segment_time, monitor);
   monitor.StepFor(world, opt.hold_time);
@@ -209,27 +222,30 @@ GraspTrialResult RunGraspTrial(SimWorld& world, int object, const Grasp& grasp, 
   std::ostringstream msg;
   msg.precision(3);
   msg << std::fixed << "object rose " << result.object_rise << " m at the grasp with the gripper's "
-      << result.gripper_rise << " m (tilt " << result.tilt * 180.0 / M_PI << " deg); fingers at " << 1000.0 * result.width_final << " mm, " << result.finger_contacts
-      << " finger contacts";
+      << result.gripper_rise << " m (tilt " << result.tilt * 180.0 / M_PI << " deg); fingers at "
+      << 1000.0 * result.width_final << " mm, " << result.finger_contacts << " finger contacts";
   const bool lifted = result.object_rise >= opt.lifted_fraction * result.lift_height;
   if (!lifted && result.width_closed <= 0.001) msg << "; the fingers closed on nothing";
   if (result.table_contact) msg << "; the robot touched the table";
   if (result.object_on_table) msg << "; the object still touches the table";
   const GraspOutcome outcome =
-      !lifted ? GraspOutcome::kNotLifted : (result.object_on_table ? GraspOutcome::kTilted : GraspOutcome::kLifted);
+      !lifted ? GraspOutcome::kNotLifted
+              : (result.object_on_table ? GraspOutcome::kTilted : GraspOutcome::kLifted);
   return finish(outcome, msg.str());
 }
 
 int GraspTrials::count(GraspOutcome outcome) const {
-  return static_cast<int>(std::count_if(results.begin(), results.end(),
-                                        [&](const GraspTrialResult& r) { return r.outcome == outcome; }));
+  return static_cast<int>(
+      std::count_if(results.begin(), results.end(),
+                    [&](const GraspTrialResult& r) { return r.outcome == outcome; }));
 }
 
-GraspTrials RunGraspTrials(const Scene& scene, int object, const GraspSet& grasps, int first, int last,
-                           const SimWorldOptions& world_options, const GraspTrialOptions& options,
-                           std::mt19937& rng, const GraspTrialsProgress& progress) {
-  KG_CHECK_ARG(first >= 0 && first <= last && last < static_cast<int>(grasps.size()), "grasp range [", first,
-               ", ", last, "] outside the set's [0, ", grasps.size(), ")");
+GraspTrials RunGraspTrials(const Scene& scene, int object, const GraspSet& grasps, int first,
+                           int last, const SimWorldOptions& world_options,
+                           const GraspTrialOptions& options, std::mt19937& rng,
+                           const GraspTrialsProgress& progress) {
+  KG_CHECK_ARG(first >= 0 && first <= last && last < static_cast<int>(grasps.size()),
+               "grasp range [", first, ", ", last, "] outside the set's [0, ", grasps.size(), ")");
   const ArmModel arm = KukaLwr4(world_options.gripper.X_GF().inverse());
   GraspTrials trials;
   trials.first = first;

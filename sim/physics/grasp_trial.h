@@ -20,20 +20,20 @@
 namespace kg {
 
 struct GraspTrialOptions {
-  LiftRule lift;                        // straight up in W once closed, this high for the grasp
-  double min_standoff = 0.08;           // m, pre-grasp distance along -z_G when the grasp's is shorter
-  double approach_speed = 0.05;         // m/s of the tool on the approach and the lift
-  double joint_speed_fraction = 0.3;    // of each joint's velocity limit, free move to the pre-grasp
-  double grip_force = 40.0;             // N per finger (the WSG 50 gives up to 80)
-  double opening_margin = 0.01;         // m added to the grasp's opening (clamped to the stroke)
-  double close_timeout = 1.5;           // s allowed for the fingers to stop
-  double settle_time = 0.3;             // s at rest before the trial and after moves
-  double hold_time = 0.5;               // s at the top of the lift before measuring
-  double waypoint_spacing = 0.005;      // m between IK waypoints on straight tool paths
-  double max_joint_jump = 0.25;         // rad between neighbouring waypoints (more: IK changed branch)
-  double lifted_fraction = 0.9;         // the object's point at the grasp centre must rise by this
-                                        // fraction of the lift height
-  IkOptions ik;                         // solver for the pre-grasp (restarts) and the waypoints
+  LiftRule lift;                 // straight up in W once closed, this high for the grasp
+  double min_standoff = 0.08;    // m, pre-grasp distance along -z_G when the grasp's is shorter
+  double approach_speed = 0.05;  // m/s of the tool on the approach and the lift
+  double joint_speed_fraction = 0.3;  // of each joint's velocity limit, free move to the pre-grasp
+  double grip_force = 40.0;           // N per finger (the WSG 50 gives up to 80)
+  double opening_margin = 0.01;       // m added to the grasp's opening (clamped to the stroke)
+  double close_timeout = 1.5;         // s allowed for the fingers to stop
+  double settle_time = 0.3;           // s at rest before the trial and after moves
+  double hold_time = 0.5;             // s at the top of the lift before measuring
+  double waypoint_spacing = 0.005;    // m between IK waypoints on straight tool paths
+  double max_joint_jump = 0.25;  // rad between neighbouring waypoints (more: IK changed branch)
+  double lifted_fraction = 0.9;  // the object's point at the grasp centre must rise by this
+                                 // fraction of the lift height
+  IkOptions ik;                  // solver for the pre-grasp (restarts) and the waypoints
 
   bool IsValid(std::string* error = nullptr) const;
 };
@@ -50,25 +50,25 @@ const char* ToString(GraspOutcome outcome);
 
 struct GraspTrialResult {
   GraspOutcome outcome = GraspOutcome::kUnreachable;
-  std::string reason;                 // one line: what happened
-  double object_rise = 0.0;           // m, rise of the object's material point at the grasp centre
-                                      // (after the lift minus before it): what decides "lifted"
-                                      // together with object_on_table
-  double origin_rise = 0.0;           // m, rise of the object frame's origin (less when it tilts)
-  double lift_height = 0.0;           // m, the LiftRule's for this grasp
-  double tilt = 0.0;                  // rad, rotation of the object over the lift
-  double gripper_rise = 0.0;          // m, measured tool origin z over the same interval
-  double object_shift = 0.0;          // m, object displacement during approach and closing (pushing)
-  double width_closed = 0.0;          // m, finger opening after closing
-  double width_final = 0.0;           // m, finger opening at the end
-  bool holding = false;               // Gripper::holding() at the end
-  int finger_contacts = 0;            // finger-object contacts at the end
-  bool object_on_table = false;       // the object still touches the table at the end (a plate
-                                      // lifted by its rim tilts and keeps its far edge down)
-  bool table_contact = false;         // the arm or gripper touched the table during the trial
-  double sim_time = 0.0;              // s of simulated time used by the trial
-  double wall_time = 0.0;             // s of wall-clock time
-  std::int64_t steps = 0;             // physics steps
+  std::string reason;            // one line: what happened
+  double object_rise = 0.0;      // m, rise of the object's material point at the grasp centre
+                                 // (after the lift minus before it): what decides "lifted"
+                                 // together with object_on_table
+  double origin_rise = 0.0;      // m, rise of the object frame's origin (less when it tilts)
+  double lift_height = 0.0;      // m, the LiftRule's for this grasp
+  double tilt = 0.0;             // rad, rotation of the object over the lift
+  double gripper_rise = 0.0;     // m, measured tool origin z over the same interval
+  double object_shift = 0.0;     // m, object displacement during approach and closing (pushing)
+  double width_closed = 0.0;     // m, finger opening after closing
+  double width_final = 0.0;      // m, finger opening at the end
+  bool holding = false;          // Gripper::holding() at the end
+  int finger_contacts = 0;       // finger-object contacts at the end
+  bool object_on_table = false;  // the object still touches the table at the end (a plate
+                                 // lifted by its rim tilts and keeps its far edge down)
+  bool table_contact = false;    // the arm or gripper touched the table during the trial
+  double sim_time = 0.0;         // s of simulated time used by the trial
+  double wall_time = 0.0;        // s of wall-clock time
+  std::int64_t steps = 0;        // physics steps
 
   bool lifted() const { return outcome == GraspOutcome::kLifted; }
 };
@@ -78,8 +78,8 @@ struct GraspTrialResult {
 // configuration. `rng` feeds the IK restarts. Throws kg::ArgumentError for
 // invalid options, an object index out of range or an opening beyond the
 // stroke.
-GraspTrialResult RunGraspTrial(SimWorld& world, int object, const Grasp& grasp, const GraspTrialOptions& options,
-                               std::mt19937& rng);
+GraspTrialResult RunGraspTrial(SimWorld& world, int object, const Grasp& grasp,
+                               const GraspTrialOptions& options, std::mt19937& rng);
 
 // Trials of a range of grasps of one object's set.
 struct GraspTrials {
@@ -98,8 +98,9 @@ using GraspTrialsProgress = std::function<void(const GraspTrials& so_far)>;
 // world_options.gripper, from the arm's home configuration; `rng` feeds every
 // trial's IK restarts in turn. Throws kg::ArgumentError unless
 // 0 <= first <= last < grasps.size(), and for what RunGraspTrial rejects.
-GraspTrials RunGraspTrials(const Scene& scene, int object, const GraspSet& grasps, int first, int last,
-                           const SimWorldOptions& world_options, const GraspTrialOptions& options,
-                           std::mt19937& rng, const GraspTrialsProgress& progress = {});
+GraspTrials RunGraspTrials(const Scene& scene, int object, const GraspSet& grasps, int first,
+                           int last, const SimWorldOptions& world_options,
+                           const GraspTrialOptions& options, std::mt19937& rng,
+                           const GraspTrialsProgress& progress = {});
 
 }  // namespace kg

@@ -1,10 +1,10 @@
 #include "bench/lasa/lasa_benchmark.h"
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <string>
 #include <vector>
-
-#include <gtest/gtest.h>
 
 #include "runtime/common/error.h"
 #include "tests/testing/test_paths.h"
@@ -81,9 +81,10 @@ TEST(LasaBenchmarkTest, JsonReportAndFigureOfATinyRun) {
   EXPECT_LE(r.all.converged_fraction, 1.0);
 
   const nlohmann::json j = LasaBenchJson(r);
-  for (const char* key : {"shapes", "mean_rmse_train", "mean_rmse_test", "median_rmse_test", "mean_edot_test",
-                          "verified_fraction", "converged_fraction", "median_train_s", "max_train_s", "total_s",
-                          "all_shapes", "threads", "objective"}) {
+  for (const char* key :
+       {"shapes", "mean_rmse_train", "mean_rmse_test", "median_rmse_test", "mean_edot_test",
+        "verified_fraction", "converged_fraction", "median_train_s", "max_train_s", "total_s",
+        "all_shapes", "threads", "objective"}) {
     EXPECT_TRUE(j["summary"].contains(key)) << key;
   }
   EXPECT_EQ(j["summary"]["objective"], "mse");
@@ -92,7 +93,8 @@ TEST(LasaBenchmarkTest, JsonReportAndFigureOfATinyRun) {
   EXPECT_EQ(j["shapes"][0]["name"], "Angle");
   EXPECT_TRUE(j["shapes"][0].contains("anchor"));
   EXPECT_FALSE(j["shapes"][1].contains("anchor"));
-  for (const char* key : {"K", "rmse_train", "rmse_test", "edot_test", "train_s", "verified", "starts_converged"}) {
+  for (const char* key :
+       {"K", "rmse_train", "rmse_test", "edot_test", "train_s", "verified", "starts_converged"}) {
     EXPECT_TRUE(j["shapes"][0].contains(key)) << key;
   }
 
@@ -116,8 +118,9 @@ TEST(LasaBenchmarkTest, TheReportNamesTheBicRange) {
   o.seds.bic_k_max = 3;
   o.seds.objective = SedsObjective::kLikelihood;
   const LasaBenchmarkResult r = RunLasaBenchmark(o);
-  EXPECT_EQ(LasaBenchReport(r)[0],
-            "LASA benchmark: SEDS-likelihood, K by BIC 2:3, train demos 0-3, test 4-6, every 2nd sample");
+  EXPECT_EQ(
+      LasaBenchReport(r)[0],
+      "LASA benchmark: SEDS-likelihood, K by BIC 2:3, train demos 0-3, test 4-6, every 2nd sample");
   EXPECT_EQ(LasaBenchJson(r)["summary"]["objective"], "likelihood");
 }
 

@@ -1,9 +1,9 @@
 #include "sim/physics/grasp_trial.h"
 
+#include <gtest/gtest.h>
+
 #include <random>
 #include <vector>
-
-#include <gtest/gtest.h>
 
 #include "models/kitchenware.h"
 #include "runtime/arm/kuka_lwr4.h"
@@ -57,7 +57,8 @@ TEST(GraspTrialTest, GoodGraspLiftsTheCup) {
   EXPECT_GE(r.object_rise, 0.09) << r.reason;
   EXPECT_GE(r.origin_rise, 0.09) << r.reason;
   EXPECT_LT(r.tilt, 0.05);
-  EXPECT_EQ(r.lift_height, kLift);  // a side grasp 70 mm up the 100 mm cup: no swing below the table
+  EXPECT_EQ(r.lift_height,
+            kLift);  // a side grasp 70 mm up the 100 mm cup: no swing below the table
   EXPECT_NEAR(r.gripper_rise, kLift, 0.005);
   EXPECT_TRUE(r.holding);
   EXPECT_FALSE(r.object_on_table);
@@ -125,10 +126,9 @@ TEST(GraspTrialTest, GraspTrialsRunEachGraspOfTheRangeInAFreshWorld) {
   trial.lift.min_height = kLift;
   std::mt19937 rng(17);
   std::vector<int> done;
-  const GraspTrials trials = RunGraspTrials(CupScene({0.7, 0.0, 0.75}), 0, set, 0, 1, world, trial, rng,
-                                            [&](const GraspTrials& so_far) {
-                                              done.push_back(static_cast<int>(so_far.results.size()));
-                                            });
+  const GraspTrials trials = RunGraspTrials(
+      CupScene({0.7, 0.0, 0.75}), 0, set, 0, 1, world, trial, rng,
+      [&](const GraspTrials& so_far) { done.push_back(static_cast<int>(so_far.results.size())); });
   EXPECT_EQ(done, (std::vector<int>{1, 2}));
   EXPECT_EQ(trials.first, 0);
   EXPECT_EQ(trials.last, 1);
@@ -145,9 +145,12 @@ TEST(GraspTrialTest, GraspTrialsRejectARangeOutsideTheSet) {
   const GraspSet set = SetOf({SideGrasp(0.0)});
   std::mt19937 rng(17);
   const Scene scene = CupScene({0.7, 0.0, 0.75});
-  EXPECT_THROW(RunGraspTrials(scene, 0, set, 0, 1, SimWorldOptions(), GraspTrialOptions(), rng), ArgumentError);
-  EXPECT_THROW(RunGraspTrials(scene, 0, set, 1, 0, SimWorldOptions(), GraspTrialOptions(), rng), ArgumentError);
-  EXPECT_THROW(RunGraspTrials(scene, 0, set, -1, 0, SimWorldOptions(), GraspTrialOptions(), rng), ArgumentError);
+  EXPECT_THROW(RunGraspTrials(scene, 0, set, 0, 1, SimWorldOptions(), GraspTrialOptions(), rng),
+               ArgumentError);
+  EXPECT_THROW(RunGraspTrials(scene, 0, set, 1, 0, SimWorldOptions(), GraspTrialOptions(), rng),
+               ArgumentError);
+  EXPECT_THROW(RunGraspTrials(scene, 0, set, -1, 0, SimWorldOptions(), GraspTrialOptions(), rng),
+               ArgumentError);
 }
 
 }  // namespace
