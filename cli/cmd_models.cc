@@ -63,10 +63,7 @@ void PrintPieceCoverage(const std::vector<KitchenObject>& objects, int samples) 
     PieceCoverageOptions options;
     options.samples = samples;
     const PieceCoverage c = EstimatePieceCoverage(obj.mesh, obj.convex_pieces, options);
-    bool open = true;
-    for (const Eigen::Vector3d& p : obj.cavity_probes) {
-      open = open && !IsInside(obj.mesh, p) && !InsideAnyConvexPiece(obj.convex_pieces, p);
-    }
+    const bool open = CavitiesOpen(obj.mesh, obj.convex_pieces, obj.cavity_probes);
     const double v = obj.analytic_volume;
     std::cout << std::left << std::setw(12) << obj.name << std::right << std::fixed
               << std::setprecision(3) << std::setw(13) << c.union_volume / v << std::setw(10)
@@ -93,7 +90,8 @@ int Run(const Options& opt) {
   std::vector<KitchenObject> objects;
   ProgressLine progress;
   for (size_t k = 0; k < names.size(); ++k) {
-    progress.Update("[" + std::to_string(k + 1) + "/" + std::to_string(names.size()) + "] building " + names[k]);
+    progress.Update("[" + std::to_string(k + 1) + "/" + std::to_string(names.size()) +
+                    "] building " + names[k]);
     objects.push_back(MakeKitchenObject(names[k]));
   }
   progress.Finish();
@@ -135,23 +133,20 @@ int Run(const Options& opt) {
   return 0;
 }
 
-const Registrar kReg(
-    "models",
-    TopLevelDescription("models"),
-    [](CLI::App& app) -> RunFn {
-      auto opt = std::make_shared<Options>();
-      app.add_option("-o,--output", opt->output, "folder for <name>.obj and <name>_pieces.obj")
-          ->required();
-      app.add_option("--objects", opt->objects, "comma-separated subset (default: all)")
-          ->delimiter(',');
-      app.add_option("--bundles", opt->bundles,
-                     "also write <name>.h5 model bundles (meta + collision) here");
-      app.add_option("--check-pieces", opt->check_pieces,
-                     "also estimate how well the convex pieces cover each solid, with this many "
-                     "Monte Carlo samples (slow: samples x triangles)")
-          ->check(CLI::NonNegativeNumber);
-      return [opt] { return Run(*opt); };
-    });
+const Registrar kReg("models", TopLevelDescription("models"), [](CLI::App& app) -> RunFn {
+  auto opt = std::make_shared<Options>();
+  app.add_option("-o,--output", opt->output, "folder for <name>.obj and <name>_pieces.obj")
+      ->required();
+  app.add_option("--objects", opt->objects, "comma-separated subset (default: all)")
+      ->delimiter(',');
+  app.add_option("--bundles", opt->bundles,
+                 "also write <name>.h5 model bundles (meta + collision) here");
+  app.add_option("--check-pieces", opt->check_pieces,
+                 "also estimate how well the convex pieces cover each solid, with this many "
+                 "Monte Carlo samples (slow: samples x triangles)")
+      ->check(CLI::NonNegativeNumber);
+  return [opt] { return Run(*opt); };
+});
 
 }  // namespace
 }  // namespace kg::cli
