@@ -1,20 +1,15 @@
 #include "bench/ppf/opencv_ppf_baseline.h"
 
 #include <algorithm>
-#include <ctime>
 
 #include <opencv2/core.hpp>
 #include <opencv2/surface_matching.hpp>
 #include <opencv2/surface_matching/ppf_helpers.hpp>
 
+#include "runtime/common/cpu_clock.h"
+
 namespace kg {
 namespace {
-
-double CpuMs() {
-  timespec t;
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
-  return 1e3 * static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_nsec);
-}
 
 cv::Mat ToMat(const Eigen::Matrix3Xf& p, const Eigen::Matrix3Xf& n) {
   cv::Mat m(static_cast<int>(p.cols()), 6, CV_32F);
@@ -66,10 +61,10 @@ PoseEstimate OpenCvPpfBaseline::Estimate(const SceneSurflets& scene) {
   Eigen::Matrix3Xf p(3, scene.size()), n(3, scene.size());
   for (int i = 0; i < scene.size(); ++i) p.col(i) = scene.point(i), n.col(i) = scene.normal(i);
   const cv::Mat s = ToMat(p, n);
-  const double t0 = CpuMs();
+  const double t0 = ProcessCpuMs();
   std::vector<cv::ppf_match_3d::Pose3DPtr> results;
   impl_->detector.match(s, results, impl_->options.reference_fraction, impl_->options.scene_distance_rel);
-  const double t1 = CpuMs();
+  const double t1 = ProcessCpuMs();
   const std::size_t k = std::min<std::size_t>(results.size(), impl_->options.icp_poses);
   std::vector<cv::ppf_match_3d::Pose3DPtr> best(results.begin(), results.begin() + k);
   if (!best.empty() && impl_->options.icp_iterations > 0) {
@@ -77,7 +72,7 @@ PoseEstimate OpenCvPpfBaseline::Estimate(const SceneSurflets& scene) {
     icp.registerModelToScene(impl_->model, s, best);
     std::stable_sort(best.begin(), best.end(), [](const auto& a, const auto& b) { return a->residual < b->residual; });
   }
-  const double t2 = CpuMs();
+  const double t2 = ProcessCpuMs();
   for (const auto& r : best) out.X_SO.push_back(ToPose(r->pose));
   out.vote_ms = t1 - t0;  // OpenCV's match() votes and clusters together
   out.refine_ms = t2 - t1;

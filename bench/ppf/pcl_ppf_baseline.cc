@@ -1,7 +1,6 @@
 #include "bench/ppf/pcl_ppf_baseline.h"
 
 #include <cmath>
-#include <ctime>
 #include <set>
 #include <tuple>
 
@@ -11,14 +10,10 @@
 #include <pcl/point_types.h>
 #include <pcl/registration/ppf_registration.h>
 
+#include "runtime/common/cpu_clock.h"
+
 namespace kg {
 namespace {
-
-double CpuMs() {
-  timespec t;
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
-  return 1e3 * static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_nsec);
-}
 
 pcl::PointNormal ToPcl(const Eigen::Vector3f& p, const Eigen::Vector3f& n) {
   pcl::PointNormal q;
@@ -73,7 +68,7 @@ PoseEstimate PclPpfBaseline::Estimate(const SceneSurflets& scene) {
   PoseEstimate out;
   pcl::PointCloud<pcl::PointNormal>::Ptr target(new pcl::PointCloud<pcl::PointNormal>);
   for (int i = 0; i < scene.size(); ++i) target->push_back(ToPcl(scene.point(i), scene.normal(i)));
-  const double t0 = CpuMs();
+  const double t0 = ProcessCpuMs();
   pcl::PPFRegistration<pcl::PointNormal, pcl::PointNormal> registration;
   registration.setSceneReferencePointSamplingRate(impl_->options.reference_sampling_rate);
   registration.setPositionClusteringThreshold(static_cast<float>(impl_->options.cluster_translation_rel * impl_->diameter));
@@ -87,7 +82,7 @@ PoseEstimate PclPpfBaseline::Estimate(const SceneSurflets& scene) {
   pcl::console::setVerbosityLevel(pcl::console::L_WARN);
   registration.align(aligned);
   pcl::console::setVerbosityLevel(verbosity);
-  const double t1 = CpuMs();
+  const double t1 = ProcessCpuMs();
   const Eigen::Matrix4f T = registration.getFinalTransformation();
   Pose X = Pose::Identity();
   X.matrix() = T.cast<double>();

@@ -4,7 +4,6 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <ctime>
 #include <limits>
 #include <map>
 #include <memory>
@@ -16,6 +15,7 @@
 #include "bench/ppf/pcl_ppf_baseline.h"
 #include "bench/ppf/pose_error.h"
 #include "runtime/common/atomic_file.h"
+#include "runtime/common/cpu_clock.h"
 #include "runtime/common/error.h"
 #include "runtime/hardware/camera.h"
 #include "viz/figure.h"
@@ -50,12 +50,6 @@ bool PpfBenchOptions::IsValid(std::string* error) const {
 }
 
 namespace {
-
-double CpuMs() {
-  timespec t;
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
-  return 1e3 * static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_nsec);
-}
 
 double Median(std::vector<double> v) {
   if (v.empty()) return 0.0;
@@ -98,9 +92,9 @@ PpfBenchRecord Evaluate(const ObjectSetup& o, const std::string& method, const s
 PpfBenchRecord RunOurs(const ObjectSetup& o, const Detector& det, const std::string& method,
                        const SceneSurflets& scene, const Pose& X_CO, DetectorWorkspace& ws,
                        DetectionResult* out = nullptr) {
-  const double t0 = CpuMs();
+  const double t0 = ProcessCpuMs();
   DetectionResult r = det.Detect(scene, ws);
-  const double t1 = CpuMs();
+  const double t1 = ProcessCpuMs();
   std::vector<Pose> poses;
   if (!r.detections.empty()) poses.push_back(r.detections[0].X_SO);
   PpfBenchRecord rec = Evaluate(o, method, poses, X_CO);
@@ -115,9 +109,9 @@ PpfBenchRecord RunOurs(const ObjectSetup& o, const Detector& det, const std::str
 
 PpfBenchRecord RunBaseline(const ObjectSetup& o, PoseEstimator& est, const std::string& method,
                            const SceneSurflets& scene, const Pose& X_CO) {
-  const double t0 = CpuMs();
+  const double t0 = ProcessCpuMs();
   const PoseEstimate e = est.Estimate(scene);
-  const double t1 = CpuMs();
+  const double t1 = ProcessCpuMs();
   PpfBenchRecord rec = Evaluate(o, method, e.X_SO, X_CO);
   rec.total_ms = t1 - t0;
   rec.vote_ms = e.vote_ms;

@@ -4,4 +4,4 @@
 kg_add_library(NAME seds
   SOURCES seds_parameters.cc seds_objective.cc seds_learner.cc ds_metrics.cc seds_plot.cc
   PUBLIC_DEPS kg::demos_io kg::gmm kg::dynamics kg::viz Eigen3::Eigen Threads::Threads
-  PRIVATE_DEPS NLopt::nlopt)
+  PRIVATE_DEPS kg::common NLopt::nlopt)

@@ -1,7 +1,5 @@
 #include "learn/seds/seds_learner.h"
 
-#include <time.h>
-
 #include <Eigen/Dense>
 #include <chrono>
 #include <cmath>
@@ -11,6 +9,7 @@
 
 #include "learn/gmm/gmm_em.h"
 #include "learn/seds/seds_objective.h"
+#include "runtime/common/cpu_clock.h"
 #include "runtime/common/error.h"
 
 namespace kg {
@@ -55,12 +54,6 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double Seconds(Clock::time_point a, Clock::time_point b) {
   return std::chrono::duration<double>(b - a).count();
-}
-
-double ThreadCpuSeconds() {
-  timespec ts{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return ts.tv_sec + 1e-9 * ts.tv_nsec;
 }
 
 struct NloptData {

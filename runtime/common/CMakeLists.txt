@@ -1,3 +1,3 @@
 kg_add_library(NAME common
-  SOURCES atomic_file.cc hash.cc
+  SOURCES atomic_file.cc cpu_clock.cc hash.cc
   PUBLIC_DEPS Eigen3::Eigen)

@@ -5,21 +5,13 @@
 #include <cmath>
 #include <sstream>
 
-#include <time.h>
-
+#include "runtime/common/cpu_clock.h"
 #include "runtime/common/error.h"
 
 namespace kg {
 namespace {
 
 using WallClock = std::chrono::steady_clock;
-
-// CPU time of the calling thread, milliseconds.
-double ThreadCpuMs() {
-  timespec ts;
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return 1e3 * static_cast<double>(ts.tv_sec) + 1e-6 * static_cast<double>(ts.tv_nsec);
-}
 
 double MsSince(WallClock::time_point t0) {
   return std::chrono::duration<double, std::milli>(WallClock::now() - t0).count();

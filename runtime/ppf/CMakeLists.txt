@@ -3,7 +3,8 @@
 kg_add_library(NAME ppf
   SOURCES ppf_feature.cc ppf_hash_table.cc ppf_model.cc ppf_model_io.cc kd_tree.cc scene_surflets.cc
           ppf_matcher.cc pose_clustering.cc point_to_plane_icp.cc detector.cc
-  PUBLIC_DEPS kg::geometry kg::bundle Eigen3::Eigen)
+  PUBLIC_DEPS kg::geometry kg::bundle Eigen3::Eigen
+  PRIVATE_DEPS kg::common)
 # The batch feature loop vectorises only when sqrt need not set errno and
 # floating-point operations may be executed speculatively (neither changes
 # any result).

@@ -1,11 +1,11 @@
 #include "runtime/ppf/detector.h"
 
 #include <algorithm>
-#include <ctime>
 #include <cmath>
 #include <limits>
 #include <sstream>
 
+#include "runtime/common/cpu_clock.h"
 #include "runtime/common/error.h"
 
 namespace kg {
@@ -38,14 +38,6 @@ bool DetectorOptions::IsValid(std::string* error) const {
 }
 
 namespace {
-
-// CPU time of the calling thread, milliseconds: the detector's cost on one
-// core, unaffected by other processes sharing the machine.
-double ThreadMs() {
-  timespec t;
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
-  return 1e3 * static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_nsec);
-}
 
 // A lower bound on the largest distance between two of the n points
 // point(0..n-1): two farthest-point sweeps (at least half of it; nearly all
@@ -95,7 +87,7 @@ std::vector<int> Detector::ModelsFor(double extent) const {
 
 DetectionResult Detector::Detect(const PointCloud& cloud, const std::vector<int>* indices,
                                  DetectorWorkspace& ws) const {
-  const auto t0 = ThreadMs();
+  const auto t0 = ThreadCpuMs();
   // The finite input points: the size gate measures them, and scene
   // preparation takes them instead of filtering the input again.
   ws.finite.clear();
@@ -115,7 +107,7 @@ DetectionResult Detector::Detect(const PointCloud& cloud, const std::vector<int>
     prep_options.sampling_step = options_.scene_sampling_rel * smallest;
   }
   const ScenePrepSummary prep = PrepareSceneSurflets(cloud, &ws.finite, prep_options, ws.prep, &ws.scene);
-  const auto t1 = ThreadMs();
+  const auto t1 = ThreadCpuMs();
   DetectionResult result = DetectWith(models, ws.scene, ws);
   result.scene = prep;
   result.scene_extent = extent;
@@ -137,7 +129,7 @@ DetectionResult Detector::DetectWith(const std::vector<int>& models, const Scene
   result.scene.input_points = result.scene.kept_points = scene.size();
   ws.candidates.clear();
   if (scene.size() < 3) return result;
-  const auto t0 = ThreadMs();
+  const auto t0 = ThreadCpuMs();
   ws.scene_points.resize(3, scene.size());
   ws.scene_normals.resize(3, scene.size());
   for (int i = 0; i < scene.size(); ++i) {
@@ -145,7 +137,7 @@ DetectionResult Detector::DetectWith(const std::vector<int>& models, const Scene
     ws.scene_normals.col(i) = scene.normal(i);
   }
   ws.scene_tree = KdTree3f(ws.scene_points, ws.scene_normals);
-  result.timings.refine_ms += ThreadMs() - t0;
+  result.timings.refine_ms += ThreadCpuMs() - t0;
   for (int m : models) DetectModel(m, scene, ws, &result);
 
   std::stable_sort(ws.candidates.begin(), ws.candidates.end(),
@@ -173,7 +165,7 @@ void Detector::DetectModel(int m, const SceneSurflets& scene, DetectorWorkspace&
                            DetectionResult* result) const {
   const PpfModel& model = *models_[m];
   const double diameter = model.diameter();
-  const auto t0 = ThreadMs();
+  const auto t0 = ThreadCpuMs();
   ws.hypotheses.clear();
   const PpfVoteStats vs = VotePoses(model, scene, options_.vote, ws.vote, &ws.hypotheses);
   result->vote.scene_points = vs.scene_points;
@@ -181,13 +173,13 @@ void Detector::DetectModel(int m, const SceneSurflets& scene, DetectorWorkspace&
   result->vote.pairs += vs.pairs;
   result->vote.hits += vs.hits;
   result->vote.matches += vs.matches;
-  const auto t1 = ThreadMs();
+  const auto t1 = ThreadCpuMs();
   PoseClusteringOptions copt;
   copt.max_translation = options_.cluster_translation_rel * diameter;
   copt.max_rotation = options_.cluster_rotation;
   copt.max_clusters = options_.clusters_scored;
   ClusterPoses(ws.hypotheses, model.symmetry(), copt, &ws.clusters);
-  const auto t2 = ThreadMs();
+  const auto t2 = ThreadCpuMs();
 
   // Score every cluster at its vote pose; refine the best few and score again.
   ws.scored.clear();
@@ -209,7 +201,7 @@ void Detector::DetectModel(int m, const SceneSurflets& scene, DetectorWorkspace&
     if (options_.refine) Refine(model, m, scene, ws, &d);
     ws.candidates.push_back(d);
   }
-  const auto t3 = ThreadMs();
+  const auto t3 = ThreadCpuMs();
   result->timings.vote_ms += t1 - t0;
   result->timings.cluster_ms += t2 - t1;
   result->timings.refine_ms += t3 - t2;

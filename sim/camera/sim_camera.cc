@@ -1,12 +1,11 @@
 #include "sim/camera/sim_camera.h"
 
-#include <time.h>
-
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <thread>
 
+#include "runtime/common/cpu_clock.h"
 #include "runtime/common/error.h"
 #include "sim/scene/table_mesh.h"
 
@@ -31,13 +30,6 @@ class SplitMix64 {
  private:
   std::uint64_t state_;
 };
-
-// CPU time of the calling thread, milliseconds.
-double ThreadCpuMs() {
-  timespec t{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
-  return 1e3 * static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_nsec);
-}
 
 std::uint64_t RowSeed(unsigned seed, std::int64_t frame, int row) {
   SplitMix64 mix(static_cast<std::uint64_t>(seed) * 0x100000001B3ull ^
