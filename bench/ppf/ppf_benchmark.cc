@@ -130,8 +130,9 @@ unsigned SceneSeed(std::uint32_t seed, int object, int level, int scene) {
 bool Project(const Eigen::Vector3d& p_C, double* u, double* v) {
   if (p_C.z() <= 0) return false;
   const CameraIntrinsics k;
-  *u = k.fx * p_C.x() / p_C.z() + k.cx;
-  *v = k.fy * p_C.y() / p_C.z() + k.cy;
+  const Eigen::Vector2d uv = k.Project(p_C);
+  *u = uv.x();
+  *v = uv.y();
   return true;
 }
 

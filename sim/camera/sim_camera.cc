@@ -69,8 +69,8 @@ SimCamera::SimCamera(const Scene& scene, const SimCameraOptions& options)
   const CameraIntrinsics& k = options_.intrinsics;
   ray_x_.resize(k.width);
   ray_y_.resize(k.height);
-  for (int u = 0; u < k.width; ++u) ray_x_[u] = static_cast<float>((u - k.cx) / k.fx);
-  for (int v = 0; v < k.height; ++v) ray_y_[v] = static_cast<float>((v - k.cy) / k.fy);
+  for (int u = 0; u < k.width; ++u) ray_x_[u] = static_cast<float>(k.Ray(u, 0).x());
+  for (int v = 0; v < k.height; ++v) ray_y_[v] = static_cast<float>(k.Ray(0, v).y());
   if (options_.render_table) {
     table_mesh_id_ = caster_.AddMesh(TableMesh(scene.table), Pose::Identity());
     label_of_mesh_.push_back(kTableLabel);

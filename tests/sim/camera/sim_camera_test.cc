@@ -52,8 +52,7 @@ SimCameraOptions NoiseOff() {
 
 // Incidence angle of pixel (u, v) on a plane facing the camera.
 double FrontalIncidence(const CameraIntrinsics& k, int u, int v) {
-  const Eigen::Vector3d d((u - k.cx) / k.fx, (v - k.cy) / k.fy, 1.0);
-  return std::acos(1.0 / d.norm());
+  return std::acos(1.0 / k.Ray(u, v).norm());
 }
 
 class PlaneDistanceTest : public ::testing::TestWithParam<double> {};
@@ -75,8 +74,9 @@ TEST_P(PlaneDistanceTest, ExactDepthWithNoiseOff) {
     for (int u = 0; u < k.width; u += 5) {
       const Eigen::Vector3f p = cloud.points.col(v * k.width + u);
       ASSERT_NEAR(p.z(), d, 2e-6 * d) << u << "," << v;
-      ASSERT_NEAR(p.x(), d * (u - k.cx) / k.fx, 1e-5);
-      ASSERT_NEAR(p.y(), d * (v - k.cy) / k.fy, 1e-5);
+      const Eigen::Vector3d p_expected = d * k.Ray(u, v);
+      ASSERT_NEAR(p.x(), p_expected.x(), 1e-5);
+      ASSERT_NEAR(p.y(), p_expected.y(), 1e-5);
       // Back in the world, the point lies on the table top.
       EXPECT_NEAR((camera.pose() * p.cast<double>()).z(), 0.75, 1e-5);
     }
@@ -175,7 +175,7 @@ TEST(SimCameraTest, NoReturnsAtGrazingAnglesOrOutOfRange) {
   int checked = 0, expected_valid = 0, grazing = 0, far = 0;
   for (int v = 0; v < k.height; v += 3) {
     for (int u = 0; u < k.width; u += 3) {
-      const Eigen::Vector3d d_C((u - k.cx) / k.fx, (v - k.cy) / k.fy, 1.0);
+      const Eigen::Vector3d d_C = k.Ray(u, v);
       const Eigen::Vector3d d_W = R * d_C;
       const bool valid = cloud.valid(v * k.width + u);
       if (d_W.z() >= 0) {

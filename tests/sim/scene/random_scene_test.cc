@@ -62,8 +62,9 @@ TEST(RandomSceneTest, PlacementsRespectReachTableAndClearance) {
       const Eigen::Vector3d c_C =
           scene.X_WC.inverse() * Eigen::Vector3d(p.x(), p.y(), opt.table.height + 0.05);
       ASSERT_GT(c_C.z(), 0.5);
-      const double u = k.fx * c_C.x() / c_C.z() + k.cx, v = k.fy * c_C.y() / c_C.z() + k.cy;
-      EXPECT_TRUE(u > 0 && u < k.width && v > 0 && v < k.height) << u << ", " << v;
+      const Eigen::Vector2d uv = k.Project(c_C);
+      EXPECT_TRUE(uv.x() > 0 && uv.x() < k.width && uv.y() > 0 && uv.y() < k.height)
+          << uv.transpose();
       // Every vertex inside the table top, margin kept.
       const Eigen::Vector2d half = 0.5 * opt.table.size;
       for (Eigen::Index v = 0; v < m_W.num_vertices(); ++v) {

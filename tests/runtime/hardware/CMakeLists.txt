@@ -1,0 +1,1 @@
+kg_add_test(camera_test.cc DEPS kg::hardware)
