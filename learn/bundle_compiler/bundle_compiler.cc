@@ -293,13 +293,12 @@ BundleBuildSummary CompileBundle(const BundleSource& source, const BundleCompile
   cds_options.slave.seed = options.seed;
   cds_options.inference.seed = options.seed;
   const CdsResult cds = LearnCds(demos.demos, cds_options);
-  for (const auto& [part, model] : {std::pair<const char*, const SedsModel*>{"master", &cds.model.master},
-                                    std::pair<const char*, const SedsModel*>{"slave", &cds.model.slave}}) {
-    const VerificationReport v = VerifyStability(*model, VerificationOptions());
-    if (!v.passed()) {
-      throw InputError(source.demos.string() + ": the CDS " + part + " learned from these demonstrations fails " +
-                       "the stability verification:\n" + v.Text());
-    }
+  const CdsVerificationReport v = VerifyCds(cds.model, VerificationOptions());
+  if (!v.passed()) {
+    const std::string part = v.failed_part();
+    throw InputError(source.demos.string() + ": the CDS " + part +
+                     " learned from these demonstrations fails the stability verification:\n" +
+                     v.part(part).Text());
   }
   sum.cds = cds.summary;
   sum.cds_s = Seconds(t, Clock::now());

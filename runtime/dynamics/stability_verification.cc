@@ -209,4 +209,27 @@ VerificationReport VerifyStability(const SedsModel& model, const VerificationOpt
   return report;
 }
 
+std::string CdsVerificationReport::failed_part() const {
+  if (!master.passed()) return "master";
+  if (!slave.passed()) return "slave";
+  return "";
+}
+
+const VerificationReport& CdsVerificationReport::part(const std::string& name) const {
+  if (name == "master") return master;
+  KG_CHECK_ARG(name == "slave", "part must be \"master\" or \"slave\", got \"", name, "\"");
+  return slave;
+}
+
+std::string CdsVerificationReport::Text() const {
+  return "master verification:\n" + master.Text() + "slave verification:\n" + slave.Text();
+}
+
+CdsVerificationReport VerifyCds(const CdsModel& model, const VerificationOptions& options) {
+  CdsVerificationReport report;
+  report.master = VerifyStability(model.master, options);
+  report.slave = VerifyStability(model.slave, options);
+  return report;
+}
+
 }  // namespace kg

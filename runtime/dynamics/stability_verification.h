@@ -10,11 +10,13 @@
 //       converge to x*.
 // (a) alone implies global asymptotic stability (V = |x - x*|^2 gives
 // Vdot <= -2 margin |x - x*|^2); (b)-(d) test the evaluated model as shipped.
+// A CDS model is verified part by part: its master and its slave SEDS.
 
 #include <cstdint>
 #include <string>
 #include <vector>
 
+#include "runtime/dynamics/cds_model.h"
 #include "runtime/dynamics/seds_model.h"
 
 namespace kg {
@@ -57,5 +59,25 @@ struct VerificationReport {
 // Throws kg::ArgumentError for invalid options or an invalid model (a model
 // failing (a) is reported, not thrown).
 VerificationReport VerifyStability(const SedsModel& model, const VerificationOptions& options);
+
+// The verification of both learned systems of a CDS model (cds_model.h).
+struct CdsVerificationReport {
+  VerificationReport master;  // the master f_T over xi_T (2-D, m, grasp frame)
+  VerificationReport slave;   // the slave f_A over xi_A (1-D, m, grasp frame)
+
+  bool passed() const { return master.passed() && slave.passed(); }
+  // The first part that failed, "master" before "slave"; "" when both passed.
+  std::string failed_part() const;
+  // The report of the part named "master" or "slave". Throws
+  // kg::ArgumentError for any other name.
+  const VerificationReport& part(const std::string& name) const;
+  // Both reports, each under a "<part> verification:" line.
+  std::string Text() const;
+};
+
+// Verifies model.master, then model.slave, each with `options`. Throws
+// kg::ArgumentError as VerifyStability does (a part failing (a) is
+// reported, not thrown).
+CdsVerificationReport VerifyCds(const CdsModel& model, const VerificationOptions& options);
 
 }  // namespace kg

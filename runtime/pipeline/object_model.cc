@@ -46,12 +46,11 @@ ObjectModel LoadObjectModel(const std::filesystem::path& bundle) {
   m.grasps = ReadGraspSet(reader.Section(kGraspSectionName));
   if (m.grasps.empty()) throw InputError(file + ":/" + kGraspSectionName + ": the grasp set is empty");
   m.cds = ReadCdsModel(reader.Section("cds"));
-  for (const auto& [part, seds] : {std::pair<const char*, const SedsModel*>{"master", &m.cds.master},
-                                   std::pair<const char*, const SedsModel*>{"slave", &m.cds.slave}}) {
-    const VerificationReport v = VerifyStability(*seds, LoadTimeVerification());
-    if (!v.passed()) {
-      throw InputError(file + ":/cds/" + part + ": the reach dynamics fail the stability check:\n" + v.Text());
-    }
+  const CdsVerificationReport v = VerifyCds(m.cds, LoadTimeVerification());
+  if (!v.passed()) {
+    const std::string part = v.failed_part();
+    throw InputError(file + ":/cds/" + part + ": the reach dynamics fail the stability check:\n" +
+                     v.part(part).Text());
   }
   m.collision = ReadCollisionGeometry(reader.Section("collision"));
   if (m.collision.mesh.empty()) throw InputError(file + ":/collision: the object mesh is empty");

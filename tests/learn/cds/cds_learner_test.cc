@@ -54,8 +54,8 @@ TEST(CdsLearnerTest, MasterAndSlavePassVerification) {
   VerificationOptions o;
   o.grid_points = 5000;
   o.random_points = 5000;
-  EXPECT_TRUE(VerifyStability(Learned().model.master, o).passed());
-  EXPECT_TRUE(VerifyStability(Learned().model.slave, o).passed());
+  const CdsVerificationReport r = VerifyCds(Learned().model, o);
+  EXPECT_TRUE(r.passed()) << r.Text();
 }
 
 TEST(CdsLearnerTest, InferenceConstraintHolds) {

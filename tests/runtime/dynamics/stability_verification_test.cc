@@ -1,10 +1,13 @@
 // The stability verification passes a stable model and flags each kind of
 // failure: a non-negative-definite symmetric part, f(x*) != 0 through a
-// wrong target, and non-converging rollouts.
+// wrong target, and non-converging rollouts. VerifyCds verifies both parts
+// of a CDS model and names the one that fails.
 
 #include "runtime/dynamics/stability_verification.h"
 
 #include <gtest/gtest.h>
+
+#include "runtime/common/error.h"
 
 namespace kg {
 namespace {
@@ -25,6 +28,28 @@ SedsModel TwoComponentModel() {
   m.data_max = Eigen::Vector2d(10, 6);
   m.demo_starts.resize(2, 2);
   m.demo_starts << -10, 10, 6, -6;
+  return m;
+}
+
+// A 1-D SEDS with one component, xdot = -rate x, data in [-0.2, 0].
+SedsModel OneDimensionalModel(double rate) {
+  SedsModel m;
+  m.gating.priors = Eigen::VectorXd::Ones(1);
+  m.gating.means = Eigen::MatrixXd::Constant(1, 1, -0.1);
+  m.gating.covariances = {Eigen::MatrixXd::Constant(1, 1, 0.01)};
+  m.A = {Eigen::MatrixXd::Constant(1, 1, -rate)};
+  m.target = Eigen::VectorXd::Zero(1);
+  m.margin = 0.1;
+  m.data_min = Eigen::VectorXd::Constant(1, -0.2);
+  m.data_max = Eigen::VectorXd::Zero(1);
+  m.demo_starts = Eigen::MatrixXd::Constant(1, 1, -0.2);
+  return m;
+}
+
+CdsModel StableCdsModel() {
+  CdsModel m;
+  m.master = TwoComponentModel();
+  m.slave = OneDimensionalModel(1.5);
   return m;
 }
 
@@ -82,6 +107,44 @@ TEST(StabilityVerificationTest, SlowConvergenceFailsTheRolloutCheck) {
   EXPECT_TRUE(r.checks[2].passed);
   EXPECT_FALSE(r.checks[3].passed);
   EXPECT_EQ(r.rollouts_converged, 0);
+}
+
+TEST(CdsVerificationTest, VerifiesBothPartsOfAStableModel) {
+  const CdsModel m = StableCdsModel();
+  const CdsVerificationReport r = VerifyCds(m, FastOptions());
+  EXPECT_TRUE(r.passed());
+  EXPECT_EQ(r.failed_part(), "");
+  // Each part is the single-model verification of that part.
+  const VerificationReport master = VerifyStability(m.master, FastOptions());
+  const VerificationReport slave = VerifyStability(m.slave, FastOptions());
+  EXPECT_EQ(r.master.Text(), master.Text());
+  EXPECT_EQ(r.slave.Text(), slave.Text());
+  EXPECT_EQ(&r.part("master"), &r.master);
+  EXPECT_EQ(&r.part("slave"), &r.slave);
+  EXPECT_EQ(r.Text(),
+            "master verification:\n" + master.Text() + "slave verification:\n" + slave.Text());
+}
+
+TEST(CdsVerificationTest, NamesThePartThatFails) {
+  CdsModel m = StableCdsModel();
+  m.slave.A[0](0, 0) = 0.5;  // the approach runs away from the grasp
+  CdsVerificationReport r = VerifyCds(m, FastOptions());
+  EXPECT_FALSE(r.passed());
+  EXPECT_TRUE(r.master.passed());
+  EXPECT_FALSE(r.slave.passed());
+  EXPECT_EQ(r.failed_part(), "slave");
+  EXPECT_FALSE(r.part("slave").checks[0].passed) << r.part("slave").checks[0].detail;
+
+  m.master.A[1] << 0.5, 0.0, 0.0, -2.0;  // both fail: the master is named first
+  r = VerifyCds(m, FastOptions());
+  EXPECT_FALSE(r.master.passed());
+  EXPECT_FALSE(r.slave.passed());
+  EXPECT_EQ(r.failed_part(), "master");
+}
+
+TEST(CdsVerificationTest, PartRejectsAnUnknownName) {
+  const CdsVerificationReport r = VerifyCds(StableCdsModel(), FastOptions());
+  EXPECT_THROW(r.part("inference"), ArgumentError);
 }
 
 }  // namespace
