@@ -6,17 +6,16 @@
 
 #include <nlohmann/json.hpp>
 
-#include "grasp_db/database/grasp_set_writer.h"
 #include "learn/demos_io/demo_csv.h"
-#include "learn/ppf/ppf_model_writer.h"
 #include "models/kitchenware.h"
 #include "runtime/bundle/bundle_reader.h"
+#include "runtime/bundle/bundle_sections.h"
 #include "runtime/bundle/bundle_writer.h"
 #include "runtime/bundle/mesh_section.h"
 #include "runtime/common/error.h"
 #include "runtime/common/hash.h"
 #include "runtime/dynamics/stability_verification.h"
-#include "runtime/grasp/grasp_set_reader.h"
+#include "runtime/grasp/grasp_set_io.h"
 #include "runtime/ppf/ppf_model_io.h"
 
 namespace kg {
@@ -131,7 +130,7 @@ bool UpToDate(const std::filesystem::path& path, const std::string& name, const 
   try {
     const BundleReader reader(path);
     if (reader.meta().name != name || reader.meta().source_hash != hash) return false;
-    for (const char* s : {"ppf", kGraspSectionName, "cds", "collision"}) {
+    for (const char* s : {kPpfSection, kGraspSection, kCdsSection, kCollisionSection}) {
       if (!reader.HasSection(s)) return false;
     }
     return true;
@@ -323,13 +322,13 @@ BundleBuildSummary CompileBundle(const BundleSource& source, const BundleCompile
   meta.build_params = params.dump();
   BundleWriter writer(output, meta);
   {  // Sections are closed before the commit renames the file.
-    h5::Group ppf_group = writer.CreateSection("ppf");
+    h5::Group ppf_group = writer.CreateSection(kPpfSection);
     WritePpfModel(ppf_group, ppf.model);
-    h5::Group grasp_group = writer.CreateSection(kGraspSectionName);
+    h5::Group grasp_group = writer.CreateSection(kGraspSection);
     WriteGraspSet(grasp_group, stored);
-    h5::Group cds_group = writer.CreateSection("cds");
+    h5::Group cds_group = writer.CreateSection(kCdsSection);
     WriteCdsModel(cds_group, cds.model);
-    h5::Group collision_group = writer.CreateSection("collision");
+    h5::Group collision_group = writer.CreateSection(kCollisionSection);
     WriteCollisionGeometry(collision_group, collision);
   }
   writer.Commit();

@@ -1,7 +1,8 @@
 #pragma once
 // Opens a model bundle read-only and validates /meta (schema version, required
-// attributes). Section readers (PPF model, grasp set, CDS model, collision
-// geometry) take the h5::Group this hands out and validate their own datasets.
+// attributes). Section readers (bundle_sections.h lists them: PPF model, grasp
+// set, CDS model, collision geometry) take the h5::Group this hands out and
+// validate their own datasets.
 
 #include <filesystem>
 #include <string>

@@ -22,7 +22,8 @@ class BundleWriter {
   BundleWriter& operator=(const BundleWriter&) = delete;
   ~BundleWriter();
 
-  // Creates the section group ("ppf", "grasps", "cds", "collision", ...).
+  // Creates the section group `name` (kPpfSection, kGraspSection, ...:
+  // bundle_sections.h), for the section's WriteXxx.
   h5::Group CreateSection(const std::string& name);
   const BundleMeta& meta() const { return meta_; }
 

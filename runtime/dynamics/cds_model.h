@@ -7,7 +7,7 @@
 //   the inference mixture P(Psi(xi_T), xi_A), Psi(xi_T) = |xi_T|, couples
 //   them: the slave tracks E[xi_A | Psi(xi_T)] - E[xi_A | Psi(0)].
 //
-// Bundle group layout (/cds):
+// Bundle section layout (/cds, kCdsSection in runtime/bundle/bundle_sections.h):
 //   @kind "cds", @psi "norm", @alpha, @beta
 //   master/     SEDS group (dim 2, target 0), m and m/s
 //   slave/      SEDS group (dim 1, target 0), m and m/s
@@ -36,9 +36,11 @@ bool IsValid(const CdsModel& model, std::string* error);
 // E[xi_A | Psi = psi] of the inference mixture (Gaussian mixture regression), m.
 double ConditionalApproach(const GaussianMixture& inference, double psi);
 
-// Writes the layout above. Throws kg::ArgumentError for an invalid model.
-void WriteCdsModel(h5::Group& group, const CdsModel& model);
+// Writes the layout above into `section`, the (empty) group from
+// BundleWriter::CreateSection(kCdsSection). Throws kg::ArgumentError for an
+// invalid model.
+void WriteCdsModel(h5::Group& section, const CdsModel& model);
 // Reads and validates; throws kg::InputError naming the file and group.
-CdsModel ReadCdsModel(const h5::Group& group);
+CdsModel ReadCdsModel(const h5::Group& section);
 
 }  // namespace kg

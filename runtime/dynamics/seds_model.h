@@ -6,7 +6,8 @@
 // every A_k + A_k^T negative definite, so V(x) = |x - x*|^2 decreases along
 // every trajectory and x* is globally asymptotically stable.
 //
-// Bundle group layout (e.g. /seds, /cds/master, /cds/slave):
+// Bundle group layout (the /seds section, kSedsSection in
+// runtime/bundle/bundle_sections.h, and /cds/master, /cds/slave):
 //   @kind "seds", @dim, @num_components, @margin (1/s), @objective
 //   priors (K), means (K x D), covariances (K*D x D)   the gating mixture
 //   A (K*D x D)       rows [k*D, (k+1)*D) hold A_k, 1/s

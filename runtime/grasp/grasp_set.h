@@ -1,7 +1,7 @@
 #pragma once
 // The grasp set of one object: immutable, sorted by score (best first),
 // passed by const&. Built by grasp_db/ (BuildGraspDatabase), stored in the
-// /grasps section of a bundle (grasp_set_reader.h), read by the runtime.
+// /grasps section of a bundle (grasp_set_io.h), read by the runtime.
 
 #include <string>
 #include <vector>

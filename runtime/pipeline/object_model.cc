@@ -1,10 +1,11 @@
 #include "runtime/pipeline/object_model.h"
 
 #include "runtime/bundle/bundle_reader.h"
+#include "runtime/bundle/bundle_sections.h"
 #include "runtime/bundle/mesh_section.h"
 #include "runtime/common/error.h"
 #include "runtime/dynamics/stability_verification.h"
-#include "runtime/grasp/grasp_set_reader.h"
+#include "runtime/grasp/grasp_set_io.h"
 #include "runtime/ppf/ppf_model_io.h"
 
 namespace kg {
@@ -27,7 +28,9 @@ VerificationOptions LoadTimeVerification() {
 ObjectModel LoadObjectModel(const std::filesystem::path& bundle) {
   const BundleReader reader(bundle);
   const std::string file = bundle.string();
-  for (const char* section : {"ppf", kGraspSectionName, "cds", "collision"}) {
+  // "<file>:/<section>", the prefix of a section's errors.
+  auto where = [&](const char* section) { return file + ":/" + section; };
+  for (const char* section : {kPpfSection, kGraspSection, kCdsSection, kCollisionSection}) {
     if (!reader.HasSection(section)) {
       throw InputError(file + ": bundle has no '" + section + "' section (build it with `kgrasp bundle build`)");
     }
@@ -35,26 +38,32 @@ ObjectModel LoadObjectModel(const std::filesystem::path& bundle) {
   ObjectModel m;
   m.path = bundle;
   m.meta = reader.meta();
-  m.ppf = std::make_shared<const PpfModel>(ReadPpfModel(reader.Section("ppf")));
+  m.ppf = std::make_shared<const PpfModel>(ReadPpfModel(reader.Section(kPpfSection)));
   if (m.ppf->name() != m.meta.name) {
-    throw InputError(file + ":/ppf: model of '" + m.ppf->name() + "', but the bundle holds '" + m.meta.name + "'");
+    throw InputError(where(kPpfSection) + ": model of '" + m.ppf->name() +
+                     "', but the bundle holds '" + m.meta.name + "'");
   }
   if (m.ppf->symmetry() != m.meta.symmetry) {
-    throw InputError(file + ":/ppf: symmetry '" + std::string(ToString(m.ppf->symmetry())) + "' disagrees with /meta's '" +
+    throw InputError(where(kPpfSection) + ": symmetry '" +
+                     std::string(ToString(m.ppf->symmetry())) + "' disagrees with /meta's '" +
                      std::string(ToString(m.meta.symmetry)) + "'");
   }
-  m.grasps = ReadGraspSet(reader.Section(kGraspSectionName));
-  if (m.grasps.empty()) throw InputError(file + ":/" + kGraspSectionName + ": the grasp set is empty");
-  m.cds = ReadCdsModel(reader.Section("cds"));
+  m.grasps = ReadGraspSet(reader.Section(kGraspSection));
+  if (m.grasps.empty()) throw InputError(where(kGraspSection) + ": the grasp set is empty");
+  m.cds = ReadCdsModel(reader.Section(kCdsSection));
   const CdsVerificationReport v = VerifyCds(m.cds, LoadTimeVerification());
   if (!v.passed()) {
     const std::string part = v.failed_part();
-    throw InputError(file + ":/cds/" + part + ": the reach dynamics fail the stability check:\n" +
-                     v.part(part).Text());
+    throw InputError(where(kCdsSection) + "/" + part +
+                     ": the reach dynamics fail the stability check:\n" + v.part(part).Text());
   }
-  m.collision = ReadCollisionGeometry(reader.Section("collision"));
-  if (m.collision.mesh.empty()) throw InputError(file + ":/collision: the object mesh is empty");
-  if (m.collision.convex_pieces.empty()) throw InputError(file + ":/collision: no convex pieces");
+  m.collision = ReadCollisionGeometry(reader.Section(kCollisionSection));
+  if (m.collision.mesh.empty()) {
+    throw InputError(where(kCollisionSection) + ": the object mesh is empty");
+  }
+  if (m.collision.convex_pieces.empty()) {
+    throw InputError(where(kCollisionSection) + ": no convex pieces");
+  }
   return m;
 }
 

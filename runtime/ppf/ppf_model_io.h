@@ -1,6 +1,6 @@
 #pragma once
-// Reads the "ppf" section of a model bundle (written by learn/ppf's
-// WritePpfModel). Format version 1, all matrices row-major (rows x cols):
+// The /ppf section of a model bundle (kPpfSection, bundle_sections.h): its
+// writer and its reader. Format version 1, all matrices row-major (rows x cols):
 //   @format_version int64  1
 //   @name, @symmetry ("z" | "none"), @mode ("drost" | "symmetric")  strings
 //   @diameter, @distance_step, @sampling_step, @refine_step, @d_th, @alpha_th  float64 (metres, rad)
@@ -20,6 +20,11 @@ namespace kg {
 
 inline constexpr std::int64_t kPpfFormatVersion = 1;
 
+// Writes `model` into `section`, the (empty) group from
+// BundleWriter::CreateSection(kPpfSection), in the layout above.
+void WritePpfModel(h5::Group& section, const PpfModel& model);
+
+// Reads the layout above.
 // Throws kg::InputError naming the file, dataset and problem for a missing
 // dataset or attribute, wrong shape or type, out-of-range values, or any
 // inconsistency the PpfModel constructor rejects.

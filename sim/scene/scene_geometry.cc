@@ -3,6 +3,7 @@
 #include <map>
 
 #include "runtime/bundle/bundle_reader.h"
+#include "runtime/bundle/bundle_sections.h"
 #include "runtime/bundle/mesh_section.h"
 #include "runtime/common/error.h"
 
@@ -20,10 +21,10 @@ ObjectGeometry LoadObjectGeometry(const std::filesystem::path& bundle_dir,
                      name + "'");
   }
   ObjectGeometry out;
-  out.geometry = ReadCollisionGeometry(reader.Section("collision"));
+  out.geometry = ReadCollisionGeometry(reader.Section(kCollisionSection));
   out.symmetry = reader.meta().symmetry;
   if (out.geometry.mesh.empty()) {
-    throw InputError(path.string() + ":/collision: the object mesh is empty");
+    throw InputError(path.string() + ":/" + kCollisionSection + ": the object mesh is empty");
   }
   return out;
 }

@@ -10,9 +10,10 @@
 #include <nlohmann/json.hpp>
 
 #include "learn/ppf/ppf_model_builder.h"
-#include "learn/ppf/ppf_model_writer.h"
+#include "runtime/bundle/bundle_sections.h"
 #include "runtime/bundle/bundle_writer.h"
 #include "runtime/cloud_io/point_cloud_file.h"
+#include "runtime/ppf/ppf_model_io.h"
 #include "tests/testing/ppf_test_shapes.h"
 #include "tests/testing/test_paths.h"
 
@@ -54,7 +55,7 @@ void WriteBundle(const fs::path& path, const std::string& name, const TriangleMe
   meta.name = name;
   meta.symmetry = symmetry;
   BundleWriter w(path, meta);
-  h5::Group g = w.CreateSection("ppf");
+  h5::Group g = w.CreateSection(kPpfSection);
   WritePpfModel(g, r.model);
   w.Commit();
 }

@@ -9,6 +9,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "runtime/bundle/bundle_sections.h"
 #include "runtime/bundle/bundle_writer.h"
 #include "runtime/dynamics/seds_model.h"
 #include "tests/testing/test_paths.h"
@@ -93,7 +94,7 @@ TEST(LearnCliTest, VerifyFailsAnUncertifiedModel) {
     BundleMeta meta;
     meta.name = "unstable";
     BundleWriter w(file, meta);
-    h5::Group g = w.CreateSection("seds");
+    h5::Group g = w.CreateSection(kSedsSection);
     GaussianMixture gm;
     gm.priors = Eigen::VectorXd::Ones(1);
     gm.means = Eigen::MatrixXd::Zero(2, 1);

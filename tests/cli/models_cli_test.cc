@@ -12,6 +12,7 @@
 #include "models/mesh_export.h"
 #include "models/mesh_import.h"
 #include "runtime/bundle/bundle_reader.h"
+#include "runtime/bundle/bundle_sections.h"
 #include "runtime/bundle/mesh_section.h"
 #include "tests/testing/test_paths.h"
 
@@ -57,7 +58,7 @@ TEST_F(ModelsCli, BundlesRoundTripBitExact) {
     EXPECT_EQ(reader.meta().symmetry, obj.symmetry);
     EXPECT_EQ(reader.meta().source_hash, obj.spec_hash);
     EXPECT_EQ(reader.meta().build_params, obj.spec_json);
-    const CollisionGeometry g = ReadCollisionGeometry(reader.Section("collision"));
+    const CollisionGeometry g = ReadCollisionGeometry(reader.Section(kCollisionSection));
     EXPECT_EQ(g.mesh.vertices, obj.mesh.vertices);  // exact equality of every double
     EXPECT_EQ(g.mesh.faces, obj.mesh.faces);
     ASSERT_EQ(g.convex_pieces.size(), obj.convex_pieces.size());

@@ -8,6 +8,7 @@
 #include <fstream>
 #include <memory>
 
+#include "runtime/bundle/bundle_sections.h"
 #include "runtime/bundle/bundle_writer.h"
 #include "runtime/bundle/mesh_section.h"
 #include "runtime/cloud_io/point_cloud_file.h"
@@ -45,7 +46,7 @@ void WriteBoxBundle(const std::filesystem::path& dir, const std::string& name) {
   BundleMeta meta;
   meta.name = name;
   BundleWriter writer(dir / (name + ".h5"), meta);
-  h5::Group section = writer.CreateSection("collision");
+  h5::Group section = writer.CreateSection(kCollisionSection);
   WriteCollisionGeometry(section, g);
   writer.Commit();
 }

@@ -8,9 +8,9 @@
 #include <gtest/gtest.h>
 
 #include "learn/ppf/ppf_model_builder.h"
-#include "learn/ppf/ppf_model_writer.h"
 #include "learn/ppf/surflet_sampling.h"
 #include "runtime/bundle/bundle_reader.h"
+#include "runtime/bundle/bundle_sections.h"
 #include "runtime/bundle/bundle_writer.h"
 #include "runtime/common/error.h"
 #include "runtime/ppf/ppf_model_io.h"
@@ -116,7 +116,7 @@ class PpfModelIo : public ::testing::Test {
     meta.name = "frustum";
     meta.symmetry = Symmetry::kContinuousZ;
     BundleWriter w(path, meta);
-    h5::Group g = w.CreateSection("ppf");
+    h5::Group g = w.CreateSection(kPpfSection);
     WritePpfModel(g, *model_);
     if (edit) edit(g);
     w.Commit();
@@ -128,7 +128,7 @@ class PpfModelIo : public ::testing::Test {
 
 TEST_F(PpfModelIo, RoundTripIsExact) {
   const BundleReader reader(Write());
-  const PpfModel back = ReadPpfModel(reader.Section("ppf"));
+  const PpfModel back = ReadPpfModel(reader.Section(kPpfSection));
   EXPECT_EQ(back.name(), model_->name());
   EXPECT_EQ(back.symmetry(), model_->symmetry());
   EXPECT_EQ(back.mode(), model_->mode());
@@ -158,7 +158,7 @@ TEST_F(PpfModelIo, RoundTripIsExact) {
 void ExpectInputError(const std::filesystem::path& path, const std::string& needle) {
   try {
     const BundleReader reader(path);
-    ReadPpfModel(reader.Section("ppf"));
+    ReadPpfModel(reader.Section(kPpfSection));
     FAIL() << "no error for " << needle;
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
@@ -179,11 +179,11 @@ TEST_F(PpfModelIo, RejectsCorruptSections) {
     BundleMeta meta;
     meta.name = "frustum";
     BundleWriter w(path, meta);
-    h5::Group g = w.CreateSection("ppf");
+    h5::Group g = w.CreateSection(kPpfSection);
     const BundleReader good(Write());
-    for (const auto& [name, value] : good.Section("ppf").AttributesAsText()) {
+    for (const auto& [name, value] : good.Section(kPpfSection).AttributesAsText()) {
       (void)value;
-      const h5::Group src = good.Section("ppf");
+      const h5::Group src = good.Section(kPpfSection);
       if (name == "name" || name == "symmetry" || name == "mode") {
         g.SetAttr(name, src.GetString(name));
       } else if (name == "diameter" || name == "distance_step" || name == "sampling_step" || name == "refine_step" ||

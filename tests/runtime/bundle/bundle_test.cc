@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "runtime/bundle/bundle_reader.h"
+#include "runtime/bundle/bundle_sections.h"
 #include "runtime/bundle/bundle_writer.h"
 #include "runtime/bundle/mesh_section.h"
 #include "runtime/common/error.h"
@@ -67,7 +68,7 @@ TEST_F(BundleTest, RoundTripsBitExact) {
   Eigen::Matrix<std::uint8_t, Eigen::Dynamic, Eigen::Dynamic> bytes(2, 3);
   bytes << 1, 2, 3, 250, 251, 252;
   const fs::path path = Write(Meta(), [&](BundleWriter& w) {
-    h5::Group c = w.CreateSection("collision");
+    h5::Group c = w.CreateSection(kCollisionSection);
     WriteCollisionGeometry(c, g);
     h5::Group extra = w.CreateSection("extra");
     extra.WriteMatrix<std::uint8_t>("bytes", bytes);
@@ -82,8 +83,8 @@ TEST_F(BundleTest, RoundTripsBitExact) {
   EXPECT_EQ(r.meta().build_params, R"({"samples":100})");
   EXPECT_EQ(r.meta().schema_version, kBundleSchemaVersion);
   EXPECT_FALSE(r.meta().created_utc.empty());
-  EXPECT_EQ(r.Sections(), (std::vector<std::string>{"collision", "extra"}));
-  const CollisionGeometry back = ReadCollisionGeometry(r.Section("collision"));
+  EXPECT_EQ(r.Sections(), (std::vector<std::string>{kCollisionSection, "extra"}));
+  const CollisionGeometry back = ReadCollisionGeometry(r.Section(kCollisionSection));
   EXPECT_TRUE((back.mesh.vertices.array() == g.mesh.vertices.array()).all());
   EXPECT_EQ(back.mesh.faces, g.mesh.faces);
   ASSERT_EQ(back.convex_pieces.size(), 2u);
@@ -99,17 +100,27 @@ TEST_F(BundleTest, RoundTripsBitExact) {
 
 TEST_F(BundleTest, LargeArraysRoundTripThroughCompression) {
   Eigen::MatrixXd big = Eigen::MatrixXd::Random(20000, 3);
-  const fs::path path = Write(Meta(), [&](BundleWriter& w) { w.CreateSection("ppf").WriteMatrix<double>("big", big); });
-  EXPECT_TRUE((BundleReader(path).Section("ppf").ReadMatrix<double>("big", 20000, 3).array() == big.array()).all());
+  const fs::path path = Write(Meta(), [&](BundleWriter& w) {
+    w.CreateSection(kPpfSection).WriteMatrix<double>("big", big);
+  });
+  EXPECT_TRUE(
+      (BundleReader(path).Section(kPpfSection).ReadMatrix<double>("big", 20000, 3).array() ==
+       big.array())
+          .all());
 }
 
 TEST_F(BundleTest, RejectsTruncatedFile) {
   const fs::path path = Write(Meta(), [&](BundleWriter& w) {
-    w.CreateSection("ppf").WriteMatrix<double>("big", Eigen::MatrixXd::Random(20000, 3));
+    w.CreateSection(kPpfSection).WriteMatrix<double>("big", Eigen::MatrixXd::Random(20000, 3));
   });
   const auto size = fs::file_size(path);
   fs::resize_file(path, size / 2);
-  ExpectThrowsWith([&] { BundleReader r(path); ReadCollisionGeometry(r.Section("ppf")); }, path.string());
+  ExpectThrowsWith(
+      [&] {
+        BundleReader r(path);
+        ReadCollisionGeometry(r.Section(kPpfSection));
+      },
+      path.string());
   fs::resize_file(path, 100);
   ExpectThrowsWith([&] { BundleReader r(path); }, path.string());
 }
@@ -126,21 +137,23 @@ TEST_F(BundleTest, RejectsNanInDataset) {
   g.mesh = Tetrahedron(0.1);
   g.mesh.vertices(2, 3) = std::numeric_limits<double>::quiet_NaN();
   const fs::path path = Write(Meta(), [&](BundleWriter& w) {
-    h5::Group c = w.CreateSection("collision");
+    h5::Group c = w.CreateSection(kCollisionSection);
     WriteCollisionGeometry(c, g);
   });
   const BundleReader r(path);
-  ExpectThrowsWith([&] { ReadCollisionGeometry(r.Section("collision")); }, "/collision/mesh_vertices: non-finite");
+  ExpectThrowsWith([&] { ReadCollisionGeometry(r.Section(kCollisionSection)); },
+                   "/collision/mesh_vertices: non-finite");
 }
 
 TEST_F(BundleTest, RejectsWrongShapesAndMissingParts) {
   const fs::path path = Write(Meta(), [&](BundleWriter& w) {
-    h5::Group c = w.CreateSection("collision");
+    h5::Group c = w.CreateSection(kCollisionSection);
     c.WriteMatrix<double>("mesh_vertices", Eigen::MatrixXd::Zero(4, 2));
   });
   const BundleReader r(path);
-  ExpectThrowsWith([&] { ReadCollisionGeometry(r.Section("collision")); }, "expected shape (* x 3), got (4 x 2)");
-  ExpectThrowsWith([&] { r.Section("grasps"); }, "no 'grasps' section");
+  ExpectThrowsWith([&] { ReadCollisionGeometry(r.Section(kCollisionSection)); },
+                   "expected shape (* x 3), got (4 x 2)");
+  ExpectThrowsWith([&] { r.Section(kGraspSection); }, "no 'grasps' section");
   ExpectThrowsWith([&] { BundleReader missing(dir_ / "missing.h5"); }, "missing.h5");
   const fs::path junk = dir_ / "junk.h5";
   std::ofstream(junk) << "not hdf5";
@@ -151,7 +164,7 @@ TEST_F(BundleTest, AbandonedWriteLeavesNoFile) {
   const fs::path path = dir_ / "tetra.h5";
   try {
     BundleWriter w(path, Meta());
-    w.CreateSection("ppf").WriteVector<double>("x", {1, 2, 3});
+    w.CreateSection(kPpfSection).WriteVector<double>("x", {1, 2, 3});
     throw std::runtime_error("build failed");
   } catch (const std::runtime_error&) {
   }

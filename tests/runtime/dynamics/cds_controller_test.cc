@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <random>
 
+#include "runtime/bundle/bundle_sections.h"
 #include "runtime/bundle/h5.h"
 #include "runtime/common/error.h"
 #include "tests/testing/allocation_counter.h"
@@ -52,11 +53,11 @@ TEST(CdsModelTest, WriteReadRoundTrip) {
   const CdsModel m = HandMadeModel();
   {
     h5::File f = h5::File::Create(file.string());
-    h5::Group g = f.Root().CreateGroup("cds");
+    h5::Group g = f.Root().CreateGroup(kCdsSection);
     WriteCdsModel(g, m);
   }
   h5::File f = h5::File::OpenReadOnly(file.string());
-  const CdsModel r = ReadCdsModel(f.Root().OpenGroup("cds"));
+  const CdsModel r = ReadCdsModel(f.Root().OpenGroup(kCdsSection));
   EXPECT_EQ(r.master.dim(), 2);
   EXPECT_EQ(r.slave.dim(), 1);
   EXPECT_DOUBLE_EQ(r.inference.covariances[1](1, 0), -0.02);

@@ -11,6 +11,7 @@
 #include <random>
 
 #include "runtime/bundle/bundle_reader.h"
+#include "runtime/bundle/bundle_sections.h"
 #include "runtime/bundle/bundle_writer.h"
 #include "runtime/common/error.h"
 #include "runtime/dynamics/ds_rollout.h"
@@ -140,12 +141,12 @@ TEST(SedsModelIoTest, RoundTripsBitExactAndRefusesUncertifiedModels) {
     BundleMeta meta;
     meta.name = "test";
     BundleWriter w(dir / "m.h5", meta);
-    h5::Group g = w.CreateSection("seds");
+    h5::Group g = w.CreateSection(kSedsSection);
     WriteSedsModel(g, m);
     w.Commit();
   }
   const BundleReader reader(dir / "m.h5");
-  const SedsModel back = ReadSedsModel(reader.Section("seds"));
+  const SedsModel back = ReadSedsModel(reader.Section(kSedsSection));
   EXPECT_EQ(back.margin, m.margin);
   EXPECT_EQ(back.target, m.target);
   EXPECT_EQ(back.gating.priors, m.gating.priors);
@@ -162,7 +163,7 @@ TEST(SedsModelIoTest, RoundTripsBitExactAndRefusesUncertifiedModels) {
     BundleMeta meta;
     meta.name = "test";
     BundleWriter w(dir / "bad.h5", meta);
-    h5::Group g = w.CreateSection("seds");
+    h5::Group g = w.CreateSection(kSedsSection);
     EXPECT_THROW(WriteSedsModel(g, bad), ArgumentError);
     // Write it anyway, dataset by dataset, as a corrupt or tampered file would be.
     WriteSedsModel(g, m);

@@ -7,11 +7,11 @@
 #include <gtest/gtest.h>
 #include <hdf5.h>
 
-#include "grasp_db/database/grasp_set_writer.h"
 #include "runtime/bundle/bundle_reader.h"
+#include "runtime/bundle/bundle_sections.h"
 #include "runtime/bundle/bundle_writer.h"
 #include "runtime/common/error.h"
-#include "runtime/grasp/grasp_set_reader.h"
+#include "runtime/grasp/grasp_set_io.h"
 #include "runtime/grasp/wsg50_geometry.h"
 #include "tests/testing/test_paths.h"
 
@@ -121,7 +121,7 @@ class GraspSetBundle : public ::testing::Test {
     meta.name = "obj";
     BundleWriter w(path, meta);
     {
-      h5::Group s = w.CreateSection(kGraspSectionName);
+      h5::Group s = w.CreateSection(kGraspSection);
       WriteGraspSet(s, set);
       if (edit) edit(s);
     }
@@ -131,7 +131,7 @@ class GraspSetBundle : public ::testing::Test {
 
   std::string ReadError(const std::string& path) {
     try {
-      ReadGraspSet(BundleReader(path).Section(kGraspSectionName));
+      ReadGraspSet(BundleReader(path).Section(kGraspSection));
     } catch (const InputError& e) {
       return e.what();
     }
@@ -146,7 +146,7 @@ TEST_F(GraspSetBundle, RoundTrips) {
   info.friction = 0.7;
   info.score_kind = "test score";
   const GraspSet set({MakeGrasp(0.2, 0), MakeGrasp(0.9, 1)}, TwoBoxes(), info);
-  const GraspSet back = ReadGraspSet(BundleReader(Write(set)).Section(kGraspSectionName));
+  const GraspSet back = ReadGraspSet(BundleReader(Write(set)).Section(kGraspSection));
   ASSERT_EQ(back.size(), 2u);
   ASSERT_EQ(back.boxes().size(), 2u);
   EXPECT_EQ(back.info().friction, 0.7);
@@ -161,7 +161,7 @@ TEST_F(GraspSetBundle, RoundTrips) {
   }
   EXPECT_TRUE(back.boxes()[1].X_FB.isApprox(set.boxes()[1].X_FB, 1e-15));
   const GraspSet empty =
-      ReadGraspSet(BundleReader(Write(GraspSet({}, {}, {}))).Section(kGraspSectionName));
+      ReadGraspSet(BundleReader(Write(GraspSet({}, {}, {}))).Section(kGraspSection));
   EXPECT_TRUE(empty.empty());
 }
 

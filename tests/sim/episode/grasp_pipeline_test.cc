@@ -11,6 +11,7 @@
 #include "learn/bundle_compiler/bundle_compiler.h"
 #include "models/kitchenware.h"
 #include "runtime/arm/kuka_lwr4.h"
+#include "runtime/bundle/bundle_sections.h"
 #include "runtime/bundle/bundle_writer.h"
 #include "runtime/common/error.h"
 #include "runtime/pipeline/cds_reach_generator.h"
@@ -202,7 +203,7 @@ TEST_F(GraspPipelineTest, TheLibraryRefusesBadBundles) {
     ADD_FAILURE() << "a bundle without sections was accepted";
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("mug.h5"), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("ppf"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find(kPpfSection), std::string::npos) << e.what();
   }
   std::filesystem::copy_file(*dir_ / "bowl.h5", dir / "plate.h5");  // a bowl's bundle under another name
   EXPECT_THROW(ModelLibrary::LoadFolder(dir, {"plate"}), InputError);

@@ -4,6 +4,7 @@
 
 #include <fstream>
 
+#include "runtime/bundle/bundle_sections.h"
 #include "runtime/bundle/bundle_writer.h"
 #include "runtime/bundle/mesh_section.h"
 #include "runtime/common/error.h"
@@ -34,7 +35,7 @@ void WriteBundle(const std::filesystem::path& dir, const std::string& file, cons
     CollisionGeometry g;
     g.mesh = Box(0.08, 0.1);
     g.convex_pieces = {Box(0.08, 0.05), Box(0.04, 0.1)};
-    h5::Group section = writer.CreateSection("collision");
+    h5::Group section = writer.CreateSection(kCollisionSection);
     WriteCollisionGeometry(section, g);
   }
   writer.Commit();
