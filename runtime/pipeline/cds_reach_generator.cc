@@ -21,7 +21,7 @@ void CdsReachGenerator::Start(const ObjectModel& object, const Pose& X_GT, doubl
   CdsControllerOptions o;
   o.dt = options_.dt;
   o.align_distance = options_.align_distance;
-  controller_.emplace(object.cds, o);
+  controller_.emplace(*object.cds, o);
   reach_ = controller_->Begin(X_GT.translation(), Eigen::Quaterniond(X_GT.linear()));
 }
 

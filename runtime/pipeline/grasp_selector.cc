@@ -122,7 +122,7 @@ GraspSelection GraspSelector::Select(const ObjectModel& model, const Pose& X_WO,
   const Eigen::Vector3d down_W = -table_W.normal().normalized();
   const Eigen::Matrix3d R_WT_now = (X_WB_ * ik_.kinematics().ToolPose(q_now)).linear();
   const int yaws = model.symmetry() == Symmetry::kContinuousZ ? options_.yaw_samples : 1;
-  const GraspSet& set = model.grasps;
+  const GraspSet& set = *model.grasps;
 
   std::vector<Candidate> candidates;
   candidates.reserve(set.size() * yaws);

@@ -15,6 +15,8 @@ namespace kg {
 class ModelLibrary {
  public:
   ModelLibrary() = default;
+  // Throws kg::ArgumentError for a model without a PPF model, grasp set or
+  // reach dynamics, or two models of one name.
   explicit ModelLibrary(std::vector<ObjectModel> models);
 
   // Loads <folder>/<name>.h5 for every name in `names`, or every *.h5 in the

@@ -48,10 +48,10 @@ ObjectModel LoadObjectModel(const std::filesystem::path& bundle) {
                      std::string(ToString(m.ppf->symmetry())) + "' disagrees with /meta's '" +
                      std::string(ToString(m.meta.symmetry)) + "'");
   }
-  m.grasps = ReadGraspSet(reader.Section(kGraspSection));
-  if (m.grasps.empty()) throw InputError(where(kGraspSection) + ": the grasp set is empty");
-  m.cds = ReadCdsModel(reader.Section(kCdsSection));
-  const CdsVerificationReport v = VerifyCds(m.cds, LoadTimeVerification());
+  m.grasps = std::make_shared<const GraspSet>(ReadGraspSet(reader.Section(kGraspSection)));
+  if (m.grasps->empty()) throw InputError(where(kGraspSection) + ": the grasp set is empty");
+  m.cds = std::make_shared<const CdsModel>(ReadCdsModel(reader.Section(kCdsSection)));
+  const CdsVerificationReport v = VerifyCds(*m.cds, LoadTimeVerification());
   if (!v.passed()) {
     const std::string part = v.failed_part();
     throw InputError(where(kCdsSection) + "/" + part +

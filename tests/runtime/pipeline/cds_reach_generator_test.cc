@@ -4,6 +4,7 @@
 
 #include "runtime/pipeline/cds_reach_generator.h"
 
+#include <memory>
 #include <random>
 
 #include <gtest/gtest.h>
@@ -19,7 +20,8 @@ namespace {
 ObjectModel ModelWithLearnedCds() {
   std::mt19937 rng(7);
   ObjectModel m;
-  m.cds = LearnCds(GenerateReachDemos(ReachDemoOptions{}, rng).demos, CdsOptions{}).model;
+  m.cds = std::make_shared<const CdsModel>(
+      LearnCds(GenerateReachDemos(ReachDemoOptions{}, rng).demos, CdsOptions{}).model);
   return m;
 }
 

@@ -113,8 +113,8 @@ TEST_F(GraspPipelineTest, TheLineBaselineReachAlsoGraspsTheMug) {
 TEST_F(GraspPipelineTest, EveryBundleCarriesStableReachDynamics) {
   for (const ObjectModel& m : library_->models()) {
     std::string why;
-    EXPECT_TRUE(IsValid(m.cds, &why)) << m.name() << ": " << why;
-    EXPECT_GT(m.cds.master.num_components(), 0) << m.name();
+    EXPECT_TRUE(IsValid(*m.cds, &why)) << m.name() << ": " << why;
+    EXPECT_GT(m.cds->master.num_components(), 0) << m.name();
   }
 }
 
