@@ -36,6 +36,19 @@ IkOptions WithMargin(IkOptions o, double margin) {
   return o;
 }
 
+// An upper bound on the trajectory samples of one episode's motion at
+// control period `dt` (s): the control ticks of the longest reach, close,
+// lift (of `lift_height` metres) and hold, each with two to spare for the
+// clock's rounding, one sample every trajectory_decimation ticks.
+std::size_t MaxTrajectorySamples(const PipelineOptions& o, double dt, double lift_height) {
+  auto ticks = [dt](double seconds) {
+    return static_cast<std::size_t>(std::ceil(seconds / dt)) + 2;
+  };
+  const std::size_t total = ticks(o.reach_timeout) + ticks(o.close_timeout) +
+                            ticks(lift_height / o.lift_speed) + ticks(o.hold_time);
+  return total / static_cast<std::size_t>(o.trajectory_decimation) + 1;
+}
+
 }  // namespace
 
 bool PipelineOptions::IsValid(std::string* error) const {
@@ -208,6 +221,9 @@ bool GraspPipeline::Reach(Episode& e) {
   const Pose X_BW = X_WB_.inverse();
   const Pose X_GW = g.X_WG.inverse();
   e.t_motion = e.clock.Now();
+  // The trajectory of the whole motion goes into storage reserved here, so
+  // that no control tick (reach, close, lift, hold) allocates.
+  e.result.trajectory.reserve(MaxTrajectorySamples(options_, e.dt, g.lift_height));
   e.gripper.Move(std::min(e.gripper.max_width(), g.grasp.opening + options_.opening_margin), options_.grip_force);
   Pose X_GT_ref = X_GW * e.arm.ForwardKinematics(e.arm.positions());
   reach_->Start((*library_)[e.result.perception.detections[e.result.target].model], X_GT_ref, g.standoff);

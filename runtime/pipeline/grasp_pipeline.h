@@ -33,6 +33,10 @@
 //
 // Perception-to-first-motion latency = segmentation + detection + selection
 // (EpisodeResult::perception_ms).
+//
+// The control loops (reach, close, lift, hold) do not allocate: the
+// trajectory's storage is reserved for the longest motion when the reach
+// begins.
 
 #include <functional>
 #include <memory>

@@ -1,8 +1,12 @@
 // End-to-end tests of the grasping pipeline in simulation. The shipped
 // objects' bundles are built once for the whole binary (in a temp folder).
+// The allocation test runs the pipeline on the simulated camera's frame and
+// kinematic stand-ins for the arm, gripper and clock (no physics).
 
 #include "runtime/pipeline/grasp_pipeline.h"
 
+#include <algorithm>
+#include <cstddef>
 #include <fstream>
 #include <memory>
 
@@ -10,20 +14,82 @@
 
 #include "learn/bundle_compiler/bundle_compiler.h"
 #include "models/kitchenware.h"
+#include "runtime/arm/arm_kinematics.h"
 #include "runtime/arm/kuka_lwr4.h"
 #include "runtime/bundle/bundle_sections.h"
 #include "runtime/bundle/bundle_writer.h"
 #include "runtime/common/error.h"
 #include "runtime/pipeline/cds_reach_generator.h"
 #include "runtime/pipeline/line_reach.h"
+#include "sim/camera/sim_camera.h"
 #include "sim/scene/camera_placement.h"
 #include "bench/experiment/experiment.h"
+#include "tests/testing/allocation_counter.h"
 #include "tests/testing/test_paths.h"
 
 namespace kg {
 namespace {
 
 const BundleCompilerOptions kDefaults;  // the compiler's defaults, as `kgrasp bundle build` uses them
+
+// An arm that is where it was last commanded (no dynamics). While `measuring`,
+// it counts the control ticks (CommandPositions calls) and the largest
+// number of heap allocations the calling thread made between two of them:
+// one pass of the pipeline's control loop.
+class KinematicArm : public Arm {
+ public:
+  KinematicArm(const ArmModel& model, const Pose& X_WB)
+      : kinematics_(model), X_WB_(X_WB), q_(model.home) {}
+  const JointLimits& limits() const override { return kinematics_.model().limits; }
+  JointVector positions() const override { return q_; }
+  JointVector velocities() const override { return JointVector::Zero(); }
+  void CommandPositions(const JointVector& q) override {
+    q_ = q;
+    if (!measuring) return;
+    const std::size_t now = testing::ThreadAllocations();
+    if (ticks > 0) worst_tick_allocations = std::max(worst_tick_allocations, now - last_);
+    last_ = now;
+    ++ticks;
+  }
+  Pose ForwardKinematics(const JointVector& q) const override {
+    return X_WB_ * kinematics_.ToolPose(q);
+  }
+
+  bool measuring = false;
+  int ticks = 0;
+  std::size_t worst_tick_allocations = 0;
+
+ private:
+  ArmKinematics kinematics_;
+  Pose X_WB_;
+  JointVector q_;
+  std::size_t last_ = 0;
+};
+
+// Fingers that are at once where they were sent; they never hold.
+class InstantGripper : public Gripper {
+ public:
+  explicit InstantGripper(double max_width) : max_width_(max_width), width_(max_width) {}
+  void Move(double width, double /*force_limit*/) override {
+    width_ = std::clamp(width, 0.0, max_width_);
+  }
+  double width() const override { return width_; }
+  bool holding() const override { return false; }
+  double max_width() const override { return max_width_; }
+
+ private:
+  double max_width_;
+  double width_;
+};
+
+class CountingClock : public ControlClock {
+ public:
+  double Now() const override { return t_; }
+  void Advance(double dt) override { t_ += dt; }
+
+ private:
+  double t_ = 0.0;
+};
 
 class GraspPipelineTest : public ::testing::Test {
  protected:
@@ -177,6 +243,30 @@ TEST_F(GraspPipelineTest, AnObjectOutOfReachEndsWithNoReachableGraspWithoutMovin
   EXPECT_EQ(r.cause, FailureCause::kNoReachableGrasp) << r.detail;
   EXPECT_FALSE(r.pipeline.arm_moved);
   EXPECT_GT(r.pipeline.selection.rejected_ik, 0);
+}
+
+// The 1 kHz reach loop (measure, generate, IK, command, record) does not
+// allocate. Reach() runs only after perception and selection succeed on a
+// camera frame, so the frame is the simulated camera's; the arm, gripper
+// and clock are kinematic, so every allocation counted is the pipeline's.
+TEST_F(GraspPipelineTest, AReachTickDoesNotAllocate) {
+  const ExperimentOptions ex;
+  const Scene scene = RandomReachableScene(*pipeline_, {"mug"}, ex, 5);
+  SimCamera camera(scene, ex.episode.camera);
+  KinematicArm arm(KukaLwr4(ex.episode.world.gripper.X_GF().inverse()), ex.scene.X_WB);
+  InstantGripper gripper(ex.episode.world.gripper.max_opening);
+  CountingClock clock;
+  std::mt19937 rng(5);
+  const EpisodeResult r =
+      pipeline_->Run(camera, arm, gripper, clock, rng, [&](const StageRecord& s) {
+        arm.measuring = s.state == EpisodeState::kSelect &&
+                        !s.failed;  // on from the end of select to the end of reach
+      });
+  const StageRecord* reach = r.Stage(EpisodeState::kReach);
+  ASSERT_NE(reach, nullptr) << r.detail;
+  EXPECT_FALSE(reach->failed) << reach->detail;
+  EXPECT_GT(arm.ticks, 1000) << reach->detail;
+  EXPECT_EQ(arm.worst_tick_allocations, 0u) << "over " << arm.ticks << " reach ticks";
 }
 
 TEST_F(GraspPipelineTest, RebuildingAnUpToDateBundleIsSkipped) {
