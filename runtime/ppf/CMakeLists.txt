@@ -39,7 +39,8 @@ endif()
 kg_add_library(NAME ppf
   SOURCES ppf_feature.cc ppf_hash_table.cc ppf_model.cc ppf_model_io.cc kd_tree.cc scene_surflets.cc
           ppf_matcher.cc pose_clustering.cc point_to_plane_icp.cc detector.cc ppf_simd.cc ${_kg_ppf_simd}
-  PUBLIC_DEPS kg::geometry kg::bundle Eigen3::Eigen)
+  PUBLIC_DEPS kg::geometry kg::bundle Eigen3::Eigen
+  PRIVATE_DEPS kg::common)
 target_compile_definitions(kg_ppf PRIVATE ${_kg_ppf_simd_definitions})
 # The batch feature loop (simd/) vectorises only when sqrt need not set
 # errno and floating-point operations may be executed speculatively
