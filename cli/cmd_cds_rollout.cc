@@ -10,6 +10,7 @@
 #include "cli/command_registry.h"
 #include "learn/cds/cds_plot.h"
 #include "runtime/bundle/bundle_reader.h"
+#include "runtime/bundle/bundle_sections.h"
 #include "runtime/common/atomic_file.h"
 #include "runtime/common/error.h"
 #include "runtime/dynamics/cds_controller.h"
@@ -44,10 +45,10 @@ std::vector<double> ParseList(const std::string& text, const std::string& flag, 
 
 int Run(const Options& opt) {
   const BundleReader bundle(opt.model);
-  if (!bundle.HasSection("cds")) throw InputError(opt.model + ": no /cds section");
+  if (!bundle.HasSection(kCdsSection)) throw InputError(opt.model + ": no /cds section");
   CdsControllerOptions co;
   co.dt = opt.dt;
-  const CdsController controller(ReadCdsModel(bundle.Section("cds")), co);
+  const CdsController controller(ReadCdsModel(bundle.Section(kCdsSection)), co);
   const std::vector<double> f = ParseList(opt.from, "--from", 3);
   CdsRolloutOptions ro;
   ro.record_every = 1;

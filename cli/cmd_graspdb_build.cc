@@ -11,13 +11,13 @@
 #include "cli/progress_line.h"
 #include "grasp_db/database/grasp_database.h"
 #include "grasp_db/database/grasp_figure.h"
-#include "grasp_db/database/grasp_set_writer.h"
 #include "models/kitchenware.h"
 #include "models/mesh_import.h"
+#include "runtime/bundle/bundle_sections.h"
 #include "runtime/bundle/bundle_writer.h"
 #include "runtime/common/error.h"
 #include "runtime/common/hash.h"
-#include "runtime/grasp/grasp_set_reader.h"
+#include "runtime/grasp/grasp_set_io.h"
 
 namespace kg::cli {
 namespace {
@@ -95,7 +95,7 @@ int Run(const Options& opt) {
   {
     BundleWriter writer(opt.output, src.meta);
     {
-      h5::Group section = writer.CreateSection(kGraspSectionName);
+      h5::Group section = writer.CreateSection(kGraspSection);
       WriteGraspSet(section, db.grasps);
     }
     writer.Commit();

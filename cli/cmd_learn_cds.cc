@@ -13,6 +13,7 @@
 #include "learn/cds/cds_learner.h"
 #include "learn/cds/cds_plot.h"
 #include "learn/demos_io/demo_csv.h"
+#include "runtime/bundle/bundle_sections.h"
 #include "runtime/bundle/bundle_writer.h"
 #include "runtime/common/atomic_file.h"
 #include "runtime/common/error.h"
@@ -47,8 +48,7 @@ int Run(Options opt) {
   if (!opt.cds.IsValid(&error)) throw ArgumentError(error);
   const CdsResult res = LearnCds(set.demos, opt.cds);
   std::cerr << "\n";
-  const VerificationReport vm = VerifyStability(res.model.master, VerificationOptions());
-  const VerificationReport vs = VerifyStability(res.model.slave, VerificationOptions());
+  const CdsVerificationReport verification = VerifyCds(res.model, VerificationOptions());
 
   BundleMeta meta;
   meta.name = std::filesystem::path(opt.demos).stem().string();
@@ -64,7 +64,7 @@ int Run(Options opt) {
       {"beta",
        opt.cds.beta}}.dump();
   BundleWriter writer(opt.out, meta);
-  h5::Group g = writer.CreateSection("cds");
+  h5::Group g = writer.CreateSection(kCdsSection);
   WriteCdsModel(g, res.model);
   writer.Commit();
 
@@ -73,7 +73,7 @@ int Run(Options opt) {
   std::printf("inference: K = %d, log-likelihood %.1f, |E[xi_A | 0]| = %.2e m\n",
               res.summary.inference_components, res.summary.inference_log_likelihood,
               res.summary.constraint_residual);
-  std::cout << "master verification:\n" << vm.Text() << "slave verification:\n" << vs.Text();
+  std::cout << verification.Text();
   std::cout << "wrote " << opt.out << " (section /cds)\n";
 
   const std::string png =

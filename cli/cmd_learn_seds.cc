@@ -12,6 +12,7 @@
 #include "learn/demos_io/demo_csv.h"
 #include "learn/seds/seds_learner.h"
 #include "learn/seds/seds_plot.h"
+#include "runtime/bundle/bundle_sections.h"
 #include "runtime/bundle/bundle_writer.h"
 #include "runtime/common/atomic_file.h"
 #include "runtime/common/error.h"
@@ -104,7 +105,7 @@ int Run(const Options& opt) {
                                      {"target", opt.target.empty() ? "last sample" : opt.target}}
                           .dump();
   BundleWriter writer(opt.out, meta);
-  h5::Group g = writer.CreateSection("seds");
+  h5::Group g = writer.CreateSection(kSedsSection);
   WriteSedsModel(g, res.model);
   writer.Commit();
 

@@ -7,6 +7,7 @@
 
 #include "cli/command_registry.h"
 #include "runtime/bundle/bundle_reader.h"
+#include "runtime/bundle/bundle_sections.h"
 #include "runtime/common/error.h"
 #include "runtime/dynamics/stability_verification.h"
 
@@ -23,9 +24,9 @@ int Run(const Options& opt) {
   if (!opt.verification.IsValid(&error)) throw ArgumentError(error);
   const BundleReader reader(opt.model);
   std::vector<std::pair<std::string, h5::Group>> groups;
-  if (reader.HasSection("seds")) groups.emplace_back("/seds", reader.Section("seds"));
-  if (reader.HasSection("cds")) {
-    const h5::Group cds = reader.Section("cds");
+  if (reader.HasSection(kSedsSection)) groups.emplace_back("/seds", reader.Section(kSedsSection));
+  if (reader.HasSection(kCdsSection)) {
+    const h5::Group cds = reader.Section(kCdsSection);
     for (const char* part : {"master", "slave"}) {
       if (!cds.Has(part)) throw InputError(cds.Where(part) + ": missing CDS part");
       groups.emplace_back(std::string("/cds/") + part, cds.OpenGroup(part));

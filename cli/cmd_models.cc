@@ -15,6 +15,7 @@
 #include "models/kitchenware.h"
 #include "models/mesh_export.h"
 #include "models/piece_coverage.h"
+#include "runtime/bundle/bundle_sections.h"
 #include "runtime/bundle/bundle_writer.h"
 #include "runtime/bundle/mesh_section.h"
 #include "runtime/common/error.h"
@@ -45,7 +46,7 @@ void WriteBundle(const KitchenObject& obj, const std::filesystem::path& path) {
   meta.source_hash = obj.spec_hash;
   meta.build_params = obj.spec_json;
   BundleWriter writer(path, meta);
-  h5::Group collision = writer.CreateSection("collision");
+  h5::Group collision = writer.CreateSection(kCollisionSection);
   WriteCollisionGeometry(collision, obj.collision());
   writer.Commit();
 }

@@ -16,9 +16,10 @@
 #include "cli/command_registry.h"
 #include "cli/progress_line.h"
 #include "runtime/bundle/bundle_reader.h"
+#include "runtime/bundle/bundle_sections.h"
 #include "runtime/common/atomic_file.h"
 #include "runtime/common/error.h"
-#include "runtime/grasp/grasp_set_reader.h"
+#include "runtime/grasp/grasp_set_io.h"
 #include "sim/physics/grasp_trial.h"
 #include "sim/scene/scene_geometry.h"
 #include "sim/scene/scene_io.h"
@@ -88,7 +89,7 @@ int Run(const Options& opt) {
       opt.grasps.empty() ? std::filesystem::path(opt.bundles) / (opt.object + ".h5")
                          : std::filesystem::path(opt.grasps);
   const BundleReader reader(grasp_file);
-  const GraspSet set = ReadGraspSet(reader.Section(kGraspSectionName));
+  const GraspSet set = ReadGraspSet(reader.Section(kGraspSection));
   if (set.empty()) throw InputError(grasp_file.string() + ":/grasps: the grasp set is empty");
   if (opt.grasp >= static_cast<int>(set.size())) {
     throw InputError("--grasp " + std::to_string(opt.grasp) + ": the set has " +

@@ -59,7 +59,7 @@ Scene RandomReachableScene(const GraspPipeline& pipeline, const std::vector<std:
     models.push_back(&library[m]);
     SceneObject o;
     o.name = name;
-    o.geometry = library[m].collision;
+    o.geometry = *library[m].collision;
     o.symmetry = library[m].symmetry();
     scene_objects.push_back(o);
   }

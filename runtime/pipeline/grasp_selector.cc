@@ -162,7 +162,7 @@ GraspSelection GraspSelector::Select(const ObjectModel& model, const Pose& X_WO,
     }
     ++st.ik_checks;
     const Pose X_WP = c.X_WG * Translation(Eigen::Vector3d(0.0, 0.0, -standoff));
-    const double lift = LiftHeight(options_.lift, SwingRadius(model.collision, X_OW * c.X_WG.translation()),
+    const double lift = LiftHeight(options_.lift, SwingRadius(*model.collision, X_OW * c.X_WG.translation()),
                                    table_W.signedDistance(c.X_WG.translation()));
     const Pose X_WL = Translation(lift * Eigen::Vector3d::UnitZ()) * c.X_WG;
     SelectedGrasp s;

@@ -13,6 +13,7 @@ ModelLibrary::ModelLibrary(std::vector<ObjectModel> models) : models_(std::move(
     KG_CHECK_ARG(m.ppf != nullptr, "model '", m.name(), "' has no PPF model");
     KG_CHECK_ARG(m.grasps != nullptr, "model '", m.name(), "' has no grasp set");
     KG_CHECK_ARG(m.cds != nullptr, "model '", m.name(), "' has no reach dynamics");
+    KG_CHECK_ARG(m.collision != nullptr, "model '", m.name(), "' has no collision geometry");
     KG_CHECK_ARG(seen.insert(m.name()).second, "two models of '", m.name(), "'");
   }
 }

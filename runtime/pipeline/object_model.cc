@@ -57,11 +57,12 @@ ObjectModel LoadObjectModel(const std::filesystem::path& bundle) {
     throw InputError(where(kCdsSection) + "/" + part +
                      ": the reach dynamics fail the stability check:\n" + v.part(part).Text());
   }
-  m.collision = ReadCollisionGeometry(reader.Section(kCollisionSection));
-  if (m.collision.mesh.empty()) {
+  m.collision =
+      std::make_shared<const CollisionGeometry>(ReadCollisionGeometry(reader.Section(kCollisionSection)));
+  if (m.collision->mesh.empty()) {
     throw InputError(where(kCollisionSection) + ": the object mesh is empty");
   }
-  if (m.collision.convex_pieces.empty()) {
+  if (m.collision->convex_pieces.empty()) {
     throw InputError(where(kCollisionSection) + ": no convex pieces");
   }
   return m;

@@ -3,8 +3,7 @@
 // and nothing else. Each learned artifact is loaded once and held as
 // std::shared_ptr<const T>: immutable, never copied, shared by whoever needs
 // it (the detector holds the PPF models; a copy of an ObjectModel shares
-// them all). The collision geometry is, for now, a value: the experiment
-// (bench/experiment) copies it into its simulated scenes as one.
+// them all).
 
 #include <filesystem>
 #include <memory>
@@ -23,7 +22,7 @@ struct ObjectModel {
   std::shared_ptr<const PpfModel> ppf;     // pose detection model, object frame O
   std::shared_ptr<const GraspSet> grasps;  // WSG 50 grasps, O, best first (never empty)
   std::shared_ptr<const CdsModel> cds;     // reach dynamics in the grasp frame, m (verified stable)
-  CollisionGeometry collision;             // mesh and convex pieces, O, metres
+  std::shared_ptr<const CollisionGeometry> collision;  // mesh and convex pieces, O, metres
 
   const std::string& name() const { return meta.name; }
   Symmetry symmetry() const { return meta.symmetry; }

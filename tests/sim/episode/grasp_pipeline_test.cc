@@ -126,7 +126,7 @@ class GraspPipelineTest : public ::testing::Test {
       SceneObject o;
       o.name = name;
       o.X_WO = Translation(Eigen::Vector3d(p_xy.x(), p_xy.y(), scene.table.height));
-      o.geometry = m.collision;
+      o.geometry = *m.collision;
       o.symmetry = m.symmetry();
       scene.objects.push_back(o);
     }
