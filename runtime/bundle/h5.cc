@@ -24,35 +24,72 @@ void SilenceHdf5() {
 
 template <typename T>
 hid_t NativeType();
-template <> hid_t NativeType<double>() { return H5T_NATIVE_DOUBLE; }
-template <> hid_t NativeType<float>() { return H5T_NATIVE_FLOAT; }
-template <> hid_t NativeType<std::int64_t>() { return H5T_NATIVE_INT64; }
-template <> hid_t NativeType<std::int32_t>() { return H5T_NATIVE_INT32; }
-template <> hid_t NativeType<std::uint8_t>() { return H5T_NATIVE_UINT8; }
+template <>
+hid_t NativeType<double>() {
+  return H5T_NATIVE_DOUBLE;
+}
+template <>
+hid_t NativeType<float>() {
+  return H5T_NATIVE_FLOAT;
+}
+template <>
+hid_t NativeType<std::int64_t>() {
+  return H5T_NATIVE_INT64;
+}
+template <>
+hid_t NativeType<std::int32_t>() {
+  return H5T_NATIVE_INT32;
+}
+template <>
+hid_t NativeType<std::uint8_t>() {
+  return H5T_NATIVE_UINT8;
+}
 
 template <typename T>
 DType DTypeOf();
-template <> DType DTypeOf<double>() { return DType::kFloat64; }
-template <> DType DTypeOf<float>() { return DType::kFloat32; }
-template <> DType DTypeOf<std::int64_t>() { return DType::kInt64; }
-template <> DType DTypeOf<std::int32_t>() { return DType::kInt32; }
-template <> DType DTypeOf<std::uint8_t>() { return DType::kUInt8; }
+template <>
+DType DTypeOf<double>() {
+  return DType::kFloat64;
+}
+template <>
+DType DTypeOf<float>() {
+  return DType::kFloat32;
+}
+template <>
+DType DTypeOf<std::int64_t>() {
+  return DType::kInt64;
+}
+template <>
+DType DTypeOf<std::int32_t>() {
+  return DType::kInt32;
+}
+template <>
+DType DTypeOf<std::uint8_t>() {
+  return DType::kUInt8;
+}
 
 const char* DTypeName(DType t) {
   switch (t) {
-    case DType::kFloat64: return "float64";
-    case DType::kFloat32: return "float32";
-    case DType::kInt64: return "int64";
-    case DType::kInt32: return "int32";
-    case DType::kUInt8: return "uint8";
-    default: return "other";
+    case DType::kFloat64:
+      return "float64";
+    case DType::kFloat32:
+      return "float32";
+    case DType::kInt64:
+      return "int64";
+    case DType::kInt32:
+      return "int32";
+    case DType::kUInt8:
+      return "uint8";
+    default:
+      return "other";
   }
 }
 
 DType Classify(hid_t type) {
   const H5T_class_t cls = H5Tget_class(type);
   const size_t size = H5Tget_size(type);
-  if (cls == H5T_FLOAT) return size == 8 ? DType::kFloat64 : size == 4 ? DType::kFloat32 : DType::kOther;
+  if (cls == H5T_FLOAT)
+    return size == 8 ? DType::kFloat64 : size == 4 ? DType::kFloat32 : DType::kOther;
   if (cls == H5T_INTEGER) {
     const bool is_signed = H5Tget_sign(type) == H5T_SGN_2;
     if (is_signed && size == 8) return DType::kInt64;
@@ -62,12 +99,13 @@ DType Classify(hid_t type) {
   return DType::kOther;
 }
 
+// `first`: the index of data[0] in the dataset, for the message.
 template <typename T>
-void CheckFinite(const T* data, size_t n, const std::string& where) {
+void CheckFinite(const T* data, size_t n, const std::string& where, size_t first = 0) {
   if constexpr (std::is_floating_point_v<T>) {
     for (size_t i = 0; i < n; ++i) {
       if (!std::isfinite(data[i])) {
-        throw InputError(where + ": non-finite value at element " + std::to_string(i));
+        throw InputError(where + ": non-finite value at element " + std::to_string(first + i));
       }
     }
   }
@@ -91,21 +129,39 @@ void Handle::Close() {
   if (id_ < 0) return;
   if (H5Iis_valid(id_) > 0) {
     switch (kind_) {
-      case kFile: H5Fclose(id_); break;
-      case kGroup: H5Gclose(id_); break;
-      case kDataset: H5Dclose(id_); break;
-      case kDataspace: H5Sclose(id_); break;
-      case kAttribute: H5Aclose(id_); break;
-      case kDatatype: H5Tclose(id_); break;
-      case kPlist: H5Pclose(id_); break;
-      default: break;
+      case kFile:
+        H5Fclose(id_);
+        break;
+      case kGroup:
+        H5Gclose(id_);
+        break;
+      case kDataset:
+        H5Dclose(id_);
+        break;
+      case kDataspace:
+        H5Sclose(id_);
+        break;
+      case kAttribute:
+        H5Aclose(id_);
+        break;
+      case kDatatype:
+        H5Tclose(id_);
+        break;
+      case kPlist:
+        H5Pclose(id_);
+        break;
+      default:
+        break;
     }
   }
   id_ = -1;
 }
 
 Group::Group(std::shared_ptr<Handle> file, Handle group, std::string file_name, std::string path)
-    : file_(std::move(file)), group_(std::move(group)), file_name_(std::move(file_name)), path_(std::move(path)) {}
+    : file_(std::move(file)),
+      group_(std::move(group)),
+      file_name_(std::move(file_name)),
+      path_(std::move(path)) {}
 
 std::string Group::Where(const std::string& name) const {
   std::string p = path_;
@@ -169,12 +225,14 @@ void WriteRaw(hid_t loc, const std::string& where, const std::string& name, cons
     // damaged array is refused when read. They are not compressed: inflating
     // the PPF tables cost about 10 ms per model at every start of the runtime.
     std::vector<hsize_t> chunk = dims;
-    const hsize_t rows = std::max<hsize_t>(1, std::min<hsize_t>(dims[0], (1 << 16) / std::max<hsize_t>(1, total / dims[0])));
+    const hsize_t rows = std::max<hsize_t>(
+        1, std::min<hsize_t>(dims[0], (1 << 16) / std::max<hsize_t>(1, total / dims[0])));
     chunk[0] = rows;
     H5Pset_chunk(plist.id(), static_cast<int>(chunk.size()), chunk.data());
     H5Pset_fletcher32(plist.id());
   }
-  Handle ds(H5Dcreate2(loc, name.c_str(), NativeType<T>(), space.id(), H5P_DEFAULT, plist.id(), H5P_DEFAULT),
+  Handle ds(H5Dcreate2(loc, name.c_str(), NativeType<T>(), space.id(), H5P_DEFAULT, plist.id(),
+                       H5P_DEFAULT),
             kDataset);
   if (!ds.valid()) throw InputError(where + ": cannot create dataset (exists already?)");
   if (total > 0 && H5Dwrite(ds.id(), NativeType<T>(), H5S_ALL, H5S_ALL, H5P_DEFAULT, data) < 0) {
@@ -185,7 +243,8 @@ void WriteRaw(hid_t loc, const std::string& where, const std::string& name, cons
 }  // namespace
 
 template <typename T>
-void Group::WriteMatrix(const std::string& name, const Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic>& m) {
+void Group::WriteMatrix(const std::string& name,
+                        const Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic>& m) {
   const Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> rm = m;
   WriteRaw<T>(group_.id(), Where(name), name, rm.data(),
               {static_cast<hsize_t>(m.rows()), static_cast<hsize_t>(m.cols())});
@@ -196,21 +255,39 @@ void Group::WriteVector(const std::string& name, const std::vector<T>& v) {
   WriteRaw<T>(group_.id(), Where(name), name, v.data(), {static_cast<hsize_t>(v.size())});
 }
 
-DatasetInfo Group::Info(const std::string& name) const {
-  if (!Has(name) || IsGroup(name)) throw InputError(Where(name) + ": missing dataset");
-  Handle ds(H5Dopen2(group_.id(), name.c_str(), H5P_DEFAULT), kDataset);
-  if (!ds.valid()) throw InputError(Where(name) + ": cannot open dataset");
-  Handle space(H5Dget_space(ds.id()), kDataspace);
-  Handle type(H5Dget_type(ds.id()), kDatatype);
-  if (!space.valid() || !type.valid()) throw InputError(Where(name) + ": corrupt dataset header");
+namespace {
+
+Handle OpenDataset(hid_t loc, const std::string& where, const std::string& name) {
+  if (H5Lexists(loc, name.c_str(), H5P_DEFAULT) <= 0) throw InputError(where + ": missing dataset");
+  H5O_info_t info;
+  if (H5Oget_info_by_name(loc, name.c_str(), &info, H5P_DEFAULT) < 0 ||
+      info.type != H5O_TYPE_DATASET) {
+    throw InputError(where + ": missing dataset");
+  }
+  Handle ds(H5Dopen2(loc, name.c_str(), H5P_DEFAULT), kDataset);
+  if (!ds.valid()) throw InputError(where + ": cannot open dataset");
+  return ds;
+}
+
+DatasetInfo Describe(hid_t ds, const std::string& where) {
+  Handle space(H5Dget_space(ds), kDataspace);
+  Handle type(H5Dget_type(ds), kDatatype);
+  if (!space.valid() || !type.valid()) throw InputError(where + ": corrupt dataset header");
   const int rank = H5Sget_simple_extent_ndims(space.id());
-  if (rank < 0) throw InputError(Where(name) + ": corrupt dataspace");
+  if (rank < 0) throw InputError(where + ": corrupt dataspace");
   std::vector<hsize_t> dims(rank);
   H5Sget_simple_extent_dims(space.id(), dims.data(), nullptr);
   DatasetInfo info;
   info.shape.assign(dims.begin(), dims.end());
   info.dtype = Classify(type.id());
   return info;
+}
+
+}  // namespace
+
+DatasetInfo Group::Info(const std::string& name) const {
+  const Handle ds = OpenDataset(group_.id(), Where(name), name);
+  return Describe(ds.id(), Where(name));
 }
 
 namespace {
@@ -236,20 +313,24 @@ std::string ShapeText(const std::vector<std::int64_t>& shape) {
 }  // namespace
 
 template <typename T>
-Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic> Group::ReadMatrix(const std::string& name, std::int64_t rows,
+Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic> Group::ReadMatrix(const std::string& name,
+                                                                   std::int64_t rows,
                                                                    std::int64_t cols) const {
   const DatasetInfo info = Info(name);
   if (info.shape.size() != 2) {
     throw InputError(Where(name) + ": expected a 2-D dataset, got shape " + ShapeText(info.shape));
   }
   if (info.dtype != DTypeOf<T>()) {
-    throw InputError(Where(name) + ": expected " + DTypeName(DTypeOf<T>()) + ", got " + DTypeName(info.dtype));
+    throw InputError(Where(name) + ": expected " + DTypeName(DTypeOf<T>()) + ", got " +
+                     DTypeName(info.dtype));
   }
   if ((rows >= 0 && info.shape[0] != rows) || (cols >= 0 && info.shape[1] != cols)) {
-    throw InputError(Where(name) + ": expected shape (" + (rows >= 0 ? std::to_string(rows) : "*") + " x " +
-                     (cols >= 0 ? std::to_string(cols) : "*") + "), got " + ShapeText(info.shape));
+    throw InputError(Where(name) + ": expected shape (" + (rows >= 0 ? std::to_string(rows) : "*") +
+                     " x " + (cols >= 0 ? std::to_string(cols) : "*") + "), got " +
+                     ShapeText(info.shape));
   }
-  Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> rm(info.shape[0], info.shape[1]);
+  Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> rm(info.shape[0],
+                                                                       info.shape[1]);
   ReadRaw<T>(group_.id(), Where(name), name, rm.data(), static_cast<size_t>(rm.size()));
   return rm;
 }
@@ -261,7 +342,8 @@ std::vector<T> Group::ReadVector(const std::string& name, std::int64_t size) con
     throw InputError(Where(name) + ": expected a 1-D dataset, got shape " + ShapeText(info.shape));
   }
   if (info.dtype != DTypeOf<T>()) {
-    throw InputError(Where(name) + ": expected " + DTypeName(DTypeOf<T>()) + ", got " + DTypeName(info.dtype));
+    throw InputError(Where(name) + ": expected " + DTypeName(DTypeOf<T>()) + ", got " +
+                     DTypeName(info.dtype));
   }
   if (size >= 0 && info.shape[0] != size) {
     throw InputError(Where(name) + ": expected " + std::to_string(size) + " elements, got " +
@@ -272,12 +354,68 @@ std::vector<T> Group::ReadVector(const std::string& name, std::int64_t size) con
   return v;
 }
 
-#define KG_H5_INSTANTIATE(T)                                                                                  \
-  template void Group::WriteMatrix<T>(const std::string&, const Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic>&); \
-  template void Group::WriteVector<T>(const std::string&, const std::vector<T>&);                             \
-  template Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic> Group::ReadMatrix<T>(const std::string&, std::int64_t, \
-                                                                                 std::int64_t) const;         \
-  template std::vector<T> Group::ReadVector<T>(const std::string&, std::int64_t) const;
+template <typename T>
+std::int64_t Group::ReadRowBlocks(
+    const std::string& name, std::int64_t rows, std::int64_t cols,
+    const std::function<void(std::int64_t first_row, std::int64_t count, const T* values)>& consume)
+    const {
+  const std::string where = Where(name);
+  const Handle ds = OpenDataset(group_.id(), where, name);
+  const DatasetInfo info = Describe(ds.id(), where);
+  const int rank = cols == 0 ? 1 : 2;
+  if (static_cast<int>(info.shape.size()) != rank) {
+    throw InputError(where + ": expected a " + std::to_string(rank) + "-D dataset, got shape " +
+                     ShapeText(info.shape));
+  }
+  if (info.dtype != DTypeOf<T>()) {
+    throw InputError(where + ": expected " + DTypeName(DTypeOf<T>()) + ", got " +
+                     DTypeName(info.dtype));
+  }
+  if ((rows >= 0 && info.shape[0] != rows) || (rank == 2 && info.shape[1] != cols)) {
+    throw InputError(where + ": expected shape (" + (rows >= 0 ? std::to_string(rows) : "*") +
+                     (rank == 2 ? " x " + std::to_string(cols) : "") + "), got " +
+                     ShapeText(info.shape));
+  }
+  const hsize_t total_rows = static_cast<hsize_t>(info.shape[0]);
+  const hsize_t width = rank == 2 ? static_cast<hsize_t>(cols) : 1;
+  if (total_rows == 0 || width == 0) return info.shape[0];
+  // A block is one chunk of a chunked dataset (each chunk is then read and
+  // checksummed once), or 64 Ki values of another.
+  hsize_t block = std::max<hsize_t>(1, (hsize_t{1} << 16) / width);
+  const Handle plist(H5Dget_create_plist(ds.id()), kPlist);
+  if (plist.valid() && H5Pget_layout(plist.id()) == H5D_CHUNKED) {
+    hsize_t chunk[2] = {0, 0};
+    if (H5Pget_chunk(plist.id(), rank, chunk) == rank && chunk[0] > 0) block = chunk[0];
+  }
+  block = std::min(block, total_rows);
+  std::vector<T> buffer(block * width);
+  const Handle file_space(H5Dget_space(ds.id()), kDataspace);
+  for (hsize_t first = 0; first < total_rows; first += block) {
+    const hsize_t start[2] = {first, 0};
+    const hsize_t count[2] = {std::min(block, total_rows - first), width};
+    const Handle memory_space(H5Screate_simple(rank, count, nullptr), kDataspace);
+    if (!file_space.valid() || !memory_space.valid() ||
+        H5Sselect_hyperslab(file_space.id(), H5S_SELECT_SET, start, nullptr, count, nullptr) < 0 ||
+        H5Dread(ds.id(), NativeType<T>(), memory_space.id(), file_space.id(), H5P_DEFAULT,
+                buffer.data()) < 0) {
+      throw InputError(where + ": read failed (truncated or corrupt file)");
+    }
+    CheckFinite(buffer.data(), count[0] * width, where, first * width);
+    consume(static_cast<std::int64_t>(first), static_cast<std::int64_t>(count[0]), buffer.data());
+  }
+  return info.shape[0];
+}
+
+#define KG_H5_INSTANTIATE(T)                                                                    \
+  template void Group::WriteMatrix<T>(const std::string&,                                       \
+                                      const Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic>&); \
+  template void Group::WriteVector<T>(const std::string&, const std::vector<T>&);               \
+  template Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic> Group::ReadMatrix<T>(               \
+      const std::string&, std::int64_t, std::int64_t) const;                                    \
+  template std::vector<T> Group::ReadVector<T>(const std::string&, std::int64_t) const;         \
+  template std::int64_t Group::ReadRowBlocks<T>(                                                \
+      const std::string&, std::int64_t, std::int64_t,                                           \
+      const std::function<void(std::int64_t, std::int64_t, const T*)>&) const;
 KG_H5_INSTANTIATE(double)
 KG_H5_INSTANTIATE(float)
 KG_H5_INSTANTIATE(std::int64_t)
@@ -287,17 +425,20 @@ KG_H5_INSTANTIATE(std::uint8_t)
 
 namespace {
 
-void WriteAttrRaw(hid_t loc, const std::string& where, const std::string& name, hid_t type, const void* data) {
+void WriteAttrRaw(hid_t loc, const std::string& where, const std::string& name, hid_t type,
+                  const void* data) {
   if (H5Aexists(loc, name.c_str()) > 0) H5Adelete(loc, name.c_str());
   Handle space(H5Screate(H5S_SCALAR), kDataspace);
-  Handle attr(H5Acreate2(loc, name.c_str(), type, space.id(), H5P_DEFAULT, H5P_DEFAULT), kAttribute);
+  Handle attr(H5Acreate2(loc, name.c_str(), type, space.id(), H5P_DEFAULT, H5P_DEFAULT),
+              kAttribute);
   if (!attr.valid() || H5Awrite(attr.id(), type, data) < 0) {
     throw InputError(where + ": cannot write attribute '" + name + "'");
   }
 }
 
 Handle OpenAttr(hid_t loc, const std::string& where, const std::string& name) {
-  if (H5Aexists(loc, name.c_str()) <= 0) throw InputError(where + ": missing attribute '" + name + "'");
+  if (H5Aexists(loc, name.c_str()) <= 0)
+    throw InputError(where + ": missing attribute '" + name + "'");
   Handle attr(H5Aopen(loc, name.c_str(), H5P_DEFAULT), kAttribute);
   if (!attr.valid()) throw InputError(where + ": cannot open attribute '" + name + "'");
   return attr;
@@ -321,7 +462,9 @@ void Group::SetAttr(const std::string& name, std::int64_t value) {
   WriteAttrRaw(group_.id(), Where(), name, H5T_NATIVE_INT64, &value);
 }
 
-bool Group::HasAttr(const std::string& name) const { return H5Aexists(group_.id(), name.c_str()) > 0; }
+bool Group::HasAttr(const std::string& name) const {
+  return H5Aexists(group_.id(), name.c_str()) > 0;
+}
 
 std::string Group::GetString(const std::string& name) const {
   Handle attr = OpenAttr(group_.id(), Where(), name);

@@ -6,12 +6,12 @@
 // Matrices are stored row-major as (rows x cols) datasets, so an Eigen
 // (3 x N) matrix appears in HDF5 tools as 3 rows of N values.
 
+#include <Eigen/Core>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
 
 namespace kg::h5 {
 
@@ -61,17 +61,30 @@ class Group {
 
   // Datasets. T is double, float, std::int64_t, std::int32_t or std::uint8_t.
   template <typename T>
-  void WriteMatrix(const std::string& name, const Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic>& m);
+  void WriteMatrix(const std::string& name,
+                   const Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic>& m);
   template <typename T>
   void WriteVector(const std::string& name, const std::vector<T>& v);
   // Reads a 2-D dataset; `rows`/`cols` >= 0 demand that size. Floating
   // datasets are checked to be finite.
   template <typename T>
-  Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic> ReadMatrix(const std::string& name, std::int64_t rows = -1,
+  Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic> ReadMatrix(const std::string& name,
+                                                              std::int64_t rows = -1,
                                                               std::int64_t cols = -1) const;
   // Reads a 1-D dataset; `size` >= 0 demands that length.
   template <typename T>
   std::vector<T> ReadVector(const std::string& name, std::int64_t size = -1) const;
+  // Streams a large dataset into the caller's own layout without holding it
+  // twice: reads the 2-D (rows x cols) dataset `name`, or the 1-D (rows) one
+  // when `cols` is 0, a block of rows at a time (the dataset's chunks), in
+  // order, and calls consume(first_row, count, values) with each block's
+  // values, row-major (count x max(cols, 1)), in a buffer reused between
+  // blocks. `rows` >= 0 demands that many rows. Floating datasets are
+  // checked to be finite. Returns the number of rows.
+  template <typename T>
+  std::int64_t ReadRowBlocks(const std::string& name, std::int64_t rows, std::int64_t cols,
+                             const std::function<void(std::int64_t first_row, std::int64_t count,
+                                                      const T* values)>& consume) const;
   DatasetInfo Info(const std::string& name) const;
 
   // Scalar attributes on this group.
@@ -104,7 +117,8 @@ class File {
   void Close();
 
  private:
-  File(std::shared_ptr<Handle> h, std::string path) : handle_(std::move(h)), path_(std::move(path)) {}
+  File(std::shared_ptr<Handle> h, std::string path)
+      : handle_(std::move(h)), path_(std::move(path)) {}
   std::shared_ptr<Handle> handle_;
   std::string path_;
 };

@@ -4,13 +4,12 @@
 // value, built offline (learn/ppf) or read from a bundle (ppf_model_io.h),
 // shared between detectors by const reference or shared_ptr<const PpfModel>.
 
+#include <Eigen/Core>
 #include <cstdint>
 #include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "runtime/geometry/symmetry.h"
 #include "runtime/ppf/kd_tree.h"
@@ -33,31 +32,34 @@ struct PpfModelStats {
   std::int64_t pairs_stored = 0;  // entries in the hash table
   double sampling_step = 0;       // metres between model surflets
   double refine_step = 0;         // metres between refinement surflets
-  double d_th = 0;                // symmetric pruning: max translation of the aligning transform, metres
-  double alpha_th = 0;            // symmetric pruning: max roll/pitch (tilt of z) of the aligning rotation, rad
+  double d_th = 0;      // symmetric pruning: max translation of the aligning transform, metres
+  double alpha_th = 0;  // symmetric pruning: max roll/pitch (tilt of z) of the aligning
+                        // rotation, rad
   // 1 - pairs_stored / pairs_total.
   double discarded_fraction() const {
-    return pairs_total > 0 ? 1.0 - static_cast<double>(pairs_stored) / static_cast<double>(pairs_total) : 0.0;
+    return pairs_total > 0
+               ? 1.0 - static_cast<double>(pairs_stored) / static_cast<double>(pairs_total)
+               : 0.0;
   }
 };
 
 // Everything a PpfModel is made of, as plain data.
 struct PpfModelData {
-  std::string name;                    // object name
+  std::string name;                     // object name
   Symmetry symmetry = Symmetry::kNone;  // kContinuousZ: symmetric about the object z axis
   PpfMode mode = PpfMode::kDrost;
-  double diameter = 0;                 // metres: largest distance between two surface points
+  double diameter = 0;  // metres: largest distance between two surface points
   PpfQuantisation quantisation;
-  Eigen::Matrix3Xf points;             // (3 x N) model surflets, object frame, metres
-  Eigen::Matrix3Xf normals;            // (3 x N) unit outward normals, object frame
-  Eigen::Matrix3Xf row_points;         // (3 x R) reference point of each accumulator row, object frame
-  Eigen::Matrix3Xf row_normals;        // (3 x R) its unit normal (Drost mode: the surflets themselves;
-                                       // symmetric mode: surflets rotated about z onto the x-z meridian)
+  Eigen::Matrix3Xf points;       // (3 x N) model surflets, object frame, metres
+  Eigen::Matrix3Xf normals;      // (3 x N) unit outward normals, object frame
+  Eigen::Matrix3Xf row_points;   // (3 x R) reference point of each accumulator row, object frame
+  Eigen::Matrix3Xf row_normals;  // (3 x R) its unit normal (Drost mode: the surflets themselves;
+                                 // symmetric mode: surflets rotated about z onto the x-z meridian)
   std::vector<std::uint32_t> keys;     // (K) sorted unique keys
-  std::vector<std::uint32_t> offsets;  // (K + 1) entries of keys[s] are [offsets[s], offsets[s + 1])
+  std::vector<std::uint32_t> offsets;  // (K + 1) entries of keys[s]: [offsets[s], offsets[s + 1])
   std::vector<PpfEntry> entries;       // (E) stored pairs; entry.row indexes the rows
-  Eigen::Matrix3Xf refine_points;      // (3 x M) dense surflets for ICP and scoring, object frame, metres
-  Eigen::Matrix3Xf refine_normals;     // (3 x M) unit outward normals
+  Eigen::Matrix3Xf refine_points;   // (3 x M) dense surflets for ICP and scoring, object frame, m
+  Eigen::Matrix3Xf refine_normals;  // (3 x M) unit outward normals
   PpfModelStats stats;
 };
 
@@ -91,7 +93,7 @@ class PpfModel {
   Eigen::Vector3f row_p_O(int r) const { return data_.row_points.col(r); }
 
  private:
-  PpfModelData data_;
+  PpfModelData data_;  // keys, offsets and entries moved into table_
   PpfHashTable table_;
   std::vector<Eigen::Matrix3f> row_R_gO_;  // (R)
   KdTree3f refine_tree_;

@@ -1,5 +1,6 @@
 #include "runtime/ppf/ppf_model_io.h"
 
+#include <algorithm>
 #include <limits>
 
 #include "runtime/common/error.h"
@@ -7,48 +8,89 @@
 namespace kg {
 namespace {
 
+// Rows of a dataset of `info`'s shape (0 for a scalar: the read then rejects it).
+std::int64_t RowsOf(const h5::DatasetInfo& info) { return info.shape.empty() ? 0 : info.shape[0]; }
+
+// An (rows x 3) dataset is a (3 x rows) column-major matrix in memory: the
+// blocks are copied straight into place.
 Eigen::Matrix3Xf ReadSurfletMatrix(const h5::Group& g, const std::string& name, std::int64_t rows) {
-  return g.ReadMatrix<float>(name, rows, 3).transpose();
+  Eigen::Matrix3Xf m(3, rows >= 0 ? rows : RowsOf(g.Info(name)));
+  g.ReadRowBlocks<float>(name, m.cols(), 3,
+                         [&](std::int64_t first, std::int64_t count, const float* values) {
+                           std::copy(values, values + 3 * count, m.data() + 3 * first);
+                         });
+  return m;
 }
 
-std::vector<std::uint32_t> ReadIndexVector(const h5::Group& g, const std::string& name, std::int64_t size) {
-  const std::vector<std::int32_t> raw = g.ReadVector<std::int32_t>(name, size);
-  std::vector<std::uint32_t> out(raw.size());
-  for (std::size_t i = 0; i < raw.size(); ++i) {
-    if (raw[i] < 0) {
-      throw InputError(g.Where(name) + ": element " + std::to_string(i) + " is negative (" + std::to_string(raw[i]) +
-                       ")");
-    }
-    out[i] = static_cast<std::uint32_t>(raw[i]);
-  }
+std::vector<std::uint32_t> ReadIndexVector(const h5::Group& g, const std::string& name,
+                                           std::int64_t size) {
+  std::vector<std::uint32_t> out;
+  out.reserve(size >= 0 ? size : RowsOf(g.Info(name)));
+  g.ReadRowBlocks<std::int32_t>(
+      name, size, 0, [&](std::int64_t first, std::int64_t count, const std::int32_t* raw) {
+        for (std::int64_t i = 0; i < count; ++i) {
+          if (raw[i] < 0) {
+            throw InputError(g.Where(name) + ": element " + std::to_string(first + i) +
+                             " is negative (" + std::to_string(raw[i]) + ")");
+          }
+          out.push_back(static_cast<std::uint32_t>(raw[i]));
+        }
+      });
   return out;
+}
+
+// The (E x 3) int32 entries straight into the table's array, with room for
+// its padding (PpfHashTable::kEntryPadding) so that the table need not
+// reallocate it, checked as they are converted.
+std::vector<PpfEntry> ReadEntries(const h5::Group& g) {
+  std::vector<PpfEntry> entries;
+  entries.reserve(RowsOf(g.Info("entries")) + PpfHashTable::kEntryPadding);
+  g.ReadRowBlocks<std::int32_t>(
+      "entries", -1, 3, [&](std::int64_t first, std::int64_t count, const std::int32_t* e) {
+        for (std::int64_t k = 0; k < count; ++k, e += 3) {
+          const std::int32_t row = e[0], phi = e[1], weight = e[2];
+          if (row < 0 || phi < 0 || phi > 65535 || weight < 1 || weight > 65535) {
+            throw InputError(g.Where("entries") + ": row " + std::to_string(first + k) + " = (" +
+                             std::to_string(row) + ", " + std::to_string(phi) + ", " +
+                             std::to_string(weight) +
+                             ") out of range (row >= 0, phi in [0, 65535], weight in [1, 65535])");
+          }
+          entries.push_back(PpfEntry{static_cast<std::uint32_t>(row),
+                                     static_cast<std::uint16_t>(phi),
+                                     static_cast<std::uint16_t>(weight)});
+        }
+      });
+  return entries;
 }
 
 int ReadPositiveInt(const h5::Group& g, const std::string& name) {
   const std::int64_t v = g.GetInt(name);
   if (v < 1 || v > std::numeric_limits<int>::max()) {
-    throw InputError(g.Where() + ": attribute " + name + " must be a positive integer, got " + std::to_string(v));
+    throw InputError(g.Where() + ": attribute " + name + " must be a positive integer, got " +
+                     std::to_string(v));
   }
   return static_cast<int>(v);
 }
 
 }  // namespace
 
-PpfModel ReadPpfModel(const h5::Group& g) {
+PpfModelData ReadPpfModelData(const h5::Group& g) {
   const std::int64_t version = g.GetInt("format_version");
   if (version != kPpfFormatVersion) {
-    throw InputError(g.Where() + ": unsupported ppf format version " + std::to_string(version) + " (expected " +
-                     std::to_string(kPpfFormatVersion) + ")");
+    throw InputError(g.Where() + ": unsupported ppf format version " + std::to_string(version) +
+                     " (expected " + std::to_string(kPpfFormatVersion) + ")");
   }
   PpfModelData d;
   d.name = g.GetString("name");
   const std::string sym = g.GetString("symmetry");
   const auto symmetry = ParseSymmetry(sym);
-  if (!symmetry) throw InputError(g.Where() + ": unknown symmetry '" + sym + "' (expected 'z' or 'none')");
+  if (!symmetry)
+    throw InputError(g.Where() + ": unknown symmetry '" + sym + "' (expected 'z' or 'none')");
   d.symmetry = *symmetry;
   const std::string mode = g.GetString("mode");
   const auto parsed_mode = ParsePpfMode(mode);
-  if (!parsed_mode) throw InputError(g.Where() + ": unknown mode '" + mode + "' (expected 'drost' or 'symmetric')");
+  if (!parsed_mode)
+    throw InputError(g.Where() + ": unknown mode '" + mode + "' (expected 'drost' or 'symmetric')");
   d.mode = *parsed_mode;
   d.diameter = g.GetDouble("diameter");
   d.quantisation.distance_step = static_cast<float>(g.GetDouble("distance_step"));
@@ -67,30 +109,27 @@ PpfModel ReadPpfModel(const h5::Group& g) {
   d.row_normals = ReadSurfletMatrix(g, "row_normals", d.row_points.cols());
   d.keys = ReadIndexVector(g, "keys", -1);
   d.offsets = ReadIndexVector(g, "offsets", static_cast<std::int64_t>(d.keys.size()) + 1);
-  const Eigen::MatrixXi entries = g.ReadMatrix<std::int32_t>("entries", -1, 3);
-  if (!d.offsets.empty() && d.offsets.back() != entries.rows()) {
+  d.entries = ReadEntries(g);
+  if (!d.offsets.empty() && d.offsets.back() != d.entries.size()) {
     throw InputError(g.Where("offsets") + ": last offset " + std::to_string(d.offsets.back()) +
-                     " does not match the " + std::to_string(entries.rows()) + " entries");
-  }
-  d.entries.resize(entries.rows());
-  for (Eigen::Index e = 0; e < entries.rows(); ++e) {
-    const int row = entries(e, 0), phi = entries(e, 1), weight = entries(e, 2);
-    if (row < 0 || phi < 0 || phi > 65535 || weight < 1 || weight > 65535) {
-      throw InputError(g.Where("entries") + ": row " + std::to_string(e) + " = (" + std::to_string(row) + ", " +
-                       std::to_string(phi) + ", " + std::to_string(weight) +
-                       ") out of range (row >= 0, phi in [0, 65535], weight in [1, 65535])");
-    }
-    d.entries[e] = PpfEntry{static_cast<std::uint32_t>(row), static_cast<std::uint16_t>(phi),
-                            static_cast<std::uint16_t>(weight)};
+                     " does not match the " + std::to_string(d.entries.size()) + " entries");
   }
   d.stats.pairs_stored = static_cast<std::int64_t>(d.entries.size());
   d.refine_points = ReadSurfletMatrix(g, "refine_points", -1);
   d.refine_normals = ReadSurfletMatrix(g, "refine_normals", d.refine_points.cols());
+  return d;
+}
+
+PpfModel IndexPpfModel(PpfModelData data, const std::string& where) {
   try {
-    return PpfModel(std::move(d));
+    return PpfModel(std::move(data));
   } catch (const ArgumentError& e) {
-    throw InputError(g.Where() + ": inconsistent PPF model: " + e.what());
+    throw InputError(where + ": inconsistent PPF model: " + e.what());
   }
+}
+
+PpfModel ReadPpfModel(const h5::Group& section) {
+  return IndexPpfModel(ReadPpfModelData(section), section.Where());
 }
 
 }  // namespace kg

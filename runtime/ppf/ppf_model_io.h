@@ -3,7 +3,8 @@
 // WritePpfModel). Format version 1, all matrices row-major (rows x cols):
 //   @format_version int64  1
 //   @name, @symmetry ("z" | "none"), @mode ("drost" | "symmetric")  strings
-//   @diameter, @distance_step, @sampling_step, @refine_step, @d_th, @alpha_th  float64 (metres, rad)
+//   @diameter, @distance_step, @sampling_step, @refine_step, @d_th, @alpha_th
+//                                  float64 (metres, rad)
 //   @num_distance_bins, @num_angle_bins, @num_alpha_bins, @pairs_total  int64
 //   @pairs_stored int64, @pairs_discarded_fraction float64 (both informative)
 //   points, normals                (N x 3) float32, object frame, metres / unit
@@ -24,5 +25,13 @@ inline constexpr std::int64_t kPpfFormatVersion = 1;
 // dataset or attribute, wrong shape or type, out-of-range values, or any
 // inconsistency the PpfModel constructor rejects.
 PpfModel ReadPpfModel(const h5::Group& section);
+
+// ReadPpfModel in its two steps, for a loader that indexes one model on
+// another thread while it reads the next file (the HDF5 reads stay on one
+// thread): the section's contents, checked against the format; then the
+// PpfModel constructor, its kg::ArgumentError rethrown as the kg::InputError
+// ReadPpfModel throws, naming `where` (the section's h5::Group::Where()).
+PpfModelData ReadPpfModelData(const h5::Group& section);
+PpfModel IndexPpfModel(PpfModelData data, const std::string& where);
 
 }  // namespace kg

@@ -1,7 +1,8 @@
+#include <gtest/gtest.h>
+
 #include <filesystem>
 #include <fstream>
-
-#include <gtest/gtest.h>
+#include <limits>
 
 #include "runtime/bundle/bundle_reader.h"
 #include "runtime/bundle/bundle_writer.h"
@@ -88,7 +89,8 @@ TEST_F(BundleTest, RoundTripsBitExact) {
   EXPECT_EQ(back.mesh.faces, g.mesh.faces);
   ASSERT_EQ(back.convex_pieces.size(), 2u);
   for (int i = 0; i < 2; ++i) {
-    EXPECT_TRUE((back.convex_pieces[i].vertices.array() == g.convex_pieces[i].vertices.array()).all());
+    EXPECT_TRUE(
+        (back.convex_pieces[i].vertices.array() == g.convex_pieces[i].vertices.array()).all());
     EXPECT_EQ(back.convex_pieces[i].faces, g.convex_pieces[i].faces);
   }
   const h5::Group extra = r.Section("extra");
@@ -99,8 +101,70 @@ TEST_F(BundleTest, RoundTripsBitExact) {
 
 TEST_F(BundleTest, LargeArraysRoundTripThroughCompression) {
   Eigen::MatrixXd big = Eigen::MatrixXd::Random(20000, 3);
-  const fs::path path = Write(Meta(), [&](BundleWriter& w) { w.CreateSection("ppf").WriteMatrix<double>("big", big); });
-  EXPECT_TRUE((BundleReader(path).Section("ppf").ReadMatrix<double>("big", 20000, 3).array() == big.array()).all());
+  const fs::path path = Write(
+      Meta(), [&](BundleWriter& w) { w.CreateSection("ppf").WriteMatrix<double>("big", big); });
+  EXPECT_TRUE(
+      (BundleReader(path).Section("ppf").ReadMatrix<double>("big", 20000, 3).array() == big.array())
+          .all());
+}
+
+// Streaming reads see every row once, in order, in blocks of whole chunks,
+// with the values ReadMatrix / ReadVector return; and check as they do.
+TEST_F(BundleTest, RowBlocksMatchWholeReads) {
+  Eigen::MatrixXi big = Eigen::MatrixXi::Random(50000, 3);  // chunked: 21845 rows per chunk
+  Eigen::MatrixXf small = Eigen::MatrixXf::Random(7, 3);    // contiguous
+  std::vector<std::int32_t> line(70000);
+  for (std::size_t i = 0; i < line.size(); ++i) line[i] = static_cast<std::int32_t>(i * 7 - 3);
+  Eigen::MatrixXf bad = Eigen::MatrixXf::Zero(5000, 3);
+  bad(4321, 2) = std::numeric_limits<float>::infinity();
+  const fs::path path = Write(Meta(), [&](BundleWriter& w) {
+    h5::Group g = w.CreateSection("ppf");
+    g.WriteMatrix<std::int32_t>("big", big);
+    g.WriteMatrix<float>("small", small);
+    g.WriteVector<std::int32_t>("line", line);
+    g.WriteMatrix<float>("bad", bad);
+  });
+  const BundleReader r(path);
+  const h5::Group g = r.Section("ppf");
+  const auto stream = [&](const std::string& name, std::int64_t rows, std::int64_t cols, auto tag) {
+    using T = decltype(tag);
+    std::vector<T> values;
+    std::vector<std::int64_t> firsts;
+    const std::int64_t n = g.ReadRowBlocks<T>(
+        name, rows, cols, [&](std::int64_t first, std::int64_t count, const T* v) {
+          EXPECT_EQ(first,
+                    static_cast<std::int64_t>(values.size()) / std::max<std::int64_t>(cols, 1));
+          firsts.push_back(first);
+          values.insert(values.end(), v, v + count * std::max<std::int64_t>(cols, 1));
+        });
+    EXPECT_EQ(n * std::max<std::int64_t>(cols, 1), static_cast<std::int64_t>(values.size()));
+    return std::make_pair(values, firsts);
+  };
+  const auto [big_values, big_firsts] = stream("big", -1, 3, std::int32_t{});
+  EXPECT_EQ(big_firsts, (std::vector<std::int64_t>{0, 21845, 43690}));
+  const Eigen::MatrixXi big_back =
+      Eigen::Map<const Eigen::Matrix<int, Eigen::Dynamic, 3, Eigen::RowMajor>>(big_values.data(),
+                                                                               50000, 3);
+  EXPECT_EQ(big_back, big);
+  EXPECT_EQ(big_back, g.ReadMatrix<std::int32_t>("big"));
+  const auto [small_values, small_firsts] = stream("small", 7, 3, float{});
+  EXPECT_EQ(small_firsts, (std::vector<std::int64_t>{0}));
+  EXPECT_TRUE(
+      (Eigen::Map<const Eigen::Matrix<float, 7, 3, Eigen::RowMajor>>(small_values.data()).array() ==
+       small.array())
+          .all());
+  EXPECT_EQ(stream("line", 70000, 0, std::int32_t{}).first, line);
+  const auto ignore = [](std::int64_t, std::int64_t, const auto*) {};
+  ExpectThrowsWith([&] { g.ReadRowBlocks<float>("bad", -1, 3, ignore); },
+                   "non-finite value at element 12965");
+  ExpectThrowsWith([&] { g.ReadRowBlocks<std::int32_t>("big", 49999, 3, ignore); },
+                   "expected shape (49999 x 3)");
+  ExpectThrowsWith([&] { g.ReadRowBlocks<std::int32_t>("line", -1, 3, ignore); },
+                   "expected a 2-D dataset");
+  ExpectThrowsWith([&] { g.ReadRowBlocks<float>("big", -1, 3, ignore); },
+                   "expected float32, got int32");
+  ExpectThrowsWith([&] { g.ReadRowBlocks<float>("none", -1, 3, ignore); },
+                   "/ppf/none: missing dataset");
 }
 
 TEST_F(BundleTest, RejectsTruncatedFile) {
@@ -109,7 +173,12 @@ TEST_F(BundleTest, RejectsTruncatedFile) {
   });
   const auto size = fs::file_size(path);
   fs::resize_file(path, size / 2);
-  ExpectThrowsWith([&] { BundleReader r(path); ReadCollisionGeometry(r.Section("ppf")); }, path.string());
+  ExpectThrowsWith(
+      [&] {
+        BundleReader r(path);
+        ReadCollisionGeometry(r.Section("ppf"));
+      },
+      path.string());
   fs::resize_file(path, 100);
   ExpectThrowsWith([&] { BundleReader r(path); }, path.string());
 }
@@ -130,7 +199,8 @@ TEST_F(BundleTest, RejectsNanInDataset) {
     WriteCollisionGeometry(c, g);
   });
   const BundleReader r(path);
-  ExpectThrowsWith([&] { ReadCollisionGeometry(r.Section("collision")); }, "/collision/mesh_vertices: non-finite");
+  ExpectThrowsWith([&] { ReadCollisionGeometry(r.Section("collision")); },
+                   "/collision/mesh_vertices: non-finite");
 }
 
 TEST_F(BundleTest, RejectsWrongShapesAndMissingParts) {
@@ -139,7 +209,8 @@ TEST_F(BundleTest, RejectsWrongShapesAndMissingParts) {
     c.WriteMatrix<double>("mesh_vertices", Eigen::MatrixXd::Zero(4, 2));
   });
   const BundleReader r(path);
-  ExpectThrowsWith([&] { ReadCollisionGeometry(r.Section("collision")); }, "expected shape (* x 3), got (4 x 2)");
+  ExpectThrowsWith([&] { ReadCollisionGeometry(r.Section("collision")); },
+                   "expected shape (* x 3), got (4 x 2)");
   ExpectThrowsWith([&] { r.Section("grasps"); }, "no 'grasps' section");
   ExpectThrowsWith([&] { BundleReader missing(dir_ / "missing.h5"); }, "missing.h5");
   const fs::path junk = dir_ / "junk.h5";
