@@ -37,6 +37,6 @@ kg_add_cli(kgrasp-bench
        nlohmann_json::nlohmann_json)
 kg_add_cli(kgrasp
   SOURCES main.cc cmd_detect.cc
-  DEPS kg::ppf kg::segmentation kg::cloud_io kg::bundle kg::common nlohmann_json::nlohmann_json)
+  DEPS kg::perception kg::ppf kg::segmentation kg::cloud_io kg::common nlohmann_json::nlohmann_json)
 # `kgrasp` runs the helpers: building it builds them.
 add_dependencies(kgrasp kgrasp-build kgrasp-learn kgrasp-sim kgrasp-bench)
