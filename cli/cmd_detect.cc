@@ -15,6 +15,7 @@
 #include "cli/command_table.h"
 #include "runtime/cloud_io/point_cloud_file.h"
 #include "runtime/common/error.h"
+#include "runtime/common/huge_page_heap.h"
 #include "runtime/perception/cloud_detection.h"
 #include "runtime/perception/ppf_model_folder.h"
 
@@ -42,6 +43,9 @@ nlohmann::json PoseJson(const Pose& X) {
 }
 
 int Run(const Options& opt) {
+  // A one-shot process that fills about 40 MB: the heap grows once, on
+  // transparent huge pages (runtime/common/huge_page_heap.h).
+  ReserveHugePageHeap(std::size_t{64} << 20);
   if (opt.viewpoint.size() != 3) throw ArgumentError("--viewpoint: expected x,y,z");
   CloudDetectionOptions options;
   const std::optional<CloudUnit> units = ParseCloudUnit(opt.units);

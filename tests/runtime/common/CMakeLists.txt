@@ -1,1 +1,2 @@
 kg_add_test(atomic_file_test.cc DEPS kg::common)
+kg_add_test(huge_page_heap_test.cc DEPS kg::common)
