@@ -12,9 +12,23 @@ pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 find_package(assimp REQUIRED)
 include(GoogleTest)
 
+# HDF5 is linked statically when its static library is installed: the shared
+# libhdf5 needs libcurl, OpenSSL, GnuTLS, Kerberos and LDAP (30 shared
+# libraries, for remote file drivers no bundle uses), about 15 ms of loading
+# at every start of kgrasp. The static library brings only the objects the
+# bundle code calls, and its filters need only szip and zlib.
+get_filename_component(_kg_hdf5_dir "${HDF5_C_LIBRARY_hdf5}" DIRECTORY)
+find_library(KG_HDF5_STATIC_LIBRARY NAMES libhdf5.a HINTS "${_kg_hdf5_dir}" NO_DEFAULT_PATH)
+find_library(KG_SZIP_LIBRARY NAMES sz)
+find_package(ZLIB)
 add_library(kg_hdf5 INTERFACE)
 target_include_directories(kg_hdf5 INTERFACE ${HDF5_INCLUDE_DIRS})
-target_link_libraries(kg_hdf5 INTERFACE ${HDF5_C_LIBRARIES})
+if(KG_HDF5_STATIC_LIBRARY AND KG_SZIP_LIBRARY AND ZLIB_FOUND)
+  target_link_libraries(kg_hdf5 INTERFACE ${KG_HDF5_STATIC_LIBRARY} ${KG_SZIP_LIBRARY} ZLIB::ZLIB
+                                          Threads::Threads ${CMAKE_DL_LIBS} m)
+else()
+  target_link_libraries(kg_hdf5 INTERFACE ${HDF5_C_LIBRARIES})
+endif()
 target_compile_definitions(kg_hdf5 INTERFACE ${HDF5_DEFINITIONS})
 
 find_package(NLopt REQUIRED CONFIG)          # NLopt::nlopt   (offline only)
