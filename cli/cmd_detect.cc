@@ -7,6 +7,7 @@
 
 #include <Eigen/Geometry>
 #include <cstdio>
+#include <future>
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -54,11 +55,15 @@ int Run(const Options& opt) {
   options.viewpoint = Eigen::Vector3f(opt.viewpoint[0], opt.viewpoint[1], opt.viewpoint[2]);
   options.segment_table = !opt.no_table;
 
+  // The cloud is read and segmented on a second core while the bundles load
+  // on this one (a bad bundle folder is still the error reported first).
+  std::future<CloudSegmentation> scene = std::async(std::launch::async, [&] {
+    return SegmentCloud(ReadPointCloud(opt.cloud, LengthUnit::kMetres), options);
+  });
   const PpfModelFolder folder = LoadPpfModelFolder(opt.bundles);
   for (const auto& f : folder.skipped)
     std::cerr << "kgrasp detect: " << f.string() << " has no ppf section, skipped\n";
-  const CloudDetection r =
-      DetectCloud(folder.models, ReadPointCloud(opt.cloud, LengthUnit::kMetres), options);
+  const CloudDetection r = DetectCloud(folder.models, scene.get(), options);
 
   const TableTopResult& table = r.table;
   nlohmann::json out;

@@ -97,20 +97,13 @@ bool CloudDetectionOptions::IsValid(std::string* error) const {
   return false;
 }
 
-CloudDetection DetectCloud(const std::vector<std::shared_ptr<const PpfModel>>& models,
-                           PointCloud cloud, const CloudDetectionOptions& options) {
+CloudSegmentation SegmentCloud(PointCloud cloud, const CloudDetectionOptions& options) {
   std::string why;
   KG_CHECK_ARG(options.IsValid(&why), "options: ", why);
-  DetectorOptions detector_options = options.detection;
-  detector_options.scene.viewpoint = options.viewpoint;
-  const Detector detector(models, detector_options);
-
-  CloudDetection out;
-  out.points = cloud.size();
+  const auto t0 = std::chrono::steady_clock::now();
+  CloudSegmentation out;
   out.units = options.units == CloudUnit::kAuto ? GuessUnit(cloud) : options.units;
   if (out.units == CloudUnit::kMillimetres) cloud.points *= 0.001f;
-
-  const auto t0 = std::chrono::steady_clock::now();
   out.table.status = TableTopStatus::kNoPlane;
   if (options.segment_table) {
     TableTopOptions segmentation = options.segmentation;
@@ -122,18 +115,34 @@ CloudDetection DetectCloud(const std::vector<std::shared_ptr<const PpfModel>>& m
     for (Eigen::Index i = 0; i < cloud.size(); ++i) {
       if (cloud.valid(i)) valid.push_back(static_cast<int>(i));
     }
-    if (!valid.empty()) out.clusters.push_back({std::move(valid), {}});
+    if (!valid.empty()) out.clusters.push_back(std::move(valid));
   } else {
-    for (std::vector<int>& c : out.table.clusters) out.clusters.push_back({std::move(c), {}});
+    out.clusters = std::move(out.table.clusters);
   }
   out.table.clusters.clear();
+  out.cloud = std::move(cloud);
   out.segmentation_ms = MsSince(t0);
+  return out;
+}
 
-  const auto t1 = std::chrono::steady_clock::now();
+CloudDetection DetectCloud(const std::vector<std::shared_ptr<const PpfModel>>& models,
+                           CloudSegmentation scene, const CloudDetectionOptions& options) {
+  std::string why;
+  KG_CHECK_ARG(options.IsValid(&why), "options: ", why);
+  DetectorOptions detector_options = options.detection;
+  detector_options.scene.viewpoint = options.viewpoint;
+  const Detector detector(models, detector_options);
+  CloudDetection out;
+  out.units = scene.units;
+  out.points = scene.cloud.size();
+  out.table = std::move(scene.table);
+  out.segmentation_ms = scene.segmentation_ms;
+  for (std::vector<int>& c : scene.clusters) out.clusters.push_back({std::move(c), {}});
+  const auto t0 = std::chrono::steady_clock::now();
   const int threads =
       options.threads > 0 ? options.threads : static_cast<int>(std::thread::hardware_concurrency());
-  out.threads = DetectClusters(detector, cloud, threads, &out.clusters);
-  out.detection_ms = MsSince(t1);
+  out.threads = DetectClusters(detector, scene.cloud, threads, &out.clusters);
+  out.detection_ms = MsSince(t0);
   return out;
 }
 

@@ -1,13 +1,16 @@
 #pragma once
-// Pose detection in one point cloud, as `kgrasp detect` runs it: the units
-// of the coordinates (told, or guessed from their size), table-top
-// segmentation, then PPF detection against every model in each cluster above
-// the table, the clusters spread over the cores. A cloud without a table (one
-// object, or a cluster cut out by hand) is treated as a single cluster. Poses
-// are in the frame of the cloud (a sensor cloud's camera frame: X_CO).
+// Pose detection in one point cloud, as `kgrasp detect` runs it, in two
+// stages: SegmentCloud (the units of the coordinates, told or guessed from
+// their size, then table-top segmentation into clusters) and DetectCloud
+// (PPF detection against every model in each cluster, the clusters spread
+// over the cores). The first needs no model, so that a caller may segment
+// while the models load. A cloud without a table (one object, or a cluster
+// cut out by hand) is a single cluster. Poses are in the frame of the cloud
+// (a sensor cloud's camera frame: X_CO).
 //
-//   const PpfModelFolder folder = LoadPpfModelFolder(bundles);
-//   const CloudDetection r = DetectCloud(folder.models, std::move(cloud));
+//   const CloudDetectionOptions options;
+//   CloudSegmentation scene = SegmentCloud(std::move(cloud), options);
+//   const CloudDetection r = DetectCloud(models, std::move(scene), options);
 //   for (const ClusterDetection& c : r.clusters) use(c.result.detections);
 
 #include <Eigen/Core>
@@ -37,14 +40,28 @@ std::optional<CloudUnit> ParseCloudUnit(std::string_view text);
 struct CloudDetectionOptions {
   CloudUnit units = CloudUnit::kAuto;
   // Sensor origin, cloud frame, metres: the side of the table that is up
-  // and the side of a surface that is seen. It replaces segmentation.viewpoint
-  // and detection.scene.viewpoint.
+  // and the side of a surface that is seen. It replaces
+  // segmentation.viewpoint and detection.scene.viewpoint.
   Eigen::Vector3f viewpoint = Eigen::Vector3f::Zero();
   bool segment_table = true;     // false: the whole cloud is one cluster
   TableTopOptions segmentation;  // defaults: the table-top segmenter's
   DetectorOptions detection;     // defaults: the detector's
   int threads = 0;  // threads detecting clusters (0: one per core); the results do not depend on it
   bool IsValid(std::string* error) const;
+};
+
+// A cloud in metres and its clusters, before detection.
+struct CloudSegmentation {
+  PointCloud cloud;                      // the input, scaled to metres
+  CloudUnit units = CloudUnit::kMetres;  // units of the input coordinates: kMetres or kMillimetres
+  // Status, plane (cloud frame, metres, valid unless kNoPlane) and timings;
+  // kNoPlane too when segment_table is false. Its clusters are moved into
+  // `clusters`.
+  TableTopResult table;
+  // Cloud indices, largest cluster first; when there is no plane, one
+  // cluster of every valid point (none when no point is valid).
+  std::vector<std::vector<int>> clusters;
+  double segmentation_ms = 0;  // wall clock
 };
 
 // One cluster and what was detected in it.
@@ -54,23 +71,21 @@ struct ClusterDetection {
 };
 
 struct CloudDetection {
-  CloudUnit units = CloudUnit::kMetres;  // units of the input coordinates: kMetres or kMillimetres
-  Eigen::Index points = 0;               // points in the cloud, valid or not
-  // The segmentation: status, plane (cloud frame, metres, valid unless
-  // kNoPlane) and timings; kNoPlane too when segment_table is false. Its
-  // clusters are moved into `clusters`.
-  TableTopResult table;
-  // Largest first; when there is no plane, one cluster of every valid point
-  // (none when the cloud has no valid point).
-  std::vector<ClusterDetection> clusters;
-  double segmentation_ms = 0;  // wall clock
-  double detection_ms = 0;     // wall clock, every cluster
-  int threads = 0;             // threads that detected
+  CloudUnit units = CloudUnit::kMetres;    // as in CloudSegmentation
+  Eigen::Index points = 0;                 // points in the cloud, valid or not
+  TableTopResult table;                    // as in CloudSegmentation
+  std::vector<ClusterDetection> clusters;  // in the order of CloudSegmentation::clusters
+  double segmentation_ms = 0;              // wall clock
+  double detection_ms = 0;                 // wall clock, every cluster
+  int threads = 0;                         // threads that detected
 };
 
-// Throws kg::ArgumentError for no models, a null model, invalid options or
-// an organised cloud whose size is not width x height.
+// Throws kg::ArgumentError for invalid options or an organised cloud whose
+// size is not width x height.
+CloudSegmentation SegmentCloud(PointCloud cloud, const CloudDetectionOptions& options = {});
+
+// Throws kg::ArgumentError for no models, a null model or invalid options.
 CloudDetection DetectCloud(const std::vector<std::shared_ptr<const PpfModel>>& models,
-                           PointCloud cloud, const CloudDetectionOptions& options = {});
+                           CloudSegmentation scene, const CloudDetectionOptions& options = {});
 
 }  // namespace kg

@@ -1,7 +1,7 @@
-// DetectCloud against the serial pipeline it replaces (segmentation, then
-// one detector workspace over the clusters in order): the same clusters and
-// the same detections, bit for bit, on any number of threads; the units
-// guess; clouds without a table or without points.
+// SegmentCloud + DetectCloud against the serial pipeline they replace
+// (segmentation, then one detector workspace over the clusters in order):
+// the same clusters and the same detections, bit for bit, on any number of
+// threads; the units guess; clouds without a table or without points.
 
 #include "runtime/perception/cloud_detection.h"
 
@@ -63,6 +63,11 @@ class CloudDetectionTest : public ::testing::Test {
 std::vector<std::shared_ptr<const PpfModel>>* CloudDetectionTest::models_ = nullptr;
 PointCloud* CloudDetectionTest::cloud_ = nullptr;
 
+CloudDetection Detect(const std::vector<std::shared_ptr<const PpfModel>>& models,
+                      const PointCloud& cloud, const CloudDetectionOptions& options = {}) {
+  return DetectCloud(models, SegmentCloud(cloud, options), options);
+}
+
 void ExpectSameDetections(const DetectionResult& a, const DetectionResult& b) {
   ASSERT_EQ(a.detections.size(), b.detections.size());
   EXPECT_EQ(a.scene.kept_points, b.scene.kept_points);
@@ -93,7 +98,7 @@ TEST_F(CloudDetectionTest, MatchesTheSerialPipelineOnAnyNumberOfThreads) {
   for (const int threads : {1, 2, 3, 8, 0}) {
     CloudDetectionOptions o;
     o.threads = threads;
-    const CloudDetection r = DetectCloud(*models_, *cloud_, o);
+    const CloudDetection r = Detect(*models_, *cloud_, o);
     SCOPED_TRACE(threads);
     EXPECT_EQ(r.units, CloudUnit::kMetres);
     EXPECT_EQ(r.points, cloud_->size());
@@ -117,8 +122,8 @@ TEST_F(CloudDetectionTest, MatchesTheSerialPipelineOnAnyNumberOfThreads) {
 TEST_F(CloudDetectionTest, GuessesMillimetres) {
   PointCloud mm = *cloud_;
   mm.points *= 1000.0f;
-  const CloudDetection metres = DetectCloud(*models_, *cloud_);
-  const CloudDetection guessed = DetectCloud(*models_, mm);
+  const CloudDetection metres = Detect(*models_, *cloud_);
+  const CloudDetection guessed = Detect(*models_, mm);
   EXPECT_EQ(guessed.units, CloudUnit::kMillimetres);
   ASSERT_EQ(guessed.clusters.size(), metres.clusters.size());
   for (std::size_t c = 0; c < metres.clusters.size(); ++c) {
@@ -131,23 +136,23 @@ TEST_F(CloudDetectionTest, GuessesMillimetres) {
   }
   CloudDetectionOptions told;
   told.units = CloudUnit::kMetres;  // told, not guessed: the coordinates stay as they are
-  EXPECT_EQ(DetectCloud(*models_, mm, told).units, CloudUnit::kMetres);
+  EXPECT_EQ(Detect(*models_, mm, told).units, CloudUnit::kMetres);
   told.units = CloudUnit::kMillimetres;
-  EXPECT_EQ(DetectCloud(*models_, mm, told).table.normal, guessed.table.normal);
+  EXPECT_EQ(Detect(*models_, mm, told).table.normal, guessed.table.normal);
 }
 
 TEST_F(CloudDetectionTest, WithoutATableTheCloudIsOneCluster) {
   CloudDetectionOptions o;
   o.segment_table = false;
-  const CloudDetection r = DetectCloud(*models_, *cloud_, o);
+  const CloudDetection r = Detect(*models_, *cloud_, o);
   EXPECT_EQ(r.table.status, TableTopStatus::kNoPlane);
   ASSERT_EQ(r.clusters.size(), 1u);
   EXPECT_EQ(static_cast<Eigen::Index>(r.clusters[0].indices.size()), CountValid(*cloud_));
 
   PointCloud nan = *cloud_;
   nan.points.setConstant(std::nanf(""));
-  EXPECT_TRUE(DetectCloud(*models_, nan, o).clusters.empty());
-  const CloudDetection segmented = DetectCloud(*models_, nan);
+  EXPECT_TRUE(Detect(*models_, nan, o).clusters.empty());
+  const CloudDetection segmented = Detect(*models_, nan);
   EXPECT_EQ(segmented.table.status, TableTopStatus::kEmptyScene);
   EXPECT_TRUE(segmented.clusters.empty());
 }
@@ -155,15 +160,19 @@ TEST_F(CloudDetectionTest, WithoutATableTheCloudIsOneCluster) {
 TEST_F(CloudDetectionTest, RejectsBadArguments) {
   CloudDetectionOptions o;
   o.threads = -1;
-  EXPECT_THROW(DetectCloud(*models_, *cloud_, o), ArgumentError);
+  EXPECT_THROW(Detect(*models_, *cloud_, o), ArgumentError);
   o = {};
   o.viewpoint.x() = std::nanf("");
-  EXPECT_THROW(DetectCloud(*models_, *cloud_, o), ArgumentError);
+  EXPECT_THROW(Detect(*models_, *cloud_, o), ArgumentError);
   o = {};
   o.detection.min_score = 2;
-  EXPECT_THROW(DetectCloud(*models_, *cloud_, o), ArgumentError);
-  EXPECT_THROW(DetectCloud({}, *cloud_), ArgumentError);
-  EXPECT_THROW(DetectCloud({nullptr}, *cloud_), ArgumentError);
+  EXPECT_THROW(Detect(*models_, *cloud_, o), ArgumentError);
+  EXPECT_THROW(SegmentCloud(*cloud_, o), ArgumentError);
+  EXPECT_THROW(Detect({}, *cloud_), ArgumentError);
+  EXPECT_THROW(Detect({nullptr}, *cloud_), ArgumentError);
+  PointCloud torn = *cloud_;
+  torn.width = 7;
+  EXPECT_THROW(SegmentCloud(torn), ArgumentError);
   EXPECT_EQ(ParseCloudUnit("mm"), CloudUnit::kMillimetres);
   EXPECT_EQ(ParseCloudUnit("inch"), std::nullopt);
   EXPECT_EQ(ToString(CloudUnit::kAuto), "auto");
