@@ -1,11 +1,11 @@
 // The offline builder (symmetric pruning, Drost mode), the bundle writer and
 // the runtime reader with its validation.
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <functional>
 #include <numeric>
-
-#include <gtest/gtest.h>
 
 #include "learn/ppf/ppf_model_builder.h"
 #include "learn/ppf/ppf_model_writer.h"
@@ -67,14 +67,16 @@ TEST(PpfModelBuilder, SymmetricModePrunesAndKeepsTheVoteMass) {
   EXPECT_EQ(sym.summary.pairs_total, full.summary.pairs_total);
   EXPECT_EQ(full.summary.pairs_stored, full.summary.pairs_total);
   EXPECT_GT(sym.summary.discarded_fraction, 0.6);
-  EXPECT_EQ(sym.model.stats().pairs_stored, static_cast<std::int64_t>(sym.model.table().entries().size()));
+  EXPECT_EQ(sym.model.stats().pairs_stored,
+            static_cast<std::int64_t>(sym.model.table().entries().size()));
   // Every discarded pair adds one to the weight of the pair it repeats.
   EXPECT_EQ(WeightSum(sym.model), sym.summary.pairs_total);
   EXPECT_EQ(WeightSum(full.model), full.summary.pairs_total);
   // Drost rows are the surflets; symmetric rows lie on the x-z meridian and are few.
   EXPECT_EQ(full.model.num_rows(), full.model.num_surflets());
   EXPECT_LT(sym.model.num_rows() * 5, sym.model.num_surflets());
-  for (int r = 0; r < sym.model.num_rows(); ++r) EXPECT_NEAR(sym.model.row_points()(1, r), 0.0f, 1e-6f);
+  for (int r = 0; r < sym.model.num_rows(); ++r)
+    EXPECT_NEAR(sym.model.row_points()(1, r), 0.0f, 1e-6f);
   // Keys of the two tables are the same set: pruning removes entries, not keys.
   EXPECT_EQ(sym.model.table().keys(), full.model.table().keys());
 }
@@ -90,7 +92,8 @@ TEST(PpfModelBuilder, ObjectsWithoutSymmetryDefaultToDrostAndRefuseSymmetricMode
   o = SmallModel();
   o.d_th_rel = 0;
   EXPECT_THROW(BuildPpfModel(t, Symmetry::kNone, "prism", o), ArgumentError);
-  EXPECT_THROW(BuildPpfModel(TriangleMesh{}, Symmetry::kNone, "empty", SmallModel()), ArgumentError);
+  EXPECT_THROW(BuildPpfModel(TriangleMesh{}, Symmetry::kNone, "empty", SmallModel()),
+               ArgumentError);
 }
 
 TEST(PpfModelBuilder, LargerThresholdsDiscardMore) {
@@ -107,7 +110,8 @@ class PpfModelIo : public ::testing::Test {
   void SetUp() override {
     dir_ = testing::FreshTempDir("ppf_model_io");
     const TriangleMesh m = testing::MakeFrustum(0.03, 0.042, 0.10);
-    model_ = std::make_unique<PpfModel>(BuildPpfModel(m, Symmetry::kContinuousZ, "frustum", SmallModel()).model);
+    model_ = std::make_unique<PpfModel>(
+        BuildPpfModel(m, Symmetry::kContinuousZ, "frustum", SmallModel()).model);
   }
   // Writes a bundle whose ppf section is the model, then `edit` applied.
   std::filesystem::path Write(const std::function<void(h5::Group&)>& edit = nullptr) {
@@ -166,13 +170,17 @@ void ExpectInputError(const std::filesystem::path& path, const std::string& need
 }
 
 TEST_F(PpfModelIo, RejectsCorruptSections) {
-  ExpectInputError(Write([](h5::Group& g) { g.SetAttr("format_version", std::int64_t{7}); }), "format version 7");
+  ExpectInputError(Write([](h5::Group& g) { g.SetAttr("format_version", std::int64_t{7}); }),
+                   "format version 7");
   ExpectInputError(Write([](h5::Group& g) { g.SetAttr("mode", "fancy"); }), "unknown mode 'fancy'");
   ExpectInputError(Write([](h5::Group& g) { g.SetAttr("symmetry", "x"); }), "unknown symmetry 'x'");
-  ExpectInputError(Write([](h5::Group& g) { g.SetAttr("num_angle_bins", std::int64_t{0}); }), "num_angle_bins");
-  ExpectInputError(Write([](h5::Group& g) { g.SetAttr("diameter", -1.0); }), "diameter must be positive");
+  ExpectInputError(Write([](h5::Group& g) { g.SetAttr("num_angle_bins", std::int64_t{0}); }),
+                   "num_angle_bins");
+  ExpectInputError(Write([](h5::Group& g) { g.SetAttr("diameter", -1.0); }),
+                   "diameter must be positive");
   // A symmetric-mode model declared as an object without symmetry.
-  ExpectInputError(Write([](h5::Group& g) { g.SetAttr("symmetry", "none"); }), "symmetric mode needs");
+  ExpectInputError(Write([](h5::Group& g) { g.SetAttr("symmetry", "none"); }),
+                   "symmetric mode needs");
   // A section with the attributes but no datasets.
   const auto path = dir_ / "empty.h5";
   {
@@ -186,8 +194,9 @@ TEST_F(PpfModelIo, RejectsCorruptSections) {
       const h5::Group src = good.Section("ppf");
       if (name == "name" || name == "symmetry" || name == "mode") {
         g.SetAttr(name, src.GetString(name));
-      } else if (name == "diameter" || name == "distance_step" || name == "sampling_step" || name == "refine_step" ||
-                 name == "d_th" || name == "alpha_th" || name == "pairs_discarded_fraction") {
+      } else if (name == "diameter" || name == "distance_step" || name == "sampling_step" ||
+                 name == "refine_step" || name == "d_th" || name == "alpha_th" ||
+                 name == "pairs_discarded_fraction") {
         g.SetAttr(name, src.GetDouble(name));
       } else {
         g.SetAttr(name, src.GetInt(name));
@@ -197,6 +206,52 @@ TEST_F(PpfModelIo, RejectsCorruptSections) {
   }
   ExpectInputError(path, "points: missing dataset");
   ExpectInputError(dir_ / "missing.h5", "missing.h5");
+}
+
+// An entry that does not fit the table (a negative row, phi above 65535, a
+// weight of 0) is named by its row, in whichever chunk of the dataset it is.
+TEST_F(PpfModelIo, RejectsOutOfRangeEntries) {
+  const BundleReader good(Write());
+  const h5::Group src = good.Section("ppf");
+  const Eigen::MatrixXi entries = src.ReadMatrix<std::int32_t>("entries", -1, 3);
+  const Eigen::Index last = entries.rows() - 1;
+  ASSERT_GT(last, 21845) << "the entries should span more than one chunk";
+  struct Edit {
+    Eigen::Index row;
+    int col, value;
+  };
+  for (const Edit& edit : {Edit{0, 2, 0}, Edit{last, 1, 65536}, Edit{last / 2, 0, -1}}) {
+    const auto path = dir_ / "edited.h5";
+    {
+      BundleMeta meta;
+      meta.name = "frustum";
+      meta.symmetry = Symmetry::kContinuousZ;
+      BundleWriter w(path, meta);
+      h5::Group g = w.CreateSection("ppf");
+      for (const auto& [name, value] : src.AttributesAsText()) {
+        (void)value;
+        if (name == "name" || name == "symmetry" || name == "mode") {
+          g.SetAttr(name, src.GetString(name));
+        } else if (name == "format_version" || name.rfind("num_", 0) == 0 ||
+                   name == "pairs_total" || name == "pairs_stored") {
+          g.SetAttr(name, src.GetInt(name));
+        } else {
+          g.SetAttr(name, src.GetDouble(name));
+        }
+      }
+      for (const char* m :
+           {"points", "normals", "row_points", "row_normals", "refine_points", "refine_normals"}) {
+        g.WriteMatrix<float>(m, src.ReadMatrix<float>(m));
+      }
+      for (const char* v : {"keys", "offsets"})
+        g.WriteVector<std::int32_t>(v, src.ReadVector<std::int32_t>(v));
+      Eigen::MatrixXi bad = entries;
+      bad(edit.row, edit.col) = edit.value;
+      g.WriteMatrix<std::int32_t>("entries", bad);
+      w.Commit();
+    }
+    ExpectInputError(path, "/ppf/entries: row " + std::to_string(edit.row) + " = (");
+  }
 }
 
 // The model value type checks what the reader cannot: indices and normals.
