@@ -1,5 +1,6 @@
 #include <filesystem>
 #include <fstream>
+#include <limits>
 
 #include <gtest/gtest.h>
 
@@ -108,6 +109,9 @@ TEST_F(BundleTest, LargeArraysRoundTripThroughCompression) {
        big.array())
           .all());
 }
+
+// Streaming reads see every row once, in order, in blocks of whole chunks,
+// with the values ReadMatrix / ReadVector return; and check as they do.
 
 TEST_F(BundleTest, RejectsTruncatedFile) {
   const fs::path path = Write(Meta(), [&](BundleWriter& w) {
