@@ -11,9 +11,9 @@
 #include <memory>
 #include <sstream>
 
+#include "bench/ppf/ppf_benchmark.h"
 #include "cli/command_registry.h"
 #include "cli/progress_line.h"
-#include "bench/ppf/ppf_benchmark.h"
 #include "runtime/common/atomic_file.h"
 #include "runtime/common/error.h"
 
@@ -64,47 +64,63 @@ int Run(const Options& opt) {
   std::string why;
   if (!bo.IsValid(&why)) throw ArgumentError("bench ppf: " + why);
   const std::filesystem::path json_path = opt.json;
-  const std::filesystem::path png_path = opt.png.empty() ? json_path.parent_path() / (json_path.stem().string() + ".png")
-                                                         : std::filesystem::path(opt.png);
+  const std::filesystem::path png_path =
+      opt.png.empty() ? json_path.parent_path() / (json_path.stem().string() + ".png")
+                      : std::filesystem::path(opt.png);
   for (const auto& p : {json_path, png_path}) {
     const auto dir = p.has_parent_path() ? p.parent_path() : std::filesystem::path(".");
-    if (!std::filesystem::is_directory(dir)) throw InputError(p.string() + ": folder '" + dir.string() + "' does not exist");
+    if (!std::filesystem::is_directory(dir))
+      throw InputError(p.string() + ": folder '" + dir.string() + "' does not exist");
   }
   ProgressLine progress;
-  const PpfBenchResult result = RunPpfBenchmark(bo, [&](const std::string& s) { progress.Update(s); });
+  const PpfBenchResult result =
+      RunPpfBenchmark(bo, [&](const std::string& s) { progress.Update(s); });
   progress.Finish();
   for (const std::string& line : PpfBenchReport(result)) std::printf("%s\n", line.c_str());
   WriteFileAtomically(json_path, PpfBenchJson(result).dump(2) + "\n");
   SavePpfBenchFigure(result, png_path.string());
-  std::printf("wrote %s and %s (%.0f s)\n", json_path.string().c_str(), png_path.string().c_str(), result.seconds);
+  std::printf("wrote %s and %s (%.0f s)\n", json_path.string().c_str(), png_path.string().c_str(),
+              result.seconds);
   return 0;
 }
 
 const Registrar kReg(
     "bench ppf",
-    "PPF pose detection: symmetric mode vs Drost mode vs OpenCV and PCL on simulated Xtion scenes (paper Fig. 6)",
+    "PPF pose detection: symmetric mode vs Drost mode vs OpenCV and PCL on simulated Xtion scenes "
+    "(paper Fig. 6)",
     [](CLI::App& app) -> RunFn {
       auto opt = std::make_shared<Options>();
       app.add_option("--json", opt->json, "JSON report to write")->required();
       app.add_option("--png", opt->png, "figure to write (default: next to the JSON, .png)");
-      app.add_option("--objects", opt->objects, "objects (default: the shipped kitchenware and l_block)")->delimiter(',');
-      app.add_option("--noise", opt->noise, "noise levels, x the Xtion model (default 0,0.5,1,2,3)")->delimiter(',');
-      app.add_option("--scenes", opt->scenes, "scenes per object and noise level")->check(CLI::PositiveNumber);
+      app.add_option("--objects", opt->objects,
+                     "objects (default: the shipped kitchenware and l_block)")
+          ->delimiter(',');
+      app.add_option("--noise", opt->noise, "noise levels, x the Xtion model (default 0,0.5,1,2,3)")
+          ->delimiter(',');
+      app.add_option("--scenes", opt->scenes, "scenes per object and noise level")
+          ->check(CLI::PositiveNumber);
       app.add_option("--baseline-scenes", opt->baseline_scenes,
                      "scenes per object at the reference noise for OpenCV and PCL (0: none)")
           ->check(CLI::NonNegativeNumber);
-      app.add_option("--sweep", opt->sweep, "|S| budgets of the timing sweep (default 500,1000,2000,5000)")
+      app.add_option("--sweep", opt->sweep,
+                     "|S| budgets of the timing sweep (default 500,1000,2000,5000)")
           ->delimiter(',');
-      app.add_option("--sweep-scenes", opt->sweep_scenes, "scenes per symmetric object in the sweep")
+      app.add_option("--sweep-scenes", opt->sweep_scenes,
+                     "scenes per symmetric object in the sweep")
           ->check(CLI::NonNegativeNumber);
-      app.add_option("--max-occlusion", opt->max_occlusion, "largest fraction of an object's cluster cut away");
+      app.add_option("--max-occlusion", opt->max_occlusion,
+                     "largest fraction of an object's cluster cut away");
       app.add_flag("--no-opencv", opt->no_opencv, "skip the OpenCV surface_matching baseline");
       app.add_flag("--no-pcl", opt->no_pcl, "skip the PCL PPFRegistration baseline");
-      app.add_flag("--quick", opt->quick, "a small run (3 noise levels, 3 scenes, 1 baseline scene)");
+      app.add_flag("--quick", opt->quick,
+                   "a small run (3 noise levels, 3 scenes, 1 baseline scene)");
       app.add_option("--seed", opt->seed, "seed of the scenes and the model sampling");
-      app.add_option("--d-th", opt->d_th_rel, "symmetric pruning: translation threshold d_th, x diameter (default 0.05)");
-      app.add_option("--alpha-th", opt->alpha_th_deg, "symmetric pruning: roll/pitch threshold alpha_th, degrees (default 12)");
-      app.add_option("--sampling", opt->sampling_step_rel, "model surflet spacing, x diameter, both modes (default 0.05)");
+      app.add_option("--d-th", opt->d_th_rel,
+                     "symmetric pruning: translation threshold d_th, x diameter (default 0.05)");
+      app.add_option("--alpha-th", opt->alpha_th_deg,
+                     "symmetric pruning: roll/pitch threshold alpha_th, degrees (default 12)");
+      app.add_option("--sampling", opt->sampling_step_rel,
+                     "model surflet spacing, x diameter, both modes (default 0.05)");
       return [opt] { return Run(*opt); };
     });
 

@@ -27,20 +27,24 @@ struct Options {
 };
 
 int Run(const Options& opt) {
-  if (opt.object.empty() == opt.mesh.empty()) throw ArgumentError("give exactly one of --object and --mesh");
-  BundleSource src = opt.object.empty() ? BundleSource::MeshFile(opt.mesh, ParseMeshUnits(opt.units), opt.demos)
-                                        : BundleSource::Kitchenware(opt.object, opt.demos);
+  if (opt.object.empty() == opt.mesh.empty())
+    throw ArgumentError("give exactly one of --object and --mesh");
+  BundleSource src = opt.object.empty()
+                         ? BundleSource::MeshFile(opt.mesh, ParseMeshUnits(opt.units), opt.demos)
+                         : BundleSource::Kitchenware(opt.object, opt.demos);
   src.name = opt.name;
   if (!opt.symmetry.empty()) src.symmetry = ParseSymmetry(opt.symmetry);
   BundleCompilerOptions options;
   options.seed = opt.seed;
   options.force = opt.force;
   ProgressLine progress;
-  const BundleBuildSummary s = CompileBundle(src, options, opt.output, [&](const std::string& stage, double f) {
-    // A stage reports 0 as it starts; the percentage shows only within it.
-    const std::string percent = f > 0.0 ? " " + std::to_string(static_cast<int>(100.0 * f)) + "%" : "";
-    progress.Update("  building: " + stage + percent);
-  });
+  const BundleBuildSummary s =
+      CompileBundle(src, options, opt.output, [&](const std::string& stage, double f) {
+        // A stage reports 0 as it starts; the percentage shows only within it.
+        const std::string percent =
+            f > 0.0 ? " " + std::to_string(static_cast<int>(100.0 * f)) + "%" : "";
+        progress.Update("  building: " + stage + percent);
+      });
   progress.Finish();
   std::cout << s.BriefReport() << "\n" << (s.cached ? "kept " : "wrote ") << opt.output << "\n";
   return 0;
@@ -48,18 +52,24 @@ int Run(const Options& opt) {
 
 const Registrar kReg(
     "bundle build",
-    "Build one object's model bundle: PPF model, grasp database, reaching dynamics and collision pieces "
+    "Build one object's model bundle: PPF model, grasp database, reaching dynamics and collision "
+    "pieces "
     "(skipped when the bundle is up to date with its sources)",
     [](CLI::App& app) -> RunFn {
       auto opt = std::make_shared<Options>();
-      app.add_option("--object", opt->object, "a shipped object (mug, wine_glass, soda_can, tapered_cup, bowl, plate)");
+      app.add_option("--object", opt->object,
+                     "a shipped object (mug, wine_glass, soda_can, tapered_cup, bowl, plate)");
       app.add_option("--mesh", opt->mesh, "a closed mesh file (.obj, .ply, .stl)");
-      app.add_option("--units", opt->units, "unit of the mesh file's coordinates")->check(CLI::IsMember({"m", "mm"}));
-      app.add_option("--symmetry", opt->symmetry, "z (symmetric about the object z axis) or none; default: the "
-                                                  "object's own, none for a mesh")
+      app.add_option("--units", opt->units, "unit of the mesh file's coordinates")
+          ->check(CLI::IsMember({"m", "mm"}));
+      app.add_option("--symmetry", opt->symmetry,
+                     "z (symmetric about the object z axis) or none; default: the "
+                     "object's own, none for a mesh")
           ->check(CLI::IsMember({"z", "none"}));
-      app.add_option("--name", opt->name, "object name in the bundle (default: the object, or the mesh file's stem)");
-      app.add_option("--demos", opt->demos, "folder of reach demonstration CSVs")->capture_default_str();
+      app.add_option("--name", opt->name,
+                     "object name in the bundle (default: the object, or the mesh file's stem)");
+      app.add_option("--demos", opt->demos, "folder of reach demonstration CSVs")
+          ->capture_default_str();
       app.add_option("--seed", opt->seed, "seed of every random choice")->capture_default_str();
       app.add_flag("--force", opt->force, "rebuild even when the bundle is up to date");
       app.add_option("-o,--output", opt->output, "bundle file to write (.h5)")->required();

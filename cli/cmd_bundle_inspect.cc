@@ -2,7 +2,6 @@
 
 #include <iostream>
 #include <memory>
-
 #include <nlohmann/json.hpp>
 
 #include "cli/command_registry.h"
@@ -18,12 +17,18 @@ struct Options {
 
 const char* DTypeText(h5::DType t) {
   switch (t) {
-    case h5::DType::kFloat64: return "float64";
-    case h5::DType::kFloat32: return "float32";
-    case h5::DType::kInt64: return "int64";
-    case h5::DType::kInt32: return "int32";
-    case h5::DType::kUInt8: return "uint8";
-    default: return "other";
+    case h5::DType::kFloat64:
+      return "float64";
+    case h5::DType::kFloat32:
+      return "float32";
+    case h5::DType::kInt64:
+      return "int64";
+    case h5::DType::kInt32:
+      return "int32";
+    case h5::DType::kUInt8:
+      return "uint8";
+    default:
+      return "other";
   }
 }
 
@@ -55,7 +60,8 @@ void PrintTree(const nlohmann::json& node, const std::string& indent) {
     for (const auto& [k, v] : node["datasets"].items()) {
       std::cout << indent << k << "  (";
       const auto& shape = v["shape"];
-      for (size_t i = 0; i < shape.size(); ++i) std::cout << (i ? " x " : "") << shape[i].get<long long>();
+      for (size_t i = 0; i < shape.size(); ++i)
+        std::cout << (i ? " x " : "") << shape[i].get<long long>();
       std::cout << ") " << v["dtype"].get<std::string>() << "\n";
     }
   }
@@ -104,7 +110,8 @@ int Run(const Options& opt) {
   return 0;
 }
 
-const Registrar kReg("bundle inspect", "Print what a model bundle holds: metadata, sections, datasets and shapes",
+const Registrar kReg("bundle inspect",
+                     "Print what a model bundle holds: metadata, sections, datasets and shapes",
                      [](CLI::App& app) -> RunFn {
                        auto opt = std::make_shared<Options>();
                        app.add_option("file", opt->file, "bundle file (.h5)")->required();

@@ -10,6 +10,8 @@
 #include <iostream>
 #include <memory>
 
+#include "bench/experiment/experiment.h"
+#include "bench/experiment/experiment_figure.h"
 #include "cli/command_registry.h"
 #include "cli/command_table.h"
 #include "cli/progress_line.h"
@@ -17,8 +19,6 @@
 #include "runtime/common/atomic_file.h"
 #include "runtime/common/error.h"
 #include "runtime/pipeline/reach_generator.h"
-#include "bench/experiment/experiment.h"
-#include "bench/experiment/experiment_figure.h"
 
 namespace kg::cli {
 namespace {
@@ -35,7 +35,6 @@ struct Options {
   bool no_noise = false;
 };
 
-
 int Run(const Options& opt) {
   const ModelLibrary library = ModelLibrary::LoadFolder(opt.bundles);
   ExperimentOptions ex;
@@ -45,21 +44,23 @@ int Run(const Options& opt) {
   ex.push_fraction = opt.push_fraction;
   ex.episode.camera.noise.enabled = !opt.no_noise;
   for (const std::string& name : ex.objects) {
-    if (library.Find(name) < 0) throw InputError(opt.bundles + ": no bundle for object '" + name + "'");
+    if (library.Find(name) < 0)
+      throw InputError(opt.bundles + ": no bundle for object '" + name + "'");
   }
-  GraspPipeline pipeline(library, KukaLwr4(ex.episode.world.gripper.X_GF().inverse()), ex.scene.X_WB,
-                         ex.episode.world.gripper, MakeReachGenerator(opt.reach));
+  GraspPipeline pipeline(library, KukaLwr4(ex.episode.world.gripper.X_GF().inverse()),
+                         ex.scene.X_WB, ex.episode.world.gripper, MakeReachGenerator(opt.reach));
   ProgressLine progress;
-  const ExperimentSummary s = RunExperiment(pipeline, ex, [&](int done, int total, const EpisodeRecord& r) {
-    char line[96];
-    std::snprintf(line, sizeof(line), "[%d/%d] %-12s %s", done, total, r.object.c_str(),
-                  r.success ? "success" : ToString(r.cause));
-    progress.Update(line);
-  });
+  const ExperimentSummary s =
+      RunExperiment(pipeline, ex, [&](int done, int total, const EpisodeRecord& r) {
+        char line[96];
+        std::snprintf(line, sizeof(line), "[%d/%d] %-12s %s", done, total, r.object.c_str(),
+                      r.success ? "success" : ToString(r.cause));
+        progress.Update(line);
+      });
   progress.Finish();
-  std::cout << "experiment: " << s.total.episodes << " episodes, seed " << opt.seed << ", camera noise "
-            << (opt.no_noise ? "off" : "on") << ", push fraction " << opt.push_fraction << ", reach "
-            << pipeline.reach().name() << "\n"
+  std::cout << "experiment: " << s.total.episodes << " episodes, seed " << opt.seed
+            << ", camera noise " << (opt.no_noise ? "off" : "on") << ", push fraction "
+            << opt.push_fraction << ", reach " << pipeline.reach().name() << "\n"
             << s.Table();
   if (!opt.json.empty()) {
     WriteFileAtomically(opt.json, s.ToJson(ex));
@@ -72,28 +73,31 @@ int Run(const Options& opt) {
   return 0;
 }
 
-const Registrar kReg(
-    "experiment",
-    TopLevelDescription("experiment"),
-    [](CLI::App& app) -> RunFn {
-      auto opt = std::make_shared<Options>();
-      app.add_option("--objects", opt->objects, "objects, comma-separated; episode k grasps object k mod n")
-          ->delimiter(',')
-          ->required();
-      app.add_option("--trials", opt->trials, "episodes")->capture_default_str()->check(CLI::PositiveNumber);
-      app.add_option("--seed", opt->seed, "seed of the whole experiment")->capture_default_str();
-      app.add_option("--json", opt->json, "write the summary and every episode as JSON");
-      app.add_option("--png", opt->png, "write a picture: success rates, failure causes, latency, stage times");
-      app.add_option("--reach", opt->reach, "reach generator: cds (the paper's) or line (baseline)")
-          ->capture_default_str()
-          ->check(CLI::IsMember(ReachGeneratorNames()));
-      app.add_option("--bundles", opt->bundles, "folder of model bundles (all are loaded)")->capture_default_str();
-      app.add_option("--push-fraction", opt->push_fraction, "fraction of episodes with a push on the arm mid-reach")
-          ->capture_default_str()
-          ->check(CLI::Range(0.0, 1.0));
-      app.add_flag("--no-noise", opt->no_noise, "turn the camera's depth noise off");
-      return [opt] { return Run(*opt); };
-    });
+const Registrar kReg("experiment", TopLevelDescription("experiment"), [](CLI::App& app) -> RunFn {
+  auto opt = std::make_shared<Options>();
+  app.add_option("--objects", opt->objects,
+                 "objects, comma-separated; episode k grasps object k mod n")
+      ->delimiter(',')
+      ->required();
+  app.add_option("--trials", opt->trials, "episodes")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  app.add_option("--seed", opt->seed, "seed of the whole experiment")->capture_default_str();
+  app.add_option("--json", opt->json, "write the summary and every episode as JSON");
+  app.add_option("--png", opt->png,
+                 "write a picture: success rates, failure causes, latency, stage times");
+  app.add_option("--reach", opt->reach, "reach generator: cds (the paper's) or line (baseline)")
+      ->capture_default_str()
+      ->check(CLI::IsMember(ReachGeneratorNames()));
+  app.add_option("--bundles", opt->bundles, "folder of model bundles (all are loaded)")
+      ->capture_default_str();
+  app.add_option("--push-fraction", opt->push_fraction,
+                 "fraction of episodes with a push on the arm mid-reach")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 1.0));
+  app.add_flag("--no-noise", opt->no_noise, "turn the camera's depth noise off");
+  return [opt] { return Run(*opt); };
+});
 
 }  // namespace
 }  // namespace kg::cli

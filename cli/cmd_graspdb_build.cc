@@ -85,7 +85,8 @@ int Run(const Options& opt) {
   ProgressLine progress;
   const GraspDatabase db =
       BuildGraspDatabase(src.mesh, src.label, options, [&](const std::string& stage, double f) {
-        progress.Update("[graspdb] " + stage + " " + std::to_string(static_cast<int>(100 * f)) + "%");
+        progress.Update("[graspdb] " + stage + " " + std::to_string(static_cast<int>(100 * f)) +
+                        "%");
       });
   progress.Update("[graspdb] done");
   progress.Finish();

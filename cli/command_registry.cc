@@ -40,10 +40,11 @@ CLI::App* FindOrAddGroup(CLI::App* parent, const std::string& name) {
 }  // namespace
 
 int RunRegisteredCommands(int argc, char** argv, const std::vector<Command>& placeholders) {
-  CLI::App app{"kgrasp: reach and grasp kitchenware with a 7-DOF arm and a two-finger gripper.\n"
-               "Offline: learn SEDS/CDS reaching, build grasp databases and PPF models, pack bundles.\n"
-               "Online: detect objects in a depth camera's cloud, select a grasp, reach, grasp, lift.",
-               "kgrasp"};
+  CLI::App app{
+      "kgrasp: reach and grasp kitchenware with a 7-DOF arm and a two-finger gripper.\n"
+      "Offline: learn SEDS/CDS reaching, build grasp databases and PPF models, pack bundles.\n"
+      "Online: detect objects in a depth camera's cloud, select a grasp, reach, grasp, lift.",
+      "kgrasp"};
   app.set_version_flag("--version", std::string("kgrasp ") + kg::kToolVersion);
   app.require_subcommand(1);
   std::map<CLI::App*, RunFn> runs;

@@ -16,11 +16,10 @@
 // exit code 1, any other exception as an internal error with exit code 3, a
 // usage error exits 2.
 
+#include <CLI/CLI.hpp>
 #include <functional>
 #include <string>
 #include <vector>
-
-#include <CLI/CLI.hpp>
 
 namespace kg::cli {
 

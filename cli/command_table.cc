@@ -8,18 +8,23 @@ const std::vector<TopLevelCommand>& TopLevelCommands() {
       {"bundle", "kgrasp-build", "Build and inspect versioned model bundles (HDF5)"},
       {"cds", "kgrasp-learn", "Run learned coupled dynamical systems"},
       {"demos", "kgrasp-learn", "Generate synthetic demonstrations"},
-      {"detect", "kgrasp", "Segment a point cloud and detect object poses with the bundles' PPF models"},
+      {"detect", "kgrasp",
+       "Segment a point cloud and detect object poses with the bundles' PPF models"},
       {"experiment", "kgrasp-bench",
-       "Run N randomised simulated grasping episodes and print success rates (95% Wilson intervals), failure "
+       "Run N randomised simulated grasping episodes and print success rates (95% Wilson "
+       "intervals), failure "
        "causes, detection accuracy and time per stage"},
       {"graspdb", "kgrasp-build", "Build grasp databases from meshes (BADGr boxes, WSG 50, FCL)"},
-      {"learn", "kgrasp-learn", "Learn dynamical systems from demonstration CSVs (SEDS, CDS) and verify them"},
+      {"learn", "kgrasp-learn",
+       "Learn dynamical systems from demonstration CSVs (SEDS, CDS) and verify them"},
       {"mesh", "kgrasp-build", "Import and check users' mesh files"},
       {"models", "kgrasp-build",
-       "Generate the shipped kitchenware (mug, wine_glass, soda_can, tapered_cup, bowl, plate): closed meshes "
+       "Generate the shipped kitchenware (mug, wine_glass, soda_can, tapered_cup, bowl, plate): "
+       "closed meshes "
        "and convex pieces as OBJ, optionally one model bundle each"},
       {"run", "kgrasp-sim",
-       "Run one simulated grasping episode (perceive, select, reach, close, lift, hold), logging every stage "
+       "Run one simulated grasping episode (perceive, select, reach, close, lift, hold), logging "
+       "every stage "
        "with its timing; optionally write the camera view and the trajectory as PNG"},
       {"sim", "kgrasp-sim", "Simulated hardware: camera, arm, gripper, MuJoCo world"},
   };

@@ -30,7 +30,8 @@ int ExecHelper(const kg::cli::TopLevelCommand& command, char** argv) {
   const std::filesystem::path helper = self.parent_path() / command.program;
   execv(helper.c_str(), argv);
   std::cerr << "kgrasp: error: the '" << command.name << "' commands are in " << helper.string()
-            << ", which cannot be run (" << std::strerror(errno) << "); build it with `make build`\n";
+            << ", which cannot be run (" << std::strerror(errno)
+            << "); build it with `make build`\n";
   return 1;
 }
 
@@ -44,7 +45,8 @@ int main(int argc, char** argv) {
   }
   std::vector<Command> placeholders;
   for (const TopLevelCommand& c : TopLevelCommands()) {
-    if (std::string(c.program) != "kgrasp") placeholders.push_back({c.name, c.description, nullptr});
+    if (std::string(c.program) != "kgrasp")
+      placeholders.push_back({c.name, c.description, nullptr});
   }
   return RunRegisteredCommands(argc, argv, placeholders);
 }

@@ -6,7 +6,8 @@
 
 namespace kg::cli {
 
-ProgressLine::ProgressLine(double log_period_s) : terminal_(::isatty(STDERR_FILENO) != 0), period_s_(log_period_s) {}
+ProgressLine::ProgressLine(double log_period_s)
+    : terminal_(::isatty(STDERR_FILENO) != 0), period_s_(log_period_s) {}
 
 ProgressLine::~ProgressLine() { Finish(); }
 

@@ -24,9 +24,9 @@ class ProgressLine {
  private:
   bool terminal_;
   double period_s_;
-  std::size_t width_ = 0;     // terminal: characters of the line drawn last
-  std::string pending_;       // log: the latest state not written yet
-  bool logged_ = false;       // log: a line was written
+  std::size_t width_ = 0;  // terminal: characters of the line drawn last
+  std::string pending_;    // log: the latest state not written yet
+  bool logged_ = false;    // log: a line was written
   std::chrono::steady_clock::time_point last_log_;
 };
 

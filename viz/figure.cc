@@ -7,7 +7,6 @@
 #include <cstdio>
 #include <limits>
 #include <memory>
-
 #include <sstream>
 #include <stdexcept>
 
@@ -32,32 +31,35 @@ cairo_status_t AppendToString(void* closure, const unsigned char* data, unsigned
 }  // namespace
 
 Color Palette(int i) {
-  static const Color kTab10[] = {{0.12, 0.47, 0.71}, {1.00, 0.50, 0.05}, {0.17, 0.63, 0.17}, {0.84, 0.15, 0.16},
-                                 {0.58, 0.40, 0.74}, {0.55, 0.34, 0.29}, {0.89, 0.47, 0.76}, {0.50, 0.50, 0.50},
-                                 {0.74, 0.74, 0.13}, {0.09, 0.75, 0.81}};
+  static const Color kTab10[] = {{0.12, 0.47, 0.71}, {1.00, 0.50, 0.05}, {0.17, 0.63, 0.17},
+                                 {0.84, 0.15, 0.16}, {0.58, 0.40, 0.74}, {0.55, 0.34, 0.29},
+                                 {0.89, 0.47, 0.76}, {0.50, 0.50, 0.50}, {0.74, 0.74, 0.13},
+                                 {0.09, 0.75, 0.81}};
   return kTab10[((i % 10) + 10) % 10];
 }
 
-void Panel::Line(const std::vector<double>& x, const std::vector<double>& y, Color c, double width_px,
-                 const std::string& label) {
+void Panel::Line(const std::vector<double>& x, const std::vector<double>& y, Color c,
+                 double width_px, const std::string& label) {
   Check(__func__, x.size() == y.size(), "x and y differ in length");
   items_.push_back({Kind::kLine, x, y, {}, {}, c, c, width_px, 1, "", label, {}, 0, 1});
 }
 
-void Panel::Scatter(const std::vector<double>& x, const std::vector<double>& y, Color c, double radius_px,
-                    const std::string& label) {
+void Panel::Scatter(const std::vector<double>& x, const std::vector<double>& y, Color c,
+                    double radius_px, const std::string& label) {
   Check(__func__, x.size() == y.size(), "x and y differ in length");
   items_.push_back({Kind::kScatter, x, y, {}, {}, c, c, radius_px, 1, "", label, {}, 0, 1});
 }
 
-void Panel::Arrows(const std::vector<double>& x, const std::vector<double>& y, const std::vector<double>& u,
-                   const std::vector<double>& v, Color c, double scale, double width_px) {
-  Check(__func__, x.size() == y.size() && x.size() == u.size() && x.size() == v.size(), "arrays differ in length");
+void Panel::Arrows(const std::vector<double>& x, const std::vector<double>& y,
+                   const std::vector<double>& u, const std::vector<double>& v, Color c,
+                   double scale, double width_px) {
+  Check(__func__, x.size() == y.size() && x.size() == u.size() && x.size() == v.size(),
+        "arrays differ in length");
   items_.push_back({Kind::kArrows, x, y, u, v, c, c, width_px, scale, "", "", {}, 0, 1});
 }
 
-void Panel::Polygon(const std::vector<double>& x, const std::vector<double>& y, Color fill, Color stroke,
-                    double width_px) {
+void Panel::Polygon(const std::vector<double>& x, const std::vector<double>& y, Color fill,
+                    Color stroke, double width_px) {
   Check(__func__, x.size() == y.size(), "x and y differ in length");
   items_.push_back({Kind::kPolygon, x, y, {}, {}, fill, stroke, width_px, 1, "", "", {}, 0, 1});
 }
@@ -66,9 +68,10 @@ void Panel::Text(double x, double y, const std::string& text, Color c, double si
   items_.push_back({Kind::kText, {x}, {y}, {}, {}, c, c, size_px, 1, text, "", {}, 0, 1});
 }
 
-void Panel::Image(const Eigen::MatrixXf& values, double x0, double x1, double y0, double y1, double vmin,
-                  double vmax) {
-  items_.push_back({Kind::kImage, {x0, x1}, {y0, y1}, {}, {}, kBlack, kBlack, 1, 1, "", "", values, vmin, vmax});
+void Panel::Image(const Eigen::MatrixXf& values, double x0, double x1, double y0, double y1,
+                  double vmin, double vmax) {
+  items_.push_back(
+      {Kind::kImage, {x0, x1}, {y0, y1}, {}, {}, kBlack, kBlack, 1, 1, "", "", values, vmin, vmax});
 }
 
 void Panel::Bars(const std::vector<double>& x, const std::vector<double>& y, double width, Color c,
@@ -84,7 +87,8 @@ Figure::Figure(int width_px, int height_px, int rows, int cols)
 }
 
 Panel& Figure::panel(int row, int col) {
-  Check(__func__, row >= 0 && row < rows_ && col >= 0 && col < cols_, "panel (", row, ", ", col, ") out of range");
+  Check(__func__, row >= 0 && row < rows_ && col >= 0 && col < cols_, "panel (", row, ", ", col,
+        ") out of range");
   return panels_[row * cols_ + col];
 }
 
@@ -94,8 +98,11 @@ void SetColor(cairo_t* cr, const Color& c) { cairo_set_source_rgba(cr, c.r, c.g,
 
 // Viridis-like colormap from 5 anchors.
 Color Colormap(double t) {
-  static const Color kAnchors[] = {
-      {0.267, 0.005, 0.329}, {0.229, 0.322, 0.546}, {0.128, 0.567, 0.551}, {0.369, 0.789, 0.383}, {0.993, 0.906, 0.144}};
+  static const Color kAnchors[] = {{0.267, 0.005, 0.329},
+                                   {0.229, 0.322, 0.546},
+                                   {0.128, 0.567, 0.551},
+                                   {0.369, 0.789, 0.383},
+                                   {0.993, 0.906, 0.144}};
   t = std::clamp(t, 0.0, 1.0) * 4.0;
   const int i = std::min(3, static_cast<int>(t));
   const double f = t - i;
@@ -143,7 +150,8 @@ struct Mapping {
 std::string Figure::EncodePng() const {
   std::unique_ptr<cairo_surface_t, decltype(&cairo_surface_destroy)> surface(
       cairo_image_surface_create(CAIRO_FORMAT_ARGB32, width_, height_), cairo_surface_destroy);
-  std::unique_ptr<cairo_t, decltype(&cairo_destroy)> ctx(cairo_create(surface.get()), cairo_destroy);
+  std::unique_ptr<cairo_t, decltype(&cairo_destroy)> ctx(cairo_create(surface.get()),
+                                                         cairo_destroy);
   cairo_t* cr = ctx.get();
   cairo_set_source_rgb(cr, 1, 1, 1);
   cairo_paint(cr);
@@ -176,7 +184,8 @@ std::string Figure::EncodePng() const {
       for (const auto& it : p.items_) {
         for (size_t i = 0; i < it.x.size(); ++i) {
           extend(it.x[i], it.y[i]);
-          if (it.kind == Panel::Kind::kArrows) extend(it.x[i] + it.scale * it.u[i], it.y[i] + it.scale * it.v[i]);
+          if (it.kind == Panel::Kind::kArrows)
+            extend(it.x[i] + it.scale * it.u[i], it.y[i] + it.scale * it.v[i]);
           if (it.kind == Panel::Kind::kBars) {
             extend(it.x[i] - it.width / 2, 0.0);
             extend(it.x[i] + it.width / 2, it.y[i]);
@@ -206,7 +215,8 @@ std::string Figure::EncodePng() const {
         y1 = p.log_y_ ? 10 : 1;
       }
       if (p.log_y_ && y1 / y0 < 10) y1 = y0 * 10;
-      Mapping m{x0, x1, y0, y1, c * cell_w + 58, top + r * cell_h + 24, cell_w - 74, cell_h - 62, p.log_y_};
+      Mapping m{x0,          x1,          y0,      y1, c * cell_w + 58, top + r * cell_h + 24,
+                cell_w - 74, cell_h - 62, p.log_y_};
       if (p.equal_aspect_) {
         const double sx = m.pw / (x1 - x0), sy = m.ph / (y1 - y0);
         const double s = std::min(sx, sy);
@@ -301,9 +311,12 @@ std::string Figure::EncodePng() const {
               auto* row = reinterpret_cast<std::uint32_t*>(data + yy * stride);
               for (int xx = 0; xx < w; ++xx) {
                 const float v = it.image(yy, xx);
-                Color col = std::isfinite(v) ? Colormap((v - it.vmin) / std::max(1e-12, it.vmax - it.vmin)) : kBlack;
+                Color col = std::isfinite(v)
+                                ? Colormap((v - it.vmin) / std::max(1e-12, it.vmax - it.vmin))
+                                : kBlack;
                 row[xx] = (static_cast<std::uint32_t>(col.r * 255) << 16) |
-                          (static_cast<std::uint32_t>(col.g * 255) << 8) | static_cast<std::uint32_t>(col.b * 255);
+                          (static_cast<std::uint32_t>(col.g * 255) << 8) |
+                          static_cast<std::uint32_t>(col.b * 255);
               }
             }
             cairo_surface_mark_dirty(img.get());
@@ -349,12 +362,14 @@ std::string Figure::EncodePng() const {
             cairo_set_line_width(cr, it.width);
             for (size_t i = 0; i < it.x.size(); ++i) {
               const double ax = m.X(it.x[i]), ay = m.Y(it.y[i]);
-              const double bx = m.X(it.x[i] + it.scale * it.u[i]), by = m.Y(it.y[i] + it.scale * it.v[i]);
+              const double bx = m.X(it.x[i] + it.scale * it.u[i]),
+                           by = m.Y(it.y[i] + it.scale * it.v[i]);
               const double len = std::hypot(bx - ax, by - ay);
               if (!std::isfinite(len) || len < 1e-9) continue;
               cairo_move_to(cr, ax, ay);
               cairo_line_to(cr, bx, by);
-              const double ux = (bx - ax) / len, uy = (by - ay) / len, head = std::min(5.0, 0.4 * len);
+              const double ux = (bx - ax) / len, uy = (by - ay) / len,
+                           head = std::min(5.0, 0.4 * len);
               cairo_move_to(cr, bx, by);
               cairo_line_to(cr, bx - head * (ux - 0.5 * uy), by - head * (uy + 0.5 * ux));
               cairo_move_to(cr, bx, by);
@@ -414,7 +429,8 @@ std::string Figure::EncodePng() const {
   }
   cairo_surface_flush(surface.get());
   std::string png;
-  if (cairo_surface_write_to_png_stream(surface.get(), AppendToString, &png) != CAIRO_STATUS_SUCCESS) {
+  if (cairo_surface_write_to_png_stream(surface.get(), AppendToString, &png) !=
+      CAIRO_STATUS_SUCCESS) {
     throw std::runtime_error("Figure::EncodePng: cairo could not encode the PNG");
   }
   return png;

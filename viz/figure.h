@@ -5,11 +5,10 @@
 // renders. Used by the CLI and benchmarks for the pictures that come with
 // their JSON figures.
 
+#include <Eigen/Core>
 #include <optional>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
 
 namespace kg::viz {
 
@@ -28,25 +27,29 @@ class Panel {
     xlabel_ = std::move(x);
     ylabel_ = std::move(y);
   }
-  void SetLimits(double xmin, double xmax, double ymin, double ymax) { limits_ = Eigen::Vector4d(xmin, xmax, ymin, ymax); }
+  void SetLimits(double xmin, double xmax, double ymin, double ymax) {
+    limits_ = Eigen::Vector4d(xmin, xmax, ymin, ymax);
+  }
   // Same data units per pixel on both axes (for geometry).
   void SetEqualAspect(bool on) { equal_aspect_ = on; }
   void SetLogY(bool on) { log_y_ = on; }
 
   // `label` non-empty adds a legend entry.
-  void Line(const std::vector<double>& x, const std::vector<double>& y, Color c, double width_px = 1.5,
-            const std::string& label = "");
-  void Scatter(const std::vector<double>& x, const std::vector<double>& y, Color c, double radius_px = 2.0,
-               const std::string& label = "");
+  void Line(const std::vector<double>& x, const std::vector<double>& y, Color c,
+            double width_px = 1.5, const std::string& label = "");
+  void Scatter(const std::vector<double>& x, const std::vector<double>& y, Color c,
+               double radius_px = 2.0, const std::string& label = "");
   // Quiver: arrows from (x, y) along (u, v) times `scale` (data units).
-  void Arrows(const std::vector<double>& x, const std::vector<double>& y, const std::vector<double>& u,
-              const std::vector<double>& v, Color c, double scale = 1.0, double width_px = 1.0);
+  void Arrows(const std::vector<double>& x, const std::vector<double>& y,
+              const std::vector<double>& u, const std::vector<double>& v, Color c,
+              double scale = 1.0, double width_px = 1.0);
   void Polygon(const std::vector<double>& x, const std::vector<double>& y, Color fill, Color stroke,
                double width_px = 1.0);
   void Text(double x, double y, const std::string& text, Color c = kBlack, double size_px = 11.0);
   // A false-colour image covering [x0, x1] x [y0, y1] (row 0 at the top);
   // NaN pixels are drawn black. Values are mapped linearly from [vmin, vmax].
-  void Image(const Eigen::MatrixXf& values, double x0, double x1, double y0, double y1, double vmin, double vmax);
+  void Image(const Eigen::MatrixXf& values, double x0, double x1, double y0, double y1, double vmin,
+             double vmax);
   // Bars at x positions with heights y.
   void Bars(const std::vector<double>& x, const std::vector<double>& y, double width, Color c,
             const std::string& label = "");

@@ -15,21 +15,22 @@
 #include <string>
 #include <vector>
 
-#include "runtime/pipeline/grasp_pipeline.h"
-#include "sim/scene/random_scene.h"
-#include "sim/episode/sim_episode.h"
 #include "bench/experiment/wilson_interval.h"
+#include "runtime/pipeline/grasp_pipeline.h"
+#include "sim/episode/sim_episode.h"
+#include "sim/scene/random_scene.h"
 
 namespace kg {
 
 struct ExperimentOptions {
-  std::vector<std::string> objects;  // episode k grasps objects[k % size]; each must be in the library
-  int trials = 20;                   // episodes (>= 1)
-  unsigned seed = 1;                 // the experiment's seed
-  double push_fraction = 0.0;        // fraction of episodes (drawn per episode) with a push mid-reach
-  PushOptions push;                  // the push of those episodes
-  RandomSceneOptions scene;          // table, arm base at the table top, reach region
-  SimEpisodeOptions episode;         // physics at 1 kHz, camera noise on, ground-truth tolerances
+  std::vector<std::string>
+      objects;                 // episode k grasps objects[k % size]; each must be in the library
+  int trials = 20;             // episodes (>= 1)
+  unsigned seed = 1;           // the experiment's seed
+  double push_fraction = 0.0;  // fraction of episodes (drawn per episode) with a push mid-reach
+  PushOptions push;            // the push of those episodes
+  RandomSceneOptions scene;    // table, arm base at the table top, reach region
+  SimEpisodeOptions episode;   // physics at 1 kHz, camera noise on, ground-truth tolerances
 
   bool IsValid(std::string* error) const;
 };
@@ -43,16 +44,16 @@ struct EpisodeRecord {
   bool success = false;
   FailureCause cause = FailureCause::kNone;
   std::string detail;
-  bool detected = false;            // the pipeline chose a target detection
-  std::string detected_object;      // the model of that detection (empty when none)
+  bool detected = false;        // the pipeline chose a target detection
+  std::string detected_object;  // the model of that detection (empty when none)
   bool detection_correct = false;
-  double translation_error = 0;     // m
-  double axis_error = 0;            // rad
+  double translation_error = 0;                                                    // m
+  double axis_error = 0;                                                           // rad
   double capture_ms = 0, segmentation_ms = 0, detection_ms = 0, selection_ms = 0;  // wall clock
-  double perception_ms = 0;         // segmentation + detection + selection
-  double perception_cpu_ms = 0;     // the same, CPU time of the pipeline's thread
+  double perception_ms = 0;      // segmentation + detection + selection
+  double perception_cpu_ms = 0;  // the same, CPU time of the pipeline's thread
   double reach_s = 0, close_s = 0, lift_s = 0, hold_s = 0;  // simulated seconds (0: not reached)
-  double push_deflection = 0;       // m
+  double push_deflection = 0;                               // m
   double wall_s = 0;
   std::vector<StageRecord> stages;  // every state the episode went through, in order
 };
@@ -75,20 +76,22 @@ struct ExperimentSummary {
   SuccessCount total;
   std::map<std::string, SuccessCount> per_object;
   std::map<std::string, int> failure_causes;  // every cause, zeros included
-  int detections = 0;           // episodes whose pipeline chose a target detection
-  int detections_correct = 0;   // of those, right object and pose within tolerance
-  SuccessCount pushed;          // episodes with a push
+  int detections = 0;                         // episodes whose pipeline chose a target detection
+  int detections_correct = 0;                 // of those, right object and pose within tolerance
+  SuccessCount pushed;                        // episodes with a push
   // Per stage: wall milliseconds of perception, simulated seconds of motion.
   Spread capture_ms, segmentation_ms, detection_ms, selection_ms, perception_ms, perception_cpu_ms;
   Spread reach_s, close_s, lift_s, hold_s, episode_wall_s;
   double wall_s = 0;
   std::vector<EpisodeRecord> episodes;
 
-  double detection_accuracy() const { return detections > 0 ? static_cast<double>(detections_correct) / detections : 0.0; }
+  double detection_accuracy() const {
+    return detections > 0 ? static_cast<double>(detections_correct) / detections : 0.0;
+  }
   // The summary table (multi-line text).
   std::string Table() const;
-  // JSON text: {"summary": {episodes, successes, success_rate, wilson_95, per_object, failure_causes,
-  // detection_accuracy, median_perception_ms, stages, ...}, "episodes": [...]}.
+  // JSON text: {"summary": {episodes, successes, success_rate, wilson_95, per_object,
+  // failure_causes, detection_accuracy, median_perception_ms, stages, ...}, "episodes": [...]}.
   std::string ToJson(const ExperimentOptions& options) const;
 };
 

@@ -34,8 +34,8 @@ void SuccessPanel(viz::Panel& p, const ExperimentSummary& s) {
     }
     p.Text(x - 0.3, 4.0, rows[i].first, viz::Color{1, 1, 1, 1}, 10.0);
     p.Text(x - 0.3, 104.0,
-           std::to_string(c.successes) + "/" + std::to_string(c.episodes) + " " + Percent(c.rate()), viz::kBlack,
-           10.0);
+           std::to_string(c.successes) + "/" + std::to_string(c.episodes) + " " + Percent(c.rate()),
+           viz::kBlack, 10.0);
   }
   p.SetTitle("success rate, 95% Wilson interval");
   p.SetLabels("object", "%");
@@ -49,8 +49,8 @@ void CausePanel(viz::Panel& p, const ExperimentSummary& s) {
   double y = static_cast<double>(s.failure_causes.size()) - 1.0;
   for (const auto& [cause, count] : s.failure_causes) {
     if (count > 0) {
-      p.Polygon({0.0, 1.0 * count, 1.0 * count, 0.0}, {y - 0.3, y - 0.3, y + 0.3, y + 0.3}, viz::Palette(3),
-                viz::Palette(3));
+      p.Polygon({0.0, 1.0 * count, 1.0 * count, 0.0}, {y - 0.3, y - 0.3, y + 0.3, y + 0.3},
+                viz::Palette(3), viz::Palette(3));
     }
     p.Text(-0.75 * most, y - 0.1, cause, viz::kBlack, 10.0);
     p.Text(count + 0.02 * most, y - 0.1, std::to_string(count), viz::kBlack, 10.0);
@@ -85,9 +85,9 @@ void LatencyPanel(viz::Panel& p, const ExperimentSummary& s) {
 
 void StagePanel(viz::Panel& p, const ExperimentSummary& s) {
   const std::pair<const char*, const Spread*> stages[] = {{"segmentation", &s.segmentation_ms},
-                                                         {"detection", &s.detection_ms},
-                                                         {"selection", &s.selection_ms},
-                                                         {"latency", &s.perception_ms}};
+                                                          {"detection", &s.detection_ms},
+                                                          {"selection", &s.selection_ms},
+                                                          {"latency", &s.perception_ms}};
   double top = 1.0;
   for (size_t i = 0; i < std::size(stages); ++i) {
     const double x = static_cast<double>(i);
@@ -105,10 +105,12 @@ void StagePanel(viz::Panel& p, const ExperimentSummary& s) {
 }  // namespace
 
 void WriteExperimentFigure(const ExperimentSummary& summary, const std::filesystem::path& png) {
-  KG_CHECK_ARG(!summary.episodes.empty() && summary.total.episodes > 0, "WriteExperimentFigure: no episodes");
+  KG_CHECK_ARG(!summary.episodes.empty() && summary.total.episodes > 0,
+               "WriteExperimentFigure: no episodes");
   viz::Figure fig(1400, 900, 2, 2);
   fig.SetTitle("kgrasp experiment: " + std::to_string(summary.total.successes) + " of " +
-               std::to_string(summary.total.episodes) + " episodes succeeded (" + Percent(summary.total.rate()) + ")");
+               std::to_string(summary.total.episodes) + " episodes succeeded (" +
+               Percent(summary.total.rate()) + ")");
   SuccessPanel(fig.panel(0, 0), summary);
   CausePanel(fig.panel(0, 1), summary);
   LatencyPanel(fig.panel(1, 0), summary);

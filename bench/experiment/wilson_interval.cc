@@ -8,8 +8,8 @@
 namespace kg {
 
 Interval WilsonInterval(int successes, int trials, double z) {
-  KG_CHECK_ARG(trials >= 0 && successes >= 0 && successes <= trials, "need 0 <= successes (", successes,
-               ") <= trials (", trials, ")");
+  KG_CHECK_ARG(trials >= 0 && successes >= 0 && successes <= trials, "need 0 <= successes (",
+               successes, ") <= trials (", trials, ")");
   KG_CHECK_ARG(z > 0.0, "z must be positive");
   if (trials == 0) return {0.0, 1.0};
   const double n = trials, p = successes / n, z2 = z * z;

@@ -6,7 +6,8 @@ namespace kg {
 
 TriangleMesh MakeLBlock() {
   // Counter-clockwise outline (seen from +z), shifted to centre the footprint.
-  const double outline[6][2] = {{0, 0}, {0.12, 0}, {0.12, 0.04}, {0.04, 0.04}, {0.04, 0.09}, {0, 0.09}};
+  const double outline[6][2] = {{0, 0},       {0.12, 0},    {0.12, 0.04},
+                                {0.04, 0.04}, {0.04, 0.09}, {0, 0.09}};
   const double cx = 0.045, cy = 0.03, height = 0.075;
   TriangleMesh m;
   m.vertices.resize(3, 12);

@@ -5,8 +5,8 @@
 #include <random>
 #include <sstream>
 
-#include "sim/camera/sim_camera.h"
 #include "runtime/common/error.h"
+#include "sim/camera/sim_camera.h"
 #include "sim/scene/random_scene.h"
 
 namespace kg {
@@ -14,10 +14,14 @@ namespace kg {
 bool BenchSceneOptions::IsValid(std::string* error) const {
   std::ostringstream why;
   std::string sub;
-  if (!(noise_level >= 0) || noise_level > 10) why << "noise_level must be in [0, 10], got " << noise_level;
-  else if (!(max_occlusion >= 0) || max_occlusion >= 1) why << "max_occlusion must be in [0, 1), got " << max_occlusion;
-  else if (resolution_scale < 1 || resolution_scale > 4) why << "resolution_scale must be in [1, 4], got " << resolution_scale;
-  else if (!segmentation.IsValid(&sub)) why << "segmentation: " << sub;
+  if (!(noise_level >= 0) || noise_level > 10)
+    why << "noise_level must be in [0, 10], got " << noise_level;
+  else if (!(max_occlusion >= 0) || max_occlusion >= 1)
+    why << "max_occlusion must be in [0, 1), got " << max_occlusion;
+  else if (resolution_scale < 1 || resolution_scale > 4)
+    why << "resolution_scale must be in [1, 4], got " << resolution_scale;
+  else if (!segmentation.IsValid(&sub))
+    why << "segmentation: " << sub;
   if (why.tellp() == 0) return true;
   if (error) *error = why.str();
   return false;
@@ -79,9 +83,11 @@ BenchScene MakeBenchScene(const BenchObject& object, const BenchSceneOptions& op
   const int width = out.cloud_C.width;
   std::vector<std::pair<double, int>> along;
   along.reserve(cluster.size());
-  for (int i : cluster) along.emplace_back(std::cos(psi) * (i % width) + std::sin(psi) * (i / width), i);
+  for (int i : cluster)
+    along.emplace_back(std::cos(psi) * (i % width) + std::sin(psi) * (i / width), i);
   std::sort(along.begin(), along.end());
-  const std::size_t keep = along.size() - static_cast<std::size_t>(std::floor(out.occlusion * along.size()));
+  const std::size_t keep =
+      along.size() - static_cast<std::size_t>(std::floor(out.occlusion * along.size()));
   out.cluster.reserve(keep);
   for (std::size_t k = 0; k < keep; ++k) out.cluster.push_back(along[k].second);
   std::sort(out.cluster.begin(), out.cluster.end());

@@ -1,7 +1,6 @@
 #include "bench/ppf/opencv_ppf_baseline.h"
 
 #include <algorithm>
-
 #include <opencv2/core.hpp>
 #include <opencv2/surface_matching.hpp>
 #include <opencv2/surface_matching/ppf_helpers.hpp>
@@ -36,7 +35,8 @@ struct OpenCvPpfBaseline::Impl {
   cv::ppf_match_3d::PPF3DDetector detector;
   cv::Mat model;
   std::int64_t pairs = 0;
-  Impl(const OpenCvPpfOptions& o) : options(o), detector(o.sampling_step_rel, o.distance_step_rel, o.num_angles) {}
+  Impl(const OpenCvPpfOptions& o)
+      : options(o), detector(o.sampling_step_rel, o.distance_step_rel, o.num_angles) {}
 };
 
 OpenCvPpfBaseline::OpenCvPpfBaseline(const PpfModel& model, const OpenCvPpfOptions& options)
@@ -45,10 +45,11 @@ OpenCvPpfBaseline::OpenCvPpfBaseline(const PpfModel& model, const OpenCvPpfOptio
   impl_->model = ToMat(model.refine_points(), model.refine_normals());
   impl_->detector.trainModel(impl_->model);
   // The bounding box as trainModel computes it (computeBboxStd, not exported).
-  const Eigen::Vector3f lo = model.refine_points().rowwise().minCoeff(), hi = model.refine_points().rowwise().maxCoeff();
+  const Eigen::Vector3f lo = model.refine_points().rowwise().minCoeff(),
+                        hi = model.refine_points().rowwise().maxCoeff();
   cv::Vec2f xr(lo.x(), hi.x()), yr(lo.y(), hi.y()), zr(lo.z(), hi.z());
-  const cv::Mat sampled = cv::ppf_match_3d::samplePCByQuantization(impl_->model, xr, yr, zr,
-                                                                   static_cast<float>(options.sampling_step_rel), 0);
+  const cv::Mat sampled = cv::ppf_match_3d::samplePCByQuantization(
+      impl_->model, xr, yr, zr, static_cast<float>(options.sampling_step_rel), 0);
   impl_->pairs = static_cast<std::int64_t>(sampled.rows) * (sampled.rows - 1);
 }
 
@@ -63,14 +64,16 @@ PoseEstimate OpenCvPpfBaseline::Estimate(const SceneSurflets& scene) {
   const cv::Mat s = ToMat(p, n);
   const double t0 = ProcessCpuMs();
   std::vector<cv::ppf_match_3d::Pose3DPtr> results;
-  impl_->detector.match(s, results, impl_->options.reference_fraction, impl_->options.scene_distance_rel);
+  impl_->detector.match(s, results, impl_->options.reference_fraction,
+                        impl_->options.scene_distance_rel);
   const double t1 = ProcessCpuMs();
   const std::size_t k = std::min<std::size_t>(results.size(), impl_->options.icp_poses);
   std::vector<cv::ppf_match_3d::Pose3DPtr> best(results.begin(), results.begin() + k);
   if (!best.empty() && impl_->options.icp_iterations > 0) {
     cv::ppf_match_3d::ICP icp(impl_->options.icp_iterations, 0.005f, 2.5f, 8);
     icp.registerModelToScene(impl_->model, s, best);
-    std::stable_sort(best.begin(), best.end(), [](const auto& a, const auto& b) { return a->residual < b->residual; });
+    std::stable_sort(best.begin(), best.end(),
+                     [](const auto& a, const auto& b) { return a->residual < b->residual; });
   }
   const double t2 = ProcessCpuMs();
   for (const auto& r : best) out.X_SO.push_back(ToPose(r->pose));

@@ -21,7 +21,7 @@ struct OpenCvPpfOptions {
   int num_angles = 30;               // angle discretisation
   double reference_fraction = 0.05;  // relativeSceneSampleStep
   double scene_distance_rel = 0.04;  // scene subsampling, x diameter (relativeSceneDistance)
-  int icp_poses = 2;                 // best matches refined by OpenCV's ICP; the lowest residual wins
+  int icp_poses = 2;  // best matches refined by OpenCV's ICP; the lowest residual wins
   // OpenCV's ICP iterations (0: match() alone, the best match is the answer).
   // Off by default: on the bench scenes ICP(50, 0.005, 2.5, 8 levels) took
   // ~130 ms per scene and lowered recognition (0 of 7 scenes vs 1 of 7).

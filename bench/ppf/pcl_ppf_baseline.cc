@@ -1,14 +1,14 @@
 #include "bench/ppf/pcl_ppf_baseline.h"
 
-#include <cmath>
-#include <set>
-#include <tuple>
-
 #include <pcl/console/print.h>
 #include <pcl/features/ppf.h>
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
 #include <pcl/registration/ppf_registration.h>
+
+#include <cmath>
+#include <set>
+#include <tuple>
 
 #include "runtime/common/cpu_clock.h"
 
@@ -31,7 +31,8 @@ struct PclPpfBaseline::Impl {
   pcl::PPFHashMapSearch::Ptr hashmap;
 };
 
-PclPpfBaseline::PclPpfBaseline(const PpfModel& model, const PclPpfOptions& options) : impl_(std::make_unique<Impl>()) {
+PclPpfBaseline::PclPpfBaseline(const PpfModel& model, const PclPpfOptions& options)
+    : impl_(std::make_unique<Impl>()) {
   impl_->options = options;
   impl_->diameter = model.diameter();
   // One surflet per voxel of the training step and normal octant (so both
@@ -40,11 +41,11 @@ PclPpfBaseline::PclPpfBaseline(const PpfModel& model, const PclPpfOptions& optio
   std::set<std::tuple<int, int, int, int>> taken;
   for (Eigen::Index i = 0; i < model.num_surflets(); ++i) {
     const Eigen::Vector3f p = model.points().col(i);
-    const auto cell = std::make_tuple(static_cast<int>(std::floor(p.x() / voxel)),
-                                      static_cast<int>(std::floor(p.y() / voxel)),
-                                      static_cast<int>(std::floor(p.z() / voxel)),
-                                      (model.normals()(0, i) > 0) | (model.normals()(1, i) > 0) << 1 |
-                                          (model.normals()(2, i) > 0) << 2);
+    const auto cell = std::make_tuple(
+        static_cast<int>(std::floor(p.x() / voxel)), static_cast<int>(std::floor(p.y() / voxel)),
+        static_cast<int>(std::floor(p.z() / voxel)),
+        (model.normals()(0, i) > 0) | (model.normals()(1, i) > 0) << 1 |
+            (model.normals()(2, i) > 0) << 2);
     if (taken.insert(cell).second) impl_->model->push_back(ToPcl(p, model.normals().col(i)));
   }
   pcl::PointCloud<pcl::PPFSignature>::Ptr features(new pcl::PointCloud<pcl::PPFSignature>);
@@ -52,8 +53,9 @@ PclPpfBaseline::PclPpfBaseline(const PpfModel& model, const PclPpfOptions& optio
   estimation.setInputCloud(impl_->model);
   estimation.setInputNormals(impl_->model);
   estimation.compute(*features);
-  impl_->hashmap.reset(new pcl::PPFHashMapSearch(static_cast<float>(options.angle_step),
-                                                 static_cast<float>(options.distance_step_rel * model.diameter())));
+  impl_->hashmap.reset(
+      new pcl::PPFHashMapSearch(static_cast<float>(options.angle_step),
+                                static_cast<float>(options.distance_step_rel * model.diameter())));
   impl_->hashmap->setInputFeatureCloud(features);
 }
 
@@ -71,7 +73,8 @@ PoseEstimate PclPpfBaseline::Estimate(const SceneSurflets& scene) {
   const double t0 = ProcessCpuMs();
   pcl::PPFRegistration<pcl::PointNormal, pcl::PointNormal> registration;
   registration.setSceneReferencePointSamplingRate(impl_->options.reference_sampling_rate);
-  registration.setPositionClusteringThreshold(static_cast<float>(impl_->options.cluster_translation_rel * impl_->diameter));
+  registration.setPositionClusteringThreshold(
+      static_cast<float>(impl_->options.cluster_translation_rel * impl_->diameter));
   registration.setRotationClusteringThreshold(static_cast<float>(impl_->options.cluster_rotation));
   registration.setSearchMethod(impl_->hashmap);
   registration.setInputSource(impl_->model);

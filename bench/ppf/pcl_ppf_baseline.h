@@ -17,10 +17,11 @@ struct PclPpfOptions {
   // pair into a few hundred buckets: training and lookups grow with the
   // square of the pairs (the 954-surflet mug did not train in 9 minutes).
   double sampling_step_rel = 0.1;
-  double angle_step = 12.0 * 3.14159265358979 / 180.0;  // radians, PPFHashMapSearch angle discretisation
-  double distance_step_rel = 0.05;                      // x diameter, PPFHashMapSearch distance discretisation
-  int reference_sampling_rate = 20;                     // every 20th scene point is a reference (5%)
-  double cluster_translation_rel = 0.1;                 // x diameter
+  double angle_step =
+      12.0 * 3.14159265358979 / 180.0;   // radians, PPFHashMapSearch angle discretisation
+  double distance_step_rel = 0.05;       // x diameter, PPFHashMapSearch distance discretisation
+  int reference_sampling_rate = 20;      // every 20th scene point is a reference (5%)
+  double cluster_translation_rel = 0.1;  // x diameter
   double cluster_rotation = 15.0 * 3.14159265358979 / 180.0;  // radians
 };
 

@@ -15,10 +15,9 @@
 // detector in the paper's regime.
 
 #include <functional>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "learn/ppf/ppf_model_builder.h"
 #include "runtime/ppf/detector.h"
@@ -26,36 +25,38 @@
 namespace kg {
 
 struct PpfBenchOptions {
-  std::vector<std::string> objects;                          // empty: every benchmark object
+  std::vector<std::string> objects;                              // empty: every benchmark object
   std::vector<double> noise_levels = {0.0, 0.5, 1.0, 2.0, 3.0};  // x the Xtion noise model
-  double reference_noise = 1.0;    // the "Xtion-like" level of the headline figures (must be listed)
-  int scenes_per_level = 10;       // per object and noise level
-  double max_occlusion = 0.3;      // cut fraction drawn from [0, max_occlusion]
-  int baseline_scenes = 1;         // per object at the reference level for OpenCV and PCL (0: none;
-                                   // OpenCV needs about a second per scene)
+  double reference_noise = 1.0;  // the "Xtion-like" level of the headline figures (must be listed)
+  int scenes_per_level = 10;     // per object and noise level
+  double max_occlusion = 0.3;    // cut fraction drawn from [0, max_occlusion]
+  int baseline_scenes = 1;       // per object at the reference level for OpenCV and PCL (0: none;
+                                 // OpenCV needs about a second per scene)
   bool run_opencv = true;
   bool run_pcl = true;
-  std::vector<int> size_sweep = {500, 1000, 2000, 5000};  // |S| budgets of the timing sweep (empty: none)
-  int sweep_scenes = 3;            // per symmetric object at the reference level
-  int sweep_resolution_scale = 2;  // the sweep's scenes are rendered at this x 640 x 480 (same view and
-                                   // noise) so that one object gives |S| ~ 5000; OpenCV and PCL join the
-                                   // sweep at its largest budget on the first baseline_scenes scenes
-  std::uint32_t seed = 1;          // scenes (each gets seed + index) and model sampling
-  PpfBuildOptions build;           // model building (mode is set per method)
-  DetectorOptions detector;        // our detector, both modes
+  std::vector<int> size_sweep = {500, 1000, 2000,
+                                 5000};  // |S| budgets of the timing sweep (empty: none)
+  int sweep_scenes = 3;                  // per symmetric object at the reference level
+  int sweep_resolution_scale =
+      2;                     // the sweep's scenes are rendered at this x 640 x 480 (same view and
+                             // noise) so that one object gives |S| ~ 5000; OpenCV and PCL join the
+                             // sweep at its largest budget on the first baseline_scenes scenes
+  std::uint32_t seed = 1;    // scenes (each gets seed + index) and model sampling
+  PpfBuildOptions build;     // model building (mode is set per method)
+  DetectorOptions detector;  // our detector, both modes
   bool IsValid(std::string* error) const;
 };
 
 // One method on one scene.
 struct PpfBenchRecord {
   std::string object, method;
-  bool symmetric = false;    // the object is symmetric about z
+  bool symmetric = false;  // the object is symmetric about z
   double noise = 0, occlusion = 0;
-  int scene = 0;             // scene index within (object, noise)
+  int scene = 0;  // scene index within (object, noise)
   bool baseline_subset = false;
-  bool segmented = false;    // segmentation separated the object
-  int scene_points = 0;      // |S|
-  bool found = false;        // the method returned a pose
+  bool segmented = false;  // segmentation separated the object
+  int scene_points = 0;    // |S|
+  bool found = false;      // the method returned a pose
   bool recognised = false;
   double axis_deg = 0, translation_mm = 0, add_mm = 0;
   double total_ms = 0, vote_ms = 0, cluster_ms = 0, refine_ms = 0;  // CPU time of one detection
@@ -64,10 +65,10 @@ struct PpfBenchRecord {
 // One row of the |S| sweep.
 struct PpfSweepRecord {
   std::string object, method;
-  int scene = 0;             // scene index within (object, reference noise)
+  int scene = 0;  // scene index within (object, reference noise)
   int budget = 0, scene_points = 0, reference_points = 0;
-  std::int64_t pairs = 0;    // scene pairs formed (our detector)
-  std::int64_t votes = 0;    // model entries visited, i.e. votes cast (our detector)
+  std::int64_t pairs = 0;  // scene pairs formed (our detector)
+  std::int64_t votes = 0;  // model entries visited, i.e. votes cast (our detector)
   double total_ms = 0, vote_ms = 0, cluster_ms = 0, refine_ms = 0;
   bool recognised = false;
 };
@@ -83,7 +84,8 @@ struct PpfBenchResult {
   std::vector<PpfBenchModel> models;
   std::vector<PpfBenchRecord> records;
   std::vector<PpfSweepRecord> sweep;
-  std::vector<std::pair<std::string, std::int64_t>> baseline_pairs;  // method -> model pairs it stores (all objects)
+  std::vector<std::pair<std::string, std::int64_t>>
+      baseline_pairs;  // method -> model pairs it stores (all objects)
   // An example for the overlay figure: depth image (480 x 640, metres, NaN
   // where no return) and the model surflets projected at the estimate (pixels).
   Eigen::MatrixXf example_depth;
@@ -97,7 +99,8 @@ using PpfBenchProgress = std::function<void(const std::string&)>;
 
 // Runs the benchmark. Throws kg::ArgumentError for invalid options or an
 // unknown object name.
-PpfBenchResult RunPpfBenchmark(const PpfBenchOptions& options, const PpfBenchProgress& progress = nullptr);
+PpfBenchResult RunPpfBenchmark(const PpfBenchOptions& options,
+                               const PpfBenchProgress& progress = nullptr);
 
 // The JSON report: options, models, per-method `summary` (method,
 // recognition_rate, median_ms, pairs_stored, pairs_discarded_fraction, ...),

@@ -34,10 +34,10 @@ struct HypothesisOptions {
   std::vector<double> rim_openings = {0.015, 0.040};  // metres: openings of the rim hypotheses
                                                       // (fingers astride a face edge); empty = none
   std::vector<double> rim_tilts = {0.3, 0.45, 0.6};   // radians: each rim hypothesis also turned by
-                                                     // + and - each of these about y_G (the edge's
-                                                     // direction), so one fingertip reaches under
-                                                     // the edge and the other presses on top, as a
-                                                     // thumb and finger pinch a plate's rim
+                                                      // + and - each of these about y_G (the edge's
+                                                      // direction), so one fingertip reaches under
+                                                      // the edge and the other presses on top, as a
+                                                      // thumb and finger pinch a plate's rim
   double hidden_fraction = 0.5;  // a face is hidden (no hypotheses) when at least this
                                  // fraction of probe points just outside it lie in
                                  // other boxes

@@ -2,9 +2,8 @@
 
 #include <algorithm>
 #include <chrono>
-#include <sstream>
-
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "learn/demos_io/demo_csv.h"
 #include "models/kitchenware.h"
@@ -23,15 +22,17 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-double Seconds(Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double>(b - a).count(); }
+double Seconds(Clock::time_point a, Clock::time_point b) {
+  return std::chrono::duration<double>(b - a).count();
+}
 
 // The object as the builders need it.
 struct LoadedSource {
   std::string name;
   Symmetry symmetry = Symmetry::kNone;
-  TriangleMesh mesh;                      // object frame, metres
+  TriangleMesh mesh;                        // object frame, metres
   std::vector<TriangleMesh> convex_pieces;  // empty for a mesh file: decomposed later
-  std::string source_json;                // what the object is (part of the hash)
+  std::string source_json;                  // what the object is (part of the hash)
 };
 
 LoadedSource LoadSource(const BundleSource& src) {
@@ -50,8 +51,9 @@ LoadedSource LoadSource(const BundleSource& src) {
     ImportedMesh imported = ImportMesh(src.mesh, import);
     if (!imported.report.topology.watertight()) {
       std::ostringstream why;
-      why << src.mesh.string() << ": the mesh is not closed (" << imported.report.topology.boundary_edges
-          << " boundary, " << imported.report.topology.non_manifold_edges << " non-manifold, "
+      why << src.mesh.string() << ": the mesh is not closed ("
+          << imported.report.topology.boundary_edges << " boundary, "
+          << imported.report.topology.non_manifold_edges << " non-manifold, "
           << imported.report.topology.misoriented_edges
           << " misoriented edges); a bundle needs a closed, outward-oriented surface";
       throw InputError(why.str());
@@ -59,7 +61,9 @@ LoadedSource LoadSource(const BundleSource& src) {
     out.name = src.name.empty() ? src.mesh.stem().string() : src.name;
     out.symmetry = src.symmetry.value_or(Symmetry::kNone);
     out.mesh = std::move(imported.mesh);
-    j = {{"kind", "mesh"}, {"file", src.mesh.filename().string()}, {"file_hash", HashFile(src.mesh)},
+    j = {{"kind", "mesh"},
+         {"file", src.mesh.filename().string()},
+         {"file_hash", HashFile(src.mesh)},
          {"units", ToString(src.units)}};
   }
   j["symmetry"] = std::string(ToString(out.symmetry));
@@ -77,13 +81,16 @@ struct LoadedDemos {
 
 LoadedDemos LoadDemos(const std::filesystem::path& folder) {
   if (!std::filesystem::is_directory(folder)) {
-    throw InputError(folder.string() + ": the demonstrations folder does not exist (give --demos DIR)");
+    throw InputError(folder.string() +
+                     ": the demonstrations folder does not exist (give --demos DIR)");
   }
   std::vector<std::filesystem::path> files;
   for (const auto& entry : std::filesystem::directory_iterator(folder)) {
-    if (entry.is_regular_file() && entry.path().extension() == ".csv") files.push_back(entry.path());
+    if (entry.is_regular_file() && entry.path().extension() == ".csv")
+      files.push_back(entry.path());
   }
-  if (files.empty()) throw InputError(folder.string() + ": no demonstration CSV (*.csv) in the folder");
+  if (files.empty())
+    throw InputError(folder.string() + ": no demonstration CSV (*.csv) in the folder");
   std::sort(files.begin(), files.end());
   LoadedDemos out;
   std::uint64_t h = Fnv1a64("demos");
@@ -92,7 +99,8 @@ LoadedDemos LoadDemos(const std::filesystem::path& folder) {
   for (const auto& file : files) {
     DemoSet set = ReadDemoCsv(file, csv);
     if (set.dim() != 3) {
-      throw InputError(file.string() + ": reach demonstrations need x, y, z in the grasp frame, got " +
+      throw InputError(file.string() +
+                       ": reach demonstrations need x, y, z in the grasp frame, got " +
                        std::to_string(set.dim()) + "-D positions");
     }
     for (Demo& d : set.demos) out.demos.push_back(std::move(d));
@@ -104,17 +112,22 @@ LoadedDemos LoadDemos(const std::filesystem::path& folder) {
 }
 
 nlohmann::json PpfOptionsJson(const PpfBuildOptions& o) {
-  nlohmann::json j = {{"sampling_step_rel", o.sampling_step_rel}, {"distance_step_rel", o.distance_step_rel},
-                      {"num_angle_bins", o.num_angle_bins},       {"num_alpha_bins", o.num_alpha_bins},
-                      {"refine_step_rel", o.refine_step_rel},     {"normal_angle", o.normal_angle},
-                      {"d_th_rel", o.d_th_rel},                   {"alpha_th", o.alpha_th}};
+  nlohmann::json j = {{"sampling_step_rel", o.sampling_step_rel},
+                      {"distance_step_rel", o.distance_step_rel},
+                      {"num_angle_bins", o.num_angle_bins},
+                      {"num_alpha_bins", o.num_alpha_bins},
+                      {"refine_step_rel", o.refine_step_rel},
+                      {"normal_angle", o.normal_angle},
+                      {"d_th_rel", o.d_th_rel},
+                      {"alpha_th", o.alpha_th}};
   j["mode"] = o.mode ? std::string(ToString(*o.mode)) : std::string("auto");
   return j;
 }
 
 // The cache key of a bundle: everything its content depends on, including
 // the PPF format version, which changes with the feature keys.
-std::string HashOf(const LoadedSource& loaded, const LoadedDemos& demos, const BundleCompilerOptions& options) {
+std::string HashOf(const LoadedSource& loaded, const LoadedDemos& demos,
+                   const BundleCompilerOptions& options) {
   std::uint64_t h = Fnv1a64(kToolVersion);
   h = Fnv1a64(std::to_string(kBundleSchemaVersion), h);
   h = Fnv1a64(std::to_string(kPpfFormatVersion), h);
@@ -141,7 +154,8 @@ bool UpToDate(const std::filesystem::path& path, const std::string& name, const 
 
 }  // namespace
 
-BundleSource BundleSource::Kitchenware(const std::string& object, const std::filesystem::path& demos) {
+BundleSource BundleSource::Kitchenware(const std::string& object,
+                                       const std::filesystem::path& demos) {
   BundleSource s;
   s.object = object;
   s.demos = demos;
@@ -162,7 +176,8 @@ bool BundleSource::IsValid(std::string* error) const {
     if (error) *error = why;
     return false;
   };
-  if (object.empty() == mesh.empty()) return fail("give exactly one of a shipped object name and a mesh file");
+  if (object.empty() == mesh.empty())
+    return fail("give exactly one of a shipped object name and a mesh file");
   if (demos.empty()) return fail("give the folder of reach demonstrations");
   return true;
 }
@@ -198,10 +213,14 @@ std::string BundleCompilerOptions::ToJson() const {
   j["ppf"] = PpfOptionsJson(ppf);
   j["grasps"] = nlohmann::json::parse(grasps.ToJson());
   j["yaw_robust"] = {{"yaws", yaw_robust.yaws}, {"width_tolerance", yaw_robust.width_tolerance}};
-  j["collision"] = {{"cells_along_longest", collision.cells_along_longest}, {"max_pieces", collision.max_pieces}};
-  j["cds"] = {{"K_master", cds.master.num_components},       {"K_slave", cds.slave.num_components},
-              {"K_inference", cds.inference.num_components}, {"objective_master", static_cast<int>(cds.master.objective)},
-              {"objective_slave", static_cast<int>(cds.slave.objective)}, {"alpha", cds.alpha},
+  j["collision"] = {{"cells_along_longest", collision.cells_along_longest},
+                    {"max_pieces", collision.max_pieces}};
+  j["cds"] = {{"K_master", cds.master.num_components},
+              {"K_slave", cds.slave.num_components},
+              {"K_inference", cds.inference.num_components},
+              {"objective_master", static_cast<int>(cds.master.objective)},
+              {"objective_slave", static_cast<int>(cds.slave.objective)},
+              {"alpha", cds.alpha},
               {"beta", cds.beta}};
   return j.dump();
 }
@@ -213,17 +232,18 @@ std::string BundleBuildSummary::BriefReport() const {
     s << name << ": up to date (source hash " << source_hash << "), nothing rebuilt";
     return s.str();
   }
-  s << name << " (symmetry " << ToString(symmetry) << ", " << triangles << " triangles, " << convex_pieces
-    << " convex pieces), source hash " << source_hash << "\n"
+  s << name << " (symmetry " << ToString(symmetry) << ", " << triangles << " triangles, "
+    << convex_pieces << " convex pieces), source hash " << source_hash << "\n"
     << "  ppf     " << ppf.BriefReport() << "\n"
-    << "  grasps  " << grasps.kept << " kept of " << grasps.hypotheses << " hypotheses (" << grasps.force_closure
-    << " force closure), " << grasps_stored << " stored"
-    << (symmetry == Symmetry::kContinuousZ ? " (those that hold at every yaw)" : "") << ", " << grasps_s << " s\n"
-    << "  cds     " << demos << " demos, K master/slave/inference " << cds.master.num_components << "/"
-    << cds.slave.num_components << "/" << cds.inference_components << ", |E[xi_A | 0]| " << cds.constraint_residual
-    << " m, stable, " << cds_s << " s\n"
-    << "  time    " << total_s << " s (ppf " << ppf_s << ", grasps " << grasps_s << ", cds " << cds_s
-    << ", collision " << collision_s << ")";
+    << "  grasps  " << grasps.kept << " kept of " << grasps.hypotheses << " hypotheses ("
+    << grasps.force_closure << " force closure), " << grasps_stored << " stored"
+    << (symmetry == Symmetry::kContinuousZ ? " (those that hold at every yaw)" : "") << ", "
+    << grasps_s << " s\n"
+    << "  cds     " << demos << " demos, K master/slave/inference " << cds.master.num_components
+    << "/" << cds.slave.num_components << "/" << cds.inference_components << ", |E[xi_A | 0]| "
+    << cds.constraint_residual << " m, stable, " << cds_s << " s\n"
+    << "  time    " << total_s << " s (ppf " << ppf_s << ", grasps " << grasps_s << ", cds "
+    << cds_s << ", collision " << collision_s << ")";
   return s.str();
 }
 
@@ -234,7 +254,8 @@ std::string BundleSourceHash(const BundleSource& source, const BundleCompilerOpt
 }
 
 BundleBuildSummary CompileBundle(const BundleSource& source, const BundleCompilerOptions& options,
-                                 const std::filesystem::path& output, const BundleProgress& progress) {
+                                 const std::filesystem::path& output,
+                                 const BundleProgress& progress) {
   std::string why;
   KG_CHECK_ARG(source.IsValid(&why), why);
   KG_CHECK_ARG(options.IsValid(&why), "invalid options: ", why);
@@ -269,17 +290,21 @@ BundleBuildSummary CompileBundle(const BundleSource& source, const BundleCompile
   t = Clock::now();
   GraspDatabaseOptions grasp_options = options.grasps;
   grasp_options.seed = options.seed;
-  const GraspDatabase grasps = BuildGraspDatabase(loaded.mesh, loaded.name, grasp_options,
-                                                  [&](const std::string& stage, double f) { report("grasps " + stage, f); });
+  const GraspDatabase grasps =
+      BuildGraspDatabase(loaded.mesh, loaded.name, grasp_options,
+                         [&](const std::string& stage, double f) { report("grasps " + stage, f); });
   if (grasps.grasps.empty()) throw InputError(loaded.name + ": the grasp database kept no grasp");
   sum.grasps = grasps.summary;
   GraspSet stored = grasps.grasps;
   if (loaded.symmetry == Symmetry::kContinuousZ) {
     report("grasps yaw", 0.0);
-    stored = KeepYawRobustGrasps(grasps.grasps, loaded.mesh, grasp_options.gripper, options.yaw_robust).grasps;
+    stored =
+        KeepYawRobustGrasps(grasps.grasps, loaded.mesh, grasp_options.gripper, options.yaw_robust)
+            .grasps;
     if (stored.empty()) {
-      throw InputError(loaded.name + ": none of the " + std::to_string(grasps.grasps.size()) +
-                       " grasps holds at every yaw about the symmetry axis (declare --symmetry none?)");
+      throw InputError(
+          loaded.name + ": none of the " + std::to_string(grasps.grasps.size()) +
+          " grasps holds at every yaw about the symmetry axis (declare --symmetry none?)");
     }
   }
   sum.grasps_stored = static_cast<int>(stored.size());

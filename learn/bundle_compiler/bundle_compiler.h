@@ -25,9 +25,9 @@
 #include <vector>
 
 #include "grasp_db/database/grasp_database.h"
-#include "learn/cds/cds_learner.h"
 #include "learn/bundle_compiler/voxel_convex_pieces.h"
 #include "learn/bundle_compiler/yaw_robust_grasps.h"
+#include "learn/cds/cds_learner.h"
 #include "learn/ppf/ppf_model_builder.h"
 #include "models/mesh_import.h"
 #include "runtime/geometry/symmetry.h"
@@ -36,12 +36,12 @@ namespace kg {
 
 // What a bundle is built from: a shipped kitchenware object, or a user's mesh file.
 struct BundleSource {
-  std::string object;              // shipped object name (MakeKitchenObject), or empty
-  std::filesystem::path mesh;      // mesh file (OBJ, PLY, STL), or empty
+  std::string object;                    // shipped object name (MakeKitchenObject), or empty
+  std::filesystem::path mesh;            // mesh file (OBJ, PLY, STL), or empty
   MeshUnits units = MeshUnits::kMetres;  // of the mesh file
   std::optional<Symmetry> symmetry;      // default: the object's declared one; none for a mesh
-  std::string name;                // bundle object name; default: `object`, or the mesh file's stem
-  std::filesystem::path demos;     // folder of reach demonstration CSVs (every *.csv in it)
+  std::string name;             // bundle object name; default: `object`, or the mesh file's stem
+  std::filesystem::path demos;  // folder of reach demonstration CSVs (every *.csv in it)
 
   static BundleSource Kitchenware(const std::string& object, const std::filesystem::path& demos);
   static BundleSource MeshFile(const std::filesystem::path& mesh, MeshUnits units,
@@ -52,13 +52,13 @@ struct BundleSource {
 };
 
 struct BundleCompilerOptions {
-  PpfBuildOptions ppf;            // Drost/symmetric PPF model (mode follows the symmetry)
-  GraspDatabaseOptions grasps;    // BADGr + WSG 50 checks + quality
-  YawRobustOptions yaw_robust;    // z-symmetric objects keep only grasps that hold at every yaw
-  VoxelPiecesOptions collision;   // convex pieces of a mesh file (shipped objects bring theirs)
-  CdsOptions cds;                 // reach dynamics from the demonstrations (master, slave, inference)
-  std::uint32_t seed = 1;         // every random choice: PPF sampling, grasp database, learning
-  bool force = false;             // rebuild even when the target is up to date
+  PpfBuildOptions ppf;           // Drost/symmetric PPF model (mode follows the symmetry)
+  GraspDatabaseOptions grasps;   // BADGr + WSG 50 checks + quality
+  YawRobustOptions yaw_robust;   // z-symmetric objects keep only grasps that hold at every yaw
+  VoxelPiecesOptions collision;  // convex pieces of a mesh file (shipped objects bring theirs)
+  CdsOptions cds;          // reach dynamics from the demonstrations (master, slave, inference)
+  std::uint32_t seed = 1;  // every random choice: PPF sampling, grasp database, learning
+  bool force = false;      // rebuild even when the target is up to date
 
   bool IsValid(std::string* error) const;
   // The build parameters as a JSON object (the bundle's build_params; part of the hash).
@@ -67,16 +67,16 @@ struct BundleCompilerOptions {
 
 struct BundleBuildSummary {
   std::string name;
-  std::string source_hash;   // 16 hex digits
-  bool cached = false;       // the target was up to date; nothing was built
+  std::string source_hash;  // 16 hex digits
+  bool cached = false;      // the target was up to date; nothing was built
   Symmetry symmetry = Symmetry::kNone;
   int triangles = 0;
   int convex_pieces = 0;
-  PpfBuildSummary ppf;           // filled when built
-  GraspDatabaseSummary grasps;   // filled when built
-  int grasps_stored = 0;         // grasps in the bundle (after the yaw-robustness filter)
-  int demos = 0;                 // demonstrations used
-  CdsSummary cds;                // filled when built
+  PpfBuildSummary ppf;          // filled when built
+  GraspDatabaseSummary grasps;  // filled when built
+  int grasps_stored = 0;        // grasps in the bundle (after the yaw-robustness filter)
+  int demos = 0;                // demonstrations used
+  CdsSummary cds;               // filled when built
   double ppf_s = 0, grasps_s = 0, cds_s = 0, collision_s = 0, total_s = 0;  // wall-clock seconds
 
   // A few lines: what was built, counts and times (or that the bundle was up to date).
@@ -97,6 +97,7 @@ std::string BundleSourceHash(const BundleSource& source, const BundleCompilerOpt
 // demos folder, bad demonstration files (not 3-D, malformed), learned
 // dynamics that fail the stability verification, or an unwritable target.
 BundleBuildSummary CompileBundle(const BundleSource& source, const BundleCompilerOptions& options,
-                                 const std::filesystem::path& output, const BundleProgress& progress = {});
+                                 const std::filesystem::path& output,
+                                 const BundleProgress& progress = {});
 
 }  // namespace kg

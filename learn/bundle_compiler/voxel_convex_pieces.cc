@@ -13,7 +13,8 @@ TriangleMesh BoxMesh(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) {
   TriangleMesh m;
   m.vertices.resize(3, 8);
   for (int i = 0; i < 8; ++i) {
-    m.vertices.col(i) = Eigen::Vector3d((i & 1) ? hi.x() : lo.x(), (i & 2) ? hi.y() : lo.y(), (i & 4) ? hi.z() : lo.z());
+    m.vertices.col(i) = Eigen::Vector3d((i & 1) ? hi.x() : lo.x(), (i & 2) ? hi.y() : lo.y(),
+                                        (i & 4) ? hi.z() : lo.z());
   }
   // Two counter-clockwise (seen from outside) triangles per face: -z, +z, -y, +y, -x, +x.
   const int kFaces[12][3] = {{0, 2, 3}, {0, 3, 1}, {4, 5, 7}, {4, 7, 6}, {0, 1, 5}, {0, 5, 4},
@@ -48,7 +49,9 @@ VoxelPiecesResult VoxelConvexPieces(const TriangleMesh& mesh, const std::string&
   for (int k = 0; k < 3; ++k) n[k] = std::max(1, static_cast<int>(std::ceil(extent[k] / h - 1e-9)));
   // Centre the grid on the bounding box.
   const Eigen::Vector3d origin = box.center() - 0.5 * h * n.cast<double>();
-  auto index = [&](int x, int y, int z) { return (static_cast<size_t>(z) * n.y() + y) * n.x() + x; };
+  auto index = [&](int x, int y, int z) {
+    return (static_cast<size_t>(z) * n.y() + y) * n.x() + x;
+  };
   // Inside test per cell centre by signed ray crossings along +z through each
   // column of centres: a face whose outward normal points down is entered
   // (+1), one pointing up is left (-1); a centre is solid where the running
@@ -63,19 +66,22 @@ VoxelPiecesResult VoxelConvexPieces(const TriangleMesh& mesh, const std::string&
     const double lo_x = std::min({a.x(), b.x(), c.x()}), hi_x = std::max({a.x(), b.x(), c.x()});
     const double lo_y = std::min({a.y(), b.y(), c.y()}), hi_y = std::max({a.y(), b.y(), c.y()});
     const int x0 = std::max(0, static_cast<int>(std::floor((lo_x - origin.x()) / h - 0.5 - nudge)));
-    const int x1 = std::min(n.x() - 1, static_cast<int>(std::ceil((hi_x - origin.x()) / h - 0.5 - nudge)));
+    const int x1 =
+        std::min(n.x() - 1, static_cast<int>(std::ceil((hi_x - origin.x()) / h - 0.5 - nudge)));
     const int y0 = std::max(0, static_cast<int>(std::floor((lo_y - origin.y()) / h - 0.5 - nudge)));
-    const int y1 = std::min(n.y() - 1, static_cast<int>(std::ceil((hi_y - origin.y()) / h - 0.5 - nudge)));
+    const int y1 =
+        std::min(n.y() - 1, static_cast<int>(std::ceil((hi_y - origin.y()) / h - 0.5 - nudge)));
     for (int y = y0; y <= y1; ++y) {
       for (int x = x0; x <= x1; ++x) {
-        const double px = origin.x() + h * (x + 0.5 + nudge), py = origin.y() + h * (y + 0.5 + nudge);
+        const double px = origin.x() + h * (x + 0.5 + nudge),
+                     py = origin.y() + h * (y + 0.5 + nudge);
         // Barycentric coordinates of (px, py) in the face's xy projection.
         const double w0 = ((b.x() - px) * (c.y() - py) - (b.y() - py) * (c.x() - px)) / nz;
         const double w1 = ((c.x() - px) * (a.y() - py) - (c.y() - py) * (a.x() - px)) / nz;
         const double w2 = 1.0 - w0 - w1;
         if (w0 < 0.0 || w1 < 0.0 || w2 < 0.0) continue;
-        crossings[static_cast<size_t>(y) * n.x() + x].emplace_back(w0 * a.z() + w1 * b.z() + w2 * c.z(),
-                                                                   nz < 0.0 ? 1 : -1);
+        crossings[static_cast<size_t>(y) * n.x() + x].emplace_back(
+            w0 * a.z() + w1 * b.z() + w2 * c.z(), nz < 0.0 ? 1 : -1);
       }
     }
   }
@@ -97,12 +103,15 @@ VoxelPiecesResult VoxelConvexPieces(const TriangleMesh& mesh, const std::string&
     }
   }
   if (out.solid_cells == 0) {
-    throw InputError(name + ": no voxel centre lies inside the mesh (is it closed and outward oriented?); "
-                            "cannot build its collision pieces");
+    throw InputError(name +
+                     ": no voxel centre lies inside the mesh (is it closed and outward oriented?); "
+                     "cannot build its collision pieces");
   }
   // Greedy merge: grow each box along x, then y (whole rows), then z (whole slabs).
   std::vector<char> used(solid.size(), 0);
-  auto free_cell = [&](int x, int y, int z) { return solid[index(x, y, z)] && !used[index(x, y, z)]; };
+  auto free_cell = [&](int x, int y, int z) {
+    return solid[index(x, y, z)] && !used[index(x, y, z)];
+  };
   for (int z = 0; z < n.z(); ++z) {
     for (int y = 0; y < n.y(); ++y) {
       for (int x = 0; x < n.x(); ++x) {
@@ -130,9 +139,11 @@ VoxelPiecesResult VoxelConvexPieces(const TriangleMesh& mesh, const std::string&
             for (int xx = x; xx < x1; ++xx) used[index(xx, yy, zz)] = 1;
           }
         }
-        out.pieces.push_back(BoxMesh(origin + h * Eigen::Vector3d(x, y, z), origin + h * Eigen::Vector3d(x1, y1, z1)));
+        out.pieces.push_back(BoxMesh(origin + h * Eigen::Vector3d(x, y, z),
+                                     origin + h * Eigen::Vector3d(x1, y1, z1)));
         if (static_cast<int>(out.pieces.size()) > options.max_pieces) {
-          throw InputError(name + ": the voxel decomposition needs more than " + std::to_string(options.max_pieces) +
+          throw InputError(name + ": the voxel decomposition needs more than " +
+                           std::to_string(options.max_pieces) +
                            " convex pieces; lower cells_along_longest");
         }
       }

@@ -15,8 +15,8 @@ bool YawRobustOptions::IsValid(std::string* error) const {
   return false;
 }
 
-YawRobustResult KeepYawRobustGrasps(const GraspSet& grasps, const TriangleMesh& mesh_O, const Wsg50Geometry& gripper,
-                                    const YawRobustOptions& options) {
+YawRobustResult KeepYawRobustGrasps(const GraspSet& grasps, const TriangleMesh& mesh_O,
+                                    const Wsg50Geometry& gripper, const YawRobustOptions& options) {
   std::string why;
   KG_CHECK_ARG(options.IsValid(&why), "invalid YawRobustOptions: ", why);
   KG_CHECK_ARG(!mesh_O.empty(), "the mesh is empty");

@@ -11,15 +11,15 @@
 
 #include <string>
 
+#include "runtime/geometry/triangle_mesh.h"
 #include "runtime/grasp/grasp_set.h"
 #include "runtime/grasp/wsg50_geometry.h"
-#include "runtime/geometry/triangle_mesh.h"
 
 namespace kg {
 
 struct YawRobustOptions {
-  int yaws = 24;                  // turns tested, evenly over a full turn (>= 1)
-  double width_tolerance = 0.003; // m between the turned and the stored contact width
+  int yaws = 24;                   // turns tested, evenly over a full turn (>= 1)
+  double width_tolerance = 0.003;  // m between the turned and the stored contact width
   bool IsValid(std::string* error) const;
 };
 
@@ -31,7 +31,8 @@ struct YawRobustResult {
 
 // `mesh_O` is the object the grasps were planned on (object frame, metres).
 // Throws kg::ArgumentError for invalid options, an empty mesh or an invalid gripper.
-YawRobustResult KeepYawRobustGrasps(const GraspSet& grasps, const TriangleMesh& mesh_O, const Wsg50Geometry& gripper,
+YawRobustResult KeepYawRobustGrasps(const GraspSet& grasps, const TriangleMesh& mesh_O,
+                                    const Wsg50Geometry& gripper,
                                     const YawRobustOptions& options = {});
 
 }  // namespace kg

@@ -1,13 +1,12 @@
 #include "learn/ppf/ppf_model_builder.h"
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <numeric>
 #include <sstream>
-
-#include <Eigen/Geometry>
 
 #include "learn/ppf/surflet_sampling.h"
 #include "runtime/common/error.h"
@@ -40,12 +39,14 @@ bool PpfBuildOptions::IsValid(std::string* error) const {
 
 std::string PpfBuildSummary::BriefReport() const {
   char buf[512];
-  std::snprintf(buf, sizeof(buf),
-                "%s mode: %d surflets (%d rows), %d keys, %lld of %lld pairs stored (%.1f%% discarded), "
-                "%d refine surflets, diameter %.1f mm, %.2f s; %s",
-                std::string(ToString(mode)).c_str(), surflets, rows, keys, static_cast<long long>(pairs_stored),
-                static_cast<long long>(pairs_total), 100.0 * discarded_fraction, refine_surflets, 1000.0 * diameter,
-                seconds, quantisation.c_str());
+  std::snprintf(
+      buf, sizeof(buf),
+      "%s mode: %d surflets (%d rows), %d keys, %lld of %lld pairs stored (%.1f%% discarded), "
+      "%d refine surflets, diameter %.1f mm, %.2f s; %s",
+      std::string(ToString(mode)).c_str(), surflets, rows, keys,
+      static_cast<long long>(pairs_stored), static_cast<long long>(pairs_total),
+      100.0 * discarded_fraction, refine_surflets, 1000.0 * diameter, seconds,
+      quantisation.c_str());
   return buf;
 }
 
@@ -68,7 +69,10 @@ struct RowGeometry {
 class RedundancyTest {
  public:
   RedundancyTest(const std::vector<RowGeometry>& geo, double d_th, double alpha_th)
-      : geo_(geo), d_th_(d_th), cos_tilt_(std::cos(alpha_th)), tilt_chord_(2.0 * std::sin(0.5 * alpha_th)) {}
+      : geo_(geo),
+        d_th_(d_th),
+        cos_tilt_(std::cos(alpha_th)),
+        tilt_chord_(2.0 * std::sin(0.5 * alpha_th)) {}
 
   // True when pair b is a rotation about z of pair a (within the thresholds).
   // The translation of the aligning transform X is measured in a frame on
@@ -101,15 +105,18 @@ class RedundancyTest {
 
 }  // namespace
 
-PpfBuildResult BuildPpfModelFromSurflets(const Surflets& surflets, const Surflets& refine, double diameter,
-                                         Symmetry symmetry, const std::string& name, const PpfBuildOptions& options) {
+PpfBuildResult BuildPpfModelFromSurflets(const Surflets& surflets, const Surflets& refine,
+                                         double diameter, Symmetry symmetry,
+                                         const std::string& name, const PpfBuildOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   std::string why;
   KG_CHECK_ARG(options.IsValid(&why), "options: ", why);
-  KG_CHECK_ARG(diameter > 0 && std::isfinite(diameter), "diameter must be positive, got ", diameter);
+  KG_CHECK_ARG(diameter > 0 && std::isfinite(diameter), "diameter must be positive, got ",
+               diameter);
   KG_CHECK_ARG(surflets.size() >= 2, "need at least 2 surflets, got ", surflets.size());
   KG_CHECK_ARG(surflets.size() <= 65535, "at most 65535 surflets, got ", surflets.size());
-  const PpfMode mode = options.mode.value_or(symmetry == Symmetry::kContinuousZ ? PpfMode::kSymmetric : PpfMode::kDrost);
+  const PpfMode mode = options.mode.value_or(
+      symmetry == Symmetry::kContinuousZ ? PpfMode::kSymmetric : PpfMode::kDrost);
   KG_CHECK_ARG(mode != PpfMode::kSymmetric || symmetry == Symmetry::kContinuousZ,
                "symmetric mode needs an object symmetric about z");
 
@@ -128,7 +135,8 @@ PpfBuildResult BuildPpfModelFromSurflets(const Surflets& surflets, const Surflet
   const int n = static_cast<int>(surflets.size());
   data.points = surflets.points.cast<float>();
   data.normals.resize(3, n);
-  for (int i = 0; i < n; ++i) data.normals.col(i) = surflets.normals.col(i).normalized().cast<float>();
+  for (int i = 0; i < n; ++i)
+    data.normals.col(i) = surflets.normals.col(i).normalized().cast<float>();
   data.refine_points = refine.points.cast<float>();
   data.refine_normals.resize(3, refine.size());
   for (Eigen::Index i = 0; i < refine.size(); ++i) {
@@ -183,11 +191,15 @@ PpfBuildResult BuildPpfModelFromSurflets(const Surflets& surflets, const Surflet
     const PpfReference& row_ref = row_refs[row_of[r]];
     for (int t = 0; t < n; ++t) {
       if (t == r) continue;
-      const PpfPairFeature f = ComputePairFeature(refs[r], data.points.col(t), data.normals.col(t), q);
+      const PpfPairFeature f =
+          ComputePairFeature(refs[r], data.points.col(t), data.normals.col(t), q);
       if (f.key == kInvalidPpfKey) continue;
-      const std::uint16_t phi =
-          symmetric ? ComputePairFeature(row_ref, Q[r] * data.points.col(t), Q[r] * data.normals.col(t), q).phi : f.phi;
-      pairs.push_back(Pair{f.key, static_cast<std::uint16_t>(row_of[r]), static_cast<std::uint16_t>(t), phi});
+      const std::uint16_t phi = symmetric ? ComputePairFeature(row_ref, Q[r] * data.points.col(t),
+                                                               Q[r] * data.normals.col(t), q)
+                                                .phi
+                                          : f.phi;
+      pairs.push_back(
+          Pair{f.key, static_cast<std::uint16_t>(row_of[r]), static_cast<std::uint16_t>(t), phi});
     }
   }
   data.stats.pairs_total = static_cast<std::int64_t>(pairs.size());
@@ -239,7 +251,8 @@ PpfBuildResult BuildPpfModelFromSurflets(const Surflets& surflets, const Surflet
     // Stored in order of phi, so that consecutive votes of one lookup go to
     // different accumulator rows (no chains of increments of one cell).
     const std::size_t first = kept.size();
-    for (std::size_t k = 0; k < reps.size(); ++k) kept.push_back(Kept{reps[k].row, reps[k].phi, rep_weight[k]});
+    for (std::size_t k = 0; k < reps.size(); ++k)
+      kept.push_back(Kept{reps[k].row, reps[k].phi, rep_weight[k]});
     std::sort(kept.begin() + first, kept.end(), [](const Kept& a, const Kept& b) {
       return a.phi != b.phi ? a.phi < b.phi : a.row < b.row;
     });
@@ -264,7 +277,8 @@ PpfBuildResult BuildPpfModelFromSurflets(const Surflets& surflets, const Surflet
   }
   data.entries.reserve(kept.size());
   for (const Kept& k : kept) {
-    data.entries.push_back(PpfEntry{static_cast<std::uint32_t>(used[k.row]), k.phi, static_cast<std::uint16_t>(k.weight)});
+    data.entries.push_back(PpfEntry{static_cast<std::uint32_t>(used[k.row]), k.phi,
+                                    static_cast<std::uint16_t>(k.weight)});
   }
   data.keys = std::move(keys);
   data.offsets = std::move(offsets);
@@ -283,13 +297,14 @@ PpfBuildResult BuildPpfModelFromSurflets(const Surflets& surflets, const Surflet
   summary.discarded_fraction = data.stats.discarded_fraction();
   summary.refine_surflets = static_cast<int>(refine.size());
   char quant[256];
-  std::snprintf(quant, sizeof(quant), "distance step %.2f mm (%.3f diam), %d angle bins, %d alpha bins",
-                1000.0 * q.distance_step, options.distance_step_rel, q.num_angle_bins, q.num_alpha_bins);
+  std::snprintf(
+      quant, sizeof(quant), "distance step %.2f mm (%.3f diam), %d angle bins, %d alpha bins",
+      1000.0 * q.distance_step, options.distance_step_rel, q.num_angle_bins, q.num_alpha_bins);
   summary.quantisation = quant;
   if (mode == PpfMode::kSymmetric) {
     char th[128];
-    std::snprintf(th, sizeof(th), ", d_th %.2f mm (%.3f diam), alpha_th %.1f deg", 1000.0 * data.stats.d_th, options.d_th_rel,
-                  options.alpha_th * 180.0 / M_PI);
+    std::snprintf(th, sizeof(th), ", d_th %.2f mm (%.3f diam), alpha_th %.1f deg",
+                  1000.0 * data.stats.d_th, options.d_th_rel, options.alpha_th * 180.0 / M_PI);
     summary.quantisation += th;
   }
   PpfModel model(std::move(data));
@@ -306,10 +321,14 @@ PpfBuildResult BuildPpfModel(const TriangleMesh& mesh, Symmetry symmetry, const 
   const double diameter = MeshDiameter(mesh);
   KG_CHECK_ARG(diameter > 0, "mesh has zero extent");
   std::mt19937 rng(options.seed);
-  const Surflets surflets = SampleSurfletsEvenly(mesh, options.sampling_step_rel * diameter, options.normal_angle, rng);
-  const Surflets refine = SampleSurfletsEvenly(mesh, options.refine_step_rel * diameter, options.normal_angle, rng);
-  PpfBuildResult result = BuildPpfModelFromSurflets(surflets, refine, diameter, symmetry, name, options);
-  result.summary.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const Surflets surflets =
+      SampleSurfletsEvenly(mesh, options.sampling_step_rel * diameter, options.normal_angle, rng);
+  const Surflets refine =
+      SampleSurfletsEvenly(mesh, options.refine_step_rel * diameter, options.normal_angle, rng);
+  PpfBuildResult result =
+      BuildPpfModelFromSurflets(surflets, refine, diameter, symmetry, name, options);
+  result.summary.seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;
 }
 

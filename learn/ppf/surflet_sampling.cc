@@ -16,26 +16,30 @@ double MeshDiameter(const TriangleMesh& mesh) {
   std::iota(ids.begin(), ids.end(), 0);
   if (mesh.num_vertices() > kMaxExact) {
     const Eigen::Vector3d centre = BoundingBox(mesh).center();
-    std::nth_element(ids.begin(), ids.begin() + kMaxExact, ids.end(), [&](Eigen::Index a, Eigen::Index b) {
-      return (mesh.vertices.col(a) - centre).squaredNorm() > (mesh.vertices.col(b) - centre).squaredNorm();
-    });
+    std::nth_element(ids.begin(), ids.begin() + kMaxExact, ids.end(),
+                     [&](Eigen::Index a, Eigen::Index b) {
+                       return (mesh.vertices.col(a) - centre).squaredNorm() >
+                              (mesh.vertices.col(b) - centre).squaredNorm();
+                     });
     ids.resize(kMaxExact);
   }
   double best2 = 0;
   for (std::size_t i = 0; i < ids.size(); ++i) {
     const Eigen::Vector3d a = mesh.vertices.col(ids[i]);
-    for (std::size_t j = i + 1; j < ids.size(); ++j) best2 = std::max(best2, (mesh.vertices.col(ids[j]) - a).squaredNorm());
+    for (std::size_t j = i + 1; j < ids.size(); ++j)
+      best2 = std::max(best2, (mesh.vertices.col(ids[j]) - a).squaredNorm());
   }
   return std::sqrt(best2);
 }
 
-Surflets SampleSurfletsEvenly(const TriangleMesh& mesh, double step, double normal_angle, std::mt19937& rng,
-                              double density) {
+Surflets SampleSurfletsEvenly(const TriangleMesh& mesh, double step, double normal_angle,
+                              std::mt19937& rng, double density) {
   KG_CHECK_ARG(!mesh.empty(), "mesh has no faces");
   KG_CHECK_ARG(step > 0 && std::isfinite(step), "step must be positive, got ", step);
   KG_CHECK_ARG(density >= 1, "density must be >= 1, got ", density);
   const double area = SurfaceArea(mesh);
-  const auto dense_count = static_cast<Eigen::Index>(std::ceil(density * area / (step * step))) + 16;
+  const auto dense_count =
+      static_cast<Eigen::Index>(std::ceil(density * area / (step * step))) + 16;
   const Surflets dense = SampleSurface(mesh, dense_count, rng);
   std::vector<Eigen::Index> order(dense.size());
   std::iota(order.begin(), order.end(), 0);
@@ -44,10 +48,12 @@ Surflets SampleSurfletsEvenly(const TriangleMesh& mesh, double step, double norm
   const Eigen::Vector3d lo = BoundingBox(mesh).min();
   const auto cell_of = [&](const Eigen::Vector3d& p) {
     const Eigen::Vector3d c = ((p - lo) / step).array().floor();
-    return Eigen::Vector3i(static_cast<int>(c.x()), static_cast<int>(c.y()), static_cast<int>(c.z()));
+    return Eigen::Vector3i(static_cast<int>(c.x()), static_cast<int>(c.y()),
+                           static_cast<int>(c.z()));
   };
   const auto hash = [](const Eigen::Vector3i& c) {
-    return (static_cast<std::uint64_t>(c.x() + 1) & 0x1FFFFF) | ((static_cast<std::uint64_t>(c.y() + 1) & 0x1FFFFF) << 21) |
+    return (static_cast<std::uint64_t>(c.x() + 1) & 0x1FFFFF) |
+           ((static_cast<std::uint64_t>(c.y() + 1) & 0x1FFFFF) << 21) |
            ((static_cast<std::uint64_t>(c.z() + 1) & 0x1FFFFF) << 42);
   };
   std::unordered_map<std::uint64_t, std::vector<Eigen::Index>> grid;
@@ -65,7 +71,8 @@ Surflets SampleSurfletsEvenly(const TriangleMesh& mesh, double step, double norm
           const auto it = grid.find(hash(c + Eigen::Vector3i(dx, dy, dz)));
           if (it == grid.end()) continue;
           for (Eigen::Index k : it->second) {
-            if ((dense.points.col(k) - p).squaredNorm() < step2 && dense.normals.col(k).dot(n) > cos_normal) {
+            if ((dense.points.col(k) - p).squaredNorm() < step2 &&
+                dense.normals.col(k).dot(n) > cos_normal) {
               covered = true;
               break;
             }

@@ -22,7 +22,7 @@ double MeshDiameter(const TriangleMesh& mesh);
 // surflet lies within `step` and its normal is within `normal_angle` radians,
 // so the two sides of a thin wall both survive. Throws kg::ArgumentError for
 // an empty mesh or a non-positive step.
-Surflets SampleSurfletsEvenly(const TriangleMesh& mesh, double step, double normal_angle, std::mt19937& rng,
-                              double density = 12.0);
+Surflets SampleSurfletsEvenly(const TriangleMesh& mesh, double step, double normal_angle,
+                              std::mt19937& rng, double density = 12.0);
 
 }  // namespace kg

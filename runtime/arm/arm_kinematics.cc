@@ -1,13 +1,12 @@
 #include "runtime/arm/arm_kinematics.h"
 
-#include <string>
-
 #include <kdl/chain.hpp>
 #include <kdl/chainfksolverpos_recursive.hpp>
 #include <kdl/chainjnttojacsolver.hpp>
 #include <kdl/frames.hpp>
 #include <kdl/jacobian.hpp>
 #include <kdl/jntarray.hpp>
+#include <string>
 
 #include "runtime/arm/kdl_conversions.h"
 #include "runtime/common/error.h"
@@ -76,7 +75,8 @@ ArmJacobian ArmKinematics::ToolJacobian(const JointVector& q) const {
 }
 
 bool ArmKinematics::WithinLimits(const JointVector& q) const {
-  return (q.array() >= model_.limits.lower.array()).all() && (q.array() <= model_.limits.upper.array()).all();
+  return (q.array() >= model_.limits.lower.array()).all() &&
+         (q.array() <= model_.limits.upper.array()).all();
 }
 
 }  // namespace kg

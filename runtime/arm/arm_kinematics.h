@@ -2,10 +2,9 @@
 // Forward kinematics and the Jacobian of an ArmModel, computed with orocos
 // KDL (a KDL::Chain built from the DH table plus the tool offset).
 
+#include <Eigen/Core>
 #include <array>
 #include <memory>
-
-#include <Eigen/Core>
 
 #include "runtime/arm/arm_model.h"
 

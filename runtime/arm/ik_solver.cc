@@ -1,10 +1,9 @@
 #include "runtime/arm/ik_solver.h"
 
+#include <Eigen/Cholesky>
 #include <algorithm>
 #include <cmath>
 #include <limits>
-
-#include <Eigen/Cholesky>
 
 #include "runtime/common/error.h"
 
@@ -47,9 +46,12 @@ bool IkOptions::IsValid(std::string* error) const {
 
 const char* ToString(IkStatus status) {
   switch (status) {
-    case IkStatus::kConverged: return "converged";
-    case IkStatus::kOutOfWorkspace: return "out of workspace";
-    case IkStatus::kNotConverged: return "not converged";
+    case IkStatus::kConverged:
+      return "converged";
+    case IkStatus::kOutOfWorkspace:
+      return "out of workspace";
+    case IkStatus::kNotConverged:
+      return "not converged";
   }
   return "unknown";
 }
@@ -72,7 +74,8 @@ bool IkSolver::WithinWorkspace(const Pose& X_BT) const {
   if (m.dh[0].a != 0.0 || m.dh[kArmDof - 1].a != 0.0) return true;
   const Pose X_BF = X_BT * m.X_FT.inverse();
   const DhRow& last = m.dh[kArmDof - 1];
-  const Eigen::Vector3d z6 = X_BF.linear() * AxisAngle(Eigen::Vector3d::UnitX(), -last.alpha).col(2);
+  const Eigen::Vector3d z6 =
+      X_BF.linear() * AxisAngle(Eigen::Vector3d::UnitX(), -last.alpha).col(2);
   const Eigen::Vector3d p_wrist = X_BF.translation() - last.d * z6;
   const Eigen::Vector3d p_shoulder(0.0, 0.0, m.dh[0].d);
   return (p_wrist - p_shoulder).norm() <= reach_ + options_.position_tolerance;
@@ -159,7 +162,8 @@ IkResult IkSolver::Solve(const Pose& X_BT, const JointVector& q_seed, std::mt199
   double best_cost = std::numeric_limits<double>::infinity();
   for (int attempt = 0; attempt <= options_.max_restarts; ++attempt) {
     if (attempt > 0) {
-      for (int i = 0; i < kArmDof; ++i) q[i] = std::uniform_real_distribution<double>(lower_[i], upper_[i])(rng);
+      for (int i = 0; i < kArmDof; ++i)
+        q[i] = std::uniform_real_distribution<double>(lower_[i], upper_[i])(rng);
     }
     ++result.attempts;
     if (Descend(X_BT, q, result, best_cost)) {

@@ -26,9 +26,9 @@ struct IkOptions {
 };
 
 enum class IkStatus {
-  kConverged,         // within both tolerances, inside the limits
-  kOutOfWorkspace,    // rejected before iterating: the wrist centre is out of reach
-  kNotConverged,      // every attempt ended above tolerance
+  kConverged,       // within both tolerances, inside the limits
+  kOutOfWorkspace,  // rejected before iterating: the wrist centre is out of reach
+  kNotConverged,    // every attempt ended above tolerance
 };
 
 const char* ToString(IkStatus status);

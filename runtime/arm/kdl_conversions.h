@@ -21,7 +21,8 @@ inline Pose ToPose(const KDL::Frame& f) {
 inline KDL::Frame ToKdlFrame(const Pose& X) {
   const Eigen::Matrix3d& R = X.linear();
   const Eigen::Vector3d& p = X.translation();
-  return KDL::Frame(KDL::Rotation(R(0, 0), R(0, 1), R(0, 2), R(1, 0), R(1, 1), R(1, 2), R(2, 0), R(2, 1), R(2, 2)),
+  return KDL::Frame(KDL::Rotation(R(0, 0), R(0, 1), R(0, 2), R(1, 0), R(1, 1), R(1, 2), R(2, 0),
+                                  R(2, 1), R(2, 2)),
                     KDL::Vector(p.x(), p.y(), p.z()));
 }
 
@@ -32,7 +33,8 @@ inline KDL::Chain MakeKdlChain(const ArmModel& m) {
     // KDL::Frame::DH is RotZ(theta) TransZ(d) TransX(a) RotX(alpha), the
     // segment's tip after its joint: the theta offset goes in front.
     const KDL::Frame offset = KDL::Frame(KDL::Rotation::RotZ(r.theta_offset));
-    chain.addSegment(KDL::Segment(KDL::Joint(KDL::Joint::RotZ), offset * KDL::Frame::DH(r.a, r.alpha, r.d, 0.0)));
+    chain.addSegment(KDL::Segment(KDL::Joint(KDL::Joint::RotZ),
+                                  offset * KDL::Frame::DH(r.a, r.alpha, r.d, 0.0)));
   }
   chain.addSegment(KDL::Segment(KDL::Joint(KDL::Joint::None), ToKdlFrame(m.X_FT)));
   return chain;

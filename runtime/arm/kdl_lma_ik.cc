@@ -8,7 +8,8 @@
 namespace kg {
 
 struct KdlLmaIk::Kdl {
-  explicit Kdl(const ArmModel& m) : chain(MakeKdlChain(m)), solver(chain), q_in(kArmDof), q_out(kArmDof) {}
+  explicit Kdl(const ArmModel& m)
+      : chain(MakeKdlChain(m)), solver(chain), q_in(kArmDof), q_out(kArmDof) {}
   KDL::Chain chain;
   KDL::ChainIkSolverPos_LMA solver;
   KDL::JntArray q_in;

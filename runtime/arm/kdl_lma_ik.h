@@ -17,8 +17,8 @@ class KdlLmaIk {
   KdlLmaIk& operator=(const KdlLmaIk&) = delete;
 
   // Solves ToolPose(q) = X_BT (tool in base) from q_seed with KDL's default
-  // task weights L = [1 1 1 0.01 0.01 0.01] and eps 1e-5. Returns true when KDL reports success; `q_out` (rad) may lie
-  // outside the joint limits.
+  // task weights L = [1 1 1 0.01 0.01 0.01] and eps 1e-5. Returns true when KDL reports success;
+  // `q_out` (rad) may lie outside the joint limits.
   bool Solve(const Pose& X_BT, const JointVector& q_seed, JointVector& q_out);
 
  private:

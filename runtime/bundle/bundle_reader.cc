@@ -7,20 +7,24 @@ namespace kg {
 BundleReader::BundleReader(const std::filesystem::path& path)
     : path_(path), file_(h5::File::OpenReadOnly(path.string())) {
   const h5::Group root = file_.Root();
-  if (!root.IsGroup("meta")) throw InputError(path.string() + ": not a kgrasp bundle (no /meta group)");
+  if (!root.IsGroup("meta"))
+    throw InputError(path.string() + ": not a kgrasp bundle (no /meta group)");
   const h5::Group m = root.OpenGroup("meta");
   meta_.schema_version = m.GetInt("schema_version");
   if (meta_.schema_version != kBundleSchemaVersion) {
-    throw InputError(path.string() + ": unsupported bundle schema version " + std::to_string(meta_.schema_version) +
-                     " (this kgrasp reads version " + std::to_string(kBundleSchemaVersion) + ")");
+    throw InputError(path.string() + ": unsupported bundle schema version " +
+                     std::to_string(meta_.schema_version) + " (this kgrasp reads version " +
+                     std::to_string(kBundleSchemaVersion) + ")");
   }
   meta_.name = m.GetString("name");
   if (meta_.name.empty()) throw InputError(m.Where() + ": empty object name");
   meta_.units = m.GetString("units");
-  if (meta_.units != "m") throw InputError(m.Where() + ": units must be 'm', got '" + meta_.units + "'");
+  if (meta_.units != "m")
+    throw InputError(m.Where() + ": units must be 'm', got '" + meta_.units + "'");
   const std::string sym = m.GetString("symmetry");
   const auto parsed = ParseSymmetry(sym);
-  if (!parsed) throw InputError(m.Where() + ": unknown symmetry '" + sym + "' (expected 'z' or 'none')");
+  if (!parsed)
+    throw InputError(m.Where() + ": unknown symmetry '" + sym + "' (expected 'z' or 'none')");
   meta_.symmetry = *parsed;
   meta_.tool_version = m.GetString("tool_version");
   meta_.build_params = m.GetString("build_params");
@@ -32,7 +36,8 @@ BundleReader::BundleReader(const std::filesystem::path& path)
 bool BundleReader::HasSection(const std::string& name) const { return file_.Root().IsGroup(name); }
 
 h5::Group BundleReader::Section(const std::string& name) const {
-  if (!HasSection(name)) throw InputError(path_.string() + ": bundle has no '" + name + "' section");
+  if (!HasSection(name))
+    throw InputError(path_.string() + ": bundle has no '" + name + "' section");
   return file_.Root().OpenGroup(name);
 }
 

@@ -13,7 +13,8 @@ TriangleMesh ReadMesh(const h5::Group& group, const std::string& prefix) {
   TriangleMesh mesh;
   mesh.vertices = group.ReadMatrix<double>(prefix + "vertices", -1, 3).transpose();
   mesh.faces = group.ReadMatrix<std::int32_t>(prefix + "faces", -1, 3).transpose();
-  if (mesh.faces.size() > 0 && (mesh.faces.minCoeff() < 0 || mesh.faces.maxCoeff() >= mesh.num_vertices())) {
+  if (mesh.faces.size() > 0 &&
+      (mesh.faces.minCoeff() < 0 || mesh.faces.maxCoeff() >= mesh.num_vertices())) {
     throw InputError(group.Where(prefix + "faces") + ": vertex index out of range [0, " +
                      std::to_string(mesh.num_vertices()) + ")");
   }
@@ -46,19 +47,24 @@ CollisionGeometry ReadCollisionGeometry(const h5::Group& section) {
   const Eigen::MatrixXd v = section.ReadMatrix<double>("pieces_vertices", -1, 3);
   const auto f = section.ReadMatrix<std::int32_t>("pieces_faces", -1, 3);
   const auto voff = section.ReadVector<std::int64_t>("pieces_vertex_offsets");
-  const auto foff = section.ReadVector<std::int64_t>("pieces_face_offsets", static_cast<std::int64_t>(voff.size()));
-  if (voff.empty() || voff.front() != 0 || foff.front() != 0 || voff.back() != v.rows() || foff.back() != f.rows()) {
-    throw InputError(section.Where("pieces_vertex_offsets") + ": offsets do not match the piece arrays");
+  const auto foff = section.ReadVector<std::int64_t>("pieces_face_offsets",
+                                                     static_cast<std::int64_t>(voff.size()));
+  if (voff.empty() || voff.front() != 0 || foff.front() != 0 || voff.back() != v.rows() ||
+      foff.back() != f.rows()) {
+    throw InputError(section.Where("pieces_vertex_offsets") +
+                     ": offsets do not match the piece arrays");
   }
   for (size_t i = 0; i + 1 < voff.size(); ++i) {
     if (voff[i + 1] < voff[i] || foff[i + 1] < foff[i]) {
-      throw InputError(section.Where("pieces_vertex_offsets") + ": offsets decrease at piece " + std::to_string(i));
+      throw InputError(section.Where("pieces_vertex_offsets") + ": offsets decrease at piece " +
+                       std::to_string(i));
     }
     TriangleMesh p;
     p.vertices = v.middleRows(voff[i], voff[i + 1] - voff[i]).transpose();
     p.faces = f.middleRows(foff[i], foff[i + 1] - foff[i]).transpose();
     if (p.faces.size() > 0 && (p.faces.minCoeff() < 0 || p.faces.maxCoeff() >= p.num_vertices())) {
-      throw InputError(section.Where("pieces_faces") + ": piece " + std::to_string(i) + " indexes a vertex out of range");
+      throw InputError(section.Where("pieces_faces") + ": piece " + std::to_string(i) +
+                       " indexes a vertex out of range");
     }
     g.convex_pieces.push_back(std::move(p));
   }

@@ -32,10 +32,12 @@ void WriteAtomically(const std::filesystem::path& path,
   }
 }
 
-void WriteStreamAtomically(const std::filesystem::path& path, const std::function<void(std::ostream& out)>& write) {
+void WriteStreamAtomically(const std::filesystem::path& path,
+                           const std::function<void(std::ostream& out)>& write) {
   WriteAtomically(path, [&](const std::filesystem::path& tmp) {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw InputError(path.string() + ": cannot open for writing (is the folder writable?)");
+    if (!out)
+      throw InputError(path.string() + ": cannot open for writing (is the folder writable?)");
     write(out);
     out.flush();
     if (!out) throw InputError(path.string() + ": write failed");

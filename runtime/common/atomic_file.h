@@ -20,7 +20,8 @@ void WriteAtomically(const std::filesystem::path& path,
 
 // The same for a writer of a binary std::ostream; a stream that failed is a
 // kg::InputError naming `path`.
-void WriteStreamAtomically(const std::filesystem::path& path, const std::function<void(std::ostream& out)>& write);
+void WriteStreamAtomically(const std::filesystem::path& path,
+                           const std::function<void(std::ostream& out)>& write);
 
 // Writes `text` to `path`.
 void WriteFileAtomically(const std::filesystem::path& path, const std::string& text);

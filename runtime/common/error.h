@@ -33,11 +33,11 @@ std::string Concat(const Parts&... parts) {
 }  // namespace internal
 
 // Throws kg::ArgumentError("<function>: <message>") unless `condition` holds.
-#define KG_CHECK_ARG(condition, ...)                                        \
-  do {                                                                      \
-    if (!(condition)) {                                                     \
+#define KG_CHECK_ARG(condition, ...)                                                  \
+  do {                                                                                \
+    if (!(condition)) {                                                               \
       throw ::kg::ArgumentError(::kg::internal::Concat(__func__, ": ", __VA_ARGS__)); \
-    }                                                                       \
+    }                                                                                 \
   } while (false)
 
 }  // namespace kg

@@ -8,7 +8,7 @@
 namespace kg {
 
 struct CollisionGeometry {
-  TriangleMesh mesh;                       // closed surface, object frame, metres
+  TriangleMesh mesh;                        // closed surface, object frame, metres
   std::vector<TriangleMesh> convex_pieces;  // convex solids whose union approximates the
                                             // object (cavities left open), object frame
 };

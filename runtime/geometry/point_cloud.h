@@ -2,9 +2,8 @@
 // Point clouds as the runtime passes them between stages. PCL types appear
 // only at the edges (runtime/cloud_io), never in these headers.
 
-#include <cmath>
-
 #include <Eigen/Core>
+#include <cmath>
 
 namespace kg {
 

@@ -9,7 +9,8 @@ Eigen::Matrix3d FrameFromZ(const Eigen::Vector3d& z_in, const Eigen::Vector3d& x
   const Eigen::Vector3d z = z_in.normalized();
   Eigen::Vector3d x = x_hint - x_hint.dot(z) * z;
   if (x.norm() < 1e-6) {
-    const Eigen::Vector3d alt = std::abs(z.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
+    const Eigen::Vector3d alt =
+        std::abs(z.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
     x = alt - alt.dot(z) * z;
   }
   x.normalize();

@@ -27,7 +27,9 @@ inline Pose MakePose(const Eigen::Matrix3d& R, const Eigen::Vector3d& p) {
 }
 
 // Pose from a translation only.
-inline Pose Translation(const Eigen::Vector3d& p) { return MakePose(Eigen::Matrix3d::Identity(), p); }
+inline Pose Translation(const Eigen::Vector3d& p) {
+  return MakePose(Eigen::Matrix3d::Identity(), p);
+}
 
 // Rotation about a unit axis by `angle` radians.
 inline Eigen::Matrix3d AxisAngle(const Eigen::Vector3d& axis, double angle) {
@@ -41,7 +43,8 @@ inline double RotationAngle(const Eigen::Matrix3d& R_a, const Eigen::Matrix3d& R
 
 // A rotation whose z axis is `z` (unit); x is chosen orthogonal, preferring
 // `x_hint` projected onto the plane orthogonal to z.
-Eigen::Matrix3d FrameFromZ(const Eigen::Vector3d& z, const Eigen::Vector3d& x_hint = Eigen::Vector3d::UnitX());
+Eigen::Matrix3d FrameFromZ(const Eigen::Vector3d& z,
+                           const Eigen::Vector3d& x_hint = Eigen::Vector3d::UnitX());
 
 // Angle in radians between two (not necessarily unit) vectors, in [0, pi].
 double AngleBetween(const Eigen::Vector3d& a, const Eigen::Vector3d& b);

@@ -50,10 +50,12 @@ MeshTopology AnalyzeTopology(const TriangleMesh& mesh, double area_eps) {
     const int i0 = mesh.faces(0, f), i1 = mesh.faces(1, f), i2 = mesh.faces(2, f);
     if (i0 < 0 || i1 < 0 || i2 < 0 || i0 >= mesh.num_vertices() || i1 >= mesh.num_vertices() ||
         i2 >= mesh.num_vertices()) {
-      throw ArgumentError("AnalyzeTopology: face " + std::to_string(f) + " has a vertex index out of range");
+      throw ArgumentError("AnalyzeTopology: face " + std::to_string(f) +
+                          " has a vertex index out of range");
     }
     used[i0] = used[i1] = used[i2] = 1;
-    if (i0 == i1 || i1 == i2 || i0 == i2 || 0.5 * mesh.face_cross(f).norm() < area_eps) ++t.degenerate_faces;
+    if (i0 == i1 || i1 == i2 || i0 == i2 || 0.5 * mesh.face_cross(f).norm() < area_eps)
+      ++t.degenerate_faces;
     const int idx[3] = {i0, i1, i2};
     for (int k = 0; k < 3; ++k) {
       const int a = idx[k], b = idx[(k + 1) % 3];

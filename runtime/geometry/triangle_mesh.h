@@ -1,12 +1,11 @@
 #pragma once
 // Triangle meshes and the measurements kgrasp needs of them.
 
+#include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <cstdint>
 #include <random>
 #include <vector>
-
-#include <Eigen/Core>
-#include <Eigen/Geometry>
 
 #include "runtime/geometry/pose.h"
 #include "runtime/geometry/surflet.h"
@@ -38,9 +37,11 @@ struct MeshTopology {
   std::int64_t misoriented_edges = 0;   // two faces traversing the edge the same way
   std::int64_t degenerate_faces = 0;    // zero area or repeated vertex
   std::int64_t unused_vertices = 0;
-  std::int64_t components = 0;          // face-connected components
+  std::int64_t components = 0;  // face-connected components
   // Closed: no boundary and no non-manifold edges, consistently oriented.
-  bool watertight() const { return boundary_edges == 0 && non_manifold_edges == 0 && misoriented_edges == 0; }
+  bool watertight() const {
+    return boundary_edges == 0 && non_manifold_edges == 0 && misoriented_edges == 0;
+  }
   bool manifold() const { return non_manifold_edges == 0; }
 };
 
@@ -67,7 +68,9 @@ TriangleMesh Scaled(const TriangleMesh& mesh, double factor);
 // Generalised winding number of `p` (1 inside a closed outward mesh, 0
 // outside, robust to small holes). O(F) per query.
 double WindingNumber(const TriangleMesh& mesh, const Eigen::Vector3d& p);
-inline bool IsInside(const TriangleMesh& mesh, const Eigen::Vector3d& p) { return WindingNumber(mesh, p) > 0.5; }
+inline bool IsInside(const TriangleMesh& mesh, const Eigen::Vector3d& p) {
+  return WindingNumber(mesh, p) > 0.5;
+}
 
 // `n` surflets sampled uniformly by area, normals from the faces. Throws
 // kg::ArgumentError on an empty mesh or a mesh of zero area.

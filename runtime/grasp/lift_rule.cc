@@ -8,7 +8,8 @@
 namespace kg {
 
 bool LiftRule::IsValid(std::string* error) const {
-  if (std::isfinite(min_height) && min_height > 0.0 && std::isfinite(swing_clearance) && swing_clearance >= 0.0) {
+  if (std::isfinite(min_height) && min_height > 0.0 && std::isfinite(swing_clearance) &&
+      swing_clearance >= 0.0) {
     return true;
   }
   if (error) *error = "lift min_height must be positive and swing_clearance not negative";

@@ -9,17 +9,16 @@
 // high on a compact object (a mug's handle, a glass's bowl) that is
 // min_height.
 
-#include <string>
-
 #include <Eigen/Core>
+#include <string>
 
 #include "runtime/geometry/collision_geometry.h"
 
 namespace kg {
 
 struct LiftRule {
-  double min_height = 0.10;      // m straight up in W
-  double swing_clearance = 0.02; // m between the swing sphere and the table at the top
+  double min_height = 0.10;       // m straight up in W
+  double swing_clearance = 0.02;  // m between the swing sphere and the table at the top
 
   bool IsValid(std::string* error) const;
 };

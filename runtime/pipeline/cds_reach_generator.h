@@ -22,7 +22,7 @@ namespace kg {
 struct CdsReachOptions {
   double max_speed = 0.25;       // m/s cap of the commanded tool speed
   double align_distance = 0.05;  // m from the grasp centre where the orientation is the grasp's
-  double dt = 0.001;             // s, the controller's look-ahead of the coupling (the control period)
+  double dt = 0.001;  // s, the controller's look-ahead of the coupling (the control period)
 
   bool IsValid(std::string* error) const;
 };

@@ -4,35 +4,55 @@ namespace kg {
 
 const char* ToString(EpisodeState state) {
   switch (state) {
-    case EpisodeState::kPerceive: return "perceive";
-    case EpisodeState::kSelect: return "select";
-    case EpisodeState::kReach: return "reach";
-    case EpisodeState::kClose: return "close";
-    case EpisodeState::kLift: return "lift";
-    case EpisodeState::kHold: return "hold";
-    case EpisodeState::kSucceeded: return "succeeded";
-    case EpisodeState::kFailed: return "failed";
+    case EpisodeState::kPerceive:
+      return "perceive";
+    case EpisodeState::kSelect:
+      return "select";
+    case EpisodeState::kReach:
+      return "reach";
+    case EpisodeState::kClose:
+      return "close";
+    case EpisodeState::kLift:
+      return "lift";
+    case EpisodeState::kHold:
+      return "hold";
+    case EpisodeState::kSucceeded:
+      return "succeeded";
+    case EpisodeState::kFailed:
+      return "failed";
   }
   return "?";
 }
 
 const char* ToString(FailureCause cause) {
   switch (cause) {
-    case FailureCause::kNone: return "none";
-    case FailureCause::kNoCluster: return "no cluster";
-    case FailureCause::kNoDetection: return "no detection";
-    case FailureCause::kWrongDetection: return "wrong detection";
-    case FailureCause::kNoReachableGrasp: return "no reachable grasp";
-    case FailureCause::kIkFailure: return "IK failure";
-    case FailureCause::kCollisionBeforeClosing: return "collision before closing";
-    case FailureCause::kSlip: return "slip";
+    case FailureCause::kNone:
+      return "none";
+    case FailureCause::kNoCluster:
+      return "no cluster";
+    case FailureCause::kNoDetection:
+      return "no detection";
+    case FailureCause::kWrongDetection:
+      return "wrong detection";
+    case FailureCause::kNoReachableGrasp:
+      return "no reachable grasp";
+    case FailureCause::kIkFailure:
+      return "IK failure";
+    case FailureCause::kCollisionBeforeClosing:
+      return "collision before closing";
+    case FailureCause::kSlip:
+      return "slip";
   }
   return "?";
 }
 
 std::vector<FailureCause> AllFailureCauses() {
-  return {FailureCause::kNoCluster,        FailureCause::kNoDetection, FailureCause::kWrongDetection,
-          FailureCause::kNoReachableGrasp, FailureCause::kIkFailure,   FailureCause::kCollisionBeforeClosing,
+  return {FailureCause::kNoCluster,
+          FailureCause::kNoDetection,
+          FailureCause::kWrongDetection,
+          FailureCause::kNoReachableGrasp,
+          FailureCause::kIkFailure,
+          FailureCause::kCollisionBeforeClosing,
           FailureCause::kSlip};
 }
 

@@ -15,23 +15,23 @@ namespace kg {
 // The pipeline's states, in order. Every episode starts in kPerceive and
 // ends in kSucceeded or kFailed.
 enum class EpisodeState {
-  kPerceive,   // capture, segment, detect
-  kSelect,     // grasp selection
-  kReach,      // reaching in the grasp frame, gripper opening
-  kClose,      // closing the fingers
-  kLift,       // straight up by the lift height
-  kHold,       // holding still, watching the grip
+  kPerceive,  // capture, segment, detect
+  kSelect,    // grasp selection
+  kReach,     // reaching in the grasp frame, gripper opening
+  kClose,     // closing the fingers
+  kLift,      // straight up by the lift height
+  kHold,      // holding still, watching the grip
   kSucceeded,
   kFailed,
 };
 
 enum class FailureCause {
   kNone,
-  kNoCluster,               // nothing on the table (or no table)
-  kNoDetection,             // clusters, but no model matched any of them
-  kWrongDetection,          // the fingers did not close on the object where and as wide as expected
-  kNoReachableGrasp,        // every grasp hits the table or other objects, or is out of reach
-  kIkFailure,               // the reach target could not be tracked within the joint limits, or timed out
+  kNoCluster,         // nothing on the table (or no table)
+  kNoDetection,       // clusters, but no model matched any of them
+  kWrongDetection,    // the fingers did not close on the object where and as wide as expected
+  kNoReachableGrasp,  // every grasp hits the table or other objects, or is out of reach
+  kIkFailure,         // the reach target could not be tracked within the joint limits, or timed out
   kCollisionBeforeClosing,  // the arm was stopped or deflected on the final approach
   kSlip,                    // the object was held after closing but lost while lifting or holding
 };
@@ -45,36 +45,38 @@ std::vector<FailureCause> AllFailureCauses();
 // One state's visit.
 struct StageRecord {
   EpisodeState state = EpisodeState::kPerceive;
-  double wall_ms = 0;     // wall-clock milliseconds spent in the state
-  double clock_s = 0;     // seconds of control-clock time spent (0 for perception and selection)
-  std::string detail;     // one line: what happened
-  bool failed = false;    // the episode failed in this state
+  double wall_ms = 0;   // wall-clock milliseconds spent in the state
+  double clock_s = 0;   // seconds of control-clock time spent (0 for perception and selection)
+  std::string detail;   // one line: what happened
+  bool failed = false;  // the episode failed in this state
 };
 
 // The tool at one instant of the episode (recorded at a reduced rate).
 struct TrajectorySample {
-  double t = 0;                                       // s of control-clock time since the reach began
+  double t = 0;  // s of control-clock time since the reach began
   EpisodeState state = EpisodeState::kReach;
-  Eigen::Vector3d p_WT = Eigen::Vector3d::Zero();     // measured tool origin, W, metres
-  Eigen::Vector3d p_WT_ref = Eigen::Vector3d::Zero(); // reference the generator produced, W, metres
-  double gripper_width = 0;                           // m
+  Eigen::Vector3d p_WT = Eigen::Vector3d::Zero();  // measured tool origin, W, metres
+  Eigen::Vector3d p_WT_ref =
+      Eigen::Vector3d::Zero();  // reference the generator produced, W, metres
+  double gripper_width = 0;     // m
 };
 
 struct EpisodeResult {
   bool success = false;
   FailureCause cause = FailureCause::kNone;
-  std::string detail;                    // one line on how the episode ended
-  std::vector<StageRecord> stages;       // in the order visited
-  ScenePerception perception;            // what was seen
-  int target = -1;                       // index into perception.detections of the object grasped
-  std::optional<SelectedGrasp> grasp;    // the grasp executed
-  GraspSelectionStats selection;         // of the target (or the last detection tried)
-  double perception_ms = 0;              // segmentation + detection + selection, wall clock
-  double perception_cpu_ms = 0;          // the same as CPU time of the calling thread (robust to machine load)
-  double capture_ms = 0;                 // Camera::Capture, wall clock (not part of perception_ms)
-  bool arm_moved = false;                // any joint command was sent
-  int pushes_answered = 0;               // times the reach re-read a displaced state
-  double closed_width = 0;               // m, finger opening after closing
+  std::string detail;                  // one line on how the episode ended
+  std::vector<StageRecord> stages;     // in the order visited
+  ScenePerception perception;          // what was seen
+  int target = -1;                     // index into perception.detections of the object grasped
+  std::optional<SelectedGrasp> grasp;  // the grasp executed
+  GraspSelectionStats selection;       // of the target (or the last detection tried)
+  double perception_ms = 0;            // segmentation + detection + selection, wall clock
+  double perception_cpu_ms =
+      0;                    // the same as CPU time of the calling thread (robust to machine load)
+  double capture_ms = 0;    // Camera::Capture, wall clock (not part of perception_ms)
+  bool arm_moved = false;   // any joint command was sent
+  int pushes_answered = 0;  // times the reach re-read a displaced state
+  double closed_width = 0;  // m, finger opening after closing
   std::vector<TrajectorySample> trajectory;
 
   // The record of `state`, or null when it was not visited.

@@ -61,9 +61,10 @@ bool PipelineOptions::IsValid(std::string* error) const {
   if (!perception.IsValid(&why)) return fail("perception: " + why);
   if (!selection.IsValid(&why)) return fail("selection: " + why);
   if (!tracking_ik.IsValid(&why)) return fail("tracking_ik: " + why);
-  for (double v : {reach_timeout, reach_tolerance, reach_angle_tolerance, settle_timeout, push_threshold,
-                   contact_threshold, ik_error_limit, ik_error_time, grip_force, close_timeout, stop_window,
-                   stop_width_change, width_tolerance, min_closed_width, slip_width, lift_speed}) {
+  for (double v :
+       {reach_timeout, reach_tolerance, reach_angle_tolerance, settle_timeout, push_threshold,
+        contact_threshold, ik_error_limit, ik_error_time, grip_force, close_timeout, stop_window,
+        stop_width_change, width_tolerance, min_closed_width, slip_width, lift_speed}) {
     if (!(v > 0.0)) return fail("reach, gripper and lift settings must be positive");
   }
   if (!(opening_margin >= 0.0) || !(hold_time >= 0.0)) {
@@ -85,11 +86,11 @@ struct GraspPipeline::Episode {
   const StageCallback& on_stage;
   EpisodeResult result;
   double dt = 0.001;
-  double t_motion = 0.0;       // clock time when the reach began
-  std::int64_t ticks = 0;      // control ticks since the reach began
+  double t_motion = 0.0;   // clock time when the reach began
+  std::int64_t ticks = 0;  // control ticks since the reach began
   JointVector q_cmd = JointVector::Zero();
-  double closed_width = 0.0;   // m, where the fingers stopped on the object
-  double cpu_start_ms = 0.0;   // thread CPU time when perception began
+  double closed_width = 0.0;  // m, where the fingers stopped on the object
+  double cpu_start_ms = 0.0;  // thread CPU time when perception began
   EpisodeState state = EpisodeState::kPerceive;
   WallClock::time_point stage_wall;
   double stage_clock = 0.0;
@@ -138,7 +139,8 @@ GraspPipeline::GraspPipeline(const ModelLibrary& library, const ArmModel& arm, c
       options_(std::move(options)),
       perceiver_(library, options_.perception),
       selector_(arm, X_WB, gripper, options_.selection),
-      tracker_(ArmKinematics(arm), WithMargin(options_.tracking_ik, options_.selection.joint_margin)) {
+      tracker_(ArmKinematics(arm),
+               WithMargin(options_.tracking_ik, options_.selection.joint_margin)) {
   std::string why;
   KG_CHECK_ARG(options_.IsValid(&why), "invalid PipelineOptions: ", why);
   KG_CHECK_ARG(reach_ != nullptr, "the reach generator is null");
@@ -168,12 +170,16 @@ bool GraspPipeline::Perceive(Episode& e) {
   e.result.perception_ms = p.segmentation_ms + p.detection_ms;
   std::ostringstream d;
   d.precision(1);
-  d << std::fixed << p.valid_points << " points, " << ToString(p.table_status) << ", " << p.clusters.size()
-    << " cluster(s), " << p.detections.size() << " detection(s) (capture " << e.result.capture_ms
-    << " ms, segmentation " << p.segmentation_ms << " ms, detection " << p.detection_ms << " ms)";
-  if (p.table_status == TableTopStatus::kNoPlane) return e.Fail(FailureCause::kNoCluster, "no table plane; " + d.str());
-  if (p.clusters.empty()) return e.Fail(FailureCause::kNoCluster, "nothing on the table; " + d.str());
-  if (p.detections.empty()) return e.Fail(FailureCause::kNoDetection, "no model matched; " + d.str());
+  d << std::fixed << p.valid_points << " points, " << ToString(p.table_status) << ", "
+    << p.clusters.size() << " cluster(s), " << p.detections.size() << " detection(s) (capture "
+    << e.result.capture_ms << " ms, segmentation " << p.segmentation_ms << " ms, detection "
+    << p.detection_ms << " ms)";
+  if (p.table_status == TableTopStatus::kNoPlane)
+    return e.Fail(FailureCause::kNoCluster, "no table plane; " + d.str());
+  if (p.clusters.empty())
+    return e.Fail(FailureCause::kNoCluster, "nothing on the table; " + d.str());
+  if (p.detections.empty())
+    return e.Fail(FailureCause::kNoDetection, "no model matched; " + d.str());
   for (const ObjectDetection& od : p.detections) {
     d << "; " << od.object << " " << od.score << (od.turned_over ? " (turned over)" : "");
   }
@@ -189,8 +195,10 @@ bool GraspPipeline::SelectTarget(Episode& e) {
   std::string reasons;
   for (size_t k = 0; k < p.detections.size(); ++k) {
     const ObjectDetection& od = p.detections[k];
-    const Eigen::Matrix3Xf obstacles = perceiver_.ObstaclePoints(cloud_C_, e.camera.pose(), p, od.cluster);
-    const GraspSelection s = selector_.Select((*library_)[od.model], od.X_WO, p.table_W, q_now, obstacles, e.rng);
+    const Eigen::Matrix3Xf obstacles =
+        perceiver_.ObstaclePoints(cloud_C_, e.camera.pose(), p, od.cluster);
+    const GraspSelection s =
+        selector_.Select((*library_)[od.model], od.X_WO, p.table_W, q_now, obstacles, e.rng);
     select_ms += s.stats.ms;
     e.result.selection = s.stats;
     if (s.selected) {
@@ -201,9 +209,10 @@ bool GraspPipeline::SelectTarget(Episode& e) {
       std::ostringstream d;
       d.precision(1);
       d << std::fixed << od.object << " grasp " << s.selected->grasp_index << " at yaw "
-        << s.selected->yaw * 180.0 / M_PI << " deg, approach " << s.selected->approach_angle * 180.0 / M_PI
-        << " deg from vertical, opening " << Mm(s.selected->grasp.opening) << " (" << s.stats.ik_checks
-        << " IK checks, " << s.stats.rejected_table << " table, " << s.stats.rejected_clutter << " clutter, "
+        << s.selected->yaw * 180.0 / M_PI << " deg, approach "
+        << s.selected->approach_angle * 180.0 / M_PI << " deg from vertical, opening "
+        << Mm(s.selected->grasp.opening) << " (" << s.stats.ik_checks << " IK checks, "
+        << s.stats.rejected_table << " table, " << s.stats.rejected_clutter << " clutter, "
         << s.stats.rejected_ik << " unreachable; " << select_ms << " ms)";
       e.End(d.str());
       return true;
@@ -224,9 +233,11 @@ bool GraspPipeline::Reach(Episode& e) {
   // The trajectory of the whole motion goes into storage reserved here, so
   // that no control tick (reach, close, lift, hold) allocates.
   e.result.trajectory.reserve(MaxTrajectorySamples(options_, e.dt, g.lift_height));
-  e.gripper.Move(std::min(e.gripper.max_width(), g.grasp.opening + options_.opening_margin), options_.grip_force);
+  e.gripper.Move(std::min(e.gripper.max_width(), g.grasp.opening + options_.opening_margin),
+                 options_.grip_force);
   Pose X_GT_ref = X_GW * e.arm.ForwardKinematics(e.arm.positions());
-  reach_->Start((*library_)[e.result.perception.detections[e.result.target].model], X_GT_ref, g.standoff);
+  reach_->Start((*library_)[e.result.perception.detections[e.result.target].model], X_GT_ref,
+                g.standoff);
   double ik_error_since = -1.0;
   double converged_since = -1.0;
   const double t_end = e.t_motion + options_.reach_timeout;
@@ -253,9 +264,12 @@ bool GraspPipeline::Reach(Episode& e) {
       if (reach_error <= options_.reach_tolerance && angle <= options_.reach_angle_tolerance) {
         std::ostringstream d;
         d.precision(2);
-        d << std::fixed << reach_->name() << " reach, " << e.clock.Now() - e.t_motion << " s, ended "
-          << Mm(reach_error) << " and " << angle * 180.0 / M_PI << " deg from the grasp"
-          << (e.result.pushes_answered ? ", " + std::to_string(e.result.pushes_answered) + " push(es) answered" : "");
+        d << std::fixed << reach_->name() << " reach, " << e.clock.Now() - e.t_motion
+          << " s, ended " << Mm(reach_error) << " and " << angle * 180.0 / M_PI
+          << " deg from the grasp"
+          << (e.result.pushes_answered
+                  ? ", " + std::to_string(e.result.pushes_answered) + " push(es) answered"
+                  : "");
         e.End(d.str());
         return true;
       }
@@ -274,8 +288,9 @@ bool GraspPipeline::Reach(Episode& e) {
     if (ik.position_error > options_.ik_error_limit) {
       if (ik_error_since < 0.0) ik_error_since = e.clock.Now();
       if (e.clock.Now() - ik_error_since > options_.ik_error_time) {
-        return e.Fail(FailureCause::kIkFailure, "IK cannot track the reach target within the joint limits (" +
-                                                    Mm(ik.position_error) + " off)");
+        return e.Fail(FailureCause::kIkFailure,
+                      "IK cannot track the reach target within the joint limits (" +
+                          Mm(ik.position_error) + " off)");
       }
     } else {
       ik_error_since = -1.0;
@@ -283,7 +298,8 @@ bool GraspPipeline::Reach(Episode& e) {
     X_GT_ref = X_GT_next;
     e.Tick(e.q_cmd, X_WT_target.translation(), options_.trajectory_decimation);
   }
-  return e.Fail(FailureCause::kIkFailure, "the reach did not converge within " + Seconds(options_.reach_timeout));
+  return e.Fail(FailureCause::kIkFailure,
+                "the reach did not converge within " + Seconds(options_.reach_timeout));
 }
 
 bool GraspPipeline::Close(Episode& e) {
@@ -296,10 +312,12 @@ bool GraspPipeline::Close(Episode& e) {
   // stop_width_change over stop_window (or the gripper reports holding).
   double window_start = t0, window_width = e.gripper.width();
   bool stopped = false;
-  while (e.clock.Now() - t0 < options_.close_timeout && e.gripper.width() > options_.min_closed_width) {
+  while (e.clock.Now() - t0 < options_.close_timeout &&
+         e.gripper.width() > options_.min_closed_width) {
     e.Tick(e.q_cmd, p_ref, options_.trajectory_decimation);
     if (e.clock.Now() - window_start >= options_.stop_window) {
-      stopped = e.gripper.holding() || std::abs(e.gripper.width() - window_width) < options_.stop_width_change;
+      stopped = e.gripper.holding() ||
+                std::abs(e.gripper.width() - window_width) < options_.stop_width_change;
       if (stopped) break;
       window_start = e.clock.Now();
       window_width = e.gripper.width();
@@ -309,14 +327,16 @@ bool GraspPipeline::Close(Episode& e) {
   e.result.closed_width = width;
   e.closed_width = width;
   if (width <= options_.min_closed_width) {
-    return e.Fail(FailureCause::kWrongDetection, "the fingers closed on nothing: the object is not where it was detected");
+    return e.Fail(FailureCause::kWrongDetection,
+                  "the fingers closed on nothing: the object is not where it was detected");
   }
   if (!stopped) {
-    return e.Fail(FailureCause::kWrongDetection, "the fingers did not stop on the object within " + Seconds(options_.close_timeout));
+    return e.Fail(FailureCause::kWrongDetection, "the fingers did not stop on the object within " +
+                                                     Seconds(options_.close_timeout));
   }
   if (std::abs(width - g.grasp.width) > options_.width_tolerance) {
-    return e.Fail(FailureCause::kWrongDetection,
-                  "the fingers stopped at " + Mm(width) + ", the grasp expects " + Mm(g.grasp.width));
+    return e.Fail(FailureCause::kWrongDetection, "the fingers stopped at " + Mm(width) +
+                                                     ", the grasp expects " + Mm(g.grasp.width));
   }
   e.End("fingers stopped at " + Mm(width) + " (grasp width " + Mm(g.grasp.width) + ")" +
         (e.gripper.holding() ? ", holding at the force limit" : ""));
@@ -343,7 +363,8 @@ bool GraspPipeline::Lift(Episode& e) {
     const Pose X_WT = Translation(h * Eigen::Vector3d::UnitZ()) * X_WT0;
     const IkResult ik = tracker_.Solve(X_BW * X_WT, e.q_cmd, e.rng);
     if (ik.position_error > options_.ik_error_limit) {
-      return e.Fail(FailureCause::kIkFailure, "IK cannot track the lift (" + Mm(ik.position_error) + " off)");
+      return e.Fail(FailureCause::kIkFailure,
+                    "IK cannot track the lift (" + Mm(ik.position_error) + " off)");
     }
     e.q_cmd = ik.q;
     e.Tick(e.q_cmd, X_WT.translation(), options_.trajectory_decimation);
@@ -354,7 +375,9 @@ bool GraspPipeline::Lift(Episode& e) {
   }
   const double turned = e.closed_width - e.gripper.width();
   e.End("lifted " + Mm(height) + ", fingers at " + Mm(e.gripper.width()) +
-        (turned > options_.slip_width ? " (" + Mm(turned) + " narrower: the object turned in the fingers)" : ""));
+        (turned > options_.slip_width
+             ? " (" + Mm(turned) + " narrower: the object turned in the fingers)"
+             : ""));
   return true;
 }
 
@@ -366,8 +389,8 @@ bool GraspPipeline::Hold(Episode& e) {
   while (e.clock.Now() - t0 < options_.hold_time) {
     e.Tick(e.q_cmd, p_ref, options_.trajectory_decimation);
     if (GripLost(e, width0)) {
-      return e.Fail(FailureCause::kSlip, "lost the grip after " + Seconds(e.clock.Now() - t0) + " (fingers at " +
-                                              Mm(e.gripper.width()) + ")");
+      return e.Fail(FailureCause::kSlip, "lost the grip after " + Seconds(e.clock.Now() - t0) +
+                                             " (fingers at " + Mm(e.gripper.width()) + ")");
     }
   }
   e.End("held for " + Seconds(options_.hold_time) + ", fingers at " + Mm(e.gripper.width()));

@@ -54,37 +54,39 @@
 namespace kg {
 
 struct PipelineOptions {
-  double control_rate_hz = 1000.0;     // reach, lift and hold loop rate
-  ScenePerceptionOptions perception;   // segmentation, detection, table snapping
-  GraspSelectorOptions selection;      // ranking and feasibility of grasps
-  IkOptions tracking_ik = [] {         // the per-tick IK step: warm-started, no restarts
+  double control_rate_hz = 1000.0;    // reach, lift and hold loop rate
+  ScenePerceptionOptions perception;  // segmentation, detection, table snapping
+  GraspSelectorOptions selection;     // ranking and feasibility of grasps
+  IkOptions tracking_ik = [] {        // the per-tick IK step: warm-started, no restarts
     IkOptions o;
     o.max_restarts = 0;
     o.max_iterations = 10;
     return o;
   }();
   // Reach.
-  double reach_timeout = 15.0;         // s before the reach is given up (IK failure)
-  double reach_tolerance = 0.002;      // m: reference and measured tool within this of the grasp centre
-  double reach_angle_tolerance = 0.03; // rad: and the measured orientation within this of the grasp's
-  double settle_timeout = 1.0;         // s the measured tool may take to settle on a converged reference
-  double push_threshold = 0.03;        // m measured-to-reference: re-read the state (outside the final approach)
-  double contact_threshold = 0.015;    // m measured-to-reference on the final approach: a collision
-  double ik_error_limit = 0.01;        // m: IK residual above this for ik_error_time is an IK failure
-  double ik_error_time = 0.2;          // s
+  double reach_timeout = 15.0;     // s before the reach is given up (IK failure)
+  double reach_tolerance = 0.002;  // m: reference and measured tool within this of the grasp centre
+  double reach_angle_tolerance =
+      0.03;                     // rad: and the measured orientation within this of the grasp's
+  double settle_timeout = 1.0;  // s the measured tool may take to settle on a converged reference
+  double push_threshold =
+      0.03;  // m measured-to-reference: re-read the state (outside the final approach)
+  double contact_threshold = 0.015;  // m measured-to-reference on the final approach: a collision
+  double ik_error_limit = 0.01;      // m: IK residual above this for ik_error_time is an IK failure
+  double ik_error_time = 0.2;        // s
   // Gripper.
-  double opening_margin = 0.01;        // m added to the grasp's opening for the approach
-  double grip_force = 40.0;            // N
-  double close_timeout = 2.0;          // s for the fingers to stop
-  double stop_window = 0.1;            // s: the fingers have stopped when the width changed
-  double stop_width_change = 0.0002;   // m: by less than this over stop_window (or holding())
-  double width_tolerance = 0.015;      // m: closed width vs the grasp's contact width
-  double min_closed_width = 0.002;     // m: narrower means the fingers met nothing
-  double slip_width = 0.003;           // m the fingers may close during the hold before it is a slip
+  double opening_margin = 0.01;       // m added to the grasp's opening for the approach
+  double grip_force = 40.0;           // N
+  double close_timeout = 2.0;         // s for the fingers to stop
+  double stop_window = 0.1;           // s: the fingers have stopped when the width changed
+  double stop_width_change = 0.0002;  // m: by less than this over stop_window (or holding())
+  double width_tolerance = 0.015;     // m: closed width vs the grasp's contact width
+  double min_closed_width = 0.002;    // m: narrower means the fingers met nothing
+  double slip_width = 0.003;          // m the fingers may close during the hold before it is a slip
   // Lift (its height: selection.lift) and hold.
-  double lift_speed = 0.05;            // m/s mean
-  double hold_time = 2.0;              // s
-  int trajectory_decimation = 10;      // record every n-th control tick
+  double lift_speed = 0.05;        // m/s mean
+  double hold_time = 2.0;          // s
+  int trajectory_decimation = 10;  // record every n-th control tick
 
   bool IsValid(std::string* error) const;
 };
@@ -99,13 +101,14 @@ class GraspPipeline {
   // `reach`: the motion generator the reach integrates. Throws
   // kg::ArgumentError for invalid options, an empty library or a null
   // generator.
-  GraspPipeline(const ModelLibrary& library, const ArmModel& arm, const Pose& X_WB, const Wsg50Geometry& gripper,
-                std::unique_ptr<ReachGenerator> reach, PipelineOptions options = {});
+  GraspPipeline(const ModelLibrary& library, const ArmModel& arm, const Pose& X_WB,
+                const Wsg50Geometry& gripper, std::unique_ptr<ReachGenerator> reach,
+                PipelineOptions options = {});
 
   // Runs one episode from the hardware's current state. `rng` feeds the IK
   // restarts of the selection.
-  EpisodeResult Run(Camera& camera, Arm& arm, Gripper& gripper, ControlClock& clock, std::mt19937& rng,
-                    const StageCallback& on_stage = {});
+  EpisodeResult Run(Camera& camera, Arm& arm, Gripper& gripper, ControlClock& clock,
+                    std::mt19937& rng, const StageCallback& on_stage = {});
 
   const PipelineOptions& options() const { return options_; }
   const ModelLibrary& library() const { return *library_; }

@@ -10,8 +10,8 @@
 namespace kg {
 namespace {
 
-constexpr double kPathStep = 0.02;      // m between IK waypoints along the approach and the lift
-constexpr double kMaxJointJump = 0.3;   // rad between neighbouring waypoints (more: a branch change)
+constexpr double kPathStep = 0.02;     // m between IK waypoints along the approach and the lift
+constexpr double kMaxJointJump = 0.3;  // rad between neighbouring waypoints (more: a branch change)
 
 ArmModel ShrunkLimits(ArmModel arm, double margin) {
   arm.limits.lower.array() += margin;
@@ -45,7 +45,8 @@ bool TrackLine(const IkSolver& tracker, const Pose& X_BT0, const Pose& X_BT1, co
   JointVector q = q0;
   for (int s = 1; s <= n; ++s) {
     const double t = static_cast<double>(s) / n;
-    const Pose X = MakePose(r0.slerp(t, r1).toRotationMatrix(), (1.0 - t) * X_BT0.translation() + t * X_BT1.translation());
+    const Pose X = MakePose(r0.slerp(t, r1).toRotationMatrix(),
+                            (1.0 - t) * X_BT0.translation() + t * X_BT1.translation());
     const IkResult r = tracker.Solve(X, q, rng);
     if (!r.success() || (r.q - q).cwiseAbs().maxCoeff() > kMaxJointJump) return false;
     q = r.q;
@@ -65,7 +66,8 @@ bool GraspSelectorOptions::IsValid(std::string* error) const {
   if (!(approach_bin_rad > 0.0)) return fail("approach_bin_rad must be positive");
   if (!(min_standoff >= 0.0)) return fail("min_standoff must not be negative");
   if (!lift.IsValid(error)) return false;
-  if (!(table_clearance >= 0.0) || !(clutter_margin >= 0.0)) return fail("clearances must not be negative");
+  if (!(table_clearance >= 0.0) || !(clutter_margin >= 0.0))
+    return fail("clearances must not be negative");
   if (!(joint_margin >= 0.0)) return fail("joint_margin must not be negative");
   if (max_ik_candidates < 1) return fail("max_ik_candidates must be at least 1");
   std::string why;
@@ -79,7 +81,8 @@ GraspSelector::GraspSelector(const ArmModel& arm, const Pose& X_WB, const Wsg50G
       gripper_(gripper),
       options_(options),
       ik_(ArmKinematics(ShrunkLimits(arm, options.joint_margin)), options.ik),
-      tracker_(ArmKinematics(ShrunkLimits(arm, options.joint_margin)), WithoutRestarts(options.ik)) {
+      tracker_(ArmKinematics(ShrunkLimits(arm, options.joint_margin)),
+               WithoutRestarts(options.ik)) {
   std::string why;
   KG_CHECK_ARG(options_.IsValid(&why), "invalid GraspSelectorOptions: ", why);
   KG_CHECK_ARG(gripper_.IsValid(&why), "invalid gripper geometry: ", why);
@@ -89,8 +92,9 @@ double GraspSelector::TableDistance(const Grasp& grasp, const Pose& X_WG, double
                                     const TablePlane& table_W) const {
   const double opening = std::min(grasp.opening, gripper_.max_opening);
   double lowest = std::numeric_limits<double>::infinity();
-  for (const OrientedBox& box_G : {gripper_.PalmBox(standoff), gripper_.FingerBox(Finger::kA, opening, standoff),
-                                   gripper_.FingerBox(Finger::kB, opening, standoff)}) {
+  for (const OrientedBox& box_G :
+       {gripper_.PalmBox(standoff), gripper_.FingerBox(Finger::kA, opening, standoff),
+        gripper_.FingerBox(Finger::kB, opening, standoff)}) {
     const Eigen::Matrix<double, 3, 8> corners_W = X_WG * box_G.Corners();
     for (int c = 0; c < 8; ++c) lowest = std::min(lowest, table_W.signedDistance(corners_W.col(c)));
   }
@@ -101,7 +105,8 @@ bool GraspSelector::Cluttered(const Grasp& grasp, const Pose& X_WG, double stand
                               const Eigen::Matrix3Xf& obstacles_W) const {
   if (obstacles_W.cols() == 0) return false;
   const double opening = std::min(grasp.opening, gripper_.max_opening);
-  const OrientedBox boxes[3] = {gripper_.PalmBox(standoff), gripper_.FingerBox(Finger::kA, opening, standoff),
+  const OrientedBox boxes[3] = {gripper_.PalmBox(standoff),
+                                gripper_.FingerBox(Finger::kA, opening, standoff),
                                 gripper_.FingerBox(Finger::kB, opening, standoff)};
   const Pose X_GW = X_WG.inverse();
   for (Eigen::Index i = 0; i < obstacles_W.cols(); ++i) {
@@ -113,9 +118,9 @@ bool GraspSelector::Cluttered(const Grasp& grasp, const Pose& X_WG, double stand
   return false;
 }
 
-GraspSelection GraspSelector::Select(const ObjectModel& model, const Pose& X_WO, const TablePlane& table_W,
-                                     const JointVector& q_now, const Eigen::Matrix3Xf& obstacles_W,
-                                     std::mt19937& rng) const {
+GraspSelection GraspSelector::Select(const ObjectModel& model, const Pose& X_WO,
+                                     const TablePlane& table_W, const JointVector& q_now,
+                                     const Eigen::Matrix3Xf& obstacles_W, std::mt19937& rng) const {
   const auto t0 = std::chrono::steady_clock::now();
   GraspSelection out;
   GraspSelectionStats& st = out.stats;
@@ -131,7 +136,9 @@ GraspSelection GraspSelector::Select(const ObjectModel& model, const Pose& X_WO,
       Candidate c;
       c.grasp = static_cast<int>(g);
       c.yaw = 2.0 * M_PI * k / yaws;
-      c.X_WG = X_WO * MakePose(AxisAngle(Eigen::Vector3d::UnitZ(), c.yaw), Eigen::Vector3d::Zero()) * set[g].X_OG;
+      c.X_WG = X_WO *
+               MakePose(AxisAngle(Eigen::Vector3d::UnitZ(), c.yaw), Eigen::Vector3d::Zero()) *
+               set[g].X_OG;
       c.approach_angle = AngleBetween(c.X_WG.linear().col(2), down_W);
       c.bin = static_cast<int>(c.approach_angle / options_.approach_bin_rad);
       c.score = set[g].score;
@@ -139,11 +146,12 @@ GraspSelection GraspSelector::Select(const ObjectModel& model, const Pose& X_WO,
       candidates.push_back(c);
     }
   }
-  std::stable_sort(candidates.begin(), candidates.end(), [](const Candidate& a, const Candidate& b) {
-    if (a.bin != b.bin) return a.bin < b.bin;
-    if (a.score != b.score) return a.score > b.score;
-    return a.wrist_turn < b.wrist_turn;
-  });
+  std::stable_sort(candidates.begin(), candidates.end(),
+                   [](const Candidate& a, const Candidate& b) {
+                     if (a.bin != b.bin) return a.bin < b.bin;
+                     if (a.score != b.score) return a.score > b.score;
+                     return a.wrist_turn < b.wrist_turn;
+                   });
   st.candidates = static_cast<int>(candidates.size());
 
   const Pose X_BW = X_WB_.inverse();
@@ -162,8 +170,9 @@ GraspSelection GraspSelector::Select(const ObjectModel& model, const Pose& X_WO,
     }
     ++st.ik_checks;
     const Pose X_WP = c.X_WG * Translation(Eigen::Vector3d(0.0, 0.0, -standoff));
-    const double lift = LiftHeight(options_.lift, SwingRadius(*model.collision, X_OW * c.X_WG.translation()),
-                                   table_W.signedDistance(c.X_WG.translation()));
+    const double lift =
+        LiftHeight(options_.lift, SwingRadius(*model.collision, X_OW * c.X_WG.translation()),
+                   table_W.signedDistance(c.X_WG.translation()));
     const Pose X_WL = Translation(lift * Eigen::Vector3d::UnitZ()) * c.X_WG;
     SelectedGrasp s;
     if (!ik_.WithinWorkspace(X_BW * c.X_WG) || !ik_.WithinWorkspace(X_BW * X_WP)) {
@@ -171,7 +180,8 @@ GraspSelection GraspSelector::Select(const ObjectModel& model, const Pose& X_WO,
       continue;
     }
     const IkResult pre = ik_.Solve(X_BW * X_WP, q_now, rng);
-    if (!pre.success() || !TrackLine(tracker_, X_BW * X_WP, X_BW * c.X_WG, pre.q, rng, &s.q_grasp) ||
+    if (!pre.success() ||
+        !TrackLine(tracker_, X_BW * X_WP, X_BW * c.X_WG, pre.q, rng, &s.q_grasp) ||
         !TrackLine(tracker_, X_BW * c.X_WG, X_BW * X_WL, s.q_grasp, rng, &s.q_lift)) {
       ++st.rejected_ik;
       continue;
@@ -196,9 +206,10 @@ GraspSelection GraspSelector::Select(const ObjectModel& model, const Pose& X_WO,
     break;
   }
   if (!out.selected) {
-    out.reason = std::to_string(st.candidates) + " candidates: " + std::to_string(st.rejected_table) + " hit the table, " +
-                 std::to_string(st.rejected_clutter) + " hit other objects, " + std::to_string(st.rejected_ik) +
-                 " out of reach within the joint limits";
+    out.reason = std::to_string(st.candidates) +
+                 " candidates: " + std::to_string(st.rejected_table) + " hit the table, " +
+                 std::to_string(st.rejected_clutter) + " hit other objects, " +
+                 std::to_string(st.rejected_ik) + " out of reach within the joint limits";
     if (st.ik_checks >= options_.max_ik_candidates) {
       out.reason += " (stopped after " + std::to_string(options_.max_ik_candidates) + " IK checks)";
     }

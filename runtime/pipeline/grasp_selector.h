@@ -17,12 +17,11 @@
 // between the tool's current orientation and the grasp's (smaller first, so
 // of equivalent yaws the one that turns the wrist least is tried first).
 
+#include <Eigen/Geometry>
 #include <optional>
 #include <random>
 #include <string>
 #include <vector>
-
-#include <Eigen/Geometry>
 
 #include "runtime/arm/ik_solver.h"
 #include "runtime/grasp/lift_rule.h"
@@ -36,15 +35,15 @@ namespace kg {
 using TablePlane = Eigen::Hyperplane<double, 3>;
 
 struct GraspSelectorOptions {
-  int yaw_samples = 12;              // yaws tried per grasp of a z-symmetric object (>= 1)
-  double approach_bin_rad = 0.17;    // ranking bin of the approach angle to -n, radians (10 deg)
-  double min_standoff = 0.08;        // m: pre-grasp distance when the grasp's own is shorter
-  LiftRule lift;                     // how high the lift goes: its end pose must be reachable too
-  double table_clearance = 0.005;    // m the gripper keeps above the table plane
-  double clutter_margin = 0.005;     // m around the gripper boxes for scene points of other objects
-  double joint_margin = 0.05;        // rad the selected configurations keep inside each joint limit
-  int max_ik_candidates = 40;        // candidates given to IK before giving up
-  IkOptions ik = [] {                // pre-grasp solve (restarts), grasp and lift (seeded, none)
+  int yaw_samples = 12;            // yaws tried per grasp of a z-symmetric object (>= 1)
+  double approach_bin_rad = 0.17;  // ranking bin of the approach angle to -n, radians (10 deg)
+  double min_standoff = 0.08;      // m: pre-grasp distance when the grasp's own is shorter
+  LiftRule lift;                   // how high the lift goes: its end pose must be reachable too
+  double table_clearance = 0.005;  // m the gripper keeps above the table plane
+  double clutter_margin = 0.005;   // m around the gripper boxes for scene points of other objects
+  double joint_margin = 0.05;      // rad the selected configurations keep inside each joint limit
+  int max_ik_candidates = 40;      // candidates given to IK before giving up
+  IkOptions ik = [] {              // pre-grasp solve (restarts), grasp and lift (seeded, none)
     IkOptions o;
     o.max_restarts = 3;
     o.max_iterations = 100;
@@ -55,13 +54,13 @@ struct GraspSelectorOptions {
 };
 
 struct SelectedGrasp {
-  int grasp_index = -1;          // into the object's grasp set
-  double yaw = 0.0;              // rad about the object z axis applied to the stored grasp
-  Grasp grasp;                   // the stored grasp turned by `yaw`, object frame
-  Pose X_WG, X_WP, X_WL;         // grasp, pre-grasp and lift tool poses in W
-  double standoff = 0.0;         // m, |X_WP - X_WG|
-  double lift_height = 0.0;      // m, X_WL above X_WG (LiftRule)
-  double approach_angle = 0.0;   // rad between the approach z_G and -n
+  int grasp_index = -1;         // into the object's grasp set
+  double yaw = 0.0;             // rad about the object z axis applied to the stored grasp
+  Grasp grasp;                  // the stored grasp turned by `yaw`, object frame
+  Pose X_WG, X_WP, X_WL;        // grasp, pre-grasp and lift tool poses in W
+  double standoff = 0.0;        // m, |X_WP - X_WG|
+  double lift_height = 0.0;     // m, X_WL above X_WG (LiftRule)
+  double approach_angle = 0.0;  // rad between the approach z_G and -n
   JointVector q_pregrasp, q_grasp, q_lift;  // rad, inside the shrunk limits
 };
 
@@ -92,7 +91,8 @@ class GraspSelector {
   // reference). `obstacles_W` (3 x M, metres, W) are scene points that are
   // not the object (may be empty). `rng` feeds the IK restarts.
   GraspSelection Select(const ObjectModel& model, const Pose& X_WO, const TablePlane& table_W,
-                        const JointVector& q_now, const Eigen::Matrix3Xf& obstacles_W, std::mt19937& rng) const;
+                        const JointVector& q_now, const Eigen::Matrix3Xf& obstacles_W,
+                        std::mt19937& rng) const;
 
   const GraspSelectorOptions& options() const { return options_; }
   const IkSolver& ik() const { return ik_; }
@@ -100,8 +100,10 @@ class GraspSelector {
 
  private:
   // Lowest signed distance (m) of the gripper's swept boxes at X_WG to the plane.
-  double TableDistance(const Grasp& grasp, const Pose& X_WG, double standoff, const TablePlane& table_W) const;
-  bool Cluttered(const Grasp& grasp, const Pose& X_WG, double standoff, const Eigen::Matrix3Xf& obstacles_W) const;
+  double TableDistance(const Grasp& grasp, const Pose& X_WG, double standoff,
+                       const TablePlane& table_W) const;
+  bool Cluttered(const Grasp& grasp, const Pose& X_WG, double standoff,
+                 const Eigen::Matrix3Xf& obstacles_W) const;
 
   Pose X_WB_;
   Wsg50Geometry gripper_;

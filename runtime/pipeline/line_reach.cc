@@ -33,15 +33,18 @@ Pose LineReach::Next(const Pose& X_GT, double dt) {
   if (on_line_) {
     // Along the axis towards the origin, pulling any lateral offset in.
     Eigen::Vector3d v = -options_.gain * p;
-    v.z() = std::min(options_.approach_speed, options_.gain * std::abs(p.z())) * (p.z() < 0.0 ? 1.0 : -1.0);
+    v.z() = std::min(options_.approach_speed, options_.gain * std::abs(p.z())) *
+            (p.z() < 0.0 ? 1.0 : -1.0);
     return MakePose(Eigen::Matrix3d::Identity(), p + dt * v);
   }
   Eigen::Vector3d v = -options_.gain * (p - p_pre);
   if (v.norm() > options_.max_speed) v *= options_.max_speed / v.norm();
   const Eigen::Vector3d next = p + dt * v;
-  const double progress =
-      start_distance_ > 0.0 ? std::clamp(1.0 - (next - p_pre).norm() / start_distance_, 0.0, 1.0) : 1.0;
-  return MakePose(start_rotation_.slerp(progress, Eigen::Quaterniond::Identity()).toRotationMatrix(), next);
+  const double progress = start_distance_ > 0.0
+                              ? std::clamp(1.0 - (next - p_pre).norm() / start_distance_, 0.0, 1.0)
+                              : 1.0;
+  return MakePose(
+      start_rotation_.slerp(progress, Eigen::Quaterniond::Identity()).toRotationMatrix(), next);
 }
 
 }  // namespace kg

@@ -12,10 +12,10 @@
 namespace kg {
 
 struct LineReachOptions {
-  double gain = 2.0;              // 1/s of the linear system towards the pre-grasp point
-  double max_speed = 0.25;        // m/s cap of the tool speed
-  double approach_speed = 0.05;   // m/s along the approach axis
-  double switch_distance = 0.003; // m from the pre-grasp point where the straight approach begins
+  double gain = 2.0;               // 1/s of the linear system towards the pre-grasp point
+  double max_speed = 0.25;         // m/s cap of the tool speed
+  double approach_speed = 0.05;    // m/s along the approach axis
+  double switch_distance = 0.003;  // m from the pre-grasp point where the straight approach begins
 
   bool IsValid(std::string* error) const;
 };
@@ -32,7 +32,7 @@ class LineReach : public ReachGenerator {
   Eigen::Quaterniond start_rotation_ = Eigen::Quaterniond::Identity();
   double start_distance_ = 0.0;  // m from the start to the pre-grasp point
   double standoff_ = 0.0;
-  bool on_line_ = false;         // the straight approach has begun
+  bool on_line_ = false;  // the straight approach has begun
 };
 
 }  // namespace kg

@@ -18,12 +18,15 @@ ModelLibrary::ModelLibrary(std::vector<ObjectModel> models) : models_(std::move(
   }
 }
 
-ModelLibrary ModelLibrary::LoadFolder(const std::filesystem::path& folder, const std::vector<std::string>& names) {
-  if (!std::filesystem::is_directory(folder)) throw InputError(folder.string() + ": no such bundle folder");
+ModelLibrary ModelLibrary::LoadFolder(const std::filesystem::path& folder,
+                                      const std::vector<std::string>& names) {
+  if (!std::filesystem::is_directory(folder))
+    throw InputError(folder.string() + ": no such bundle folder");
   std::vector<std::filesystem::path> files;
   if (names.empty()) {
     for (const auto& entry : std::filesystem::directory_iterator(folder)) {
-      if (entry.is_regular_file() && entry.path().extension() == ".h5") files.push_back(entry.path());
+      if (entry.is_regular_file() && entry.path().extension() == ".h5")
+        files.push_back(entry.path());
     }
     std::sort(files.begin(), files.end());
     if (files.empty()) throw InputError(folder.string() + ": no bundles (*.h5) in the folder");
@@ -31,7 +34,8 @@ ModelLibrary ModelLibrary::LoadFolder(const std::filesystem::path& folder, const
     for (const std::string& name : names) {
       const std::filesystem::path path = folder / (name + ".h5");
       if (!std::filesystem::is_regular_file(path)) {
-        throw InputError(path.string() + ": no bundle for object '" + name + "' (build it with `kgrasp bundle build`)");
+        throw InputError(path.string() + ": no bundle for object '" + name +
+                         "' (build it with `kgrasp bundle build`)");
       }
       files.push_back(path);
     }
@@ -40,7 +44,8 @@ ModelLibrary ModelLibrary::LoadFolder(const std::filesystem::path& folder, const
   for (const auto& path : files) {
     ObjectModel m = LoadObjectModel(path);
     if (m.name() != path.stem().string()) {
-      throw InputError(path.string() + ": holds object '" + m.name() + "', expected '" + path.stem().string() + "'");
+      throw InputError(path.string() + ": holds object '" + m.name() + "', expected '" +
+                       path.stem().string() + "'");
     }
     models.push_back(std::move(m));
   }

@@ -24,7 +24,8 @@ class ModelLibrary {
   // kg::InputError naming the file for a missing folder, a folder without
   // bundles, a missing or bad bundle (LoadObjectModel), or a bundle whose
   // object name is not its file stem; kg::ArgumentError for a name given twice.
-  static ModelLibrary LoadFolder(const std::filesystem::path& folder, const std::vector<std::string>& names = {});
+  static ModelLibrary LoadFolder(const std::filesystem::path& folder,
+                                 const std::vector<std::string>& names = {});
 
   const std::vector<ObjectModel>& models() const { return models_; }
   size_t size() const { return models_.size(); }

@@ -32,7 +32,8 @@ ObjectModel LoadObjectModel(const std::filesystem::path& bundle) {
   auto where = [&](const char* section) { return file + ":/" + section; };
   for (const char* section : {kPpfSection, kGraspSection, kCdsSection, kCollisionSection}) {
     if (!reader.HasSection(section)) {
-      throw InputError(file + ": bundle has no '" + section + "' section (build it with `kgrasp bundle build`)");
+      throw InputError(file + ": bundle has no '" + section +
+                       "' section (build it with `kgrasp bundle build`)");
     }
   }
   ObjectModel m;
@@ -57,8 +58,8 @@ ObjectModel LoadObjectModel(const std::filesystem::path& bundle) {
     throw InputError(where(kCdsSection) + "/" + part +
                      ": the reach dynamics fail the stability check:\n" + v.part(part).Text());
   }
-  m.collision =
-      std::make_shared<const CollisionGeometry>(ReadCollisionGeometry(reader.Section(kCollisionSection)));
+  m.collision = std::make_shared<const CollisionGeometry>(
+      ReadCollisionGeometry(reader.Section(kCollisionSection)));
   if (m.collision->mesh.empty()) {
     throw InputError(where(kCollisionSection) + ": the object mesh is empty");
   }

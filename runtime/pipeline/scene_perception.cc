@@ -14,7 +14,8 @@ double MsSince(std::chrono::steady_clock::time_point t0) {
 
 // The object's z axis within snap_max_tilt of the table's normal and its
 // origin (the bottom) within snap_max_gap of the plane.
-bool StandsOnTable(const Pose& X_WO, const TablePlane& table_W, const ScenePerceptionOptions& options) {
+bool StandsOnTable(const Pose& X_WO, const TablePlane& table_W,
+                   const ScenePerceptionOptions& options) {
   return AngleBetween(X_WO.linear().col(2), table_W.normal()) <= options.snap_max_tilt &&
          std::abs(table_W.signedDistance(X_WO.translation())) <= options.snap_max_gap;
 }
@@ -45,17 +46,18 @@ bool ScenePerceptionOptions::IsValid(std::string* error) const {
 ScenePerceiver::ScenePerceiver(const ModelLibrary& library, ScenePerceptionOptions options)
     : options_(std::move(options)),
       segmenter_(options_.segmentation),
-      detector_([&] {
-        KG_CHECK_ARG(!library.empty(), "the model library is empty");
-        return library.PpfModels();
-      }(),
-                [&] {
-                  // One cluster is one object: keep every hypothesis of the
-                  // cluster so the upright prior can choose.
-                  DetectorOptions o = options_.detection;
-                  o.suppress_overlaps = false;
-                  return o;
-                }()) {
+      detector_(
+          [&] {
+            KG_CHECK_ARG(!library.empty(), "the model library is empty");
+            return library.PpfModels();
+          }(),
+          [&] {
+            // One cluster is one object: keep every hypothesis of the
+            // cluster so the upright prior can choose.
+            DetectorOptions o = options_.detection;
+            o.suppress_overlaps = false;
+            return o;
+          }()) {
   std::string why;
   KG_CHECK_ARG(options_.IsValid(&why), "invalid ScenePerceptionOptions: ", why);
 }
@@ -95,12 +97,16 @@ ScenePerception ScenePerceiver::Perceive(const PointCloud& cloud_C, const Pose& 
     Detection flipped;
     if (!StandsOnTable(X_WC * chosen->X_SO, out.table_W, options_) &&
         detector_.models()[chosen->model_index]->symmetry() == Symmetry::kContinuousZ &&
-        AngleBetween((X_WC * chosen->X_SO).linear().col(2), -out.table_W.normal()) <= options_.snap_max_tilt) {
+        AngleBetween((X_WC * chosen->X_SO).linear().col(2), -out.table_W.normal()) <=
+            options_.snap_max_tilt) {
       const Eigen::Vector3d c_O = detector_.centre_O(chosen->model_index).cast<double>();
-      const Pose turn = MakePose(AxisAngle(Eigen::Vector3d::UnitX(), M_PI), Eigen::Vector3d::Zero());
+      const Pose turn =
+          MakePose(AxisAngle(Eigen::Vector3d::UnitX(), M_PI), Eigen::Vector3d::Zero());
       const Pose X_OF = Translation(c_O) * turn * Translation(-c_O);
-      flipped = detector_.Evaluate(chosen->model_index, chosen->X_SO * X_OF, workspace_.scene, workspace_);
-      if (flipped.score >= good_enough && StandsOnTable(X_WC * flipped.X_SO, out.table_W, options_)) {
+      flipped = detector_.Evaluate(chosen->model_index, chosen->X_SO * X_OF, workspace_.scene,
+                                   workspace_);
+      if (flipped.score >= good_enough &&
+          StandsOnTable(X_WC * flipped.X_SO, out.table_W, options_)) {
         chosen = &flipped;
       }
     }
@@ -122,13 +128,14 @@ ScenePerception ScenePerceiver::Perceive(const PointCloud& cloud_C, const Pose& 
     out.detections.push_back(od);
   }
   out.detection_ms = MsSince(t0);
-  std::stable_sort(out.detections.begin(), out.detections.end(),
-                   [](const ObjectDetection& a, const ObjectDetection& b) { return a.score > b.score; });
+  std::stable_sort(
+      out.detections.begin(), out.detections.end(),
+      [](const ObjectDetection& a, const ObjectDetection& b) { return a.score > b.score; });
   return out;
 }
 
 Eigen::Matrix3Xf ScenePerceiver::ObstaclePoints(const PointCloud& cloud_C, const Pose& X_WC,
-                                               const ScenePerception& p, int cluster) const {
+                                                const ScenePerception& p, int cluster) const {
   size_t total = 0;
   for (size_t c = 0; c < p.clusters.size(); ++c) {
     if (static_cast<int>(c) != cluster) total += p.clusters[c].size();

@@ -28,38 +28,42 @@
 namespace kg {
 
 struct ScenePerceptionOptions {
-  TableTopOptions segmentation;  // RANSAC plane and Euclidean clusters (viewpoint: the camera origin)
-  DetectorOptions detection;     // |S| budget, |Rs| = 5%, ICP, scoring
-  bool snap_to_table = true;     // stand detections whose axis is within snap_max_tilt of the normal upright on it
-  double snap_max_tilt = 0.26;   // radians (15 deg)
-  double snap_max_gap = 0.02;    // metres: and whose bottom is within this of the plane
-  double upright_score_ratio = 0.8;  // upright prior: an upright hypothesis scoring this fraction of
-                                     // the best wins (1: always the best; 0: upright whenever one is)
-  int max_obstacle_points = 3000;  // points of the other clusters kept for the clutter check (strided)
+  TableTopOptions
+      segmentation;           // RANSAC plane and Euclidean clusters (viewpoint: the camera origin)
+  DetectorOptions detection;  // |S| budget, |Rs| = 5%, ICP, scoring
+  bool snap_to_table =
+      true;  // stand detections whose axis is within snap_max_tilt of the normal upright on it
+  double snap_max_tilt = 0.26;  // radians (15 deg)
+  double snap_max_gap = 0.02;   // metres: and whose bottom is within this of the plane
+  double upright_score_ratio =
+      0.8;  // upright prior: an upright hypothesis scoring this fraction of
+            // the best wins (1: always the best; 0: upright whenever one is)
+  int max_obstacle_points =
+      3000;  // points of the other clusters kept for the clutter check (strided)
 
   bool IsValid(std::string* error) const;
 };
 
 // The best detection of one cluster.
 struct ObjectDetection {
-  int cluster = -1;        // index into ScenePerception::clusters
-  int model = -1;          // index into the model library
-  std::string object;      // model name
-  Pose X_WO;               // object pose in W (snapped when `snapped`)
-  Pose X_WO_detected;      // the detector's pose in W, before snapping
-  double score = 0;        // detector score in [0, 1]
+  int cluster = -1;    // index into ScenePerception::clusters
+  int model = -1;      // index into the model library
+  std::string object;  // model name
+  Pose X_WO;           // object pose in W (snapped when `snapped`)
+  Pose X_WO_detected;  // the detector's pose in W, before snapping
+  double score = 0;    // detector score in [0, 1]
   bool snapped = false;
   bool turned_over = false;  // the upright prior turned the detector's best pose over
 };
 
 struct ScenePerception {
   TableTopStatus table_status = TableTopStatus::kEmptyScene;
-  TablePlane table_W;                        // n up, world frame (valid unless kNoPlane)
-  std::vector<std::vector<int>> clusters;    // indices into the captured cloud, largest first
-  std::vector<ObjectDetection> detections;   // at most one per cluster, best score first
-  int valid_points = 0;                      // finite points in the frame
-  double segmentation_ms = 0;                // wall clock
-  double detection_ms = 0;                   // wall clock, all clusters (scene preparation included)
+  TablePlane table_W;                       // n up, world frame (valid unless kNoPlane)
+  std::vector<std::vector<int>> clusters;   // indices into the captured cloud, largest first
+  std::vector<ObjectDetection> detections;  // at most one per cluster, best score first
+  int valid_points = 0;                     // finite points in the frame
+  double segmentation_ms = 0;               // wall clock
+  double detection_ms = 0;                  // wall clock, all clusters (scene preparation included)
 };
 
 class ScenePerceiver {
@@ -75,8 +79,8 @@ class ScenePerceiver {
 
   // The points of every cluster except `cluster`, in W, at most
   // options.max_obstacle_points (evenly strided): what the grasp must avoid.
-  Eigen::Matrix3Xf ObstaclePoints(const PointCloud& cloud_C, const Pose& X_WC, const ScenePerception& p,
-                                  int cluster) const;
+  Eigen::Matrix3Xf ObstaclePoints(const PointCloud& cloud_C, const Pose& X_WC,
+                                  const ScenePerception& p, int cluster) const;
 
   const ScenePerceptionOptions& options() const { return options_; }
   const Detector& detector() const { return detector_; }

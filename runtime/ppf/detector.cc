@@ -13,25 +13,40 @@ namespace kg {
 bool DetectorOptions::IsValid(std::string* error) const {
   std::string sub;
   std::ostringstream why;
-  if (!scene.IsValid(&sub)) why << "scene: " << sub;
-  else if (!(scene_sampling_rel >= 0)) why << "scene_sampling_rel must be >= 0, got " << scene_sampling_rel;
-  else if (!vote.IsValid(&sub)) why << "vote: " << sub;
-  else if (!(cluster_translation_rel > 0)) why << "cluster_translation_rel must be positive, got " << cluster_translation_rel;
-  else if (!(cluster_rotation > 0) || cluster_rotation > M_PI) why << "cluster_rotation must be in (0, pi], got " << cluster_rotation;
-  else if (clusters_scored < 1) why << "clusters_scored must be >= 1, got " << clusters_scored;
+  if (!scene.IsValid(&sub))
+    why << "scene: " << sub;
+  else if (!(scene_sampling_rel >= 0))
+    why << "scene_sampling_rel must be >= 0, got " << scene_sampling_rel;
+  else if (!vote.IsValid(&sub))
+    why << "vote: " << sub;
+  else if (!(cluster_translation_rel > 0))
+    why << "cluster_translation_rel must be positive, got " << cluster_translation_rel;
+  else if (!(cluster_rotation > 0) || cluster_rotation > M_PI)
+    why << "cluster_rotation must be in (0, pi], got " << cluster_rotation;
+  else if (clusters_scored < 1)
+    why << "clusters_scored must be >= 1, got " << clusters_scored;
   else if (clusters_refined < 1 || clusters_refined > clusters_scored)
     why << "clusters_refined must be in [1, clusters_scored], got " << clusters_refined;
-  else if (icp_iterations < 1) why << "icp_iterations must be >= 1, got " << icp_iterations;
+  else if (icp_iterations < 1)
+    why << "icp_iterations must be >= 1, got " << icp_iterations;
   else if (!(icp_initial_rel > 0) || !(icp_final_rel > 0) || icp_final_rel > icp_initial_rel)
-    why << "need 0 < icp_final_rel <= icp_initial_rel, got " << icp_final_rel << " and " << icp_initial_rel;
-  else if (icp_max_points < 12) why << "icp_max_points must be >= 12, got " << icp_max_points;
-  else if (score_points < 10) why << "score_points must be >= 10, got " << score_points;
-  else if (!(inlier_distance_rel > 0)) why << "inlier_distance_rel must be positive, got " << inlier_distance_rel;
-  else if (min_score < 0 || min_score > 1) why << "min_score must be in [0, 1], got " << min_score;
-  else if (!(nms_distance_rel > 0)) why << "nms_distance_rel must be positive, got " << nms_distance_rel;
-  else if (max_detections < 1) why << "max_detections must be >= 1, got " << max_detections;
+    why << "need 0 < icp_final_rel <= icp_initial_rel, got " << icp_final_rel << " and "
+        << icp_initial_rel;
+  else if (icp_max_points < 12)
+    why << "icp_max_points must be >= 12, got " << icp_max_points;
+  else if (score_points < 10)
+    why << "score_points must be >= 10, got " << score_points;
+  else if (!(inlier_distance_rel > 0))
+    why << "inlier_distance_rel must be positive, got " << inlier_distance_rel;
+  else if (min_score < 0 || min_score > 1)
+    why << "min_score must be in [0, 1], got " << min_score;
+  else if (!(nms_distance_rel > 0))
+    why << "nms_distance_rel must be positive, got " << nms_distance_rel;
+  else if (max_detections < 1)
+    why << "max_detections must be >= 1, got " << max_detections;
   else if (!(size_gate_rel >= 0) || !(size_gate_margin >= 0))
-    why << "size_gate_rel and size_gate_margin must be >= 0, got " << size_gate_rel << " and " << size_gate_margin;
+    why << "size_gate_rel and size_gate_margin must be >= 0, got " << size_gate_rel << " and "
+        << size_gate_margin;
   if (why.tellp() == 0) return true;
   if (error) *error = why.str();
   return false;
@@ -78,7 +93,8 @@ std::vector<int> Detector::ModelsFor(double extent) const {
   std::vector<int> passed, all;
   for (int m = 0; m < static_cast<int>(models_.size()); ++m) {
     all.push_back(m);
-    if (options_.size_gate_rel <= 0 || extent <= options_.size_gate_rel * models_[m]->diameter() + options_.size_gate_margin) {
+    if (options_.size_gate_rel <= 0 ||
+        extent <= options_.size_gate_rel * models_[m]->diameter() + options_.size_gate_margin) {
       passed.push_back(m);
     }
   }
@@ -97,8 +113,9 @@ DetectionResult Detector::Detect(const PointCloud& cloud, const std::vector<int>
     KG_CHECK_ARG(i >= 0 && i < cloud.size(), "index ", i, " out of range [0, ", cloud.size(), ")");
     if (cloud.valid(i)) ws.finite.push_back(i);
   }
-  const double extent = ExtentLowerBound(static_cast<int>(ws.finite.size()),
-                                         [&](int k) -> Eigen::Vector3f { return cloud.points.col(ws.finite[k]); });
+  const double extent =
+      ExtentLowerBound(static_cast<int>(ws.finite.size()),
+                       [&](int k) -> Eigen::Vector3f { return cloud.points.col(ws.finite[k]); });
   const std::vector<int> models = ModelsFor(extent);
   ScenePrepOptions prep_options = options_.scene;
   if (options_.scene_sampling_rel > 0) {
@@ -106,7 +123,8 @@ DetectionResult Detector::Detect(const PointCloud& cloud, const std::vector<int>
     for (int m : models) smallest = std::min(smallest, models_[m]->diameter());
     prep_options.sampling_step = options_.scene_sampling_rel * smallest;
   }
-  const ScenePrepSummary prep = PrepareSceneSurflets(cloud, &ws.finite, prep_options, ws.prep, &ws.scene);
+  const ScenePrepSummary prep =
+      PrepareSceneSurflets(cloud, &ws.finite, prep_options, ws.prep, &ws.scene);
   const auto t1 = ThreadCpuMs();
   DetectionResult result = DetectWith(models, ws.scene, ws);
   result.scene = prep;
@@ -116,7 +134,8 @@ DetectionResult Detector::Detect(const PointCloud& cloud, const std::vector<int>
 }
 
 DetectionResult Detector::Detect(const SceneSurflets& scene, DetectorWorkspace& ws) const {
-  const double extent = ExtentLowerBound(scene.size(), [&](int i) -> Eigen::Vector3f { return scene.point(i); });
+  const double extent =
+      ExtentLowerBound(scene.size(), [&](int i) -> Eigen::Vector3f { return scene.point(i); });
   DetectionResult result = DetectWith(ModelsFor(extent), scene, ws);
   result.scene_extent = extent;
   return result;
@@ -154,8 +173,8 @@ DetectionResult Detector::DetectWith(const std::vector<int>& models, const Scene
 bool Detector::OverlapsKept(const Detection& c, const std::vector<Detection>& kept) const {
   const Eigen::Vector3d centre = c.X_SO * centres_O_[c.model_index].cast<double>();
   for (const Detection& d : kept) {
-    const double gate =
-        options_.nms_distance_rel * std::min(models_[c.model_index]->diameter(), models_[d.model_index]->diameter());
+    const double gate = options_.nms_distance_rel * std::min(models_[c.model_index]->diameter(),
+                                                             models_[d.model_index]->diameter());
     if ((centre - d.X_SO * centres_O_[d.model_index].cast<double>()).norm() < gate) return true;
   }
   return false;
@@ -194,8 +213,9 @@ void Detector::DetectModel(int m, const SceneSurflets& scene, DetectorWorkspace&
   }
   std::stable_sort(ws.scored.begin(), ws.scored.end(),
                    [](const Detection& a, const Detection& b) { return a.score > b.score; });
-  const std::size_t kept = options_.refine ? std::min<std::size_t>(ws.scored.size(), options_.clusters_refined)
-                                            : ws.scored.size();
+  const std::size_t kept = options_.refine
+                               ? std::min<std::size_t>(ws.scored.size(), options_.clusters_refined)
+                               : ws.scored.size();
   for (std::size_t k = 0; k < kept; ++k) {
     Detection d = ws.scored[k];
     if (options_.refine) Refine(model, m, scene, ws, &d);
@@ -207,8 +227,8 @@ void Detector::DetectModel(int m, const SceneSurflets& scene, DetectorWorkspace&
   result->timings.refine_ms += t3 - t2;
 }
 
-void Detector::Refine(const PpfModel& model, int m, const SceneSurflets& scene, DetectorWorkspace& ws,
-                      Detection* d) const {
+void Detector::Refine(const PpfModel& model, int m, const SceneSurflets& scene,
+                      DetectorWorkspace& ws, Detection* d) const {
   const double diameter = model.diameter();
   IcpOptions icp;
   icp.max_iterations = options_.icp_iterations;
@@ -236,9 +256,10 @@ void Detector::Refine(const PpfModel& model, int m, const SceneSurflets& scene, 
   }
 }
 
-Detection Detector::Evaluate(int m, const Pose& X_SO, const SceneSurflets& scene, DetectorWorkspace& ws) const {
-  KG_CHECK_ARG(m >= 0 && m < static_cast<int>(models_.size()), "model index ", m, " out of range [0, ",
-               models_.size(), ")");
+Detection Detector::Evaluate(int m, const Pose& X_SO, const SceneSurflets& scene,
+                             DetectorWorkspace& ws) const {
+  KG_CHECK_ARG(m >= 0 && m < static_cast<int>(models_.size()), "model index ", m,
+               " out of range [0, ", models_.size(), ")");
   const PpfModel& model = *models_[m];
   Detection d;
   d.object = model.name();
@@ -249,8 +270,8 @@ Detection Detector::Evaluate(int m, const Pose& X_SO, const SceneSurflets& scene
   return d;
 }
 
-void Detector::Score(const PpfModel& model, int m, const SceneSurflets& scene, DetectorWorkspace& ws,
-                     Detection* d) const {
+void Detector::Score(const PpfModel& model, int m, const SceneSurflets& scene,
+                     DetectorWorkspace& ws, Detection* d) const {
   const float eps = static_cast<float>(options_.inlier_distance_rel * model.diameter());
   const float eps2 = eps * eps;
   const float min_cos = 0.5f;
@@ -269,7 +290,8 @@ void Detector::Score(const PpfModel& model, int m, const SceneSurflets& scene, D
     const int i = ws.local[k];
     const Eigen::Vector3f p_O = R_OS * scene.point(i) + t_OS;
     float d2 = 0;
-    if (model.refine_tree().NearestCompatible(p_O, R_OS * scene.normal(i), min_cos, eps2, &d2) >= 0) ++explained;
+    if (model.refine_tree().NearestCompatible(p_O, R_OS * scene.normal(i), min_cos, eps2, &d2) >= 0)
+      ++explained;
   }
   d->fitness = tested > 0 ? static_cast<double>(explained) / tested : 0.0;
 
@@ -306,7 +328,8 @@ void Detector::Score(const PpfModel& model, int m, const SceneSurflets& scene, D
     if (px >= 0) ws.zbuffer[px] = std::min(ws.zbuffer[px], depth);
   }
   const float tolerance = std::max(eps, 2.0f * step);
-  const Eigen::Index model_stride = std::max<Eigen::Index>(1, model.num_surflets() / (2 * options_.score_points));
+  const Eigen::Index model_stride =
+      std::max<Eigen::Index>(1, model.num_surflets() / (2 * options_.score_points));
   int visible = 0, confirmed = 0;
   for (Eigen::Index j = 0; j < model.num_surflets(); j += model_stride) {
     const Eigen::Vector3f p_S = R_SO * model.points().col(j) + t_SO;

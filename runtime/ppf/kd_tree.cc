@@ -12,8 +12,8 @@ KdTree3f::KdTree3f(const Eigen::Matrix3Xf& points, int leaf_size)
 
 KdTree3f::KdTree3f(const Eigen::Matrix3Xf& points, const Eigen::Matrix3Xf& normals, int leaf_size) {
   KG_CHECK_ARG(leaf_size >= 1, "leaf_size must be >= 1, got ", leaf_size);
-  KG_CHECK_ARG(normals.cols() == 0 || normals.cols() == points.cols(), "normals must have ", points.cols(),
-               " columns or none, got ", normals.cols());
+  KG_CHECK_ARG(normals.cols() == 0 || normals.cols() == points.cols(), "normals must have ",
+               points.cols(), " columns or none, got ", normals.cols());
   KG_CHECK_ARG(points.allFinite(), "points must be finite");
   index_.resize(points.cols());
   std::iota(index_.begin(), index_.end(), 0);
@@ -73,8 +73,8 @@ int KdTree3f::Nearest(const Eigen::Vector3f& q, float max_dist2, float* dist2) c
   return index_[best];
 }
 
-int KdTree3f::NearestCompatible(const Eigen::Vector3f& q, const Eigen::Vector3f& normal, float min_cos,
-                                float max_dist2, float* dist2) const {
+int KdTree3f::NearestCompatible(const Eigen::Vector3f& q, const Eigen::Vector3f& normal,
+                                float min_cos, float max_dist2, float* dist2) const {
   KG_CHECK_ARG(normals_.cols() == points_.cols(), "the tree has no normals");
   if (nodes_.empty()) return -1;
   float best2 = max_dist2;
@@ -86,8 +86,8 @@ int KdTree3f::NearestCompatible(const Eigen::Vector3f& q, const Eigen::Vector3f&
 }
 
 template <bool kWithNormal>
-void KdTree3f::NearestIn(int node, const Eigen::Vector3f& q, const Eigen::Vector3f& normal, float min_cos,
-                         float* best2, int* best) const {
+void KdTree3f::NearestIn(int node, const Eigen::Vector3f& q, const Eigen::Vector3f& normal,
+                         float min_cos, float* best2, int* best) const {
   const Node& n = nodes_[node];
   if (n.axis < 0) {
     for (int i = n.left; i < n.right; ++i) {

@@ -4,10 +4,9 @@
 // used for ICP correspondences, detection scores and scene normals. Queries
 // allocate nothing (radius queries append to a caller's vector).
 
+#include <Eigen/Core>
 #include <cstdint>
 #include <vector>
-
-#include <Eigen/Core>
 
 namespace kg {
 
@@ -28,14 +27,14 @@ class KdTree3f {
   // The same among the points whose normal n satisfies n . normal >= min_cos
   // (on a thin wall: the near side, not the other one 2 mm away). Needs the
   // tree to have normals.
-  int NearestCompatible(const Eigen::Vector3f& q, const Eigen::Vector3f& normal, float min_cos, float max_dist2,
-                        float* dist2) const;
+  int NearestCompatible(const Eigen::Vector3f& q, const Eigen::Vector3f& normal, float min_cos,
+                        float max_dist2, float* dist2) const;
   // Appends the indices of all points within `radius` of `q` to `out`.
   void Radius(const Eigen::Vector3f& q, float radius, std::vector<int>* out) const;
 
  private:
   struct Node {
-    float split = 0;       // splitting coordinate (inner nodes)
+    float split = 0;         // splitting coordinate (inner nodes)
     std::int32_t axis = -1;  // 0..2 for inner nodes, -1 for leaves
     std::int32_t left = 0;   // inner: child index; leaf: first point
     std::int32_t right = 0;  // inner: child index; leaf: one past the last point
@@ -47,13 +46,13 @@ class KdTree3f {
   // Builds the subtree of index_[begin, end); `scratch` holds size() elements.
   int Build(int begin, int end, int leaf_size, std::vector<KeyedIndex>& scratch);
   template <bool kWithNormal>
-  void NearestIn(int node, const Eigen::Vector3f& q, const Eigen::Vector3f& normal, float min_cos, float* best2,
-                 int* best) const;
+  void NearestIn(int node, const Eigen::Vector3f& q, const Eigen::Vector3f& normal, float min_cos,
+                 float* best2, int* best) const;
   void RadiusIn(int node, const Eigen::Vector3f& q, float r2, std::vector<int>* out) const;
 
-  Eigen::Matrix3Xf points_;     // (3 x N) in tree order
-  Eigen::Matrix3Xf normals_;    // (3 x N) in tree order, or (3 x 0)
-  std::vector<int> index_;      // tree order -> caller's column
+  Eigen::Matrix3Xf points_;   // (3 x N) in tree order
+  Eigen::Matrix3Xf normals_;  // (3 x N) in tree order, or (3 x 0)
+  std::vector<int> index_;    // tree order -> caller's column
   std::vector<Node> nodes_;
 };
 

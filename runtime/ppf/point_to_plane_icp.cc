@@ -1,10 +1,9 @@
 #include "runtime/ppf/point_to_plane_icp.h"
 
-#include <cmath>
-#include <sstream>
-
 #include <Eigen/Cholesky>
 #include <Eigen/Geometry>
+#include <cmath>
+#include <sstream>
 
 #include "runtime/common/error.h"
 
@@ -12,34 +11,39 @@ namespace kg {
 
 bool IcpOptions::IsValid(std::string* error) const {
   std::ostringstream why;
-  if (max_iterations < 1) why << "max_iterations must be >= 1, got " << max_iterations;
-  else if (!(initial_distance > 0)) why << "initial_distance must be positive, got " << initial_distance;
+  if (max_iterations < 1)
+    why << "max_iterations must be >= 1, got " << max_iterations;
+  else if (!(initial_distance > 0))
+    why << "initial_distance must be positive, got " << initial_distance;
   else if (!(final_distance > 0) || final_distance > initial_distance)
     why << "final_distance must be in (0, initial_distance], got " << final_distance;
-  else if (min_normal_cos < -1 || min_normal_cos > 1) why << "min_normal_cos must be in [-1, 1], got " << min_normal_cos;
-  else if (!(min_step > 0)) why << "min_step must be positive, got " << min_step;
-  else if (min_correspondences < 6) why << "min_correspondences must be >= 6, got " << min_correspondences;
+  else if (min_normal_cos < -1 || min_normal_cos > 1)
+    why << "min_normal_cos must be in [-1, 1], got " << min_normal_cos;
+  else if (!(min_step > 0))
+    why << "min_step must be positive, got " << min_step;
+  else if (min_correspondences < 6)
+    why << "min_correspondences must be >= 6, got " << min_correspondences;
   if (why.tellp() == 0) return true;
   if (error) *error = why.str();
   return false;
 }
 
-IcpResult RefinePose(const PpfModel& model, const Eigen::Matrix3Xf& p_S, const Eigen::Matrix3Xf& n_S,
-                     const Pose& X_SO, const IcpOptions& options) {
+IcpResult RefinePose(const PpfModel& model, const Eigen::Matrix3Xf& p_S,
+                     const Eigen::Matrix3Xf& n_S, const Pose& X_SO, const IcpOptions& options) {
   std::string why;
   KG_CHECK_ARG(options.IsValid(&why), "options: ", why);
-  KG_CHECK_ARG(p_S.cols() == n_S.cols(), "p_S and n_S must have the same number of columns (", p_S.cols(), " vs ",
-               n_S.cols(), ")");
+  KG_CHECK_ARG(p_S.cols() == n_S.cols(), "p_S and n_S must have the same number of columns (",
+               p_S.cols(), " vs ", n_S.cols(), ")");
   IcpResult result;
   result.X_SO = X_SO;
   Pose X_OS = X_SO.inverse();
   const KdTree3f& tree = model.refine_tree();
   const Eigen::Matrix3Xf& q_O = model.refine_points();
   const Eigen::Matrix3Xf& m_O = model.refine_normals();
-  const double shrink =
-      options.max_iterations > 1
-          ? std::pow(options.final_distance / options.initial_distance, 1.0 / (options.max_iterations - 1))
-          : 1.0;
+  const double shrink = options.max_iterations > 1
+                            ? std::pow(options.final_distance / options.initial_distance,
+                                       1.0 / (options.max_iterations - 1))
+                            : 1.0;
   double gate = options.initial_distance;
   const float min_cos = static_cast<float>(options.min_normal_cos);
   for (int it = 0; it < options.max_iterations; ++it) {

@@ -1,10 +1,9 @@
 #include "runtime/ppf/pose_clustering.h"
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <sstream>
-
-#include <Eigen/Geometry>
 
 #include "runtime/common/error.h"
 
@@ -12,9 +11,12 @@ namespace kg {
 
 bool PoseClusteringOptions::IsValid(std::string* error) const {
   std::ostringstream why;
-  if (!(max_translation > 0)) why << "max_translation must be positive, got " << max_translation;
-  else if (!(max_rotation > 0) || max_rotation > M_PI) why << "max_rotation must be in (0, pi], got " << max_rotation;
-  else if (max_clusters < 1) why << "max_clusters must be >= 1, got " << max_clusters;
+  if (!(max_translation > 0))
+    why << "max_translation must be positive, got " << max_translation;
+  else if (!(max_rotation > 0) || max_rotation > M_PI)
+    why << "max_rotation must be in (0, pi], got " << max_rotation;
+  else if (max_clusters < 1)
+    why << "max_clusters must be >= 1, got " << max_clusters;
   if (why.tellp() == 0) return true;
   if (error) *error = why.str();
   return false;
@@ -39,8 +41,8 @@ struct Accumulating {
 
 }  // namespace
 
-void ClusterPoses(std::vector<PoseHypothesis>& hyps, Symmetry symmetry, const PoseClusteringOptions& options,
-                  std::vector<PoseCluster>* out) {
+void ClusterPoses(std::vector<PoseHypothesis>& hyps, Symmetry symmetry,
+                  const PoseClusteringOptions& options, std::vector<PoseCluster>* out) {
   std::string why;
   KG_CHECK_ARG(options.IsValid(&why), "options: ", why);
   KG_CHECK_ARG(out != nullptr, "out must not be null");
@@ -49,8 +51,9 @@ void ClusterPoses(std::vector<PoseHypothesis>& hyps, Symmetry symmetry, const Po
   if (symmetric) {
     for (PoseHypothesis& h : hyps) h.X_SO = CollapseYaw(h.X_SO);
   }
-  std::stable_sort(hyps.begin(), hyps.end(),
-                   [](const PoseHypothesis& a, const PoseHypothesis& b) { return a.votes > b.votes; });
+  std::stable_sort(hyps.begin(), hyps.end(), [](const PoseHypothesis& a, const PoseHypothesis& b) {
+    return a.votes > b.votes;
+  });
   const double t2 = options.max_translation * options.max_translation;
   const double cos_rot = std::cos(options.max_rotation);
   const double cos_half = std::cos(0.5 * options.max_rotation);
@@ -89,18 +92,21 @@ void ClusterPoses(std::vector<PoseHypothesis>& hyps, Symmetry symmetry, const Po
   }
   std::stable_sort(clusters.begin(), clusters.end(),
                    [](const Accumulating& a, const Accumulating& b) { return a.votes > b.votes; });
-  const std::size_t n = std::min<std::size_t>(clusters.size(), static_cast<std::size_t>(options.max_clusters));
+  const std::size_t n =
+      std::min<std::size_t>(clusters.size(), static_cast<std::size_t>(options.max_clusters));
   for (std::size_t k = 0; k < n; ++k) {
     const Accumulating& c = clusters[k];
     const double w = c.votes > 0 ? c.votes : 1.0;
     const Eigen::Vector3d t = c.votes > 0 ? Eigen::Vector3d(c.t_sum / w) : c.t_seed;
     Eigen::Matrix3d R;
     if (symmetric) {
-      const Eigen::Vector3d z = c.z_sum.norm() > 1e-12 ? Eigen::Vector3d(c.z_sum.normalized()) : c.z_seed;
+      const Eigen::Vector3d z =
+          c.z_sum.norm() > 1e-12 ? Eigen::Vector3d(c.z_sum.normalized()) : c.z_seed;
       R = FrameFromZ(z, Eigen::Vector3d::UnitX());
     } else {
       Eigen::Quaterniond q;
-      q.coeffs() = c.q_sum.norm() > 1e-12 ? Eigen::Vector4d(c.q_sum.normalized()) : c.q_seed.coeffs();
+      q.coeffs() =
+          c.q_sum.norm() > 1e-12 ? Eigen::Vector4d(c.q_sum.normalized()) : c.q_seed.coeffs();
       R = q.toRotationMatrix();
     }
     out->push_back(PoseCluster{MakePose(R, t), c.votes, c.size});

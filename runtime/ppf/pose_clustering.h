@@ -4,10 +4,9 @@
 // For objects symmetric about z the yaw about the object axis is collapsed
 // first, so poses that differ only by that yaw fall into the same cluster.
 
+#include <Eigen/Core>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "runtime/geometry/pose.h"
 #include "runtime/geometry/symmetry.h"
@@ -21,9 +20,11 @@ struct PoseHypothesis {
 };
 
 struct PoseClusteringOptions {
-  double max_translation = 0.0;  // metres between a pose and the cluster seed (Detector: 0.1 x diameter)
-  double max_rotation = 0.26;    // radians between rotations (for symmetric objects: between the z axes)
-  int max_clusters = 8;          // clusters returned, best first
+  double max_translation =
+      0.0;  // metres between a pose and the cluster seed (Detector: 0.1 x diameter)
+  double max_rotation =
+      0.26;              // radians between rotations (for symmetric objects: between the z axes)
+  int max_clusters = 8;  // clusters returned, best first
   bool IsValid(std::string* error) const;
 };
 
@@ -40,7 +41,7 @@ Pose CollapseYaw(const Pose& X_SO, const Eigen::Vector3d& hint_S = Eigen::Vector
 
 // Clusters `hypotheses` (reordered in place by decreasing votes; collapsed
 // in place when symmetric). `out` is cleared and filled, best first.
-void ClusterPoses(std::vector<PoseHypothesis>& hypotheses, Symmetry symmetry, const PoseClusteringOptions& options,
-                  std::vector<PoseCluster>* out);
+void ClusterPoses(std::vector<PoseHypothesis>& hypotheses, Symmetry symmetry,
+                  const PoseClusteringOptions& options, std::vector<PoseCluster>* out);
 
 }  // namespace kg

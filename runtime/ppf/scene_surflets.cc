@@ -1,10 +1,9 @@
 #include "runtime/ppf/scene_surflets.h"
 
+#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
 #include <sstream>
-
-#include <Eigen/Eigenvalues>
 
 #include "runtime/common/error.h"
 
@@ -22,12 +21,18 @@ void SceneSurflets::push_back(const Eigen::Vector3f& p, const Eigen::Vector3f& n
 
 bool ScenePrepOptions::IsValid(std::string* error) const {
   std::ostringstream why;
-  if (!(sampling_step >= 0) || !std::isfinite(sampling_step)) why << "sampling_step must be >= 0, got " << sampling_step;
-  else if (max_points < 1) why << "max_points must be >= 1, got " << max_points;
-  else if (!(normal_radius > 0)) why << "normal_radius must be positive, got " << normal_radius;
-  else if (organised_window < 1 || organised_window > 15) why << "organised_window must be in [1, 15], got " << organised_window;
-  else if (min_normal_neighbours < 3) why << "min_normal_neighbours must be >= 3, got " << min_normal_neighbours;
-  else if (!viewpoint.allFinite()) why << "viewpoint must be finite";
+  if (!(sampling_step >= 0) || !std::isfinite(sampling_step))
+    why << "sampling_step must be >= 0, got " << sampling_step;
+  else if (max_points < 1)
+    why << "max_points must be >= 1, got " << max_points;
+  else if (!(normal_radius > 0))
+    why << "normal_radius must be positive, got " << normal_radius;
+  else if (organised_window < 1 || organised_window > 15)
+    why << "organised_window must be in [1, 15], got " << organised_window;
+  else if (min_normal_neighbours < 3)
+    why << "min_normal_neighbours must be >= 3, got " << min_normal_neighbours;
+  else if (!viewpoint.allFinite())
+    why << "viewpoint must be finite";
   if (why.tellp() == 0) return true;
   if (error) *error = why.str();
   return false;
@@ -36,8 +41,8 @@ bool ScenePrepOptions::IsValid(std::string* error) const {
 namespace {
 
 // Voxel keys of the valid points at `step`; returns the number of distinct voxels.
-std::size_t CountVoxels(const PointCloud& cloud, const std::vector<int>& valid, const Eigen::Vector3f& lo, float step,
-                        std::vector<std::uint64_t>* keys) {
+std::size_t CountVoxels(const PointCloud& cloud, const std::vector<int>& valid,
+                        const Eigen::Vector3f& lo, float step, std::vector<std::uint64_t>* keys) {
   keys->resize(valid.size());
   const float inv = 1.0f / step;
   for (std::size_t k = 0; k < valid.size(); ++k) {
@@ -53,8 +58,8 @@ std::size_t CountVoxels(const PointCloud& cloud, const std::vector<int>& valid, 
 }
 
 // Keeps, per voxel, the point nearest to the voxel centre.
-void Subsample(const PointCloud& cloud, const std::vector<int>& valid, const Eigen::Vector3f& lo, float step,
-               const std::vector<std::uint64_t>& keys, std::vector<int>* kept) {
+void Subsample(const PointCloud& cloud, const std::vector<int>& valid, const Eigen::Vector3f& lo,
+               float step, const std::vector<std::uint64_t>& keys, std::vector<int>* kept) {
   struct Item {
     std::uint64_t key;
     float d2;
@@ -97,12 +102,14 @@ bool PcaNormal(const PointCloud& cloud, const std::vector<int>& nbrs, Eigen::Vec
 }  // namespace
 
 ScenePrepSummary PrepareSceneSurflets(const PointCloud& cloud, const std::vector<int>* indices,
-                                      const ScenePrepOptions& options, ScenePrepWorkspace& ws, SceneSurflets* out) {
+                                      const ScenePrepOptions& options, ScenePrepWorkspace& ws,
+                                      SceneSurflets* out) {
   std::string why;
   KG_CHECK_ARG(options.IsValid(&why), "options: ", why);
   KG_CHECK_ARG(out != nullptr, "out must not be null");
-  KG_CHECK_ARG(cloud.width * cloud.height == cloud.size() || !cloud.organised(), "organised cloud of ", cloud.width,
-               " x ", cloud.height, " pixels has ", cloud.size(), " points");
+  KG_CHECK_ARG(cloud.width * cloud.height == cloud.size() || !cloud.organised(),
+               "organised cloud of ", cloud.width, " x ", cloud.height, " pixels has ",
+               cloud.size(), " points");
   ScenePrepSummary summary;
   out->clear();
   ws.valid.clear();
@@ -131,7 +138,8 @@ ScenePrepSummary PrepareSceneSurflets(const PointCloud& cloud, const std::vector
       hi = hi.cwiseMax(cloud.points.col(i));
     }
     float step = static_cast<float>(options.sampling_step);
-    std::size_t count = step > 0 ? CountVoxels(cloud, ws.valid, lo, step, &ws.voxel_keys) : ws.valid.size();
+    std::size_t count =
+        step > 0 ? CountVoxels(cloud, ws.valid, lo, step, &ws.voxel_keys) : ws.valid.size();
     if (count > budget) {
       // A surface's voxel count falls as 1 / step^2: start from the two largest
       // box faces sampled at the budget, then correct by the count.
@@ -152,7 +160,8 @@ ScenePrepSummary PrepareSceneSurflets(const PointCloud& cloud, const std::vector
       }
       if (best_count == 0) {  // never fitted: grow until it does
         best_step = step;
-        while (CountVoxels(cloud, ws.valid, lo, best_step, &ws.voxel_keys) > budget) best_step *= 1.1f;
+        while (CountVoxels(cloud, ws.valid, lo, best_step, &ws.voxel_keys) > budget)
+          best_step *= 1.1f;
       }
       step = best_step;
       CountVoxels(cloud, ws.valid, lo, step, &ws.voxel_keys);
@@ -186,7 +195,8 @@ ScenePrepSummary PrepareSceneSurflets(const PointCloud& cloud, const std::vector
           const int uu = u + du;
           if (uu < 0 || uu >= cloud.width) continue;
           const int j = vv * cloud.width + uu;
-          if (cloud.valid(j) && (cloud.points.col(j) - p).squaredNorm() <= r2) ws.neighbours.push_back(j);
+          if (cloud.valid(j) && (cloud.points.col(j) - p).squaredNorm() <= r2)
+            ws.neighbours.push_back(j);
         }
       }
       Eigen::Vector3f nrm;
@@ -196,7 +206,8 @@ ScenePrepSummary PrepareSceneSurflets(const PointCloud& cloud, const std::vector
     }
   } else {
     ws.valid_points.resize(3, static_cast<Eigen::Index>(ws.valid.size()));
-    for (std::size_t k = 0; k < ws.valid.size(); ++k) ws.valid_points.col(k) = cloud.points.col(ws.valid[k]);
+    for (std::size_t k = 0; k < ws.valid.size(); ++k)
+      ws.valid_points.col(k) = cloud.points.col(ws.valid[k]);
     ws.tree = KdTree3f(ws.valid_points);
     for (int i : ws.kept) {
       const Eigen::Vector3f p = cloud.points.col(i);

@@ -6,10 +6,9 @@
 // resolution neighbourhood (pixel window for organised clouds, k-d tree
 // radius otherwise), oriented towards the sensor.
 
+#include <Eigen/Core>
 #include <cstdint>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "runtime/geometry/point_cloud.h"
 #include "runtime/ppf/kd_tree.h"
@@ -29,30 +28,30 @@ struct SceneSurflets {
 };
 
 struct ScenePrepOptions {
-  double sampling_step = 0;        // metres: voxel size of the subsampling (0: only the budget below)
-  int max_points = 5000;           // |S| budget: a coarser voxel size when the step leaves more
-  double normal_radius = 0.008;    // metres: PCA neighbourhood radius
-  int organised_window = 3;        // organised clouds: PCA over (2w + 1)^2 pixels, w = this
-  int min_normal_neighbours = 5;   // fewer neighbours: the point is dropped
+  double sampling_step = 0;      // metres: voxel size of the subsampling (0: only the budget below)
+  int max_points = 5000;         // |S| budget: a coarser voxel size when the step leaves more
+  double normal_radius = 0.008;  // metres: PCA neighbourhood radius
+  int organised_window = 3;      // organised clouds: PCA over (2w + 1)^2 pixels, w = this
+  int min_normal_neighbours = 5;                        // fewer neighbours: the point is dropped
   Eigen::Vector3f viewpoint = Eigen::Vector3f::Zero();  // sensor origin in the cloud frame, metres
   bool IsValid(std::string* error) const;
 };
 
 // What preparation did.
 struct ScenePrepSummary {
-  int input_points = 0;       // valid (finite) points considered
-  int kept_points = 0;        // |S|
-  double voxel_step = 0;      // metres, 0 when every valid point was kept
+  int input_points = 0;   // valid (finite) points considered
+  int kept_points = 0;    // |S|
+  double voxel_step = 0;  // metres, 0 when every valid point was kept
   bool used_cloud_normals = false;
 };
 
 // Reusable buffers of PrepareSceneSurflets (never shrunk).
 struct ScenePrepWorkspace {
-  std::vector<int> valid;                  // indices of the points considered
-  std::vector<std::uint64_t> voxel_keys;   // (voxel key << 32 | position) per valid point
-  std::vector<int> kept;                   // indices of the subsampled points
-  std::vector<int> neighbours;             // scratch for radius queries
-  Eigen::Matrix3Xf valid_points;           // (3 x V) for the k-d tree
+  std::vector<int> valid;                 // indices of the points considered
+  std::vector<std::uint64_t> voxel_keys;  // (voxel key << 32 | position) per valid point
+  std::vector<int> kept;                  // indices of the subsampled points
+  std::vector<int> neighbours;            // scratch for radius queries
+  Eigen::Matrix3Xf valid_points;          // (3 x V) for the k-d tree
   KdTree3f tree;
 };
 
@@ -61,6 +60,7 @@ struct ScenePrepWorkspace {
 // it has them (re-oriented towards the viewpoint). Throws kg::ArgumentError
 // for invalid options or out-of-range indices.
 ScenePrepSummary PrepareSceneSurflets(const PointCloud& cloud, const std::vector<int>* indices,
-                                      const ScenePrepOptions& options, ScenePrepWorkspace& ws, SceneSurflets* out);
+                                      const ScenePrepOptions& options, ScenePrepWorkspace& ws,
+                                      SceneSurflets* out);
 
 }  // namespace kg

@@ -1,12 +1,11 @@
 #include "runtime/segmentation/table_top_segmenter.h"
 
+#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <limits>
 #include <sstream>
-
-#include <Eigen/Eigenvalues>
 // PCL's algorithms are compiled here from their template headers rather than
 // taken from libpcl_segmentation/libpcl_features, whose symbol relocations
 // alone cost about 90 ms at every process start; only libpcl_common is linked.
@@ -25,16 +24,25 @@ namespace kg {
 
 bool TableTopOptions::IsValid(std::string* error) const {
   std::ostringstream why;
-  if (!(plane_distance > 0)) why << "plane_distance must be positive, got " << plane_distance;
-  else if (plane_iterations < 1) why << "plane_iterations must be >= 1, got " << plane_iterations;
-  else if (ransac_points < 3) why << "ransac_points must be >= 3, got " << ransac_points;
-  else if (!(min_plane_fraction >= 0) || min_plane_fraction > 1) why << "min_plane_fraction must be in [0, 1], got " << min_plane_fraction;
-  else if (!(min_plane_size >= 0)) why << "min_plane_size must be >= 0, got " << min_plane_size;
-  else if (!(min_height >= 0) || !(max_height > min_height)) why << "need 0 <= min_height < max_height, got " << min_height << " and " << max_height;
-  else if (!(cluster_tolerance > 0)) why << "cluster_tolerance must be positive, got " << cluster_tolerance;
+  if (!(plane_distance > 0))
+    why << "plane_distance must be positive, got " << plane_distance;
+  else if (plane_iterations < 1)
+    why << "plane_iterations must be >= 1, got " << plane_iterations;
+  else if (ransac_points < 3)
+    why << "ransac_points must be >= 3, got " << ransac_points;
+  else if (!(min_plane_fraction >= 0) || min_plane_fraction > 1)
+    why << "min_plane_fraction must be in [0, 1], got " << min_plane_fraction;
+  else if (!(min_plane_size >= 0))
+    why << "min_plane_size must be >= 0, got " << min_plane_size;
+  else if (!(min_height >= 0) || !(max_height > min_height))
+    why << "need 0 <= min_height < max_height, got " << min_height << " and " << max_height;
+  else if (!(cluster_tolerance > 0))
+    why << "cluster_tolerance must be positive, got " << cluster_tolerance;
   else if (min_cluster_points < 1 || max_cluster_points < min_cluster_points)
-    why << "need 1 <= min_cluster_points <= max_cluster_points, got " << min_cluster_points << " and " << max_cluster_points;
-  else if (!viewpoint.allFinite()) why << "viewpoint must be finite";
+    why << "need 1 <= min_cluster_points <= max_cluster_points, got " << min_cluster_points
+        << " and " << max_cluster_points;
+  else if (!viewpoint.allFinite())
+    why << "viewpoint must be finite";
   if (why.tellp() == 0) return true;
   if (error) *error = why.str();
   return false;
@@ -42,9 +50,12 @@ bool TableTopOptions::IsValid(std::string* error) const {
 
 const char* ToString(TableTopStatus status) {
   switch (status) {
-    case TableTopStatus::kOk: return "ok";
-    case TableTopStatus::kEmptyScene: return "empty scene";
-    case TableTopStatus::kNoPlane: return "no plane";
+    case TableTopStatus::kOk:
+      return "ok";
+    case TableTopStatus::kEmptyScene:
+      return "empty scene";
+    case TableTopStatus::kNoPlane:
+      return "no plane";
   }
   return "?";
 }
@@ -55,8 +66,8 @@ PointCloud ExtractPoints(const PointCloud& cloud, const std::vector<int>& indice
   out.points.resize(3, n);
   if (cloud.has_normals()) out.normals.resize(3, n);
   for (Eigen::Index k = 0; k < n; ++k) {
-    KG_CHECK_ARG(indices[k] >= 0 && indices[k] < cloud.size(), "index ", indices[k], " out of range [0, ",
-                 cloud.size(), ")");
+    KG_CHECK_ARG(indices[k] >= 0 && indices[k] < cloud.size(), "index ", indices[k],
+                 " out of range [0, ", cloud.size(), ")");
     out.points.col(k) = cloud.points.col(indices[k]);
     if (cloud.has_normals()) out.normals.col(k) = cloud.normals.col(indices[k]);
   }
@@ -68,18 +79,21 @@ PointCloud ExtractPoints(const PointCloud& cloud, const std::vector<int>& indice
 namespace {
 
 using Clock = std::chrono::steady_clock;
-double Ms(Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double, std::milli>(b - a).count(); }
+double Ms(Clock::time_point a, Clock::time_point b) {
+  return std::chrono::duration<double, std::milli>(b - a).count();
+}
 
 }  // namespace
 
 struct TableTopSegmenter::Buffers {
-  std::vector<int> valid;                                                            // (valid) cloud indices
-  pcl::PointCloud<pcl::PointXYZ>::Ptr sample{new pcl::PointCloud<pcl::PointXYZ>};    // RANSAC subset
-  pcl::PointCloud<pcl::PointXYZ>::Ptr points{new pcl::PointCloud<pcl::PointXYZ>};    // clustering input
-  pcl::IndicesPtr above{new pcl::Indices};                                           // cloud indices above the plane
-  pcl::IndicesPtr cluster_input{new pcl::Indices};                                   // into `points`
-  std::vector<int> plane_sample;                                                     // subset rows near the plane
-  int reserved = 0;                                                                  // points Reserve() sized for
+  std::vector<int> valid;  // (valid) cloud indices
+  pcl::PointCloud<pcl::PointXYZ>::Ptr sample{new pcl::PointCloud<pcl::PointXYZ>};  // RANSAC subset
+  pcl::PointCloud<pcl::PointXYZ>::Ptr points{
+      new pcl::PointCloud<pcl::PointXYZ>};          // clustering input
+  pcl::IndicesPtr above{new pcl::Indices};          // cloud indices above the plane
+  pcl::IndicesPtr cluster_input{new pcl::Indices};  // into `points`
+  std::vector<int> plane_sample;                    // subset rows near the plane
+  int reserved = 0;                                 // points Reserve() sized for
 };
 
 TableTopSegmenter::TableTopSegmenter(const TableTopOptions& options)
@@ -117,8 +131,10 @@ TableTopResult SegmentTableTop(const PointCloud& cloud, const TableTopOptions& o
 TableTopResult TableTopSegmenter::Segment(const PointCloud& cloud) {
   const TableTopOptions& options = options_;
   Buffers& b = *buffers_;
-  KG_CHECK_ARG(!cloud.organised() || static_cast<Eigen::Index>(cloud.width) * cloud.height == cloud.size(),
-               "organised cloud of ", cloud.width, " x ", cloud.height, " pixels has ", cloud.size(), " points");
+  KG_CHECK_ARG(
+      !cloud.organised() || static_cast<Eigen::Index>(cloud.width) * cloud.height == cloud.size(),
+      "organised cloud of ", cloud.width, " x ", cloud.height, " pixels has ", cloud.size(),
+      " points");
   TableTopResult result;
   const auto t0 = Clock::now();
   std::vector<int>& valid = b.valid;
@@ -235,7 +251,8 @@ TableTopResult TableTopSegmenter::Segment(const PointCloud& cloud) {
     points.is_dense = false;
     for (Eigen::Index i = 0; i < cloud.size(); ++i) {
       const auto p = cloud.points.col(i);
-      points[i] = cloud.valid(i) ? pcl::PointXYZ(p.x(), p.y(), p.z()) : pcl::PointXYZ(nan, nan, nan);
+      points[i] =
+          cloud.valid(i) ? pcl::PointXYZ(p.x(), p.y(), p.z()) : pcl::PointXYZ(nan, nan, nan);
     }
     *b.cluster_input = above;
     search.reset(new pcl::search::OrganizedNeighbor<pcl::PointXYZ>(false));
@@ -266,8 +283,9 @@ TableTopResult TableTopSegmenter::Segment(const PointCloud& cloud) {
     std::sort(ids.begin(), ids.end());
     result.clusters.push_back(std::move(ids));
   }
-  std::stable_sort(result.clusters.begin(), result.clusters.end(),
-                   [](const std::vector<int>& a, const std::vector<int>& b) { return a.size() > b.size(); });
+  std::stable_sort(
+      result.clusters.begin(), result.clusters.end(),
+      [](const std::vector<int>& a, const std::vector<int>& b) { return a.size() > b.size(); });
   result.status = result.clusters.empty() ? TableTopStatus::kEmptyScene : TableTopStatus::kOk;
   result.cluster_ms = Ms(t1, Clock::now());
   return result;

@@ -5,11 +5,10 @@
 // without a table (a single object, a cluster cut out by hand) is reported
 // as such (kNoPlane), so the caller can treat the whole cloud as one cluster.
 
+#include <Eigen/Core>
 #include <memory>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "runtime/geometry/point_cloud.h"
 
@@ -26,7 +25,8 @@ struct TableTopOptions {
   double cluster_tolerance = 0.012;  // metres: Euclidean clustering distance
   int min_cluster_points = 80;
   int max_cluster_points = 300000;
-  Eigen::Vector3f viewpoint = Eigen::Vector3f::Zero();  // sensor origin in the cloud frame: "above" faces it
+  Eigen::Vector3f viewpoint =
+      Eigen::Vector3f::Zero();  // sensor origin in the cloud frame: "above" faces it
   bool IsValid(std::string* error) const;
 };
 
@@ -40,12 +40,13 @@ const char* ToString(TableTopStatus status);
 
 struct TableTopResult {
   TableTopStatus status = TableTopStatus::kEmptyScene;
-  Eigen::Vector3f normal = Eigen::Vector3f::Zero();  // unit plane normal towards the viewpoint (table "up"), cloud frame
-  float offset = 0;                                  // plane: normal . p + offset = 0, metres
-  int valid_points = 0;                              // finite points in the cloud
-  int plane_inliers = 0;                             // points within plane_distance of the plane
-  std::vector<std::vector<int>> clusters;            // indices into the cloud, largest cluster first
-  double plane_ms = 0, cluster_ms = 0;               // wall-clock milliseconds
+  Eigen::Vector3f normal =
+      Eigen::Vector3f::Zero();  // unit plane normal towards the viewpoint (table "up"), cloud frame
+  float offset = 0;             // plane: normal . p + offset = 0, metres
+  int valid_points = 0;         // finite points in the cloud
+  int plane_inliers = 0;        // points within plane_distance of the plane
+  std::vector<std::vector<int>> clusters;  // indices into the cloud, largest cluster first
+  double plane_ms = 0, cluster_ms = 0;     // wall-clock milliseconds
 };
 
 // The segmenter with its reusable buffers: a camera loop keeps one and calls

@@ -18,10 +18,10 @@
 #include <string>
 #include <vector>
 
+#include "runtime/hardware/camera.h"
+#include "runtime/raycast/ray_caster.h"
 #include "sim/camera/depth_noise.h"
 #include "sim/camera/gaussian_sampler.h"
-#include "runtime/raycast/ray_caster.h"
-#include "runtime/hardware/camera.h"
 #include "sim/scene/scene.h"
 
 namespace kg {

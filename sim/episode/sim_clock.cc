@@ -1,9 +1,9 @@
 #include "sim/episode/sim_clock.h"
 
+#include <mujoco/mujoco.h>
+
 #include <algorithm>
 #include <cmath>
-
-#include <mujoco/mujoco.h>
 
 #include "runtime/common/error.h"
 #include "sim/physics/world_mjcf.h"
@@ -17,16 +17,19 @@ SimClock::SimClock(SimWorld& world) : world_(world) {
 
 void SimClock::SchedulePush(const Push& push) {
   KG_CHECK_ARG(push.duration >= 0.0, "push duration must not be negative");
-  KG_CHECK_ARG(push.force_W.allFinite() && std::isfinite(push.start), "push start and force must be finite");
+  KG_CHECK_ARG(push.force_W.allFinite() && std::isfinite(push.start),
+               "push start and force must be finite");
   push_ = push;
   has_push_ = true;
 }
 
 void SimClock::Advance(double dt) {
-  const double t_end = world_.time() + std::max(dt, world_.options().timestep) - 0.5 * world_.options().timestep;
+  const double t_end =
+      world_.time() + std::max(dt, world_.options().timestep) - 0.5 * world_.options().timestep;
   mjtNum* f = world_.data()->xfrc_applied + 6 * gripper_body_;
   while (world_.time() < t_end) {
-    const bool pushing = has_push_ && world_.time() >= push_.start && world_.time() < push_.start + push_.duration;
+    const bool pushing =
+        has_push_ && world_.time() >= push_.start && world_.time() < push_.start + push_.duration;
     for (int k = 0; k < 3; ++k) f[k] = pushing ? push_.force_W[k] : 0.0;
     world_.Step();
     robot_touched_table_ = robot_touched_table_ || world_.RobotTableContacts() > 0;

@@ -5,16 +5,17 @@
 
 #include <Eigen/Core>
 
-#include "sim/physics/sim_world.h"
 #include "runtime/pipeline/control_clock.h"
+#include "sim/physics/sim_world.h"
 
 namespace kg {
 
 // A push on the arm: a constant force on the gripper body for a while.
 struct Push {
-  double start = 0.0;                              // s of world time when it begins
-  double duration = 0.0;                           // s
-  Eigen::Vector3d force_W = Eigen::Vector3d::Zero();  // N, world frame, at the gripper's frame origin
+  double start = 0.0;     // s of world time when it begins
+  double duration = 0.0;  // s
+  Eigen::Vector3d force_W =
+      Eigen::Vector3d::Zero();  // N, world frame, at the gripper's frame origin
 };
 
 class SimClock : public ControlClock {

@@ -32,7 +32,8 @@ bool SimEpisodeOptions::IsValid(std::string* error) const {
   if (push && (!(push->delay >= 0.0) || !(push->duration >= 0.0) || !std::isfinite(push->force))) {
     return fail("push delay and duration must not be negative, force finite");
   }
-  if (!(lifted_fraction > 0.0 && lifted_fraction <= 1.0)) return fail("lifted_fraction must be in (0, 1]");
+  if (!(lifted_fraction > 0.0 && lifted_fraction <= 1.0))
+    return fail("lifted_fraction must be in (0, 1]");
   if (!(axis_tolerance > 0.0) || !(translation_tolerance_rel > 0.0) || !(add_tolerance_rel > 0.0) ||
       !(moved_tolerance > 0.0)) {
     return fail("ground-truth tolerances must be positive");
@@ -40,8 +41,9 @@ bool SimEpisodeOptions::IsValid(std::string* error) const {
   return true;
 }
 
-SimEpisodeResult RunSimEpisode(const Scene& scene, GraspPipeline& pipeline, const SimEpisodeOptions& options,
-                               std::mt19937& rng, const StageCallback& on_stage) {
+SimEpisodeResult RunSimEpisode(const Scene& scene, GraspPipeline& pipeline,
+                               const SimEpisodeOptions& options, std::mt19937& rng,
+                               const StageCallback& on_stage) {
   std::string why;
   KG_CHECK_ARG(options.IsValid(&why), "invalid SimEpisodeOptions: ", why);
   const auto wall0 = std::chrono::steady_clock::now();
@@ -65,7 +67,8 @@ SimEpisodeResult RunSimEpisode(const Scene& scene, GraspPipeline& pipeline, cons
       Push push;
       push.start = world.time() + options.push->delay;
       push.duration = options.push->duration;
-      push.force_W = options.push->force * Eigen::Vector3d(std::cos(heading), std::sin(heading), 0.0);
+      push.force_W =
+          options.push->force * Eigen::Vector3d(std::cos(heading), std::sin(heading), 0.0);
       clock.SchedulePush(push);
     }
     if (s.state == EpisodeState::kReach) {
@@ -106,15 +109,17 @@ SimEpisodeResult RunSimEpisode(const Scene& scene, GraspPipeline& pipeline, cons
       pose_ok = out.axis_error < options.axis_tolerance &&
                 out.translation_error < options.translation_tolerance_rel * diameter;
     } else {
-      pose_ok = AverageDistance(*model.ppf, d.X_WO, X_WO_start[i]) < options.add_tolerance_rel * diameter;
+      pose_ok =
+          AverageDistance(*model.ppf, d.X_WO, X_WO_start[i]) < options.add_tolerance_rel * diameter;
     }
     out.detection_correct = d.object == out.true_name && pose_ok;
     // The rise of the object's point at the executed grasp centre (its origin
     // when nothing was executed): a rim grasp may tilt the object about the
     // fingers, which lowers its origin while the grasped part came up.
     const Pose X_WO_end = world.ObjectPose(i);
-    const Eigen::Vector3d p_O = r.grasp ? Eigen::Vector3d(X_WO_start[i].inverse() * r.grasp->X_WG.translation())
-                                        : Eigen::Vector3d::Zero();
+    const Eigen::Vector3d p_O =
+        r.grasp ? Eigen::Vector3d(X_WO_start[i].inverse() * r.grasp->X_WG.translation())
+                : Eigen::Vector3d::Zero();
     out.object_rise = (X_WO_end * p_O).z() - (X_WO_start[i] * p_O).z();
     out.object_on_table = world.ObjectTableContacts(i) > 0;
     const Pose& X_close = X_WO_close.empty() ? X_WO_end : X_WO_close[i];
@@ -133,9 +138,11 @@ SimEpisodeResult RunSimEpisode(const Scene& scene, GraspPipeline& pipeline, cons
       s.precision(3);
       s << "ground truth: ";
       if (risen) {
-        s << "the object came up " << out.object_rise << " m at the grasp but still touches the table";
+        s << "the object came up " << out.object_rise
+          << " m at the grasp but still touches the table";
       } else {
-        s << "the object rose " << out.object_rise << " m, not " << options.lifted_fraction * lift << " m";
+        s << "the object rose " << out.object_rise << " m, not " << options.lifted_fraction * lift
+          << " m";
       }
       out.cause = FailureCause::kSlip;
       out.detail = s.str();
@@ -146,7 +153,8 @@ SimEpisodeResult RunSimEpisode(const Scene& scene, GraspPipeline& pipeline, cons
   } else if (r.cause == FailureCause::kWrongDetection &&
              (out.moved_before_close > options.moved_tolerance || out.robot_table_contact)) {
     out.cause = FailureCause::kCollisionBeforeClosing;
-    out.detail = "ground truth: the object was pushed before closing; the pipeline said " + r.detail;
+    out.detail =
+        "ground truth: the object was pushed before closing; the pipeline said " + r.detail;
   }
   out.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   return out;

@@ -20,11 +20,11 @@
 #include <random>
 #include <string>
 
-#include "sim/camera/sim_camera.h"
-#include "sim/physics/sim_world_options.h"
 #include "runtime/pipeline/grasp_pipeline.h"
-#include "sim/scene/scene.h"
+#include "sim/camera/sim_camera.h"
 #include "sim/episode/sim_clock.h"
+#include "sim/physics/sim_world_options.h"
+#include "sim/scene/scene.h"
 
 namespace kg {
 
@@ -41,43 +41,46 @@ struct SimEpisodeOptions {
     o.timestep = 0.001;
     return o;
   }();
-  SimCameraOptions camera;           // Xtion PRO with its noise model on
-  double settle_time = 0.2;          // s of physics before the camera frame (objects at rest)
-  std::optional<PushOptions> push;   // none: no push
+  SimCameraOptions camera;          // Xtion PRO with its noise model on
+  double settle_time = 0.2;         // s of physics before the camera frame (objects at rest)
+  std::optional<PushOptions> push;  // none: no push
   // Ground truth.
-  double lifted_fraction = 0.9;      // the object must rise by this fraction of the lift height
-  double axis_tolerance = 0.087;     // rad (5 deg): detected vs true object axis (symmetric objects)
-  double translation_tolerance_rel = 0.05;  // x diameter: detected vs true origin (symmetric objects)
-  double add_tolerance_rel = 0.1;    // x diameter: mean model-point distance (objects without symmetry)
-  double moved_tolerance = 0.01;     // m the target may move before closing
+  double lifted_fraction = 0.9;   // the object must rise by this fraction of the lift height
+  double axis_tolerance = 0.087;  // rad (5 deg): detected vs true object axis (symmetric objects)
+  double translation_tolerance_rel =
+      0.05;  // x diameter: detected vs true origin (symmetric objects)
+  double add_tolerance_rel =
+      0.1;  // x diameter: mean model-point distance (objects without symmetry)
+  double moved_tolerance = 0.01;  // m the target may move before closing
 
   bool IsValid(std::string* error) const;
 };
 
 struct SimEpisodeResult {
-  EpisodeResult pipeline;       // what the pipeline did and said
-  bool success = false;         // pipeline success confirmed by physics
+  EpisodeResult pipeline;                    // what the pipeline did and said
+  bool success = false;                      // pipeline success confirmed by physics
   FailureCause cause = FailureCause::kNone;  // after the ground-truth checks
-  std::string detail;           // one line
-  int true_object = -1;         // scene object the pipeline targeted (nearest to its detection), or -1
-  std::string true_name;        // its name
+  std::string detail;                        // one line
+  int true_object = -1;   // scene object the pipeline targeted (nearest to its detection), or -1
+  std::string true_name;  // its name
   bool detection_correct = false;  // right object, pose within tolerance
   double translation_error = 0;    // m, detected vs true origin (snapped pose)
   double axis_error = 0;           // rad, detected vs true z axis
-  double object_rise = 0;       // m, rise of the target's point at the grasp centre, end minus start
-  bool object_on_table = false;  // the target touches the table at the end
-  double moved_before_close = 0;  // m the target moved before the fingers closed
+  double object_rise = 0;  // m, rise of the target's point at the grasp centre, end minus start
+  bool object_on_table = false;      // the target touches the table at the end
+  double moved_before_close = 0;     // m the target moved before the fingers closed
   bool robot_table_contact = false;  // the arm or gripper touched the table during the episode
-  double push_deflection = 0;   // m, largest tool deflection the push caused (0 without one)
-  double sim_time = 0;          // s of simulated time
-  double wall_s = 0;            // s of wall-clock time, world building included
+  double push_deflection = 0;        // m, largest tool deflection the push caused (0 without one)
+  double sim_time = 0;               // s of simulated time
+  double wall_s = 0;                 // s of wall-clock time, world building included
 };
 
 // Runs one episode. `scene` must have its objects' geometry loaded; the
 // pipeline's library must hold every object of the scene and its arm base
 // must be scene.X_WB. `rng` feeds the push direction and the pipeline's IK.
 // Throws kg::ArgumentError for invalid options.
-SimEpisodeResult RunSimEpisode(const Scene& scene, GraspPipeline& pipeline, const SimEpisodeOptions& options,
-                               std::mt19937& rng, const StageCallback& on_stage = {});
+SimEpisodeResult RunSimEpisode(const Scene& scene, GraspPipeline& pipeline,
+                               const SimEpisodeOptions& options, std::mt19937& rng,
+                               const StageCallback& on_stage = {});
 
 }  // namespace kg

@@ -25,7 +25,9 @@ class SimArm : public Arm {
   // Commands joint positions (rad), clamped into the limits. Throws
   // kg::ArgumentError for non-finite values.
   void CommandPositions(const JointVector& q) override;
-  Pose ForwardKinematics(const JointVector& q) const override { return X_WB_ * kinematics_.ToolPose(q); }
+  Pose ForwardKinematics(const JointVector& q) const override {
+    return X_WB_ * kinematics_.ToolPose(q);
+  }
 
   // The last commanded positions (rad).
   const JointVector& commanded() const { return command_; }

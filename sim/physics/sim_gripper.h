@@ -19,9 +19,9 @@ struct mjData_;
 namespace kg {
 
 struct SimGripperGains {
-  double kp = 4000.0;   // N/m on the travel error
-  double kd = 40.0;     // N s/m on the travel speed
-  double speed = 0.1;   // m/s of each finger's travel reference (the WSG 50 allows 0.42)
+  double kp = 4000.0;  // N/m on the travel error
+  double kd = 40.0;    // N s/m on the travel speed
+  double speed = 0.1;  // m/s of each finger's travel reference (the WSG 50 allows 0.42)
 };
 
 class SimGripper : public Gripper {
@@ -70,8 +70,8 @@ class SimGripper : public Gripper {
   int actuator_[2];
   double target_width_;
   double force_limit_;
-  double reference_[2] = {0.0, 0.0};  // travel references, m
-  double force_[2] = {0.0, 0.0};  // last commanded finger forces, N (positive closes)
+  double reference_[2] = {0.0, 0.0};   // travel references, m
+  double force_[2] = {0.0, 0.0};       // last commanded finger forces, N (positive closes)
   bool pressing_[2] = {false, false};  // stopped by an object, pushing at the force limit
   double width_rate_ = 0.0;            // m/s, low-passed rate of the width
 };

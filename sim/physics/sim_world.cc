@@ -1,9 +1,9 @@
 #include "sim/physics/sim_world.h"
 
+#include <mujoco/mujoco.h>
+
 #include <cmath>
 #include <cstring>
-
-#include <mujoco/mujoco.h>
 
 #include "runtime/common/error.h"
 #include "sim/physics/world_mjcf.h"
@@ -34,12 +34,14 @@ SimWorld::SimWorld(const Scene& scene, const ArmModel& arm, const SimWorldOption
     : options_(options), scene_(scene), mjcf_(WorldMjcf(scene, arm, options)) {
   const Pose X_FT_expected = options.gripper.X_GF().inverse();
   KG_CHECK_ARG((arm.X_FT.matrix() - X_FT_expected.matrix()).norm() < 1e-9,
-               "the arm's tool frame X_FT must be the gripper's grasp centre (options.gripper.X_GF().inverse())");
+               "the arm's tool frame X_FT must be the gripper's grasp centre "
+               "(options.gripper.X_GF().inverse())");
   m_ = CompileMjcf(mjcf_);
   d_ = mj_makeData(m_);
   arm_ = std::make_unique<SimArm>(m_, d_, ArmKinematics(arm), scene.X_WB);
-  gripper_ = std::make_unique<SimGripper>(m_, d_, options.gripper,
-                                          SimGripperGains{options.finger_kp, options.finger_kd, options.finger_speed});
+  gripper_ = std::make_unique<SimGripper>(
+      m_, d_, options.gripper,
+      SimGripperGains{options.finger_kp, options.finger_kd, options.finger_speed});
   for (int i = 0; i < static_cast<int>(scene.objects.size()); ++i) {
     const int b = mj_name2id(m_, mjOBJ_BODY, ObjectBodyName(i).c_str());
     KG_CHECK_ARG(b >= 0, "object body ", i, " missing from the compiled world");
@@ -83,7 +85,8 @@ void SimWorld::Forward() { mj_forward(m_, d_); }
 double SimWorld::time() const { return d_->time; }
 
 Pose SimWorld::ObjectPose(int i) const {
-  KG_CHECK_ARG(i >= 0 && i < num_objects(), "object index ", i, " out of range [0, ", num_objects(), ")");
+  KG_CHECK_ARG(i >= 0 && i < num_objects(), "object index ", i, " out of range [0, ", num_objects(),
+               ")");
   const int b = object_body_[i];
   const mjtNum* p = d_->xpos + 3 * b;
   const mjtNum* q = d_->xquat + 4 * b;
@@ -92,7 +95,8 @@ Pose SimWorld::ObjectPose(int i) const {
 }
 
 void SimWorld::SetObjectPose(int i, const Pose& X_WO) {
-  KG_CHECK_ARG(i >= 0 && i < num_objects(), "object index ", i, " out of range [0, ", num_objects(), ")");
+  KG_CHECK_ARG(i >= 0 && i < num_objects(), "object index ", i, " out of range [0, ", num_objects(),
+               ")");
   KG_CHECK_ARG(X_WO.matrix().allFinite(), "X_WO is not finite");
   const Eigen::Quaterniond q(X_WO.linear());
   mjtNum* qpos = d_->qpos + object_qpos_[i];
@@ -106,13 +110,16 @@ void SimWorld::SetObjectPose(int i, const Pose& X_WO) {
 }
 
 double SimWorld::ObjectSpeed(int i) const {
-  KG_CHECK_ARG(i >= 0 && i < num_objects(), "object index ", i, " out of range [0, ", num_objects(), ")");
-  const mjtNum* v = d_->qvel + object_dof_[i];  // free joint: linear velocity of the body origin in W first
+  KG_CHECK_ARG(i >= 0 && i < num_objects(), "object index ", i, " out of range [0, ", num_objects(),
+               ")");
+  const mjtNum* v =
+      d_->qvel + object_dof_[i];  // free joint: linear velocity of the body origin in W first
   return std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
 }
 
 int SimWorld::FingerContacts(int i) const {
-  KG_CHECK_ARG(i >= 0 && i < num_objects(), "object index ", i, " out of range [0, ", num_objects(), ")");
+  KG_CHECK_ARG(i >= 0 && i < num_objects(), "object index ", i, " out of range [0, ", num_objects(),
+               ")");
   int n = 0;
   for (int c = 0; c < d_->ncon; ++c) {
     const mjContact& con = d_->contact[c];
@@ -126,7 +133,8 @@ int SimWorld::FingerContacts(int i) const {
 }
 
 int SimWorld::ObjectTableContacts(int i) const {
-  KG_CHECK_ARG(i >= 0 && i < num_objects(), "object index ", i, " out of range [0, ", num_objects(), ")");
+  KG_CHECK_ARG(i >= 0 && i < num_objects(), "object index ", i, " out of range [0, ", num_objects(),
+               ")");
   int n = 0;
   for (int c = 0; c < d_->ncon; ++c) {
     const mjContact& con = d_->contact[c];
@@ -138,7 +146,8 @@ int SimWorld::ObjectTableContacts(int i) const {
 
 int SimWorld::RobotTableContacts() const {
   int n = 0;
-  for (int c = 0; c < d_->ncon; ++c) n += (d_->contact[c].geom1 == table_geom_ || d_->contact[c].geom2 == table_geom_);
+  for (int c = 0; c < d_->ncon; ++c)
+    n += (d_->contact[c].geom1 == table_geom_ || d_->contact[c].geom2 == table_geom_);
   return n;
 }
 

@@ -99,9 +99,9 @@ class SimWorld {
   mjData_* d_ = nullptr;
   std::unique_ptr<SimArm> arm_;
   std::unique_ptr<SimGripper> gripper_;
-  std::vector<int> object_body_;    // body id per object
-  std::vector<int> object_qpos_;    // qpos address of each object's free joint
-  std::vector<int> object_dof_;     // qvel address of each object's free joint
+  std::vector<int> object_body_;  // body id per object
+  std::vector<int> object_qpos_;  // qpos address of each object's free joint
+  std::vector<int> object_dof_;   // qvel address of each object's free joint
   int finger_body_[2] = {-1, -1};
   int table_geom_ = -1;
   int table_top_geom_ = -1;

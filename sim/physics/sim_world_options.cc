@@ -15,9 +15,12 @@ bool SimWorldOptions::IsValid(std::string* error) const {
   if (!positive(friction)) return fail("friction must be positive");
   if (!positive(contact_timeconst) || contact_timeconst < 2.0 * timestep)
     return fail("contact_timeconst must be at least two timesteps");
-  if (!positive(finger_torsional_friction)) return fail("finger_torsional_friction must be positive");
-  if (finger_cells_along < 1 || finger_cells_across < 1 || finger_cells_along * finger_cells_across > 64)
-    return fail("finger_cells_along and finger_cells_across must be >= 1 with at most 64 cells per finger");
+  if (!positive(finger_torsional_friction))
+    return fail("finger_torsional_friction must be positive");
+  if (finger_cells_along < 1 || finger_cells_across < 1 ||
+      finger_cells_along * finger_cells_across > 64)
+    return fail(
+        "finger_cells_along and finger_cells_across must be >= 1 with at most 64 cells per finger");
   if (!positive(object_density)) return fail("object_density must be positive");
   for (int i = 0; i < kArmDof; ++i) {
     if (!positive(arm_kp[i])) return fail("arm_kp must be positive");
@@ -27,7 +30,8 @@ bool SimWorldOptions::IsValid(std::string* error) const {
   }
   std::string why;
   if (!gripper.IsValid(&why)) return fail("gripper: " + why);
-  if (!positive(finger_kp) || !(finger_kd >= 0.0)) return fail("finger_kp must be positive, finger_kd >= 0");
+  if (!positive(finger_kp) || !(finger_kd >= 0.0))
+    return fail("finger_kp must be positive, finger_kd >= 0");
   if (!positive(finger_speed)) return fail("finger_speed must be positive");
   if (!positive(finger_mass) || 2.0 * finger_mass >= gripper.mass)
     return fail("finger_mass must be positive and the two fingers lighter than the gripper");

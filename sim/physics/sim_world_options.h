@@ -11,9 +11,9 @@
 namespace kg {
 
 struct SimWorldOptions {
-  double timestep = 0.002;        // s; 1-2 ms keeps finger contacts stable
-  double impratio = 10.0;         // frictional-to-normal impedance ratio (elliptic cones)
-  double friction = 1.0;          // sliding friction of every geom (pairs take the larger)
+  double timestep = 0.002;          // s; 1-2 ms keeps finger contacts stable
+  double impratio = 10.0;           // frictional-to-normal impedance ratio (elliptic cones)
+  double friction = 1.0;            // sliding friction of every geom (pairs take the larger)
   double contact_timeconst = 0.01;  // s, contact stiffness (solref; >= 2 timesteps). With solimp
                                     // 0.95-0.99 a finger pressing at 40 N sinks about 0.4 mm
   double finger_torsional_friction = 0.01;  // m: torsional friction of the finger pads (condim 4)
@@ -30,17 +30,20 @@ struct SimWorldOptions {
                                    // filled can; a ceramic mug's walls are ~2000)
   // Joint servo of the LWR's joint-impedance mode: position gain, joint
   // damping and reflected motor inertia per joint, and torque limits.
-  JointVector arm_kp = (JointVector() << 3000, 3000, 1500, 1500, 800, 400, 400).finished();  // Nm/rad
-  JointVector arm_damping = (JointVector() << 150, 150, 60, 60, 25, 13, 13).finished();      // Nm s/rad
-  JointVector arm_armature = (JointVector() << 0.4, 0.4, 0.2, 0.2, 0.1, 0.1, 0.1).finished();  // kg m^2
-  JointVector arm_max_torque = (JointVector() << 176, 176, 100, 100, 100, 38, 38).finished();  // Nm (LWR 4+)
-  Wsg50Geometry gripper;          // dimensions, stroke, force and mass of the WSG 50
-  double finger_kp = 4000.0;      // N/m, finger position gain (force saturates at the limit)
-  double finger_kd = 40.0;        // N s/m, finger velocity gain
-  double finger_speed = 0.1;      // m/s per finger while opening or closing (WSG 50: up to 0.42)
-  double finger_mass = 0.1;       // kg per finger (included in gripper.mass)
-  int njmax = 500;                // constraint rows MuJoCo allocates (its stack grows as njmax^2)
-  int nconmax = 100;              // contacts MuJoCo allocates
+  JointVector arm_kp =
+      (JointVector() << 3000, 3000, 1500, 1500, 800, 400, 400).finished();               // Nm/rad
+  JointVector arm_damping = (JointVector() << 150, 150, 60, 60, 25, 13, 13).finished();  // Nm s/rad
+  JointVector arm_armature =
+      (JointVector() << 0.4, 0.4, 0.2, 0.2, 0.1, 0.1, 0.1).finished();  // kg m^2
+  JointVector arm_max_torque =
+      (JointVector() << 176, 176, 100, 100, 100, 38, 38).finished();  // Nm (LWR 4+)
+  Wsg50Geometry gripper;      // dimensions, stroke, force and mass of the WSG 50
+  double finger_kp = 4000.0;  // N/m, finger position gain (force saturates at the limit)
+  double finger_kd = 40.0;    // N s/m, finger velocity gain
+  double finger_speed = 0.1;  // m/s per finger while opening or closing (WSG 50: up to 0.42)
+  double finger_mass = 0.1;   // kg per finger (included in gripper.mass)
+  int njmax = 500;            // constraint rows MuJoCo allocates (its stack grows as njmax^2)
+  int nconmax = 100;          // contacts MuJoCo allocates
 
   // False (with a reason in *error when non-null) for non-positive or
   // non-finite values, or a gripper geometry that is not valid.

@@ -26,7 +26,7 @@ struct RandomSceneOptions {
   Pose X_WB = DefaultArmBase();  // arm base in the world; centre of the reach region
   double reach_min_m = 0.45;     // inner radius of the reach annulus, metres (xy). The LWR 4
                                  // with the WSG 50 reaches straight down onto the table from
-                                 // 0.40 m (its elbow limit) to 0.78 m (tests/scene/reach_region_test)
+  // 0.40 m (its elbow limit) to 0.78 m (tests/scene/reach_region_test)
   double reach_max_m = 0.75;     // outer radius, metres (xy)
   double max_bearing_rad = 0.5;  // half-angle of the sector about the table direction, radians
   double table_margin_m = 0.03;  // footprint distance from the table edges, metres

@@ -1,12 +1,11 @@
 // `kgrasp detect` end to end: bundles with a ppf section, a PCD or PLY cloud
 // in metres or millimetres, with or without a table.
 
+#include <gtest/gtest.h>
 #include <sys/wait.h>
 
 #include <cstdio>
 #include <filesystem>
-
-#include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
 #include "learn/ppf/ppf_model_builder.h"
@@ -29,7 +28,8 @@ struct RunResult {
 
 RunResult RunCli(const std::string& args, const fs::path& dir) {
   const fs::path out = dir / "stdout.txt", err = dir / "stderr.txt";
-  const std::string cmd = std::string(KG_CLI) + " " + args + " > " + out.string() + " 2> " + err.string();
+  const std::string cmd =
+      std::string(KG_CLI) + " " + args + " > " + out.string() + " 2> " + err.string();
   const int status = std::system(cmd.c_str());
   RunResult r;
   r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
@@ -47,7 +47,8 @@ RunResult RunCli(const std::string& args, const fs::path& dir) {
   return r;
 }
 
-void WriteBundle(const fs::path& path, const std::string& name, const TriangleMesh& mesh, Symmetry symmetry) {
+void WriteBundle(const fs::path& path, const std::string& name, const TriangleMesh& mesh,
+                 Symmetry symmetry) {
   PpfBuildOptions o;
   o.sampling_step_rel = 0.06;
   const PpfBuildResult r = BuildPpfModel(mesh, symmetry, name, o);
@@ -68,7 +69,8 @@ class DetectCli : public ::testing::Test {
     fs::create_directory(dir_ / "bundles");
     WriteBundle(dir_ / "bundles" / "frustum.h5", "frustum", testing::MakeFrustum(0.03, 0.042, 0.10),
                 Symmetry::kContinuousZ);
-    WriteBundle(dir_ / "bundles" / "prism.h5", "prism", testing::MakeIrregularPrism(), Symmetry::kNone);
+    WriteBundle(dir_ / "bundles" / "prism.h5", "prism", testing::MakeIrregularPrism(),
+                Symmetry::kNone);
   }
   fs::path dir_;
 };
@@ -76,7 +78,8 @@ class DetectCli : public ::testing::Test {
 // A cut-out object (no table), as a user's PLY in millimetres.
 TEST_F(DetectCli, DetectsAnObjectInACloudWithoutTable) {
   const TriangleMesh prism = testing::MakeIrregularPrism();
-  const Pose X_CO = MakePose(AxisAngle(Eigen::Vector3d(1, 2, 3), 1.1), Eigen::Vector3d(0.02, 0.01, 0.7));
+  const Pose X_CO =
+      MakePose(AxisAngle(Eigen::Vector3d(1, 2, 3), 1.1), Eigen::Vector3d(0.02, 0.01, 0.7));
   const Surflets s = testing::VisibleSurflets(prism, X_CO.inverse().translation(), X_CO, 4000, 1);
   PointCloud cloud;
   cloud.points = s.points.cast<float>();
@@ -107,10 +110,13 @@ TEST_F(DetectCli, BadInputGivesAClearErrorAndNonZeroExit) {
   EXPECT_NE(r.exit_code, 0);
   EXPECT_NE(r.err.find("missing.pcd"), std::string::npos) << r.err;
   fs::create_directory(dir_ / "none");
-  r = RunCli("detect --bundles " + (dir_ / "none").string() + " --cloud " + (dir_ / "missing.pcd").string(), dir_);
+  r = RunCli("detect --bundles " + (dir_ / "none").string() + " --cloud " +
+                 (dir_ / "missing.pcd").string(),
+             dir_);
   EXPECT_NE(r.exit_code, 0);
   EXPECT_NE(r.err.find("no bundle with a ppf section"), std::string::npos) << r.err;
-  r = RunCli("detect --bundles " + (dir_ / "bundles").string() + " --cloud x.pcd --units inch", dir_);
+  r = RunCli("detect --bundles " + (dir_ / "bundles").string() + " --cloud x.pcd --units inch",
+             dir_);
   EXPECT_NE(r.exit_code, 0);
 }
 

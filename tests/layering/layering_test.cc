@@ -10,6 +10,8 @@
 // A forbidden #include or link fails one of these tests, naming the file and
 // line or the chain of targets.
 
+#include <gtest/gtest.h>
+
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
@@ -19,8 +21,6 @@
 #include <sstream>
 #include <string>
 #include <vector>
-
-#include <gtest/gtest.h>
 
 namespace kg {
 namespace {
@@ -42,8 +42,9 @@ const std::map<std::string, std::set<std::string>> kAllowed = {
 
 // Libraries no runtime target may link, directly or through another target.
 const std::vector<std::string> kForbiddenInRuntime = {
-    "NLopt::nlopt", "Ceres::ceres", "mujoco::mujoco", "embree", "assimp::assimp", "PkgConfig::CAIRO",
-    "kg_opencv_ppf", "kg_pcl_io",   "pcl_io",         "fcl",    "kg_viz",         "kg_raycast"};
+    "NLopt::nlopt",     "Ceres::ceres",  "mujoco::mujoco", "embree", "assimp::assimp",
+    "PkgConfig::CAIRO", "kg_opencv_ppf", "kg_pcl_io",      "pcl_io", "fcl",
+    "kg_viz",           "kg_raycast"};
 
 struct Include {
   std::string file;  // relative to the source root
@@ -110,7 +111,8 @@ std::map<std::string, Target> ReadManifest() {
 
 // Every target reachable from `start` through links, with the chain that
 // reaches it ("a -> b -> c").
-std::map<std::string, std::string> Closure(const std::map<std::string, Target>& targets, const std::string& start) {
+std::map<std::string, std::string> Closure(const std::map<std::string, Target>& targets,
+                                           const std::string& start) {
   std::map<std::string, std::string> chain = {{start, start}};
   std::vector<std::string> todo = {start};
   while (!todo.empty()) {
@@ -169,8 +171,8 @@ TEST(LayeringTest, FoldersIncludeOnlyWhatTheTableAllows) {
     if (!IsProjectPath(inc.path)) continue;
     const std::set<std::string>& allowed = kAllowed.at(TopFolder(inc.file));
     EXPECT_TRUE(allowed.count(TopFolder(inc.path)))
-        << inc.file << ":" << inc.line << ": " << TopFolder(inc.file) << "/ may not include \"" << inc.path
-        << "\"";
+        << inc.file << ":" << inc.line << ": " << TopFolder(inc.file) << "/ may not include \""
+        << inc.path << "\"";
   }
 }
 
@@ -206,8 +208,9 @@ TEST(LayeringTest, EveryIncludedHeaderIsALinkedTarget) {
       if (closure.empty()) closure = Closure(targets, from);
       ++checked;
       EXPECT_TRUE(closure.count(to.front()))
-          << inc.file << ":" << inc.line << ": includes \"" << inc.path << "\" of " << to.front() << ", but "
-          << from << " does not link it (name it in " << Folder(inc.file) << "/CMakeLists.txt)";
+          << inc.file << ":" << inc.line << ": includes \"" << inc.path << "\" of " << to.front()
+          << ", but " << from << " does not link it (name it in " << Folder(inc.file)
+          << "/CMakeLists.txt)";
     }
   }
   EXPECT_GT(checked, 400);

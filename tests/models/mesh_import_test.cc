@@ -69,7 +69,8 @@ TEST_P(RoundTrip, GivesTheSameClosedMeshBack) {
   EXPECT_NEAR(r.signed_volume / SignedVolume(mug.mesh), 1.0, 1e-5);
   EXPECT_TRUE(r.bounding_box.isApprox(BoundingBox(mug.mesh), 1e-6));
   for (const auto& e : fs::directory_iterator(dir)) {
-    EXPECT_EQ(e.path().filename().string().find(".tmp"), std::string::npos) << e.path() << " left behind";
+    EXPECT_EQ(e.path().filename().string().find(".tmp"), std::string::npos)
+        << e.path() << " left behind";
   }
 }
 

@@ -58,7 +58,8 @@ namespace {
 bool Occluded(const TriangleMesh& mesh, const Eigen::Vector3d& o, const Eigen::Vector3d& target) {
   const Eigen::Vector3d dir = target - o;
   for (Eigen::Index f = 0; f < mesh.num_faces(); ++f) {
-    const Eigen::Vector3d a = mesh.corner(f, 0), e1 = mesh.corner(f, 1) - a, e2 = mesh.corner(f, 2) - a;
+    const Eigen::Vector3d a = mesh.corner(f, 0), e1 = mesh.corner(f, 1) - a,
+                          e2 = mesh.corner(f, 2) - a;
     const Eigen::Vector3d h = dir.cross(e2);
     const double det = e1.dot(h);
     if (std::abs(det) < 1e-14) continue;
@@ -76,8 +77,8 @@ bool Occluded(const TriangleMesh& mesh, const Eigen::Vector3d& o, const Eigen::V
 
 }  // namespace
 
-Surflets VisibleSurflets(const TriangleMesh& mesh, const Eigen::Vector3d& eye_O, const Pose& X_SO, int samples,
-                         unsigned seed) {
+Surflets VisibleSurflets(const TriangleMesh& mesh, const Eigen::Vector3d& eye_O, const Pose& X_SO,
+                         int samples, unsigned seed) {
   std::mt19937 rng(seed);
   const Surflets dense = SampleSurface(mesh, samples, rng);
   Surflets out;

@@ -1,9 +1,9 @@
 #pragma once
 // Small closed meshes built in code for the PPF and segmentation tests.
 
+#include "runtime/geometry/pose.h"
 #include "runtime/geometry/surflet.h"
 #include "runtime/geometry/triangle_mesh.h"
-#include "runtime/geometry/pose.h"
 
 namespace kg::testing {
 
@@ -18,7 +18,7 @@ TriangleMesh MakeIrregularPrism();
 // Surflets of `mesh` visible from a camera at `eye_O` (object frame): a
 // dense sample keeping only points whose normal faces the eye and that no
 // face occludes (ray test), mapped into the scene by X_SO.
-Surflets VisibleSurflets(const TriangleMesh& mesh, const Eigen::Vector3d& eye_O, const Pose& X_SO, int samples,
-                         unsigned seed);
+Surflets VisibleSurflets(const TriangleMesh& mesh, const Eigen::Vector3d& eye_O, const Pose& X_SO,
+                         int samples, unsigned seed);
 
 }  // namespace kg::testing

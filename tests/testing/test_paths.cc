@@ -1,11 +1,11 @@
 #include "tests/testing/test_paths.h"
 
+#include <unistd.h>
+
 #include <atomic>
 #include <cstdlib>
 #include <mutex>
 #include <vector>
-
-#include <unistd.h>
 
 namespace kg::testing {
 
@@ -47,8 +47,9 @@ TempDirRegistry& Registry() {
 
 std::filesystem::path FreshTempDir(const std::string& tag) {
   static std::atomic<int> counter{0};
-  const auto dir = std::filesystem::temp_directory_path() /
-                   ("kg_test_" + tag + "_" + std::to_string(::getpid()) + "_" + std::to_string(counter++));
+  const auto dir =
+      std::filesystem::temp_directory_path() /
+      ("kg_test_" + tag + "_" + std::to_string(::getpid()) + "_" + std::to_string(counter++));
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   Registry().Add(dir);

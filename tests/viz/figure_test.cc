@@ -1,9 +1,9 @@
 #include "viz/figure.h"
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <stdexcept>
-
-#include <gtest/gtest.h>
 
 namespace kg::viz {
 namespace {

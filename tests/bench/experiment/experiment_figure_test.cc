@@ -1,8 +1,8 @@
 #include "bench/experiment/experiment_figure.h"
 
-#include <fstream>
-
 #include <gtest/gtest.h>
+
+#include <fstream>
 
 #include "runtime/common/error.h"
 #include "tests/testing/test_paths.h"
@@ -49,7 +49,8 @@ TEST(ExperimentFigureTest, NoEpisodesIsAnError) {
 }
 
 TEST(ExperimentFigureTest, AnUnwritablePathNamesTheFileAndLeavesNothing) {
-  const auto png = testing::FreshTempDir("experiment_figure_bad") / "missing_dir" / "experiment.png";
+  const auto png =
+      testing::FreshTempDir("experiment_figure_bad") / "missing_dir" / "experiment.png";
   try {
     WriteExperimentFigure(TwoObjectSummary(), png);
     FAIL() << "expected InputError";

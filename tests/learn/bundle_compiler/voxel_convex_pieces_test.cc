@@ -38,7 +38,8 @@ TEST(VoxelConvexPiecesTest, TheMugsCavityStaysOpen) {
   const KitchenObject mug = MakeKitchenObject("mug");
   const VoxelPiecesResult r = VoxelConvexPieces(mug.mesh, "mug");
   ASSERT_FALSE(mug.cavity_probes.empty());
-  for (const Eigen::Vector3d& probe : mug.cavity_probes) EXPECT_FALSE(InsideAnyPiece(r.pieces, probe));
+  for (const Eigen::Vector3d& probe : mug.cavity_probes)
+    EXPECT_FALSE(InsideAnyPiece(r.pieces, probe));
   // The bottom below the cavity is solid.
   EXPECT_TRUE(InsideAnyPiece(r.pieces, Eigen::Vector3d(0.0, 0.0, 0.004)));
 }

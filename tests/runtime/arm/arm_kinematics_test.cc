@@ -1,8 +1,8 @@
 #include "runtime/arm/arm_kinematics.h"
 
-#include <random>
-
 #include <gtest/gtest.h>
+
+#include <random>
 
 #include "runtime/arm/kuka_lwr4.h"
 #include "runtime/common/error.h"
@@ -10,18 +10,21 @@
 namespace kg {
 namespace {
 
-const Pose kTool = MakePose(AxisAngle(Eigen::Vector3d::UnitZ(), 0.3), Eigen::Vector3d(0.01, -0.02, 0.15));
+const Pose kTool =
+    MakePose(AxisAngle(Eigen::Vector3d::UnitZ(), 0.3), Eigen::Vector3d(0.01, -0.02, 0.15));
 
 JointVector RandomJoints(const JointLimits& lim, std::mt19937& rng) {
   JointVector q;
-  for (int i = 0; i < kArmDof; ++i) q[i] = std::uniform_real_distribution<double>(lim.lower[i], lim.upper[i])(rng);
+  for (int i = 0; i < kArmDof; ++i)
+    q[i] = std::uniform_real_distribution<double>(lim.lower[i], lim.upper[i])(rng);
   return q;
 }
 
 TEST(ArmKinematicsTest, StraightUpAtZero) {
   const ArmKinematics kin(KukaLwr4(Pose::Identity()));
   const Pose X_BF = kin.FlangePose(JointVector::Zero());
-  EXPECT_NEAR((X_BF.translation() - Eigen::Vector3d(0, 0, 0.3105 + 0.4 + 0.39 + 0.078)).norm(), 0.0, 1e-12);
+  EXPECT_NEAR((X_BF.translation() - Eigen::Vector3d(0, 0, 0.3105 + 0.4 + 0.39 + 0.078)).norm(), 0.0,
+              1e-12);
   EXPECT_NEAR(RotationAngle(X_BF.linear(), Eigen::Matrix3d::Identity()), 0.0, 1e-12);
 }
 

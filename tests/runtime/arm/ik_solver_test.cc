@@ -1,8 +1,8 @@
 #include "runtime/arm/ik_solver.h"
 
-#include <random>
-
 #include <gtest/gtest.h>
+
+#include <random>
 
 #include "runtime/arm/kuka_lwr4.h"
 #include "runtime/common/error.h"
@@ -15,7 +15,8 @@ constexpr double kDeg = M_PI / 180.0;
 
 JointVector RandomJoints(const JointLimits& lim, std::mt19937& rng) {
   JointVector q;
-  for (int i = 0; i < kArmDof; ++i) q[i] = std::uniform_real_distribution<double>(lim.lower[i], lim.upper[i])(rng);
+  for (int i = 0; i < kArmDof; ++i)
+    q[i] = std::uniform_real_distribution<double>(lim.lower[i], lim.upper[i])(rng);
   return q;
 }
 
@@ -30,8 +31,8 @@ TEST(IkSolverTest, RoundTripRandomReachablePoses) {
     const JointVector q_true = RandomJoints(kin.limits(), rng);
     const Pose X_BT = kin.ToolPose(q_true);
     const IkResult r = ik.Solve(X_BT, kin.model().home, rng);
-    ASSERT_TRUE(r.success()) << "trial " << t << ": " << ToString(r.status) << " pos " << r.position_error
-                             << " rot " << r.orientation_error;
+    ASSERT_TRUE(r.success()) << "trial " << t << ": " << ToString(r.status) << " pos "
+                             << r.position_error << " rot " << r.orientation_error;
     ++converged;
     EXPECT_TRUE(kin.WithinLimits(r.q)) << "trial " << t;
     const Pose X = kin.ToolPose(r.q);
@@ -74,7 +75,8 @@ TEST(IkSolverTest, UnreachableWithinReachSphereFails) {
   opt.max_restarts = 5;
   const IkSolver ik(ArmKinematics(KukaLwr4(kTool)), opt);
   std::mt19937 rng(3);
-  const Pose X_BT = MakePose(AxisAngle(Eigen::Vector3d::UnitX(), M_PI), Eigen::Vector3d(0.0, 0.0, 0.05));
+  const Pose X_BT =
+      MakePose(AxisAngle(Eigen::Vector3d::UnitX(), M_PI), Eigen::Vector3d(0.0, 0.0, 0.05));
   EXPECT_TRUE(ik.WithinWorkspace(X_BT));
   const IkResult r = ik.Solve(X_BT, JointVector::Zero(), rng);
   EXPECT_EQ(r.status, IkStatus::kNotConverged);
@@ -86,7 +88,8 @@ TEST(IkSolverTest, UnreachableWithinReachSphereFails) {
 TEST(IkSolverTest, ReachabilityReturnsSolution) {
   const IkSolver ik(ArmKinematics(KukaLwr4(kTool)));
   std::mt19937 rng(9);
-  const Pose X_BT = MakePose(AxisAngle(Eigen::Vector3d::UnitY(), M_PI), Eigen::Vector3d(0.5, 0.1, 0.2));
+  const Pose X_BT =
+      MakePose(AxisAngle(Eigen::Vector3d::UnitY(), M_PI), Eigen::Vector3d(0.5, 0.1, 0.2));
   JointVector q;
   ASSERT_TRUE(ik.IsReachable(X_BT, ik.kinematics().model().home, rng, &q));
   EXPECT_LT((ik.kinematics().ToolPose(q).translation() - X_BT.translation()).norm(), 1e-3);

@@ -1,8 +1,8 @@
+#include <gtest/gtest.h>
+
 #include <filesystem>
 #include <fstream>
 #include <limits>
-
-#include <gtest/gtest.h>
 
 #include "runtime/bundle/bundle_reader.h"
 #include "runtime/bundle/bundle_sections.h"
@@ -90,7 +90,8 @@ TEST_F(BundleTest, RoundTripsBitExact) {
   EXPECT_EQ(back.mesh.faces, g.mesh.faces);
   ASSERT_EQ(back.convex_pieces.size(), 2u);
   for (int i = 0; i < 2; ++i) {
-    EXPECT_TRUE((back.convex_pieces[i].vertices.array() == g.convex_pieces[i].vertices.array()).all());
+    EXPECT_TRUE(
+        (back.convex_pieces[i].vertices.array() == g.convex_pieces[i].vertices.array()).all());
     EXPECT_EQ(back.convex_pieces[i].faces, g.convex_pieces[i].faces);
   }
   const h5::Group extra = r.Section("extra");

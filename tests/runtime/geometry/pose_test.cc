@@ -1,8 +1,8 @@
 #include "runtime/geometry/pose.h"
 
-#include <random>
-
 #include <gtest/gtest.h>
+
+#include <random>
 
 namespace kg {
 namespace {

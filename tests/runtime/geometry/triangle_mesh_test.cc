@@ -11,7 +11,8 @@ namespace {
 TriangleMesh Cube() {
   TriangleMesh m;
   m.vertices.resize(3, 8);
-  for (int i = 0; i < 8; ++i) m.vertices.col(i) = Eigen::Vector3d(i & 1, (i >> 1) & 1, (i >> 2) & 1);
+  for (int i = 0; i < 8; ++i)
+    m.vertices.col(i) = Eigen::Vector3d(i & 1, (i >> 1) & 1, (i >> 2) & 1);
   const int f[12][3] = {{0, 2, 1}, {1, 2, 3}, {4, 5, 6}, {5, 7, 6}, {0, 1, 4}, {1, 5, 4},
                         {2, 6, 3}, {3, 6, 7}, {0, 4, 2}, {2, 4, 6}, {1, 3, 5}, {3, 7, 5}};
   m.faces.resize(3, 12);

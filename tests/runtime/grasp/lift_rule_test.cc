@@ -12,7 +12,7 @@ TEST(LiftRuleTest, SwingRadiusIsTheFarthestVertex) {
   CollisionGeometry g;
   g.mesh.vertices.resize(3, 3);
   g.mesh.vertices << 0.0, 0.3, 0.0,  // columns: (0, 0, 0), (0.3, 0, 0.4), (0, 0.1, 0.4)
-      0.0, 0.0, 0.1,                  //
+      0.0, 0.0, 0.1,                 //
       0.0, 0.4, 0.4;
   EXPECT_DOUBLE_EQ(SwingRadius(g, Eigen::Vector3d::Zero()), 0.5);
   EXPECT_DOUBLE_EQ(SwingRadius(g, Eigen::Vector3d(0.3, 0.0, 0.4)), 0.5);

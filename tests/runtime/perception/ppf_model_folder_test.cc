@@ -13,8 +13,8 @@
 #include <string>
 
 #include "learn/ppf/ppf_model_builder.h"
-#include "runtime/bundle/bundle_sections.h"
 #include "runtime/bundle/bundle_reader.h"
+#include "runtime/bundle/bundle_sections.h"
 #include "runtime/bundle/bundle_writer.h"
 #include "runtime/common/error.h"
 #include "runtime/ppf/ppf_model_io.h"

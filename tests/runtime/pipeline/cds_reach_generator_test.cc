@@ -4,10 +4,10 @@
 
 #include "runtime/pipeline/cds_reach_generator.h"
 
+#include <gtest/gtest.h>
+
 #include <memory>
 #include <random>
-
-#include <gtest/gtest.h>
 
 #include "learn/cds/cds_learner.h"
 #include "learn/cds/reach_demo_generator.h"
@@ -34,8 +34,9 @@ TEST(CdsReachGeneratorTest, ReachesTheGraspAlongTheApproachAxisWithinTheSpeedCap
   std::uniform_real_distribution<double> lateral(-0.3, 0.3), depth(-0.5, -0.2), angle(-0.6, 0.6);
   const double dt = 0.001;
   for (int trial = 0; trial < 50; ++trial) {
-    Pose X_GT = MakePose(Eigen::AngleAxisd(angle(rng), Eigen::Vector3d(1, 1, 0).normalized()).toRotationMatrix(),
-                         Eigen::Vector3d(lateral(rng), lateral(rng), depth(rng)));
+    Pose X_GT = MakePose(
+        Eigen::AngleAxisd(angle(rng), Eigen::Vector3d(1, 1, 0).normalized()).toRotationMatrix(),
+        Eigen::Vector3d(lateral(rng), lateral(rng), depth(rng)));
     reach.Start(object, X_GT, 0.05);
     double max_speed = 0.0, max_lateral_near = 0.0;
     int steps = 0;
@@ -49,8 +50,10 @@ TEST(CdsReachGeneratorTest, ReachesTheGraspAlongTheApproachAxisWithinTheSpeedCap
     }
     EXPECT_LE(X_GT.translation().norm(), 0.002) << "trial " << trial << " did not converge in 30 s";
     EXPECT_LE(max_speed, options.max_speed * (1 + 1e-9)) << trial;
-    EXPECT_LT(max_lateral_near, 0.01) << "trial " << trial << ": off the approach axis near the grasp";
-    EXPECT_LT(Eigen::AngleAxisd(X_GT.linear()).angle(), 1e-6) << "trial " << trial << ": not aligned";
+    EXPECT_LT(max_lateral_near, 0.01)
+        << "trial " << trial << ": off the approach axis near the grasp";
+    EXPECT_LT(Eigen::AngleAxisd(X_GT.linear()).angle(), 1e-6)
+        << "trial " << trial << ": not aligned";
   }
 }
 

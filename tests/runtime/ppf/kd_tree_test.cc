@@ -1,9 +1,9 @@
 #include "runtime/ppf/kd_tree.h"
 
+#include <gtest/gtest.h>
+
 #include <algorithm>
 #include <random>
-
-#include <gtest/gtest.h>
 
 #include "runtime/common/error.h"
 namespace kg {
@@ -46,7 +46,8 @@ TEST(KdTree3f, QueriesMatchBruteForce) {
     EXPECT_EQ(got, within);
   }
   EXPECT_EQ(KdTree3f().Nearest(Eigen::Vector3f::Zero(), 1.0f, nullptr), -1);
-  EXPECT_THROW(KdTree3f(p).NearestCompatible(Eigen::Vector3f::Zero(), Eigen::Vector3f::UnitZ(), 0.0f, 1.0f, nullptr),
+  EXPECT_THROW(KdTree3f(p).NearestCompatible(Eigen::Vector3f::Zero(), Eigen::Vector3f::UnitZ(),
+                                             0.0f, 1.0f, nullptr),
                ArgumentError);
 }
 

@@ -1,11 +1,11 @@
 #include "runtime/ppf/point_to_plane_icp.h"
 
-#include <random>
-
 #include <gtest/gtest.h>
 
-#include "runtime/common/error.h"
+#include <random>
+
 #include "learn/ppf/ppf_model_builder.h"
+#include "runtime/common/error.h"
 #include "tests/testing/ppf_test_shapes.h"
 
 namespace kg {
@@ -16,7 +16,8 @@ TEST(PointToPlaneIcp, ConvergesFromAPerturbedPose) {
   PpfBuildOptions o;
   o.sampling_step_rel = 0.08;
   const PpfModel model = BuildPpfModel(mesh, Symmetry::kNone, "prism", o).model;
-  const Pose X_SO = MakePose(AxisAngle(Eigen::Vector3d(1, -1, 2), 0.7), Eigen::Vector3d(0.05, 0.0, 0.6));
+  const Pose X_SO =
+      MakePose(AxisAngle(Eigen::Vector3d(1, -1, 2), 0.7), Eigen::Vector3d(0.05, 0.0, 0.6));
   const Surflets s = testing::VisibleSurflets(mesh, X_SO.inverse().translation(), X_SO, 3000, 5);
   const Eigen::Matrix3Xf p = s.points.cast<float>(), n = s.normals.cast<float>();
   std::mt19937 rng(9);

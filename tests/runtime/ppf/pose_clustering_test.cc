@@ -8,7 +8,8 @@ namespace kg {
 namespace {
 
 TEST(PoseClustering, CollapseYawKeepsAxisAndTranslation) {
-  const Pose X = MakePose(AxisAngle(Eigen::Vector3d(1, 2, 0.5), 0.9), Eigen::Vector3d(0.1, -0.2, 0.7));
+  const Pose X =
+      MakePose(AxisAngle(Eigen::Vector3d(1, 2, 0.5), 0.9), Eigen::Vector3d(0.1, -0.2, 0.7));
   for (double yaw : {0.0, 1.0, 2.5, -2.0}) {
     const Pose Y = X * MakePose(AxisAngle(Eigen::Vector3d::UnitZ(), yaw), Eigen::Vector3d::Zero());
     const Pose a = CollapseYaw(X), b = CollapseYaw(Y);
@@ -23,10 +24,13 @@ TEST(PoseClustering, GroupsNearbyPosesAndSumsVotes) {
   const Pose B = MakePose(AxisAngle(Eigen::Vector3d::UnitY(), 1.5), Eigen::Vector3d(0.2, 0, 0.6));
   std::vector<PoseHypothesis> hyps;
   for (int k = 0; k < 5; ++k) {
-    const Pose jitter = MakePose(AxisAngle(Eigen::Vector3d(1, k, 2), 0.02), Eigen::Vector3d(0.001 * k, 0, 0));
+    const Pose jitter =
+        MakePose(AxisAngle(Eigen::Vector3d(1, k, 2), 0.02), Eigen::Vector3d(0.001 * k, 0, 0));
     hyps.push_back({A * jitter, 10.0});
     // A rotated about its own z axis: the same pose for a symmetric object.
-    hyps.push_back({A * MakePose(AxisAngle(Eigen::Vector3d::UnitZ(), 0.8 * k + 0.5), Eigen::Vector3d::Zero()), 4.0});
+    hyps.push_back(
+        {A * MakePose(AxisAngle(Eigen::Vector3d::UnitZ(), 0.8 * k + 0.5), Eigen::Vector3d::Zero()),
+         4.0});
   }
   hyps.push_back({B, 30.0});
   PoseClusteringOptions o;

@@ -1,9 +1,9 @@
 #include "runtime/ppf/scene_surflets.h"
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <random>
-
-#include <gtest/gtest.h>
 
 #include "runtime/common/error.h"
 
@@ -21,7 +21,8 @@ PointCloud PlaneImage() {
     for (int u = 0; u < c.width; ++u) {
       const bool hole = u > 40 && u < 50 && v > 30 && v < 40;
       c.points.col(v * c.width + u) =
-          hole ? Eigen::Vector3f::Constant(std::nanf("")) : Eigen::Vector3f(0.002f * (u - 50), 0.002f * (v - 40), 1.0f);
+          hole ? Eigen::Vector3f::Constant(std::nanf(""))
+               : Eigen::Vector3f(0.002f * (u - 50), 0.002f * (v - 40), 1.0f);
     }
   }
   return c;

@@ -1,13 +1,13 @@
 #include "runtime/segmentation/table_top_segmenter.h"
 
+#include <gtest/gtest.h>
+
 #include <algorithm>
 #include <cmath>
 #include <map>
 
-#include <gtest/gtest.h>
-
-#include "sim/camera/sim_camera.h"
 #include "runtime/common/error.h"
+#include "sim/camera/sim_camera.h"
 #include "sim/scene/camera_placement.h"
 #include "tests/testing/ppf_test_shapes.h"
 
@@ -52,12 +52,13 @@ TEST(TableTopSegmenter, FindsTheTableAndOneClusterPerObject) {
   for (const auto& cluster : t.clusters) {
     std::map<int, int> votes;
     for (int i : cluster) ++votes[r.labels[i]];
-    const auto best = std::max_element(votes.begin(), votes.end(),
-                                       [](const auto& a, const auto& b) { return a.second < b.second; });
-    EXPECT_GE(best->first, 0);                                                   // an object, not the table
-    EXPECT_GT(best->second, static_cast<int>(0.97 * cluster.size()));           // and only that object
+    const auto best =
+        std::max_element(votes.begin(), votes.end(),
+                         [](const auto& a, const auto& b) { return a.second < b.second; });
+    EXPECT_GE(best->first, 0);                                         // an object, not the table
+    EXPECT_GT(best->second, static_cast<int>(0.97 * cluster.size()));  // and only that object
     const int pixels = static_cast<int>(std::count(r.labels.begin(), r.labels.end(), best->first));
-    EXPECT_GT(static_cast<int>(cluster.size()), pixels * 8 / 10);              // most of it
+    EXPECT_GT(static_cast<int>(cluster.size()), pixels * 8 / 10);  // most of it
     ++owner[best->first];
   }
   EXPECT_EQ(owner.size(), 2u);

@@ -5,13 +5,14 @@
 
 #include "runtime/pipeline/grasp_pipeline.h"
 
+#include <gtest/gtest.h>
+
 #include <algorithm>
 #include <cstddef>
 #include <fstream>
 #include <memory>
 
-#include <gtest/gtest.h>
-
+#include "bench/experiment/experiment.h"
 #include "learn/bundle_compiler/bundle_compiler.h"
 #include "models/kitchenware.h"
 #include "runtime/arm/arm_kinematics.h"
@@ -23,14 +24,14 @@
 #include "runtime/pipeline/line_reach.h"
 #include "sim/camera/sim_camera.h"
 #include "sim/scene/camera_placement.h"
-#include "bench/experiment/experiment.h"
 #include "tests/testing/allocation_counter.h"
 #include "tests/testing/test_paths.h"
 
 namespace kg {
 namespace {
 
-const BundleCompilerOptions kDefaults;  // the compiler's defaults, as `kgrasp bundle build` uses them
+const BundleCompilerOptions
+    kDefaults;  // the compiler's defaults, as `kgrasp bundle build` uses them
 
 // An arm that is where it was last commanded (no dynamics). While `measuring`,
 // it counts the control ticks (CommandPositions calls) and the largest
@@ -96,15 +97,17 @@ class GraspPipelineTest : public ::testing::Test {
   static void SetUpTestSuite() {
     dir_ = new std::filesystem::path(testing::FreshTempDir("pipeline_bundles"));
     for (const std::string& name : KitchenwareNames()) {
-      const BundleBuildSummary s = CompileBundle(BundleSource::Kitchenware(name, testing::SourceDir() / "demos"), kDefaults,
-                                                 *dir_ / (name + ".h5"));
+      const BundleBuildSummary s =
+          CompileBundle(BundleSource::Kitchenware(name, testing::SourceDir() / "demos"), kDefaults,
+                        *dir_ / (name + ".h5"));
       ASSERT_FALSE(s.cached);
       ASSERT_GT(s.grasps_stored, 0) << name;
     }
     library_ = new ModelLibrary(ModelLibrary::LoadFolder(*dir_));
     const ExperimentOptions ex;
-    pipeline_ = new GraspPipeline(*library_, KukaLwr4(ex.episode.world.gripper.X_GF().inverse()), ex.scene.X_WB,
-                                  ex.episode.world.gripper, std::make_unique<CdsReachGenerator>());
+    pipeline_ = new GraspPipeline(*library_, KukaLwr4(ex.episode.world.gripper.X_GF().inverse()),
+                                  ex.scene.X_WB, ex.episode.world.gripper,
+                                  std::make_unique<CdsReachGenerator>());
   }
   static void TearDownTestSuite() {
     delete pipeline_;
@@ -165,15 +168,16 @@ TEST_F(GraspPipelineTest, OneEpisodePerShippedObjectSucceeds) {
 
 TEST_F(GraspPipelineTest, TheLineBaselineReachAlsoGraspsTheMug) {
   const ExperimentOptions ex0;
-  GraspPipeline line(*library_, KukaLwr4(ex0.episode.world.gripper.X_GF().inverse()), ex0.scene.X_WB,
-                     ex0.episode.world.gripper, std::make_unique<LineReach>());
+  GraspPipeline line(*library_, KukaLwr4(ex0.episode.world.gripper.X_GF().inverse()),
+                     ex0.scene.X_WB, ex0.episode.world.gripper, std::make_unique<LineReach>());
   ExperimentOptions ex;
   ex.objects = {"mug"};
   ex.trials = 1;
   ex.seed = 2;
   const ExperimentSummary s = RunExperiment(line, ex);
   ASSERT_EQ(s.episodes.size(), 1u);
-  EXPECT_TRUE(s.episodes[0].success) << ToString(s.episodes[0].cause) << " -- " << s.episodes[0].detail;
+  EXPECT_TRUE(s.episodes[0].success)
+      << ToString(s.episodes[0].cause) << " -- " << s.episodes[0].detail;
 }
 
 TEST_F(GraspPipelineTest, EveryBundleCarriesStableReachDynamics) {
@@ -218,7 +222,8 @@ TEST_F(GraspPipelineTest, ACanDetectedUpsideDownIsTurnedOver) {
   std::mt19937 rng(seed);
   const SimEpisodeResult r = RunSimEpisode(scene, *pipeline_, ex.episode, rng);
   ASSERT_FALSE(r.pipeline.stages.empty());
-  EXPECT_NE(r.pipeline.stages[0].detail.find("(turned over)"), std::string::npos) << r.pipeline.stages[0].detail;
+  EXPECT_NE(r.pipeline.stages[0].detail.find("(turned over)"), std::string::npos)
+      << r.pipeline.stages[0].detail;
   EXPECT_TRUE(r.success) << ToString(r.cause) << " -- " << r.detail;
   EXPECT_TRUE(r.detection_correct) << r.axis_error << " rad, " << r.translation_error << " m";
   EXPECT_LT(r.axis_error, 0.05);
@@ -226,7 +231,8 @@ TEST_F(GraspPipelineTest, ACanDetectedUpsideDownIsTurnedOver) {
 
 TEST_F(GraspPipelineTest, AnEmptyTableEndsWithNoClusterAndNoMotion) {
   std::mt19937 rng(1);
-  const SimEpisodeResult r = RunSimEpisode(SceneWith("", {0, 0}), *pipeline_, ExperimentOptions().episode, rng);
+  const SimEpisodeResult r =
+      RunSimEpisode(SceneWith("", {0, 0}), *pipeline_, ExperimentOptions().episode, rng);
   EXPECT_FALSE(r.success);
   EXPECT_EQ(r.cause, FailureCause::kNoCluster) << r.detail;
   EXPECT_EQ(r.pipeline.cause, FailureCause::kNoCluster);
@@ -238,8 +244,8 @@ TEST_F(GraspPipelineTest, AnEmptyTableEndsWithNoClusterAndNoMotion) {
 
 TEST_F(GraspPipelineTest, AnObjectOutOfReachEndsWithNoReachableGraspWithoutMoving) {
   std::mt19937 rng(1);
-  const SimEpisodeResult r =
-      RunSimEpisode(SceneWith("soda_can", {1.0, 0.1}), *pipeline_, ExperimentOptions().episode, rng);
+  const SimEpisodeResult r = RunSimEpisode(SceneWith("soda_can", {1.0, 0.1}), *pipeline_,
+                                           ExperimentOptions().episode, rng);
   EXPECT_EQ(r.cause, FailureCause::kNoReachableGrasp) << r.detail;
   EXPECT_FALSE(r.pipeline.arm_moved);
   EXPECT_GT(r.pipeline.selection.rejected_ik, 0);
@@ -295,7 +301,8 @@ TEST_F(GraspPipelineTest, TheLibraryRefusesBadBundles) {
     EXPECT_NE(std::string(e.what()).find("mug.h5"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find(kPpfSection), std::string::npos) << e.what();
   }
-  std::filesystem::copy_file(*dir_ / "bowl.h5", dir / "plate.h5");  // a bowl's bundle under another name
+  std::filesystem::copy_file(*dir_ / "bowl.h5",
+                             dir / "plate.h5");  // a bowl's bundle under another name
   EXPECT_THROW(ModelLibrary::LoadFolder(dir, {"plate"}), InputError);
   std::filesystem::remove_all(dir);
 }

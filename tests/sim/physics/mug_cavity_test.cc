@@ -2,9 +2,9 @@
 // its hull, so a mug made of its convex pieces (not of one hull) lets a small
 // sphere dropped over its opening fall to the inside bottom.
 
-#include <cmath>
-
 #include <gtest/gtest.h>
+
+#include <cmath>
 
 #include "models/kitchenware.h"
 #include "runtime/arm/kuka_lwr4.h"
@@ -25,7 +25,8 @@ TriangleMesh SpherePoints(double r) {
     const double th = M_PI * i / n_lat;
     for (int j = 0; j < n_lon; ++j) {
       const double ph = 2 * M_PI * j / n_lon;
-      m.vertices.col(v++) = r * Eigen::Vector3d(std::sin(th) * std::cos(ph), std::sin(th) * std::sin(ph), std::cos(th));
+      m.vertices.col(v++) = r * Eigen::Vector3d(std::sin(th) * std::cos(ph),
+                                                std::sin(th) * std::sin(ph), std::cos(th));
     }
   }
   return m;
@@ -55,9 +56,11 @@ TEST(MugCavityTest, DroppedSphereFallsToTheInsideBottom) {
     world.StepFor(0.05);
     const Eigen::Vector3d p_O = world.ObjectPose(0).inverse() * world.ObjectPose(1).translation();
     ASSERT_NEAR(p_O.z(), 0.007 + radius, 0.003) << "ball at " << p_O.transpose() << " (mug frame)";
-    ASSERT_LT(p_O.head<2>().norm(), 0.041 - 0.004 - radius + 0.002) << "ball at " << p_O.transpose();
+    ASSERT_LT(p_O.head<2>().norm(), 0.041 - 0.004 - radius + 0.002)
+        << "ball at " << p_O.transpose();
   }
-  EXPECT_LT((world.ObjectPose(0).translation() - scene.objects[0].X_WO.translation()).norm(), 0.003);
+  EXPECT_LT((world.ObjectPose(0).translation() - scene.objects[0].X_WO.translation()).norm(),
+            0.003);
   EXPECT_EQ(world.warnings().total(), 0);
 }
 

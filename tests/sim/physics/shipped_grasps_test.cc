@@ -66,8 +66,8 @@ TEST_P(ShippedGraspsTest, AtLeastTenGraspsLift) {
                              << " of the " << lifted << " lifts";
   RecordProperty("tried", tried);
   RecordProperty("holding", holding);
-  std::printf("%s: %d of %d grasps tried lifted, %d of them with holding()\n", object.name.c_str(), lifted, tried,
-              holding);
+  std::printf("%s: %d of %d grasps tried lifted, %d of them with holding()\n", object.name.c_str(),
+              lifted, tried, holding);
 }
 
 INSTANTIATE_TEST_SUITE_P(Shipped, ShippedGraspsTest,

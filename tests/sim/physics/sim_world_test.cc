@@ -1,9 +1,9 @@
 #include "sim/physics/sim_world.h"
 
-#include <random>
-
 #include <gtest/gtest.h>
 #include <mujoco/mujoco.h>
+
+#include <random>
 
 #include "models/kitchenware.h"
 #include "runtime/arm/kuka_lwr4.h"
@@ -35,7 +35,8 @@ TEST(SimWorldTest, MjcfArmMatchesKinematics) {
   const JointLimits& lim = world.arm().limits();
   for (int t = 0; t < 20; ++t) {
     JointVector q;
-    for (int i = 0; i < kArmDof; ++i) q[i] = std::uniform_real_distribution<double>(lim.lower[i], lim.upper[i])(rng);
+    for (int i = 0; i < kArmDof; ++i)
+      q[i] = std::uniform_real_distribution<double>(lim.lower[i], lim.upper[i])(rng);
     world.arm().Reset(q);
     world.Forward();
     const double* p = world.data()->xpos + 3 * body;
@@ -66,7 +67,8 @@ TEST(SimWorldTest, FingerCellsTileTheFingerBox) {
     for (int g = 0; g < m->ngeom; ++g) {
       if (m->geom_bodyid[g] != body) continue;
       ++cells;
-      const Eigen::Vector3d half(m->geom_size[3 * g], m->geom_size[3 * g + 1], m->geom_size[3 * g + 2]);
+      const Eigen::Vector3d half(m->geom_size[3 * g], m->geom_size[3 * g + 1],
+                                 m->geom_size[3 * g + 2]);
       volume += 8.0 * half.prod();
       // Cell centres in the finger body frame are offsets along the finger box's axes.
       const Eigen::Vector3d c(m->geom_pos[3 * g], m->geom_pos[3 * g + 1], m->geom_pos[3 * g + 2]);
@@ -110,7 +112,8 @@ TEST(SimWorldTest, ObjectRestsOnTheTable) {
 
 TEST(SimWorldTest, SetObjectPoseTeleports) {
   SimWorld world(CupScene(), Lwr());
-  const Pose X = MakePose(AxisAngle(Eigen::Vector3d::UnitZ(), -1.0), Eigen::Vector3d(0.6, -0.2, 0.75));
+  const Pose X =
+      MakePose(AxisAngle(Eigen::Vector3d::UnitZ(), -1.0), Eigen::Vector3d(0.6, -0.2, 0.75));
   world.SetObjectPose(0, X);
   EXPECT_LT((world.ObjectPose(0).matrix() - X.matrix()).norm(), 1e-9);
   EXPECT_THROW(world.ObjectPose(1), ArgumentError);
