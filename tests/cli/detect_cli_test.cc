@@ -120,5 +120,22 @@ TEST_F(DetectCli, BadInputGivesAClearErrorAndNonZeroExit) {
   EXPECT_NE(r.exit_code, 0);
 }
 
+// Exit codes of the front end, for the lean executable and for a command it
+// hands to a helper: 0 success, 2 usage error.
+TEST_F(DetectCli, UsageErrorsExitTwoInTheLeanExecutableAndInTheHelpers) {
+  RunResult r = RunCli("--version", dir_);
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("kgrasp"), std::string::npos) << r.out;
+  r = RunCli("detect --no-such-flag", dir_);
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  r = RunCli("no-such-command", dir_);
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  r = RunCli("learn seds --no-such-flag", dir_);  // runs in kgrasp-learn
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  r = RunCli("bench --help", dir_);  // runs in kgrasp-bench
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("ppf"), std::string::npos) << r.out;
+}
+
 }  // namespace
 }  // namespace kg
