@@ -1,11 +1,21 @@
 #include "runtime/bundle/bundle_reader.h"
 
+#include "runtime/bundle/bundle_seal.h"
 #include "runtime/common/error.h"
 
 namespace kg {
+namespace {
+
+// HDF5 parses only files whose seal holds.
+h5::File OpenSealed(const std::filesystem::path& path) {
+  VerifyBundleSeal(path);
+  return h5::File::OpenReadOnly(path.string());
+}
+
+}  // namespace
 
 BundleReader::BundleReader(const std::filesystem::path& path)
-    : path_(path), file_(h5::File::OpenReadOnly(path.string())) {
+    : path_(path), file_(OpenSealed(path)) {
   const h5::Group root = file_.Root();
   if (!root.IsGroup("meta"))
     throw InputError(path.string() + ": not a kgrasp bundle (no /meta group)");

@@ -15,8 +15,9 @@ namespace kg {
 
 class BundleReader {
  public:
-  // Throws kg::InputError naming the file for: a missing, truncated or
-  // non-HDF5 file; a missing /meta or attribute; an unknown schema version;
+  // Checks the seal (bundle_seal.h) before HDF5 reads a byte. Throws
+  // kg::InputError naming the file for: a missing, unsealed, truncated or
+  // corrupt file; a missing /meta or attribute; an unknown schema version;
   // units other than "m"; an unknown symmetry.
   explicit BundleReader(const std::filesystem::path& path);
 

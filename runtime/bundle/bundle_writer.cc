@@ -5,6 +5,7 @@
 #include <ctime>
 #include <system_error>
 
+#include "runtime/bundle/bundle_seal.h"
 #include "runtime/common/error.h"
 
 namespace kg {
@@ -29,7 +30,7 @@ BundleWriter::BundleWriter(std::filesystem::path path, BundleMeta meta)
   }
   tmp_path_ = path_;
   tmp_path_ += ".tmp." + std::to_string(::getpid());
-  file_.emplace(h5::File::Create(tmp_path_.string()));
+  file_.emplace(h5::File::Create(tmp_path_.string(), kBundleSealBytes));
   h5::Group m = file_->Root().CreateGroup("meta");
   m.SetAttr("name", meta_.name);
   m.SetAttr("units", meta_.units);
@@ -63,6 +64,7 @@ h5::Group BundleWriter::CreateSection(const std::string& name) {
 void BundleWriter::Commit() {
   KG_CHECK_ARG(!committed_, "bundle already committed");
   file_->Close();
+  SealBundleFile(tmp_path_);
   std::error_code ec;
   std::filesystem::rename(tmp_path_, path_, ec);
   if (ec) {

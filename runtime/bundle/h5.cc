@@ -535,11 +535,14 @@ std::vector<std::pair<std::string, std::string>> Group::AttributesAsText() const
   return out;
 }
 
-File File::Create(const std::string& path) {
+File File::Create(const std::string& path, std::int64_t userblock_bytes) {
   SilenceHdf5();
   Handle fapl(H5Pcreate(H5P_FILE_ACCESS), kPlist);
   H5Pset_fclose_degree(fapl.id(), H5F_CLOSE_STRONG);
-  const hid_t f = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl.id());
+  Handle fcpl(H5Pcreate(H5P_FILE_CREATE), kPlist);
+  if (userblock_bytes > 0 && H5Pset_userblock(fcpl.id(), static_cast<hsize_t>(userblock_bytes)) < 0)
+    throw ArgumentError(path + ": invalid HDF5 user block size " + std::to_string(userblock_bytes));
+  const hid_t f = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, fcpl.id(), fapl.id());
   if (f < 0) throw InputError(path + ": cannot create HDF5 file");
   return File(std::make_shared<Handle>(f, kFile), path);
 }

@@ -109,7 +109,9 @@ class Group {
 // An HDF5 file: create (truncating) for writing, or open read-only.
 class File {
  public:
-  static File Create(const std::string& path);
+  // `userblock_bytes` (0, or a power of two >= 512) are reserved at the start of
+  // the file for the caller (bundle_seal.h); HDF5 skips them.
+  static File Create(const std::string& path, std::int64_t userblock_bytes = 0);
   static File OpenReadOnly(const std::string& path);
   Group Root() const;
   // Flushes and closes; groups handed out earlier keep the file open until

@@ -1,1 +1,2 @@
+kg_add_test(bundle_seal_test.cc DEPS kg::bundle)
 kg_add_test(bundle_test.cc DEPS kg::bundle)

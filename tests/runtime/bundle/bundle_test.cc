@@ -162,7 +162,7 @@ TEST_F(BundleTest, RejectsWrongShapesAndMissingParts) {
   ExpectThrowsWith([&] { BundleReader missing(dir_ / "missing.h5"); }, "missing.h5");
   const fs::path junk = dir_ / "junk.h5";
   std::ofstream(junk) << "not hdf5";
-  ExpectThrowsWith([&] { BundleReader bad(junk); }, "not an HDF5 file");
+  ExpectThrowsWith([&] { BundleReader bad(junk); }, "not a sealed kgrasp bundle");
 }
 
 TEST_F(BundleTest, AbandonedWriteLeavesNoFile) {

@@ -8,6 +8,7 @@
 #include <hdf5.h>
 
 #include "runtime/bundle/bundle_reader.h"
+#include "runtime/bundle/bundle_seal.h"
 #include "runtime/bundle/bundle_sections.h"
 #include "runtime/bundle/bundle_writer.h"
 #include "runtime/common/error.h"
@@ -108,6 +109,7 @@ void ReplaceDataset(const std::string& path, const std::string& name, hid_t type
   H5Sclose(space);
   H5Gclose(g);
   H5Fclose(f);
+  SealBundleFile(path);  // sealed again, so the section reader is what refuses it
 }
 
 class GraspSetBundle : public ::testing::Test {
