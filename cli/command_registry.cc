@@ -1,5 +1,6 @@
 #include "cli/command_registry.h"
 
+#include <csignal>
 #include <iostream>
 #include <map>
 #include <sstream>
@@ -40,6 +41,10 @@ CLI::App* FindOrAddGroup(CLI::App* parent, const std::string& name) {
 }  // namespace
 
 int RunRegisteredCommands(int argc, char** argv, const std::vector<Command>& placeholders) {
+  // Past a file-size limit (ulimit -f) a write fails with EFBIG, which the
+  // writers report and clean up after, instead of the signal killing the
+  // process with its temporary file left behind.
+  std::signal(SIGXFSZ, SIG_IGN);
   CLI::App app{
       "kgrasp: reach and grasp kitchenware with a 7-DOF arm and a two-finger gripper.\n"
       "Offline: learn SEDS/CDS reaching, build grasp databases and PPF models, pack bundles.\n"

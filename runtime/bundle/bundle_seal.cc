@@ -7,9 +7,12 @@
 #include <array>
 #include <cerrno>
 #include <cstring>
+#include <fstream>
+#include <iterator>
 #include <string>
 #include <vector>
 
+#include "runtime/common/atomic_file.h"
 #include "runtime/common/crc32c.h"
 #include "runtime/common/error.h"
 
@@ -92,24 +95,31 @@ std::string Rebuild() { return "; rebuild it (kgrasp bundle build, or make demo)
 
 }  // namespace
 
+void SealBundleImage(std::string& image) {
+  if (image.size() < static_cast<std::size_t>(kBundleSealBytes)) {
+    throw ArgumentError("cannot seal an HDF5 image of " + std::to_string(image.size()) +
+                        " bytes, shorter than the " + std::to_string(kBundleSealBytes) +
+                        "-byte user block");
+  }
+  auto* block = reinterpret_cast<unsigned char*>(image.data());
+  std::memset(block, 0, kBundleSealBytes);
+  std::memcpy(block, kMagic, sizeof(kMagic));
+  StoreLe<std::uint32_t>(block + 16, kSealVersion);
+  StoreLe<std::uint64_t>(block + kSizeOffset, static_cast<std::uint64_t>(image.size()));
+  StoreLe<std::uint32_t>(block + kCrcOffset, Crc32c(image.data(), image.size()));
+}
+
 void SealBundleFile(const std::filesystem::path& path) {
-  const Fd fd(path, O_RDWR | O_CLOEXEC);
-  const std::int64_t size = fd.Size();
-  if (size < kBundleSealBytes) {
-    throw InputError(path.string() + ": cannot seal: " + std::to_string(size) +
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path.string() + ": cannot open");
+  std::string image{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  if (image.size() < static_cast<std::size_t>(kBundleSealBytes)) {
+    throw InputError(path.string() + ": cannot seal: " + std::to_string(image.size()) +
                      " bytes, shorter than the " + std::to_string(kBundleSealBytes) +
                      "-byte user block");
   }
-  std::array<unsigned char, kBundleSealBytes> block{};
-  std::memcpy(block.data(), kMagic, sizeof(kMagic));
-  StoreLe<std::uint32_t>(block.data() + 16, kSealVersion);
-  StoreLe<std::uint64_t>(block.data() + kSizeOffset, static_cast<std::uint64_t>(size));
-  const std::uint32_t crc = CrcOfBody(fd, size, Crc32c(block.data(), block.size()));
-  StoreLe<std::uint32_t>(block.data() + kCrcOffset, crc);
-  if (::pwrite(fd.get(), block.data(), block.size(), 0) != static_cast<ssize_t>(block.size())) {
-    fd.Fail("cannot write the seal");
-  }
-  if (::fsync(fd.get()) != 0) fd.Fail("cannot flush to disk");
+  SealBundleImage(image);
+  WriteFileAtomically(path, image);
 }
 
 void VerifyBundleSeal(const std::filesystem::path& path) {

@@ -12,19 +12,25 @@
 //   bytes 24-31  file size in bytes
 //   bytes 32-511 zero
 //
-// BundleWriter reserves the block and seals the file before renaming it into
-// place; BundleReader verifies the seal before opening the file.
+// BundleWriter builds the bundle in memory with the block reserved, seals the
+// image and writes it atomically; BundleReader verifies the seal before
+// opening the file.
 
 #include <cstdint>
 #include <filesystem>
+#include <string>
 
 namespace kg {
 
 inline constexpr std::int64_t kBundleSealBytes = 512;  // the HDF5 user block size
 
-// Writes the seal into the reserved user block of the closed HDF5 file at
-// `path` and flushes it to disk. Throws kg::InputError naming the file when
-// it cannot be read or written, or is shorter than the user block.
+// Writes the seal into the reserved user block of an HDF5 file's image.
+// Throws kg::ArgumentError when the image is shorter than the user block.
+void SealBundleImage(std::string& image);
+
+// The same for the closed HDF5 file at `path` (rewritten atomically). Throws
+// kg::InputError naming the file when it cannot be read or written, or is
+// shorter than the user block.
 void SealBundleFile(const std::filesystem::path& path);
 
 // Throws kg::InputError naming the file and what is wrong when it is missing,

@@ -1,11 +1,9 @@
 #include "runtime/bundle/bundle_writer.h"
 
-#include <unistd.h>
-
 #include <ctime>
-#include <system_error>
 
 #include "runtime/bundle/bundle_seal.h"
+#include "runtime/common/atomic_file.h"
 #include "runtime/common/error.h"
 
 namespace kg {
@@ -28,9 +26,7 @@ BundleWriter::BundleWriter(std::filesystem::path path, BundleMeta meta)
   if (!std::filesystem::is_directory(dir)) {
     throw InputError(path_.string() + ": output folder '" + dir.string() + "' does not exist");
   }
-  tmp_path_ = path_;
-  tmp_path_ += ".tmp." + std::to_string(::getpid());
-  file_.emplace(h5::File::Create(tmp_path_.string(), kBundleSealBytes));
+  file_.emplace(h5::File::CreateInMemory(path_.string(), kBundleSealBytes));
   h5::Group m = file_->Root().CreateGroup("meta");
   m.SetAttr("name", meta_.name);
   m.SetAttr("units", meta_.units);
@@ -44,15 +40,11 @@ BundleWriter::BundleWriter(std::filesystem::path path, BundleMeta meta)
 }
 
 BundleWriter::~BundleWriter() {
-  if (committed_) return;
-  if (file_) {
-    try {
-      file_->Close();
-    } catch (...) {
-    }
+  if (committed_ || !file_) return;
+  try {
+    file_->Close();
+  } catch (...) {
   }
-  std::error_code ec;
-  std::filesystem::remove(tmp_path_, ec);
 }
 
 h5::Group BundleWriter::CreateSection(const std::string& name) {
@@ -63,14 +55,11 @@ h5::Group BundleWriter::CreateSection(const std::string& name) {
 
 void BundleWriter::Commit() {
   KG_CHECK_ARG(!committed_, "bundle already committed");
-  file_->Close();
-  SealBundleFile(tmp_path_);
-  std::error_code ec;
-  std::filesystem::rename(tmp_path_, path_, ec);
-  if (ec) {
-    std::filesystem::remove(tmp_path_);
-    throw InputError(path_.string() + ": cannot move bundle into place: " + ec.message());
-  }
+  std::string image(kBundleSealBytes, '\0');  // the user block, then HDF5's image
+  image += file_->CloseToImage();
+  file_.reset();
+  SealBundleImage(image);
+  WriteFileAtomically(path_, image);
   committed_ = true;
 }
 

@@ -535,16 +535,43 @@ std::vector<std::pair<std::string, std::string>> Group::AttributesAsText() const
   return out;
 }
 
-File File::Create(const std::string& path, std::int64_t userblock_bytes) {
+File File::Create(const std::string& path) {
   SilenceHdf5();
   Handle fapl(H5Pcreate(H5P_FILE_ACCESS), kPlist);
   H5Pset_fclose_degree(fapl.id(), H5F_CLOSE_STRONG);
-  Handle fcpl(H5Pcreate(H5P_FILE_CREATE), kPlist);
-  if (userblock_bytes > 0 && H5Pset_userblock(fcpl.id(), static_cast<hsize_t>(userblock_bytes)) < 0)
-    throw ArgumentError(path + ": invalid HDF5 user block size " + std::to_string(userblock_bytes));
-  const hid_t f = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, fcpl.id(), fapl.id());
+  const hid_t f = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl.id());
   if (f < 0) throw InputError(path + ": cannot create HDF5 file");
   return File(std::make_shared<Handle>(f, kFile), path);
+}
+
+File File::CreateInMemory(const std::string& name, std::int64_t userblock_bytes) {
+  SilenceHdf5();
+  Handle fapl(H5Pcreate(H5P_FILE_ACCESS), kPlist);
+  H5Pset_fclose_degree(fapl.id(), H5F_CLOSE_STRONG);
+  if (H5Pset_fapl_core(fapl.id(), std::size_t{1} << 20, /*backing_store=*/0) < 0)
+    throw InputError(name + ": cannot set up an in-memory HDF5 file");
+  Handle fcpl(H5Pcreate(H5P_FILE_CREATE), kPlist);
+  if (userblock_bytes > 0 && H5Pset_userblock(fcpl.id(), static_cast<hsize_t>(userblock_bytes)) < 0)
+    throw ArgumentError(name + ": invalid HDF5 user block size " + std::to_string(userblock_bytes));
+  const hid_t f = H5Fcreate(name.c_str(), H5F_ACC_TRUNC, fcpl.id(), fapl.id());
+  if (f < 0) throw InputError(name + ": cannot create an in-memory HDF5 file");
+  return File(std::make_shared<Handle>(f, kFile), name);
+}
+
+std::string File::CloseToImage() {
+  if (!handle_ || !handle_->valid()) throw ArgumentError(path_ + ": file already closed");
+  const hid_t f = handle_->id();
+  std::string image;
+  bool ok = H5Fflush(f, H5F_SCOPE_GLOBAL) >= 0;
+  const ssize_t size = ok ? H5Fget_file_image(f, nullptr, 0) : -1;
+  ok = size > 0;
+  if (ok) {
+    image.resize(static_cast<std::size_t>(size));
+    ok = H5Fget_file_image(f, image.data(), image.size()) == size;
+  }
+  handle_->Close();
+  if (!ok) throw InputError(path_ + ": cannot take the in-memory HDF5 file's image");
+  return image;
 }
 
 File File::OpenReadOnly(const std::string& path) {
@@ -567,8 +594,9 @@ Group File::Root() const {
 
 void File::Close() {
   if (handle_ && handle_->valid()) {
-    if (H5Fflush(handle_->id(), H5F_SCOPE_GLOBAL) < 0) throw InputError(path_ + ": flush failed");
+    const bool flushed = H5Fflush(handle_->id(), H5F_SCOPE_GLOBAL) >= 0;
     handle_->Close();
+    if (!flushed) throw InputError(path_ + ": flush failed");
   }
 }
 

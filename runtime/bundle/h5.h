@@ -109,14 +109,20 @@ class Group {
 // An HDF5 file: create (truncating) for writing, or open read-only.
 class File {
  public:
-  // `userblock_bytes` (0, or a power of two >= 512) are reserved at the start of
-  // the file for the caller (bundle_seal.h); HDF5 skips them.
-  static File Create(const std::string& path, std::int64_t userblock_bytes = 0);
+  static File Create(const std::string& path);
+  // A file held in memory (HDF5's core driver, no disk I/O), for writers that
+  // put the bytes on disk themselves: CloseToImage() hands them out. `name`
+  // is for messages; `userblock_bytes` (0, or a power of two >= 512) are
+  // reserved at the start of the image for the caller (bundle_seal.h).
+  static File CreateInMemory(const std::string& name, std::int64_t userblock_bytes = 0);
   static File OpenReadOnly(const std::string& path);
   Group Root() const;
   // Flushes and closes; groups handed out earlier keep the file open until
   // they are destroyed, so close them first.
   void Close();
+  // Flushes, closes and returns the bytes of a CreateInMemory file, from the
+  // superblock on: a reserved user block is not part of them (prepend it).
+  std::string CloseToImage();
 
  private:
   File(std::shared_ptr<Handle> h, std::string path)

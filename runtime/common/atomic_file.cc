@@ -1,7 +1,10 @@
 #include "runtime/common/atomic_file.h"
 
+#include <signal.h>
 #include <unistd.h>
 
+#include <cerrno>
+#include <cstring>
 #include <fstream>
 #include <system_error>
 
@@ -9,8 +12,26 @@
 
 namespace kg {
 
+void RemoveStaleTemporaries(const std::filesystem::path& path) {
+  const std::filesystem::path dir = path.has_parent_path() ? path.parent_path() : ".";
+  const std::string prefix = path.filename().string() + ".tmp.";
+  std::error_code ec;
+  for (const auto& entry : std::filesystem::directory_iterator(dir, ec)) {
+    const std::string name = entry.path().filename().string();
+    if (name.rfind(prefix, 0) != 0) continue;
+    const std::string rest = name.substr(prefix.size());
+    const std::size_t digits = rest.find_first_not_of("0123456789");
+    if (digits == 0 || rest.empty()) continue;
+    const long pid = std::stol(rest.substr(0, digits));
+    if (pid <= 0 || (::kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH)) {
+      std::filesystem::remove(entry.path(), ec);
+    }
+  }
+}
+
 void WriteAtomically(const std::filesystem::path& path,
                      const std::function<void(const std::filesystem::path& tmp)>& write) {
+  RemoveStaleTemporaries(path);
   std::filesystem::path tmp = path;
   tmp += ".tmp." + std::to_string(::getpid()) + path.extension().string();
   std::error_code ec;
@@ -38,9 +59,15 @@ void WriteStreamAtomically(const std::filesystem::path& path,
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
     if (!out)
       throw InputError(path.string() + ": cannot open for writing (is the folder writable?)");
+    errno = 0;
     write(out);
     out.flush();
-    if (!out) throw InputError(path.string() + ": write failed");
+    if (!out) {
+      const int e = errno;
+      throw InputError(path.string() + ": write failed" +
+                       (e != 0 ? std::string(": ") + std::strerror(e) : std::string()) +
+                       " (disk full, or over a file-size limit?)");
+    }
   });
 }
 

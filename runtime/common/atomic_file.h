@@ -23,6 +23,11 @@ void WriteAtomically(const std::filesystem::path& path,
 void WriteStreamAtomically(const std::filesystem::path& path,
                            const std::function<void(std::ostream& out)>& write);
 
+// Removes the temporaries "<path>.tmp.<pid>..." that a writer killed before
+// it could clean up (SIGKILL, power loss) left beside `path`: those whose
+// process is gone. Every writer here calls it before it starts.
+void RemoveStaleTemporaries(const std::filesystem::path& path);
+
 // Writes `text` to `path`.
 void WriteFileAtomically(const std::filesystem::path& path, const std::string& text);
 

@@ -143,7 +143,7 @@ Scene ParseScene(const std::string& text, const std::string& source) {
   json root;
   try {
     root = json::parse(text);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {  // parse_error, or out_of_range for a number overflow
     throw InputError(source + ": not valid JSON: " + e.what());
   }
   const Reader in(source);

@@ -4,6 +4,7 @@
 #include "runtime/common/atomic_file.h"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <fstream>
 #include <sstream>
@@ -88,6 +89,25 @@ TEST(AtomicFile, AMissingFolderIsAnErrorNamingTheFile) {
     EXPECT_NE(std::string(e.what()).find(file.string()), std::string::npos) << e.what();
   }
   EXPECT_FALSE(fs::exists(file));
+}
+
+// Temporaries of writers that were killed (their process is gone) go when the
+// next write to the same target starts; a live writer's stays.
+TEST(AtomicFile, TheNextWriteRemovesTemporariesOfDeadWriters) {
+  const fs::path dir = testing::FreshTempDir("atomic_stale");
+  const fs::path file = dir / "scene.json";
+  const std::string live = "scene.json.tmp." + std::to_string(::getppid()) + ".json";
+  for (const std::string name : {"scene.json.tmp.2147483646.json", "scene.json.tmp.2147483645",
+                                 live.c_str(), "scene.json.tmpx", "other.json.tmp.2147483646"}) {
+    std::ofstream(dir / name) << "partial";
+  }
+  WriteFileAtomically(file, "new");
+  EXPECT_EQ(ReadAll(file), "new");
+  EXPECT_FALSE(fs::exists(dir / "scene.json.tmp.2147483646.json"));
+  EXPECT_FALSE(fs::exists(dir / "scene.json.tmp.2147483645"));
+  EXPECT_TRUE(fs::exists(dir / live));
+  EXPECT_TRUE(fs::exists(dir / "scene.json.tmpx"));
+  EXPECT_TRUE(fs::exists(dir / "other.json.tmp.2147483646"));
 }
 
 }  // namespace

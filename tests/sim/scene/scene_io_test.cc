@@ -134,6 +134,18 @@ TEST(SceneIoTest, ErrorsNameTheFileAndTheField) {
   }
 }
 
+// Found by the scene fuzzer: a number too large for a double threw
+// nlohmann's out_of_range past the parser (std::terminate).
+TEST(SceneIoTest, ANumberOverflowIsAnInputError) {
+  try {
+    ParseScene("7E999", "big.json");
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("big.json: not valid JSON"), std::string::npos)
+        << e.what();
+  }
+}
+
 TEST(SceneIoTest, FailedWriteLeavesNoFile) {
   const auto dir = testing::FreshTempDir("scene_io_fail");
   EXPECT_THROW(WriteSceneFile(Scene{}, dir / "missing_folder" / "s.json"), InputError);

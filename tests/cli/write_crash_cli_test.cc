@@ -1,0 +1,97 @@
+// `kgrasp bundle build` killed mid-write, or stopped by the file-size limit:
+// the bundle already under the output name is intact, and no partial file is
+// left once the next write has run.
+
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "tests/testing/test_paths.h"
+
+namespace kg {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string ReadBytes(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+// Starts kgrasp with `args`, its output to `log`, under a file-size limit of
+// `fsize_limit` bytes (0: none).
+pid_t Start(const std::vector<std::string>& args, const fs::path& log, rlim_t fsize_limit) {
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    if (fsize_limit > 0) {
+      const rlimit lim{fsize_limit, fsize_limit};
+      ::setrlimit(RLIMIT_FSIZE, &lim);
+    }
+    std::FILE* out = std::freopen(log.c_str(), "w", stdout);
+    if (out != nullptr) ::dup2(::fileno(stdout), 2);
+    std::vector<char*> argv{const_cast<char*>(KG_CLI)};
+    for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+    argv.push_back(nullptr);
+    ::execv(KG_CLI, argv.data());
+    ::_exit(127);
+  }
+  return pid;
+}
+
+int Wait(pid_t pid) {
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+}
+
+std::vector<fs::path> Temporaries(const fs::path& dir) {
+  std::vector<fs::path> t;
+  for (const auto& e : fs::directory_iterator(dir)) {
+    if (e.path().filename().string().find(".tmp.") != std::string::npos) t.push_back(e.path());
+  }
+  return t;
+}
+
+TEST(WriteCrashCli, ABundleSurvivesAKilledOrLimitedRebuild) {
+  ASSERT_TRUE(fs::exists(KG_CLI)) << "build the kgrasp target first: " << KG_CLI;
+  const fs::path dir = testing::FreshTempDir("write_crash");
+  const fs::path bundle = dir / "can.h5", log = dir / "log.txt";
+  const std::vector<std::string> build = {
+      "bundle",   "build",   "--object",
+      "soda_can", "--demos", (testing::SourceDir() / "demos").string(),
+      "--force",  "-o",      bundle.string()};
+  const auto t0 = std::chrono::steady_clock::now();
+  ASSERT_EQ(Wait(Start(build, log, 0)), 0) << ReadBytes(log);
+  const auto build_time = std::chrono::steady_clock::now() - t0;
+  const std::string good = ReadBytes(bundle);
+  ASSERT_GT(good.size(), 100000u);
+
+  // The file-size limit: the write fails with EFBIG, reported, cleaned up.
+  EXPECT_EQ(Wait(Start(build, log, 64 * 1024)), 1) << ReadBytes(log);
+  EXPECT_NE(ReadBytes(log).find(bundle.string()), std::string::npos) << ReadBytes(log);
+  EXPECT_TRUE(ReadBytes(bundle) == good);
+  EXPECT_TRUE(Temporaries(dir).empty());
+
+  // SIGKILL while it builds and writes: the old bundle stays; the temporary
+  // the killed process left is removed by the next write.
+  const pid_t pid = Start(build, log, 0);
+  std::this_thread::sleep_for(build_time * 3 / 4);
+  ::kill(pid, SIGKILL);
+  EXPECT_EQ(Wait(pid), 128 + SIGKILL) << "finished before the kill";
+  EXPECT_TRUE(ReadBytes(bundle) == good);
+  ASSERT_EQ(Wait(Start(build, log, 0)), 0) << ReadBytes(log);
+  EXPECT_TRUE(Temporaries(dir).empty());
+}
+
+}  // namespace
+}  // namespace kg
