@@ -18,7 +18,7 @@ function(kg_add_cli PROGRAM)
 endfunction()
 
 kg_add_cli(kgrasp-build
-  SOURCES helper_main.cc cmd_models.cc cmd_mesh_info.cc cmd_bundle_build.cc cmd_bundle_inspect.cc
+  SOURCES helper_main.cc mesh_flags.cc cmd_models.cc cmd_mesh_info.cc cmd_bundle_build.cc cmd_bundle_inspect.cc
           cmd_graspdb_build.cc
   DEPS kg::models kg::bundle_compiler kg::graspdb kg::grasp kg::bundle kg::common nlohmann_json::nlohmann_json)
 kg_add_cli(kgrasp-learn

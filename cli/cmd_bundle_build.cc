@@ -1,12 +1,15 @@
-// kgrasp bundle build --object NAME|--mesh FILE [--units m|mm] [--symmetry z|none]
-//   [--name NAME] [--demos DIR] [--seed S] [--force] -o BUNDLE.h5
+// kgrasp bundle build --object NAME|--mesh FILE [--units m|mm|cm|in|auto] [--scale S]
+//   [--up AXIS] [--symmetry z|none|auto] [--name NAME] [--demos DIR] [--seed S]
+//   [--force] -o BUNDLE.h5
 // Builds one object's model bundle (PPF model, grasps, reaching dynamics,
 // collision pieces); skipped when the bundle is up to date with its sources.
+// A mesh file is prepared as `mesh info` shows (unit, repair, object frame).
 
 #include <iostream>
 #include <memory>
 
 #include "cli/command_registry.h"
+#include "cli/mesh_flags.h"
 #include "cli/progress_line.h"
 #include "learn/bundle_compiler/bundle_compiler.h"
 #include "runtime/common/error.h"
@@ -17,8 +20,7 @@ namespace {
 struct Options {
   std::string object;
   std::string mesh;
-  std::string units = "m";
-  std::string symmetry;
+  MeshFlags mesh_flags;
   std::string name;
   std::string demos = "demos";
   std::string output;
@@ -29,11 +31,16 @@ struct Options {
 int Run(const Options& opt) {
   if (opt.object.empty() == opt.mesh.empty())
     throw ArgumentError("give exactly one of --object and --mesh");
+  const MeshFlags defaults;
+  if (!opt.object.empty() && (opt.mesh_flags.units != defaults.units || opt.mesh_flags.scale > 0 ||
+                              opt.mesh_flags.up != defaults.up || opt.mesh_flags.no_wrap)) {
+    throw ArgumentError("--units, --scale, --up and --no-wrap apply to --mesh only");
+  }
   BundleSource src = opt.object.empty()
-                         ? BundleSource::MeshFile(opt.mesh, ParseMeshUnits(opt.units), opt.demos)
+                         ? BundleSource::MeshFile(opt.mesh, opt.mesh_flags.ToOptions(), opt.demos)
                          : BundleSource::Kitchenware(opt.object, opt.demos);
   src.name = opt.name;
-  if (!opt.symmetry.empty()) src.symmetry = ParseSymmetry(opt.symmetry);
+  if (opt.mesh_flags.symmetry != "auto") src.symmetry = ParseSymmetry(opt.mesh_flags.symmetry);
   BundleCompilerOptions options;
   options.seed = opt.seed;
   options.force = opt.force;
@@ -59,13 +66,9 @@ const Registrar kReg(
       auto opt = std::make_shared<Options>();
       app.add_option("--object", opt->object,
                      "a shipped object (mug, wine_glass, soda_can, tapered_cup, bowl, plate)");
-      app.add_option("--mesh", opt->mesh, "a closed mesh file (.obj, .ply, .stl)");
-      app.add_option("--units", opt->units, "unit of the mesh file's coordinates")
-          ->check(CLI::IsMember({"m", "mm"}));
-      app.add_option("--symmetry", opt->symmetry,
-                     "z (symmetric about the object z axis) or none; default: the "
-                     "object's own, none for a mesh")
-          ->check(CLI::IsMember({"z", "none"}));
+      app.add_option("--mesh", opt->mesh,
+                     "a mesh file (.obj, .ply, .stl): repaired and put in its object frame");
+      opt->mesh_flags.Add(app);
       app.add_option("--name", opt->name,
                      "object name in the bundle (default: the object, or the mesh file's stem)");
       app.add_option("--demos", opt->demos, "folder of reach demonstration CSVs")

@@ -1,18 +1,21 @@
-// kgrasp graspdb build --mesh FILE|--object NAME [--units mm|m] -o BUNDLE.h5:
+// kgrasp graspdb build --mesh FILE|--object NAME [--units ...] [--up ...] -o BUNDLE.h5:
 // the grasp database of one object (BADGr boxes, WSG 50 hypotheses, FCL
-// checks, quality) written as the /grasps section of a bundle, plus a PNG.
+// checks, quality) written as the /grasps section of a bundle, plus a PNG. A
+// mesh file is prepared as by `bundle build --mesh` (cli/mesh_flags.h).
 
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <nlohmann/json.hpp>
 
 #include "cli/command_registry.h"
+#include "cli/mesh_flags.h"
 #include "cli/progress_line.h"
 #include "grasp_db/database/grasp_database.h"
 #include "grasp_db/database/grasp_figure.h"
 #include "models/kitchenware.h"
-#include "models/mesh_import.h"
+#include "models/mesh_preparation.h"
 #include "runtime/bundle/bundle_sections.h"
 #include "runtime/bundle/bundle_writer.h"
 #include "runtime/common/error.h"
@@ -25,9 +28,8 @@ namespace {
 struct Options {
   std::string mesh;
   std::string object;
-  std::string units = "m";
+  MeshFlags mesh_flags;
   std::string name;
-  std::string symmetry = "none";
   std::string output;
   std::string png;
   unsigned seed = 1;
@@ -40,6 +42,7 @@ struct Source {
   TriangleMesh mesh;
   BundleMeta meta;
   std::string label;  // for messages: the file or "object <name>"
+  std::string preparation_json;  // a mesh file's MeshPreparationReport, or empty
 };
 
 Source LoadSource(const Options& opt) {
@@ -53,17 +56,13 @@ Source LoadSource(const Options& opt) {
     s.label = "object " + obj.name;
     return s;
   }
-  MeshImportOptions io;
-  io.units = ParseMeshUnits(opt.units);
-  ImportedMesh im = ImportMesh(opt.mesh, io);
-  for (const std::string& w : im.report.warnings)
-    std::cerr << "kgrasp: warning: " << opt.mesh << ": " << w << "\n";
-  s.mesh = std::move(im.mesh);
+  PreparedMesh prepared = PrepareMesh(opt.mesh, opt.mesh_flags.ToOptions());
+  std::cout << opt.mesh << "\n  " << prepared.report.BriefReport() << "\n";
+  s.mesh = std::move(prepared.mesh);
   s.meta.name = opt.name.empty() ? std::filesystem::path(opt.mesh).stem().string() : opt.name;
-  const auto sym = ParseSymmetry(opt.symmetry);
-  if (!sym) throw ArgumentError("--symmetry: expected z or none, got '" + opt.symmetry + "'");
-  s.meta.symmetry = *sym;
+  s.meta.symmetry = prepared.symmetry;
   s.meta.source_hash = HashFile(opt.mesh);
+  s.preparation_json = prepared.report.ToJson();
   s.label = opt.mesh;
   return s;
 }
@@ -92,7 +91,10 @@ int Run(const Options& opt) {
   progress.Finish();
 
   src.meta.seed = opt.seed;
-  src.meta.build_params = options.ToJson();
+  nlohmann::json params = nlohmann::json::parse(options.ToJson());
+  if (!src.preparation_json.empty())
+    params["preparation"] = nlohmann::json::parse(src.preparation_json);
+  src.meta.build_params = params.dump();
   {
     BundleWriter writer(opt.output, src.meta);
     {
@@ -131,15 +133,11 @@ const Registrar kReg(
     [](CLI::App& app) -> RunFn {
       auto opt = std::make_shared<Options>();
       app.add_option("--mesh", opt->mesh,
-                     "closed mesh file (.obj, .ply, .stl), object frame: z = symmetry axis");
+                     "mesh file (.obj, .ply, .stl): repaired and put in its object frame");
       app.add_option("--object", opt->object,
                      "shipped kitchenware name (mug, wine_glass, soda_can, ...)");
-      app.add_option("--units", opt->units, "unit of the mesh file's coordinates")
-          ->check(CLI::IsMember({"m", "mm"}))
-          ->capture_default_str();
+      opt->mesh_flags.Add(app);
       app.add_option("--name", opt->name, "object name for --mesh (default: the file's stem)");
-      app.add_option("--symmetry", opt->symmetry, "symmetry of a --mesh object: z or none")
-          ->capture_default_str();
       app.add_option("-o,--output", opt->output, "bundle to write (.h5)")->required();
       app.add_option("--png", opt->png, "figure to write (default: <output>_grasps.png)");
       app.add_option("--seed", opt->seed, "seed of the surface sampling and pose noise")

@@ -10,6 +10,7 @@ find_package(benchmark REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 find_package(assimp REQUIRED)
+find_package(CGAL 5 REQUIRED)                # CGAL::CGAL     (mesh repair, offline only)
 include(GoogleTest)
 
 # HDF5 is linked statically when its static library is installed: the shared

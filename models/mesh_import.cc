@@ -8,6 +8,7 @@
 #include <array>
 #include <assimp/Importer.hpp>
 #include <cctype>
+#include <cmath>
 #include <cstring>
 #include <fstream>
 #include <map>
@@ -86,12 +87,44 @@ void CheckBinaryStlSize(const std::filesystem::path& path) {
 MeshUnits ParseMeshUnits(const std::string& text) {
   if (text == "m") return MeshUnits::kMetres;
   if (text == "mm") return MeshUnits::kMillimetres;
-  throw ArgumentError("ParseMeshUnits: units must be 'm' or 'mm', got '" + text + "'");
+  if (text == "cm") return MeshUnits::kCentimetres;
+  if (text == "in") return MeshUnits::kInches;
+  throw ArgumentError("ParseMeshUnits: units must be 'm', 'mm', 'cm' or 'in', got '" + text + "'");
 }
 
-const char* ToString(MeshUnits units) { return units == MeshUnits::kMetres ? "m" : "mm"; }
+const char* ToString(MeshUnits units) {
+  switch (units) {
+    case MeshUnits::kMetres:
+      return "m";
+    case MeshUnits::kMillimetres:
+      return "mm";
+    case MeshUnits::kCentimetres:
+      return "cm";
+    case MeshUnits::kInches:
+      return "in";
+  }
+  return "?";
+}
+
+double MetresPerUnit(MeshUnits units) {
+  switch (units) {
+    case MeshUnits::kMetres:
+      return 1.0;
+    case MeshUnits::kMillimetres:
+      return 1e-3;
+    case MeshUnits::kCentimetres:
+      return 1e-2;
+    case MeshUnits::kInches:
+      return 0.0254;
+  }
+  return 1.0;
+}
 
 bool MeshImportOptions::IsValid(std::string* error) const {
+  if (!(scale >= 0.0) || !std::isfinite(scale)) {
+    *error = "scale must be >= 0 (0: from units)";
+    return false;
+  }
   if (!(min_plausible_size > 0.0 && max_plausible_size > min_plausible_size)) {
     *error = "need 0 < min_plausible_size < max_plausible_size";
     return false;
@@ -150,7 +183,7 @@ ImportedMesh ImportMesh(const std::filesystem::path& path, const MeshImportOptio
   if (scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE)
     throw InputError(name + ": the file is incomplete");
 
-  const double scale = options.units == MeshUnits::kMillimetres ? 1e-3 : 1.0;
+  const double scale = options.scale > 0.0 ? options.scale : MetresPerUnit(options.units);
   Collected c;
   CollectNode(*scene, *scene->mRootNode, aiMatrix4x4(), scale, &c);
   if (c.corners.empty()) {
@@ -183,6 +216,7 @@ ImportedMesh ImportMesh(const std::filesystem::path& path, const MeshImportOptio
   r.file = name;
   r.format = ext.substr(1);
   r.units = options.units;
+  r.metres_per_unit = scale;
   r.topology = AnalyzeTopology(out.mesh);
   r.source_meshes = scene->mNumMeshes;
   r.dropped_primitives = c.dropped;
@@ -192,13 +226,13 @@ ImportedMesh ImportMesh(const std::filesystem::path& path, const MeshImportOptio
   r.signed_volume = SignedVolume(out.mesh);
   r.surface_area = SurfaceArea(out.mesh);
 
-  if (r.bounding_diagonal > options.max_plausible_size) {
+  if (options.check_size && r.bounding_diagonal > options.max_plausible_size) {
     r.warnings.push_back("bounding diagonal " + Metres(r.bounding_diagonal) + " is above " +
                          Metres(options.max_plausible_size) +
                          (options.units == MeshUnits::kMetres
                               ? ": the file looks like it is in millimetres (--units mm)"
                               : ": check the units"));
-  } else if (r.bounding_diagonal < options.min_plausible_size) {
+  } else if (options.check_size && r.bounding_diagonal < options.min_plausible_size) {
     r.warnings.push_back("bounding diagonal " + Metres(r.bounding_diagonal) + " is below " +
                          Metres(options.min_plausible_size) +
                          (options.units == MeshUnits::kMillimetres

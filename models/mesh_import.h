@@ -18,14 +18,20 @@
 
 namespace kg {
 
-enum class MeshUnits { kMetres, kMillimetres };
+enum class MeshUnits { kMetres, kMillimetres, kCentimetres, kInches };
 
-// "m" or "mm"; throws kg::ArgumentError otherwise.
+// "m", "mm", "cm" or "in"; throws kg::ArgumentError otherwise.
 MeshUnits ParseMeshUnits(const std::string& text);
 const char* ToString(MeshUnits units);
+// Metres per file unit: 1, 0.001, 0.01, 0.0254.
+double MetresPerUnit(MeshUnits units);
 
 struct MeshImportOptions {
   MeshUnits units = MeshUnits::kMetres;  // unit of the file's coordinates
+  double scale = 0.0;  // metres per file unit when > 0 (overrides units)
+  // Warn when the size looks like the wrong unit (callers that decide the
+  // unit themselves, as PrepareMesh does, turn this off).
+  bool check_size = true;
   // A bounding diagonal (after conversion to metres) outside
   // [min_plausible_size, max_plausible_size] gives a warning that the file
   // looks like it is in the other unit. Kitchenware is a few cm to ~0.5 m.
@@ -38,6 +44,7 @@ struct MeshImportReport {
   std::string file;
   std::string format;  // "obj", "ply" or "stl"
   MeshUnits units = MeshUnits::kMetres;
+  double metres_per_unit = 1.0;         // the scale applied to the file's coordinates
   MeshTopology topology;                // after merging identical vertices
   std::int64_t source_meshes = 0;       // meshes in the file
   std::int64_t dropped_primitives = 0;  // points and lines (not triangles) skipped

@@ -33,6 +33,8 @@ struct LoadedSource {
   TriangleMesh mesh;                        // object frame, metres
   std::vector<TriangleMesh> convex_pieces;  // empty for a mesh file: decomposed later
   std::string source_json;                  // what the object is (part of the hash)
+  std::string preparation_json;             // a mesh file's MeshPreparationReport, or empty
+  std::string preparation;                  // its BriefReport
 };
 
 LoadedSource LoadSource(const BundleSource& src) {
@@ -46,25 +48,18 @@ LoadedSource LoadSource(const BundleSource& src) {
     out.convex_pieces = std::move(obj.convex_pieces);
     j = {{"kind", "kitchenware"}, {"object", src.object}, {"spec_hash", obj.spec_hash}};
   } else {
-    MeshImportOptions import;
-    import.units = src.units;
-    ImportedMesh imported = ImportMesh(src.mesh, import);
-    if (!imported.report.topology.watertight()) {
-      std::ostringstream why;
-      why << src.mesh.string() << ": the mesh is not closed ("
-          << imported.report.topology.boundary_edges << " boundary, "
-          << imported.report.topology.non_manifold_edges << " non-manifold, "
-          << imported.report.topology.misoriented_edges
-          << " misoriented edges); a bundle needs a closed, outward-oriented surface";
-      throw InputError(why.str());
-    }
+    MeshPreparationOptions prepare = src.prepare;
+    if (src.symmetry) prepare.symmetry = src.symmetry;
+    PreparedMesh prepared = PrepareMesh(src.mesh, prepare);
     out.name = src.name.empty() ? src.mesh.stem().string() : src.name;
-    out.symmetry = src.symmetry.value_or(Symmetry::kNone);
-    out.mesh = std::move(imported.mesh);
+    out.symmetry = prepared.symmetry;
+    out.mesh = std::move(prepared.mesh);
+    out.preparation_json = prepared.report.ToJson();
+    out.preparation = prepared.report.BriefReport();
     j = {{"kind", "mesh"},
          {"file", src.mesh.filename().string()},
          {"file_hash", HashFile(src.mesh)},
-         {"units", ToString(src.units)}};
+         {"prepare", nlohmann::json::parse(prepare.ToJson())}};
   }
   j["symmetry"] = std::string(ToString(out.symmetry));
   j["name"] = out.name;
@@ -162,11 +157,12 @@ BundleSource BundleSource::Kitchenware(const std::string& object,
   return s;
 }
 
-BundleSource BundleSource::MeshFile(const std::filesystem::path& mesh, MeshUnits units,
+BundleSource BundleSource::MeshFile(const std::filesystem::path& mesh,
+                                    const MeshPreparationOptions& prepare,
                                     const std::filesystem::path& demos) {
   BundleSource s;
   s.mesh = mesh;
-  s.units = units;
+  s.prepare = prepare;
   s.demos = demos;
   return s;
 }
@@ -233,7 +229,12 @@ std::string BundleBuildSummary::BriefReport() const {
     return s.str();
   }
   s << name << " (symmetry " << ToString(symmetry) << ", " << triangles << " triangles, "
-    << convex_pieces << " convex pieces), source hash " << source_hash << "\n"
+    << convex_pieces << " convex pieces), source hash " << source_hash << "\n";
+  if (!preparation.empty()) {
+    std::istringstream lines(preparation);
+    for (std::string line; std::getline(lines, line);) s << "  " << line << "\n";
+  }
+  s
     << "  ppf     " << ppf.BriefReport() << "\n"
     << "  grasps  " << grasps.kept << " kept of " << grasps.hypotheses << " hypotheses ("
     << grasps.force_closure << " force closure), " << grasps_stored << " stored"
@@ -270,6 +271,7 @@ BundleBuildSummary CompileBundle(const BundleSource& source, const BundleCompile
   sum.name = loaded.name;
   sum.symmetry = loaded.symmetry;
   sum.triangles = static_cast<int>(loaded.mesh.num_faces());
+  sum.preparation = loaded.preparation;
   sum.demos = static_cast<int>(demos.demos.size());
   sum.source_hash = HashOf(loaded, demos, options);
   if (!options.force && UpToDate(output, loaded.name, sum.source_hash)) {
@@ -293,7 +295,17 @@ BundleBuildSummary CompileBundle(const BundleSource& source, const BundleCompile
   const GraspDatabase grasps =
       BuildGraspDatabase(loaded.mesh, loaded.name, grasp_options,
                          [&](const std::string& stage, double f) { report("grasps " + stage, f); });
-  if (grasps.grasps.empty()) throw InputError(loaded.name + ": the grasp database kept no grasp");
+  if (grasps.grasps.empty()) {
+    const Eigen::Vector3d size = BoundingBox(loaded.mesh).sizes();
+    std::ostringstream msg;
+    msg.precision(3);
+    msg << loaded.name << ": the grasp database kept no grasp of " << grasps.summary.hypotheses
+        << " hypotheses (object " << 1e3 * size.x() << " x " << 1e3 * size.y() << " x "
+        << 1e3 * size.z() << " mm): a gripper opening of "
+        << 1e3 * grasp_options.gripper.max_opening
+        << " mm closes on no part of it; if that size is wrong, give --units or --scale";
+    throw InputError(msg.str());
+  }
   sum.grasps = grasps.summary;
   GraspSet stored = grasps.grasps;
   if (loaded.symmetry == Symmetry::kContinuousZ) {
@@ -304,7 +316,8 @@ BundleBuildSummary CompileBundle(const BundleSource& source, const BundleCompile
     if (stored.empty()) {
       throw InputError(
           loaded.name + ": none of the " + std::to_string(grasps.grasps.size()) +
-          " grasps holds at every yaw about the symmetry axis (declare --symmetry none?)");
+          " grasps holds at every yaw about the symmetry axis: the object is not symmetric "
+          "enough for its grasps to be stored yaw-free; build it with --symmetry none");
     }
   }
   sum.grasps_stored = static_cast<int>(stored.size());
@@ -344,6 +357,8 @@ BundleBuildSummary CompileBundle(const BundleSource& source, const BundleCompile
   meta.source_hash = sum.source_hash;
   nlohmann::json params = nlohmann::json::parse(options.ToJson());
   params["source"] = nlohmann::json::parse(loaded.source_json);
+  if (!loaded.preparation_json.empty())
+    params["source"]["preparation"] = nlohmann::json::parse(loaded.preparation_json);
   meta.build_params = params.dump();
   BundleWriter writer(output, meta);
   {  // Sections are closed before the commit renames the file.

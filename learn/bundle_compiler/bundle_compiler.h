@@ -12,7 +12,7 @@
 //
 // Caching: the bundle's /meta source_hash is the FNV-1a 64 of the tool and
 // schema versions, the object's source (the generator's spec, or the mesh
-// file's bytes, units and symmetry), every demonstration file (name and
+// file's bytes and the preparation options), every demonstration file (name and
 // bytes) and the build parameters. When the target already holds a valid
 // bundle with that hash, CompileBundle returns without building. Changing the
 // builders' code without changing their parameters does not change the hash:
@@ -29,7 +29,7 @@
 #include "learn/bundle_compiler/yaw_robust_grasps.h"
 #include "learn/cds/cds_learner.h"
 #include "learn/ppf/ppf_model_builder.h"
-#include "models/mesh_import.h"
+#include "models/mesh_preparation.h"
 #include "runtime/geometry/symmetry.h"
 
 namespace kg {
@@ -38,13 +38,14 @@ namespace kg {
 struct BundleSource {
   std::string object;                    // shipped object name (MakeKitchenObject), or empty
   std::filesystem::path mesh;            // mesh file (OBJ, PLY, STL), or empty
-  MeshUnits units = MeshUnits::kMetres;  // of the mesh file
-  std::optional<Symmetry> symmetry;      // default: the object's declared one; none for a mesh
+  MeshPreparationOptions prepare;        // of the mesh file: unit, up, repair, frame
+  std::optional<Symmetry> symmetry;      // default: the object's declared one; detected for a mesh
   std::string name;             // bundle object name; default: `object`, or the mesh file's stem
   std::filesystem::path demos;  // folder of reach demonstration CSVs (every *.csv in it)
 
   static BundleSource Kitchenware(const std::string& object, const std::filesystem::path& demos);
-  static BundleSource MeshFile(const std::filesystem::path& mesh, MeshUnits units,
+  static BundleSource MeshFile(const std::filesystem::path& mesh,
+                               const MeshPreparationOptions& prepare,
                                const std::filesystem::path& demos);
   // False (with a reason) unless exactly one of object and mesh is set and
   // demos is set.
@@ -72,6 +73,7 @@ struct BundleBuildSummary {
   Symmetry symmetry = Symmetry::kNone;
   int triangles = 0;
   int convex_pieces = 0;
+  std::string preparation;      // a mesh file's unit, repair and frame (MeshPreparationReport)
   PpfBuildSummary ppf;          // filled when built
   GraspDatabaseSummary grasps;  // filled when built
   int grasps_stored = 0;        // grasps in the bundle (after the yaw-robustness filter)

@@ -32,20 +32,15 @@ double MeshDiameter(const TriangleMesh& mesh) {
   return std::sqrt(best2);
 }
 
-Surflets SampleSurfletsEvenly(const TriangleMesh& mesh, double step, double normal_angle,
-                              std::mt19937& rng, double density) {
-  KG_CHECK_ARG(!mesh.empty(), "mesh has no faces");
+Surflets ThinSurflets(const Surflets& dense, double step, double normal_angle,
+                      std::mt19937& rng) {
   KG_CHECK_ARG(step > 0 && std::isfinite(step), "step must be positive, got ", step);
-  KG_CHECK_ARG(density >= 1, "density must be >= 1, got ", density);
-  const double area = SurfaceArea(mesh);
-  const auto dense_count =
-      static_cast<Eigen::Index>(std::ceil(density * area / (step * step))) + 16;
-  const Surflets dense = SampleSurface(mesh, dense_count, rng);
   std::vector<Eigen::Index> order(dense.size());
   std::iota(order.begin(), order.end(), 0);
   std::shuffle(order.begin(), order.end(), rng);
+  if (dense.empty()) return {};
 
-  const Eigen::Vector3d lo = BoundingBox(mesh).min();
+  const Eigen::Vector3d lo = dense.points.rowwise().minCoeff();
   const auto cell_of = [&](const Eigen::Vector3d& p) {
     const Eigen::Vector3d c = ((p - lo) / step).array().floor();
     return Eigen::Vector3i(static_cast<int>(c.x()), static_cast<int>(c.y()),
@@ -92,6 +87,17 @@ Surflets SampleSurfletsEvenly(const TriangleMesh& mesh, double step, double norm
     out.normals.col(k) = dense.normals.col(kept[k]);
   }
   return out;
+}
+
+Surflets SampleSurfletsEvenly(const TriangleMesh& mesh, double step, double normal_angle,
+                              std::mt19937& rng, double density) {
+  KG_CHECK_ARG(!mesh.empty(), "mesh has no faces");
+  KG_CHECK_ARG(step > 0 && std::isfinite(step), "step must be positive, got ", step);
+  KG_CHECK_ARG(density >= 1, "density must be >= 1, got ", density);
+  const double area = SurfaceArea(mesh);
+  const auto dense_count =
+      static_cast<Eigen::Index>(std::ceil(density * area / (step * step))) + 16;
+  return ThinSurflets(SampleSurface(mesh, dense_count, rng), step, normal_angle, rng);
 }
 
 }  // namespace kg

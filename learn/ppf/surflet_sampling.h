@@ -25,4 +25,8 @@ double MeshDiameter(const TriangleMesh& mesh);
 Surflets SampleSurfletsEvenly(const TriangleMesh& mesh, double step, double normal_angle,
                               std::mt19937& rng, double density = 12.0);
 
+// The Poisson-disk thinning of SampleSurfletsEvenly on given surflets (e.g. a
+// sensor cloud's points with estimated normals), in random order from `rng`.
+Surflets ThinSurflets(const Surflets& dense, double step, double normal_angle, std::mt19937& rng);
+
 }  // namespace kg
