@@ -6,6 +6,7 @@
 
 #include "cli/command_registry.h"
 #include "runtime/bundle/bundle_reader.h"
+#include "runtime/bundle/bundle_sections.h"
 
 namespace kg::cli {
 namespace {
@@ -102,7 +103,11 @@ int Run(const Options& opt) {
             << "  source hash    " << m.source_hash << "\n"
             << "  created        " << m.created_utc << "\n"
             << "  build params   " << m.build_params << "\n"
-            << "  sections       " << (sections.empty() ? "(none)" : "") << "\n";
+            << "  sections       " << (sections.empty() ? "(none)" : "")
+            << (reader.HasSection(kGraspSection) ? ""
+                                                 : "(no grasps: detection only, `kgrasp detect` "
+                                                   "uses it, the grasping runtime refuses it)")
+            << "\n";
   for (const auto& [name, node] : sections.items()) {
     std::cout << "    " << name << "/\n";
     PrintTree(node, "      ");

@@ -63,6 +63,8 @@ int Run(const Options& opt) {
   const PpfModelFolder folder = LoadPpfModelFolder(opt.bundles);
   for (const auto& f : folder.skipped)
     std::cerr << "kgrasp detect: " << f.string() << " has no ppf section, skipped\n";
+  for (const auto& name : folder.detection_only)
+    std::cerr << "kgrasp detect: " << name << " is detection only: its bundle has no grasps\n";
   const CloudDetection r = DetectCloud(folder.models, scene.get(), options);
 
   const TableTopResult& table = r.table;
@@ -72,6 +74,7 @@ int Run(const Options& opt) {
   out["points"] = r.points;
   out["models"] = nlohmann::json::array();
   for (const auto& m : folder.models) out["models"].push_back(m->name());
+  out["detection_only"] = folder.detection_only;
   out["table"] = {{"status", ToString(table.status)}};
   if (table.status != TableTopStatus::kNoPlane) {
     out["table"]["normal"] = {table.normal.x(), table.normal.y(), table.normal.z()};

@@ -41,7 +41,7 @@ struct Options {
 struct Source {
   TriangleMesh mesh;
   BundleMeta meta;
-  std::string label;  // for messages: the file or "object <name>"
+  std::string label;             // for messages: the file or "object <name>"
   std::string preparation_json;  // a mesh file's MeshPreparationReport, or empty
 };
 

@@ -21,9 +21,9 @@ struct Options {
 };
 
 void PrintTopology(const char* title, const MeshTopology& t) {
-  std::cout << "  " << title << ": " << t.triangles << " triangles, " << t.vertices
-            << " vertices, " << t.components << " components; " << t.boundary_edges
-            << " boundary, " << t.non_manifold_edges << " non-manifold, " << t.misoriented_edges
+  std::cout << "  " << title << ": " << t.triangles << " triangles, " << t.vertices << " vertices, "
+            << t.components << " components; " << t.boundary_edges << " boundary, "
+            << t.non_manifold_edges << " non-manifold, " << t.misoriented_edges
             << " misoriented edges, " << t.degenerate_faces << " degenerate faces -> "
             << (t.watertight() ? "closed" : "not closed") << "\n";
 }

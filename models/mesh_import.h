@@ -28,7 +28,7 @@ double MetresPerUnit(MeshUnits units);
 
 struct MeshImportOptions {
   MeshUnits units = MeshUnits::kMetres;  // unit of the file's coordinates
-  double scale = 0.0;  // metres per file unit when > 0 (overrides units)
+  double scale = 0.0;                    // metres per file unit when > 0 (overrides units)
   // Warn when the size looks like the wrong unit (callers that decide the
   // unit themselves, as PrepareMesh does, turn this off).
   bool check_size = true;

@@ -175,9 +175,10 @@ std::string MeshPreparationReport::ToJson() const {
                 {"depth_bottom_m", f.depth_bottom},
                 {"height_m", f.height},
                 {"diameter_m", f.diameter},
-                {"X_OF", {{X(0, 0), X(0, 1), X(0, 2), X(0, 3)},
-                          {X(1, 0), X(1, 1), X(1, 2), X(1, 3)},
-                          {X(2, 0), X(2, 1), X(2, 2), X(2, 3)}}},
+                {"X_OF",
+                 {{X(0, 0), X(0, 1), X(0, 2), X(0, 3)},
+                  {X(1, 0), X(1, 1), X(1, 2), X(1, 3)},
+                  {X(2, 0), X(2, 1), X(2, 2), X(2, 3)}}},
                 {"seconds", f.seconds}};
   j["seconds"] = seconds;
   return j.dump();
@@ -207,8 +208,8 @@ PreparedMesh PrepareMesh(const std::filesystem::path& path, const MeshPreparatio
         fix += (k ? " or " : "") + std::string(ToString(plausible[k]));
       fix += " (--units " + std::string(ToString(plausible.front())) + ")";
     }
-    throw InputError(name + ": " + what + "; kitchenware is " + SizeIn(options.min_size) +
-                     " to " + SizeIn(options.max_size) + " across: " + fix);
+    throw InputError(name + ": " + what + "; kitchenware is " + SizeIn(options.min_size) + " to " +
+                     SizeIn(options.max_size) + " across: " + fix);
   };
   if (options.scale > 0.0) {
     r.units = "scale";

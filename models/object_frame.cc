@@ -204,9 +204,11 @@ std::string ObjectFrameResult::BriefReport() const {
     << "  symmetry " << ToString(symmetry) << (symmetry_given ? " (given)" : " (detected)") << ": "
     << 100 * symmetry_outliers << "% of the surface turned about the axis misses it by more than "
     << 1e3 * symmetry_tolerance << " mm\n"
-    << "  up       " << (up_given ? "given" : up_ambiguous ? "ambiguous (both ends closed: the "
-                                                              "file's direction kept)"
-                                                           : "the opening faces up")
+    << "  up       "
+    << (up_given       ? "given"
+        : up_ambiguous ? "ambiguous (both ends closed: the "
+                         "file's direction kept)"
+                       : "the opening faces up")
     << "; depth at the axis from the top " << 1e3 * depth_top << " mm, from the bottom "
     << 1e3 * depth_bottom << " mm\n"
     << "  centring origin at (" << 1e3 * origin_F.x() << " " << 1e3 * origin_F.y() << " "
@@ -239,8 +241,8 @@ ObjectFrameResult FindObjectFrame(const TriangleMesh& mesh, const ObjectFrameOpt
 
   // Symmetry tolerance: relative to the size, never below the dense samples' spacing.
   const double spacing = std::sqrt(SurfaceArea(mesh) / static_cast<double>(dense.size()));
-  const double tol = std::max({options.symmetry_tolerance_rel * diagonal,
-                               options.symmetry_tolerance_min, 1.5 * spacing});
+  const double tol = std::max(
+      {options.symmetry_tolerance_rel * diagonal, options.symmetry_tolerance_min, 1.5 * spacing});
   const PointGrid grid(dense.points, tol);
 
   ObjectFrameResult out;
@@ -264,7 +266,8 @@ ObjectFrameResult FindObjectFrame(const TriangleMesh& mesh, const ObjectFrameOpt
   out.symmetry_outliers = best;
   out.symmetric = best < options.symmetry_max_outliers;
   out.symmetry_given = options.symmetry.has_value();
-  out.symmetry = options.symmetry.value_or(out.symmetric ? Symmetry::kContinuousZ : Symmetry::kNone);
+  out.symmetry =
+      options.symmetry.value_or(out.symmetric ? Symmetry::kContinuousZ : Symmetry::kNone);
 
   // Up: given, or the opening.
   Axis axis = chosen.axis;

@@ -31,15 +31,16 @@
 namespace kg {
 
 struct ObjectFrameOptions {
-  std::optional<Eigen::Vector3d> up_F;    // unit, file frame; empty: found (auto)
-  std::optional<Symmetry> symmetry;       // empty: detected (auto)
-  int fit_samples = 4000;                 // surflets of the axis fit and the symmetry queries
-  int target_samples = 40000;             // surface samples the turned queries are compared with
-  double symmetry_tolerance_rel = 0.015;  // x diagonal: a turned sample this close lands on the surface
-  double symmetry_tolerance_min = 0.0015; // metres: never tighter (a scan's noise and roundness)
-  double symmetry_max_outliers = 0.03;    // symmetric when fewer turned samples miss the surface
-  double ambiguous_depth_rel = 0.05;      // x height: ends whose depths differ less are alike
-  std::uint32_t seed = 1;                 // surface sampling
+  std::optional<Eigen::Vector3d> up_F;  // unit, file frame; empty: found (auto)
+  std::optional<Symmetry> symmetry;     // empty: detected (auto)
+  int fit_samples = 4000;               // surflets of the axis fit and the symmetry queries
+  int target_samples = 40000;           // surface samples the turned queries are compared with
+  double symmetry_tolerance_rel =
+      0.015;  // x diagonal: a turned sample this close lands on the surface
+  double symmetry_tolerance_min = 0.0025;  // metres: never tighter (a scan's noise and roundness)
+  double symmetry_max_outliers = 0.03;     // symmetric when fewer turned samples miss the surface
+  double ambiguous_depth_rel = 0.05;       // x height: ends whose depths differ less are alike
+  std::uint32_t seed = 1;                  // surface sampling
   bool IsValid(std::string* error) const;
 };
 
@@ -56,10 +57,11 @@ struct ObjectFrameResult {
   Symmetry symmetry = Symmetry::kNone;  // the one to use: given, or detected
   bool symmetry_given = false;
   bool up_given = false;
-  bool up_ambiguous = false;      // both ends alike: the file's direction was kept
-  double depth_top = 0, depth_bottom = 0;  // metres: how deep the surface at the axis lies from each end
-  double height = 0;              // metres: extent along z of O
-  double diameter = 0;            // metres: largest extent across z
+  bool up_ambiguous = false;  // both ends alike: the file's direction was kept
+  double depth_top = 0,
+         depth_bottom = 0;  // metres: how deep the surface at the axis lies from each end
+  double height = 0;        // metres: extent along z of O
+  double diameter = 0;      // metres: largest extent across z
   double seconds = 0;
 
   // A few lines: the axis, its fit, the symmetry decision, the up choice and the centring.

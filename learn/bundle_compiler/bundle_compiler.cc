@@ -234,8 +234,7 @@ std::string BundleBuildSummary::BriefReport() const {
     std::istringstream lines(preparation);
     for (std::string line; std::getline(lines, line);) s << "  " << line << "\n";
   }
-  s
-    << "  ppf     " << ppf.BriefReport() << "\n"
+  s << "  ppf     " << ppf.BriefReport() << "\n"
     << "  grasps  " << grasps.kept << " kept of " << grasps.hypotheses << " hypotheses ("
     << grasps.force_closure << " force closure), " << grasps_stored << " stored"
     << (symmetry == Symmetry::kContinuousZ ? " (those that hold at every yaw)" : "") << ", "

@@ -36,10 +36,10 @@ namespace kg {
 
 // What a bundle is built from: a shipped kitchenware object, or a user's mesh file.
 struct BundleSource {
-  std::string object;                    // shipped object name (MakeKitchenObject), or empty
-  std::filesystem::path mesh;            // mesh file (OBJ, PLY, STL), or empty
-  MeshPreparationOptions prepare;        // of the mesh file: unit, up, repair, frame
-  std::optional<Symmetry> symmetry;      // default: the object's declared one; detected for a mesh
+  std::string object;                // shipped object name (MakeKitchenObject), or empty
+  std::filesystem::path mesh;        // mesh file (OBJ, PLY, STL), or empty
+  MeshPreparationOptions prepare;    // of the mesh file: unit, up, repair, frame
+  std::optional<Symmetry> symmetry;  // default: the object's declared one; detected for a mesh
   std::string name;             // bundle object name; default: `object`, or the mesh file's stem
   std::filesystem::path demos;  // folder of reach demonstration CSVs (every *.csv in it)
 

@@ -48,8 +48,8 @@ std::string CloudBundleSummary::BriefReport() const {
   s.precision(3);
   s << name << " (detection only: no grasps, no reach dynamics, no collision geometry)\n"
     << "  cloud   " << points_read << " points, " << points_used << " with "
-    << (normals_estimated ? "estimated" : "the file's") << " normals, diameter "
-    << 1e3 * diameter << " mm\n"
+    << (normals_estimated ? "estimated" : "the file's") << " normals, diameter " << 1e3 * diameter
+    << " mm\n"
     << "  ppf     " << ppf.BriefReport() << "\n"
     << "  time    " << seconds << " s";
   return s.str();
@@ -108,23 +108,22 @@ CloudBundleSummary CompileCloudBundle(const std::filesystem::path& cloud_path,
   PrepareSceneSurflets(cloud, nullptr, prep, ws, &all);
   sum.points_used = all.size();
   if (sum.points_used < options.min_points) {
-    throw InputError(file + ": only " + std::to_string(sum.points_used) + " of " +
-                     std::to_string(sum.points_read) + " points have " +
-                     std::to_string(options.min_normal_neighbours) +
-                     " neighbours within the normal radius (" +
-                     std::to_string(1e3 * options.normal_radius) +
-                     " mm): the cloud is too sparse for normals");
+    throw InputError(
+        file + ": only " + std::to_string(sum.points_used) + " of " +
+        std::to_string(sum.points_read) + " points have " +
+        std::to_string(options.min_normal_neighbours) + " neighbours within the normal radius (" +
+        std::to_string(1e3 * options.normal_radius) + " mm): the cloud is too sparse for normals");
   }
   const Surflets dense = ToSurflets(all);
   std::mt19937 rng(options.seed);
-  const Surflets model =
-      ThinSurflets(dense, options.ppf.sampling_step_rel * sum.diameter, options.ppf.normal_angle, rng);
-  const Surflets refine =
-      ThinSurflets(dense, options.ppf.refine_step_rel * sum.diameter, options.ppf.normal_angle, rng);
+  const Surflets model = ThinSurflets(dense, options.ppf.sampling_step_rel * sum.diameter,
+                                      options.ppf.normal_angle, rng);
+  const Surflets refine = ThinSurflets(dense, options.ppf.refine_step_rel * sum.diameter,
+                                       options.ppf.normal_angle, rng);
   PpfBuildOptions ppf_options = options.ppf;
   ppf_options.seed = options.seed;
-  const PpfBuildResult ppf =
-      BuildPpfModelFromSurflets(model, refine, sum.diameter, Symmetry::kNone, sum.name, ppf_options);
+  const PpfBuildResult ppf = BuildPpfModelFromSurflets(model, refine, sum.diameter, Symmetry::kNone,
+                                                       sum.name, ppf_options);
   sum.ppf = ppf.summary;
 
   BundleMeta meta;

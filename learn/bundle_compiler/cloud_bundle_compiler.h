@@ -34,10 +34,10 @@ struct CloudBundleOptions {
 
 struct CloudBundleSummary {
   std::string name;
-  std::int64_t points_read = 0;   // finite points in the file
-  std::int64_t points_used = 0;   // with a normal
-  bool normals_estimated = false; // false: the file's own normals
-  double diameter = 0;            // metres (bounding diagonal of the points)
+  std::int64_t points_read = 0;    // finite points in the file
+  std::int64_t points_used = 0;    // with a normal
+  bool normals_estimated = false;  // false: the file's own normals
+  double diameter = 0;             // metres (bounding diagonal of the points)
   PpfBuildSummary ppf;
   double seconds = 0;
   std::string BriefReport() const;

@@ -32,8 +32,7 @@ double MeshDiameter(const TriangleMesh& mesh) {
   return std::sqrt(best2);
 }
 
-Surflets ThinSurflets(const Surflets& dense, double step, double normal_angle,
-                      std::mt19937& rng) {
+Surflets ThinSurflets(const Surflets& dense, double step, double normal_angle, std::mt19937& rng) {
   KG_CHECK_ARG(step > 0 && std::isfinite(step), "step must be positive, got ", step);
   std::vector<Eigen::Index> order(dense.size());
   std::iota(order.begin(), order.end(), 0);

@@ -183,7 +183,8 @@ bool MeshRepairOptions::IsValid(std::string* error) const {
     return fail("weld_tolerance_rel must be in [0, 0.01)");
   if (max_hole_edges < 3) return fail("max_hole_edges must be >= 3");
   if (!(max_hole_size_rel > 0.0)) return fail("max_hole_size_rel must be > 0");
-  if (!(wrap_alpha_rel > 0.0 && wrap_alpha_rel < 1.0)) return fail("wrap_alpha_rel must be in (0, 1)");
+  if (!(wrap_alpha_rel > 0.0 && wrap_alpha_rel < 1.0))
+    return fail("wrap_alpha_rel must be in (0, 1)");
   if (!(wrap_offset_rel > 0.0 && wrap_offset_rel < wrap_alpha_rel))
     return fail("wrap_offset_rel must be in (0, wrap_alpha_rel)");
   if (force_wrap && !allow_wrap) return fail("force_wrap needs allow_wrap");
@@ -193,8 +194,7 @@ bool MeshRepairOptions::IsValid(std::string* error) const {
 bool MeshRepairReport::untouched() const {
   return vertices_welded == 0 && degenerate_faces_removed == 0 && duplicate_faces_removed == 0 &&
          faces_reoriented == 0 && non_manifold_splits == 0 && holes_filled == 0 &&
-         small_components_removed == 0 &&
-         !flipped_outward && !wrapped;
+         small_components_removed == 0 && !flipped_outward && !wrapped;
 }
 
 std::string MeshRepairReport::BriefReport() const {
@@ -215,8 +215,8 @@ std::string MeshRepairReport::BriefReport() const {
   if (flipped_outward) parts.push_back("turned outward");
   for (size_t k = 0; k < parts.size(); ++k) s << (k ? ", " : "") << parts[k];
   if (wrapped) {
-    s << (parts.empty() ? "" : "; ") << "still open (" << holes_left
-      << " holes too large to fill, " << before.boundary_edges << " boundary edges in the input): "
+    s << (parts.empty() ? "" : "; ") << "still open (" << holes_left << " holes too large to fill, "
+      << before.boundary_edges << " boundary edges in the input): "
       << "replaced by its alpha wrap (alpha " << 1e3 * wrap_alpha << " mm, offset "
       << 1e3 * wrap_offset << " mm)";
   }
@@ -273,8 +273,8 @@ RepairedMesh RepairMesh(const TriangleMesh& mesh, const std::string& label,
   const std::size_t faces_before = m.number_of_faces();
   PMP::remove_degenerate_faces(m);
   m.collect_garbage();
-  r.degenerate_faces_removed +=
-      static_cast<std::int64_t>(faces_before - std::min<std::size_t>(faces_before, m.number_of_faces()));
+  r.degenerate_faces_removed += static_cast<std::int64_t>(
+      faces_before - std::min<std::size_t>(faces_before, m.number_of_faces()));
 
   // 5. Small holes.
   std::vector<Mesh::Halfedge_index> cycles;

@@ -38,27 +38,27 @@ struct MeshRepairOptions {
   double max_hole_size_rel = 0.25;   // x diagonal: bounding diagonal of the hole's boundary
   bool allow_wrap = true;            // false: an open result is an error instead of wrapped
   bool force_wrap = false;           // wrap even when the steps above close the surface
-  double wrap_alpha_rel = 0.01;      // x diagonal: smallest cavity/opening the wrap enters
+  double wrap_alpha_rel = 0.02;      // x diagonal: smallest cavity/opening the wrap enters
   double wrap_offset_rel = 0.001;    // x diagonal: distance of the wrap from the input surface
   bool IsValid(std::string* error) const;
 };
 
 struct MeshRepairReport {
-  MeshTopology before;  // of the input
-  MeshTopology after;   // of the result
-  double weld_tolerance = 0;                 // metres
-  std::int64_t vertices_welded = 0;          // vertices merged into another
-  std::int64_t degenerate_faces_removed = 0; // repeated vertex after the weld, or zero area
+  MeshTopology before;                        // of the input
+  MeshTopology after;                         // of the result
+  double weld_tolerance = 0;                  // metres
+  std::int64_t vertices_welded = 0;           // vertices merged into another
+  std::int64_t degenerate_faces_removed = 0;  // repeated vertex after the weld, or zero area
   std::int64_t duplicate_faces_removed = 0;
-  std::int64_t faces_reoriented = 0;         // flipped to agree with their neighbours
-  std::int64_t non_manifold_splits = 0;      // vertices duplicated to split non-manifold edges/vertices
+  std::int64_t faces_reoriented = 0;     // flipped to agree with their neighbours
+  std::int64_t non_manifold_splits = 0;  // vertices duplicated to split non-manifold edges/vertices
   std::int64_t holes_filled = 0;
   std::int64_t hole_faces_added = 0;
   std::int64_t small_components_removed = 0;
-  std::int64_t holes_left = 0;               // too large to fill (then the surface was wrapped)
-  bool flipped_outward = false;              // the whole surface was inside out
-  bool wrapped = false;                      // the result is the alpha wrap of the input
-  double wrap_alpha = 0, wrap_offset = 0;    // metres, when wrapped
+  std::int64_t holes_left = 0;             // too large to fill (then the surface was wrapped)
+  bool flipped_outward = false;            // the whole surface was inside out
+  bool wrapped = false;                    // the result is the alpha wrap of the input
+  double wrap_alpha = 0, wrap_offset = 0;  // metres, when wrapped
   double seconds = 0;
 
   // Nothing was changed: the input was closed and clean.

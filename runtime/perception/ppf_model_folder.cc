@@ -26,6 +26,7 @@ PpfModelFolder LoadPpfModelFolder(const std::filesystem::path& folder) {
         out.skipped.push_back(f);
         continue;
       }
+      if (!reader.HasSection(kGraspSection)) out.detection_only.push_back(reader.meta().name);
       const h5::Group section = reader.Section(kPpfSection);
       PpfModelData data = ReadPpfModelData(section);
       if (data.name != reader.meta().name) {

@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "runtime/ppf/ppf_model.h"
@@ -13,6 +14,7 @@ namespace kg {
 struct PpfModelFolder {
   std::vector<std::shared_ptr<const PpfModel>> models;  // in file-name order
   std::vector<std::filesystem::path> skipped;           // bundles without a ppf section
+  std::vector<std::string> detection_only;  // models whose bundle has no grasps (from a cloud)
 };
 
 // Reads the bundles one after the other (HDF5 is not thread-safe in this

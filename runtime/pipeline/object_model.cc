@@ -30,6 +30,12 @@ ObjectModel LoadObjectModel(const std::filesystem::path& bundle) {
   const std::string file = bundle.string();
   // "<file>:/<section>", the prefix of a section's errors.
   auto where = [&](const char* section) { return file + ":/" + section; };
+  if (reader.HasSection(kPpfSection) && !reader.HasSection(kGraspSection)) {
+    throw InputError(file +
+                     ": a detection-only bundle (no grasps, e.g. built from a point cloud "
+                     "with --ppf-only): `kgrasp detect` can use it, grasping needs a "
+                     "bundle built from a mesh (`kgrasp bundle build --mesh`)");
+  }
   for (const char* section : {kPpfSection, kGraspSection, kCdsSection, kCollisionSection}) {
     if (!reader.HasSection(section)) {
       throw InputError(file + ": bundle has no '" + section +

@@ -93,16 +93,22 @@ TEST_F(ModelsCli, MeshInfoReportsAGoodFile) {
   const RunResult mm = RunCli("mesh info " + (dir / "bowl_mm.stl").string() + " --units mm --json");
   ASSERT_EQ(mm.exit_code, 0) << mm.output;
   const nlohmann::json j = nlohmann::json::parse(mm.output);
-  EXPECT_TRUE(j["watertight"].get<bool>());
-  EXPECT_EQ(j["triangles"].get<std::int64_t>(), MakeKitchenObject("bowl").mesh.num_faces());
-  EXPECT_EQ(j["non_manifold_edges"].get<std::int64_t>(), 0);
-  EXPECT_NEAR(j["bounding_box_max_m"][2].get<double>(), 0.065, 1e-6);
-  EXPECT_TRUE(j["warnings"].empty());
-  // Read in the wrong unit: still exit 0, with the warning in the report.
-  const RunResult m = RunCli("mesh info " + (dir / "bowl_mm.stl").string());
-  EXPECT_EQ(m.exit_code, 0) << m.output;
-  EXPECT_NE(m.output.find("warning:"), std::string::npos) << m.output;
-  EXPECT_NE(m.output.find("millimetres"), std::string::npos) << m.output;
+  EXPECT_TRUE(j["repair"]["after"]["closed"].get<bool>());
+  EXPECT_EQ(j["repair"]["after"]["triangles"].get<std::int64_t>(),
+            MakeKitchenObject("bowl").mesh.num_faces());
+  EXPECT_EQ(j["repair"]["before"]["non_manifold_edges"].get<std::int64_t>(), 0);
+  EXPECT_NEAR(j["frame"]["height_m"].get<double>(), 0.065, 0.2e-3);
+  EXPECT_EQ(j["frame"]["symmetry"], "z");
+  EXPECT_EQ(j["units"], "mm");
+  EXPECT_FALSE(j["units_guessed"].get<bool>());
+  // Without --units: guessed from the size, and said so.
+  const RunResult guess = RunCli("mesh info " + (dir / "bowl_mm.stl").string());
+  EXPECT_EQ(guess.exit_code, 0) << guess.output;
+  EXPECT_NE(guess.output.find("guessed mm"), std::string::npos) << guess.output;
+  // Told the wrong unit: an error naming the unit that fits.
+  const RunResult m = RunCli("mesh info " + (dir / "bowl_mm.stl").string() + " --units m");
+  EXPECT_EQ(m.exit_code, 1) << m.output;
+  EXPECT_NE(m.output.find("--units mm"), std::string::npos) << m.output;
 }
 
 TEST_F(ModelsCli, MeshInfoFailsOnCorruptEmptyAndMissingFiles) {
