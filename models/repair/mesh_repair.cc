@@ -320,8 +320,8 @@ RepairedMesh RepairMesh(const TriangleMesh& mesh, const std::string& label,
       msg << label << ": the mesh is not closed after repair (" << r.holes_left
           << " holes too large to fill; " << r.before.boundary_edges << " boundary and "
           << r.before.non_manifold_edges
-          << " non-manifold edges in the file); allow the watertight wrap or close it in a "
-             "modeller";
+          << " non-manifold edges in the file); without --no-wrap it is replaced by its "
+             "watertight wrap, or close it in a modeller";
       throw InputError(msg.str());
     }
     r.wrapped = true;

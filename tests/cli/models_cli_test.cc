@@ -111,6 +111,36 @@ TEST_F(ModelsCli, MeshInfoReportsAGoodFile) {
   EXPECT_NE(m.output.find("--units mm"), std::string::npos) << m.output;
 }
 
+// The three commands that read a user's mesh judge it alike: an open can that
+// hole filling cannot close is refused by each with --no-wrap, naming the flag.
+TEST_F(ModelsCli, MeshInfoGraspdbAndBundleBuildShareTheClosednessRule) {
+  const fs::path dir = testing::FreshTempDir("closedness_rule");
+  const TriangleMesh can = MakeKitchenObject("soda_can").mesh;
+  const double top = BoundingBox(can).max().z();
+  TriangleMesh open;
+  open.vertices = can.vertices;
+  open.faces.resize(3, 0);
+  for (Eigen::Index f = 0; f < can.num_faces(); ++f) {
+    if ((can.corner(f, 0) + can.corner(f, 1) + can.corner(f, 2)).z() / 3.0 > top - 0.01) continue;
+    open.faces.conservativeResize(3, open.num_faces() + 1);
+    open.faces.col(open.num_faces() - 1) = can.faces.col(f);
+  }
+  const std::string file = (dir / "open_can.obj").string();
+  WriteMeshFile(file, open, MeshFileFormat::kObj);
+  for (const std::string& command :
+       {"mesh info " + file, "graspdb build --mesh " + file + " -o " + (dir / "g.h5").string(),
+        "bundle build --mesh " + file + " -o " + (dir / "b.h5").string()}) {
+    const RunResult r = RunCli(command + " --no-wrap");
+    EXPECT_EQ(r.exit_code, 1) << command << "\n" << r.output;
+    EXPECT_NE(r.output.find(file + ": the mesh is not closed after repair"), std::string::npos)
+        << command << "\n"
+        << r.output;
+    EXPECT_NE(r.output.find("--no-wrap"), std::string::npos) << r.output;
+  }
+  EXPECT_FALSE(fs::exists(dir / "g.h5"));
+  EXPECT_FALSE(fs::exists(dir / "b.h5"));
+}
+
 TEST_F(ModelsCli, MeshInfoFailsOnCorruptEmptyAndMissingFiles) {
   const fs::path dir = testing::FreshTempDir("mesh_info_bad");
   std::string stl(80, ' ');

@@ -152,7 +152,7 @@ TEST(MeshRepair, WrapsWhatCannotBeClosedOrRefusesWhenTold) {
     const std::string what = e.what();
     EXPECT_NE(what.find("open_can.ply"), std::string::npos) << what;
     EXPECT_NE(what.find("not closed"), std::string::npos) << what;
-    EXPECT_NE(what.find("wrap"), std::string::npos) << what;
+    EXPECT_NE(what.find("--no-wrap"), std::string::npos) << what;
   }
 }
 

@@ -108,7 +108,8 @@ TEST(CloudBundle, TheRealMilkCartonIsFoundInTheKinectScene) {
   const fs::path dir = testing::FreshTempDir("cloud_bundle_milk");
   CloudBundleOptions o;
   o.name = "milk";
-  const CloudBundleSummary s = CompileCloudBundle(clouds / "milk_model_view.pcd", o, dir / "milk.h5");
+  const CloudBundleSummary s =
+      CompileCloudBundle(clouds / "milk_model_view.pcd", o, dir / "milk.h5");
   const PpfModelFolder folder = LoadPpfModelFolder(dir);
   const CloudDetection r = DetectCloud(
       folder.models, SegmentCloud(ReadPointCloud(clouds / "milk_cartoon_all_small_clorox.pcd")));
