@@ -1,14 +1,20 @@
-// kgrasp bundle build --object NAME|--mesh FILE [--units m|mm] [--symmetry z|none]
-//   [--name NAME] [--demos DIR] [--seed S] [--force] -o BUNDLE.h5
+// kgrasp bundle build --object NAME|--mesh FILE [--units m|mm|cm|in|auto] [--scale S]
+//   [--up AXIS] [--symmetry z|none|auto] [--name NAME] [--demos DIR] [--seed S]
+//   [--force] -o BUNDLE.h5
 // Builds one object's model bundle (PPF model, grasps, reaching dynamics,
 // collision pieces); skipped when the bundle is up to date with its sources.
+// A mesh file is prepared as `mesh info` shows (unit, repair, object frame).
+// kgrasp bundle build --cloud FILE.pcd|.ply --ppf-only [--units m|mm] -o B.h5
+// builds a detection-only bundle (PPF model only) from a point cloud of one object.
 
 #include <iostream>
 #include <memory>
 
 #include "cli/command_registry.h"
+#include "cli/mesh_flags.h"
 #include "cli/progress_line.h"
 #include "learn/bundle_compiler/bundle_compiler.h"
+#include "learn/bundle_compiler/cloud_bundle_compiler.h"
 #include "runtime/common/error.h"
 
 namespace kg::cli {
@@ -17,8 +23,9 @@ namespace {
 struct Options {
   std::string object;
   std::string mesh;
-  std::string units = "m";
-  std::string symmetry;
+  std::string cloud;
+  bool ppf_only = false;
+  MeshFlags mesh_flags;
   std::string name;
   std::string demos = "demos";
   std::string output;
@@ -26,14 +33,45 @@ struct Options {
   bool force = false;
 };
 
+int RunCloud(const Options& opt) {
+  if (!opt.ppf_only) {
+    throw ArgumentError(
+        "--cloud builds a detection-only bundle: add --ppf-only (a point cloud gives no closed "
+        "surface for grasps; build those from a mesh with --mesh)");
+  }
+  CloudBundleOptions options;
+  options.name = opt.name;
+  options.seed = opt.seed;
+  if (opt.mesh_flags.units == "mm") {
+    options.unit = LengthUnit::kMillimetres;
+  } else if (opt.mesh_flags.units != "m" && opt.mesh_flags.units != "auto") {
+    throw ArgumentError("--units: a cloud is in m or mm, got '" + opt.mesh_flags.units + "'");
+  }
+  const MeshFlags defaults;
+  if (opt.mesh_flags.scale > 0 || opt.mesh_flags.up != defaults.up ||
+      opt.mesh_flags.symmetry != defaults.symmetry || opt.mesh_flags.no_wrap) {
+    throw ArgumentError("--scale, --up, --symmetry and --no-wrap apply to --mesh only");
+  }
+  const CloudBundleSummary s = CompileCloudBundle(opt.cloud, options, opt.output);
+  std::cout << s.BriefReport() << "\nwrote " << opt.output << "\n";
+  return 0;
+}
+
 int Run(const Options& opt) {
-  if (opt.object.empty() == opt.mesh.empty())
-    throw ArgumentError("give exactly one of --object and --mesh");
+  if (!opt.object.empty() + !opt.mesh.empty() + !opt.cloud.empty() != 1)
+    throw ArgumentError("give exactly one of --object, --mesh and --cloud");
+  if (!opt.cloud.empty()) return RunCloud(opt);
+  if (opt.ppf_only) throw ArgumentError("--ppf-only applies to --cloud only");
+  const MeshFlags defaults;
+  if (!opt.object.empty() && (opt.mesh_flags.units != defaults.units || opt.mesh_flags.scale > 0 ||
+                              opt.mesh_flags.up != defaults.up || opt.mesh_flags.no_wrap)) {
+    throw ArgumentError("--units, --scale, --up and --no-wrap apply to --mesh only");
+  }
   BundleSource src = opt.object.empty()
-                         ? BundleSource::MeshFile(opt.mesh, ParseMeshUnits(opt.units), opt.demos)
+                         ? BundleSource::MeshFile(opt.mesh, opt.mesh_flags.ToOptions(), opt.demos)
                          : BundleSource::Kitchenware(opt.object, opt.demos);
   src.name = opt.name;
-  if (!opt.symmetry.empty()) src.symmetry = ParseSymmetry(opt.symmetry);
+  if (opt.mesh_flags.symmetry != "auto") src.symmetry = ParseSymmetry(opt.mesh_flags.symmetry);
   BundleCompilerOptions options;
   options.seed = opt.seed;
   options.force = opt.force;
@@ -59,13 +97,13 @@ const Registrar kReg(
       auto opt = std::make_shared<Options>();
       app.add_option("--object", opt->object,
                      "a shipped object (mug, wine_glass, soda_can, tapered_cup, bowl, plate)");
-      app.add_option("--mesh", opt->mesh, "a closed mesh file (.obj, .ply, .stl)");
-      app.add_option("--units", opt->units, "unit of the mesh file's coordinates")
-          ->check(CLI::IsMember({"m", "mm"}));
-      app.add_option("--symmetry", opt->symmetry,
-                     "z (symmetric about the object z axis) or none; default: the "
-                     "object's own, none for a mesh")
-          ->check(CLI::IsMember({"z", "none"}));
+      app.add_option("--mesh", opt->mesh,
+                     "a mesh file (.obj, .ply, .stl): repaired and put in its object frame");
+      app.add_option("--cloud", opt->cloud,
+                     "a point cloud of one object (.pcd, .ply), with --ppf-only: a detection-only "
+                     "bundle (normals estimated where the file has none)");
+      app.add_flag("--ppf-only", opt->ppf_only, "with --cloud: build only the PPF model");
+      opt->mesh_flags.Add(app);
       app.add_option("--name", opt->name,
                      "object name in the bundle (default: the object, or the mesh file's stem)");
       app.add_option("--demos", opt->demos, "folder of reach demonstration CSVs")

@@ -93,16 +93,52 @@ TEST_F(ModelsCli, MeshInfoReportsAGoodFile) {
   const RunResult mm = RunCli("mesh info " + (dir / "bowl_mm.stl").string() + " --units mm --json");
   ASSERT_EQ(mm.exit_code, 0) << mm.output;
   const nlohmann::json j = nlohmann::json::parse(mm.output);
-  EXPECT_TRUE(j["watertight"].get<bool>());
-  EXPECT_EQ(j["triangles"].get<std::int64_t>(), MakeKitchenObject("bowl").mesh.num_faces());
-  EXPECT_EQ(j["non_manifold_edges"].get<std::int64_t>(), 0);
-  EXPECT_NEAR(j["bounding_box_max_m"][2].get<double>(), 0.065, 1e-6);
-  EXPECT_TRUE(j["warnings"].empty());
-  // Read in the wrong unit: still exit 0, with the warning in the report.
-  const RunResult m = RunCli("mesh info " + (dir / "bowl_mm.stl").string());
-  EXPECT_EQ(m.exit_code, 0) << m.output;
-  EXPECT_NE(m.output.find("warning:"), std::string::npos) << m.output;
-  EXPECT_NE(m.output.find("millimetres"), std::string::npos) << m.output;
+  EXPECT_TRUE(j["repair"]["after"]["closed"].get<bool>());
+  EXPECT_EQ(j["repair"]["after"]["triangles"].get<std::int64_t>(),
+            MakeKitchenObject("bowl").mesh.num_faces());
+  EXPECT_EQ(j["repair"]["before"]["non_manifold_edges"].get<std::int64_t>(), 0);
+  EXPECT_NEAR(j["frame"]["height_m"].get<double>(), 0.065, 0.2e-3);
+  EXPECT_EQ(j["frame"]["symmetry"], "z");
+  EXPECT_EQ(j["units"], "mm");
+  EXPECT_FALSE(j["units_guessed"].get<bool>());
+  // Without --units: guessed from the size, and said so.
+  const RunResult guess = RunCli("mesh info " + (dir / "bowl_mm.stl").string());
+  EXPECT_EQ(guess.exit_code, 0) << guess.output;
+  EXPECT_NE(guess.output.find("guessed mm"), std::string::npos) << guess.output;
+  // Told the wrong unit: an error naming the unit that fits.
+  const RunResult m = RunCli("mesh info " + (dir / "bowl_mm.stl").string() + " --units m");
+  EXPECT_EQ(m.exit_code, 1) << m.output;
+  EXPECT_NE(m.output.find("--units mm"), std::string::npos) << m.output;
+}
+
+// The three commands that read a user's mesh judge it alike: an open can that
+// hole filling cannot close is refused by each with --no-wrap, naming the flag.
+TEST_F(ModelsCli, MeshInfoGraspdbAndBundleBuildShareTheClosednessRule) {
+  const fs::path dir = testing::FreshTempDir("closedness_rule");
+  const TriangleMesh can = MakeKitchenObject("soda_can").mesh;
+  const double top = BoundingBox(can).max().z();
+  TriangleMesh open;
+  open.vertices = can.vertices;
+  open.faces.resize(3, 0);
+  for (Eigen::Index f = 0; f < can.num_faces(); ++f) {
+    if ((can.corner(f, 0) + can.corner(f, 1) + can.corner(f, 2)).z() / 3.0 > top - 0.01) continue;
+    open.faces.conservativeResize(3, open.num_faces() + 1);
+    open.faces.col(open.num_faces() - 1) = can.faces.col(f);
+  }
+  const std::string file = (dir / "open_can.obj").string();
+  WriteMeshFile(file, open, MeshFileFormat::kObj);
+  for (const std::string& command :
+       {"mesh info " + file, "graspdb build --mesh " + file + " -o " + (dir / "g.h5").string(),
+        "bundle build --mesh " + file + " -o " + (dir / "b.h5").string()}) {
+    const RunResult r = RunCli(command + " --no-wrap");
+    EXPECT_EQ(r.exit_code, 1) << command << "\n" << r.output;
+    EXPECT_NE(r.output.find(file + ": the mesh is not closed after repair"), std::string::npos)
+        << command << "\n"
+        << r.output;
+    EXPECT_NE(r.output.find("--no-wrap"), std::string::npos) << r.output;
+  }
+  EXPECT_FALSE(fs::exists(dir / "g.h5"));
+  EXPECT_FALSE(fs::exists(dir / "b.h5"));
 }
 
 TEST_F(ModelsCli, MeshInfoFailsOnCorruptEmptyAndMissingFiles) {
