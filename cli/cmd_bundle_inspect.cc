@@ -6,6 +6,7 @@
 
 #include "cli/command_registry.h"
 #include "runtime/bundle/bundle_reader.h"
+#include "runtime/bundle/bundle_sections.h"
 
 namespace kg::cli {
 namespace {
@@ -73,6 +74,19 @@ void PrintTree(const nlohmann::json& node, const std::string& indent) {
   }
 }
 
+// The collision pieces' figures the bundle compiler stores (null when the
+// bundle has none: built before they were measured).
+nlohmann::json CollisionFit(const BundleReader& reader) {
+  if (!reader.HasSection(kCollisionSection)) return nullptr;
+  const h5::Group g = reader.Section(kCollisionSection);
+  if (!g.HasAttr("pieces_phantom_max_m")) return nullptr;
+  return {{"pieces", g.GetInt("pieces_count")},
+          {"method", g.GetString("pieces_method")},
+          {"coverage_max_m", g.GetDouble("pieces_coverage_max_m")},
+          {"phantom_max_m", g.GetDouble("pieces_phantom_max_m")},
+          {"surface_closed", g.GetInt("pieces_surface_closed") != 0}};
+}
+
 int Run(const Options& opt) {
   const BundleReader reader(opt.file);
   const BundleMeta& m = reader.meta();
@@ -90,6 +104,7 @@ int Run(const Options& opt) {
                  {"seed", m.seed},
                  {"source_hash", m.source_hash},
                  {"created_utc", m.created_utc}};
+    j["collision"] = CollisionFit(reader);
     j["sections"] = sections;
     std::cout << j.dump(2) << "\n";
     return 0;
@@ -101,8 +116,17 @@ int Run(const Options& opt) {
             << "  seed           " << m.seed << "\n"
             << "  source hash    " << m.source_hash << "\n"
             << "  created        " << m.created_utc << "\n"
-            << "  build params   " << m.build_params << "\n"
-            << "  sections       " << (sections.empty() ? "(none)" : "") << "\n";
+            << "  build params   " << m.build_params << "\n";
+  const nlohmann::json fit = CollisionFit(reader);
+  if (!fit.is_null()) {
+    std::cout << "  collision      " << fit["pieces"].get<int>() << " convex pieces ("
+              << fit["method"].get<std::string>() << "), every surface sample within "
+              << 1000 * fit["coverage_max_m"].get<double>()
+              << " mm of a piece, every piece point within "
+              << 1000 * fit["phantom_max_m"].get<double>() << " mm of the "
+              << (fit["surface_closed"].get<bool>() ? "object" : "surface") << "\n";
+  }
+  std::cout << "  sections       " << (sections.empty() ? "(none)" : "") << "\n";
   for (const auto& [name, node] : sections.items()) {
     std::cout << "    " << name << "/\n";
     PrintTree(node, "      ");

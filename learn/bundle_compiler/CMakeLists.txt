@@ -1,8 +1,12 @@
 # The bundle compiler: PPF model, grasp database, reaching dynamics and
 # collision geometry of one object built into one model bundle, cached by
-# source hash; the yaw-robustness filter of symmetric objects' grasps; and
-# the voxel convex decomposition for imported meshes.
+# source hash; the yaw-robustness filter of symmetric objects' grasps; the
+# shell convex decomposition for imported meshes and its two-way measure
+# (CGAL's AABB tree, header-only, for the surface queries).
+find_package(CGAL 5 REQUIRED)
 kg_add_library(NAME bundle_compiler
-  SOURCES voxel_convex_pieces.cc yaw_robust_grasps.cc bundle_compiler.cc
+  SOURCES surface_queries.cc piece_fit.cc shell_convex_pieces.cc yaw_robust_grasps.cc
+          bundle_compiler.cc
   PUBLIC_DEPS kg::learn_ppf kg::graspdb kg::cds kg::models kg::bundle kg::geometry
-  PRIVATE_DEPS kg::grasp_hypotheses kg::grasp kg::demos_io kg::dynamics kg::common nlohmann_json::nlohmann_json)
+  PRIVATE_DEPS kg::grasp_hypotheses kg::grasp kg::demos_io kg::dynamics kg::common
+               nlohmann_json::nlohmann_json CGAL::CGAL)

@@ -200,6 +200,10 @@ bool BundleCompilerOptions::IsValid(std::string* error) const {
     if (error) *error = "collision: " + why;
     return false;
   }
+  if (!collision_fit.IsValid(&why)) {
+    if (error) *error = "collision_fit: " + why;
+    return false;
+  }
   if (!cds.IsValid(&why)) {
     if (error) *error = "cds: " + why;
     return false;
@@ -213,8 +217,15 @@ std::string BundleCompilerOptions::ToJson() const {
   j["ppf"] = PpfOptionsJson(ppf);
   j["grasps"] = nlohmann::json::parse(grasps.ToJson());
   j["yaw_robust"] = {{"yaws", yaw_robust.yaws}, {"width_tolerance", yaw_robust.width_tolerance}};
-  j["collision"] = {{"cells_along_longest", collision.cells_along_longest},
-                    {"max_pieces", collision.max_pieces}};
+  j["collision"] = {{"method", "shell"},
+                    {"max_pieces", collision.max_pieces},
+                    {"split_tolerance", collision.split_tolerance},
+                    {"sample_spacing", collision.sample_spacing},
+                    {"max_samples", collision.max_samples},
+                    {"sheet_half_thickness", collision.sheet_half_thickness},
+                    {"max_depth_rel", collision.max_depth_rel},
+                    {"depth_per_width", collision.depth_per_width},
+                    {"unsplit_above", collision.unsplit_above}};
   j["cds"] = {{"K_master", cds.master.num_components},
               {"K_slave", cds.slave.num_components},
               {"K_inference", cds.inference.num_components},
@@ -242,6 +253,9 @@ std::string BundleBuildSummary::BriefReport() const {
     << "  cds     " << demos << " demos, K master/slave/inference " << cds.master.num_components
     << "/" << cds.slave.num_components << "/" << cds.inference_components << ", |E[xi_A | 0]| "
     << cds.constraint_residual << " m, stable, " << cds_s << " s\n"
+    << "  pieces  " << convex_pieces << ", surface within " << 1000 * collision_fit.coverage_max
+    << " mm of a piece, pieces within " << 1000 * collision_fit.phantom_max << " mm of the object, "
+    << collision_s << " s\n"
     << "  time    " << total_s << " s (ppf " << ppf_s << ", grasps " << grasps_s << ", cds "
     << cds_s << ", collision " << collision_s << ")";
   return s.str();
@@ -330,10 +344,14 @@ BundleBuildSummary CompileBundle(const BundleSource& source, const BundleCompile
   report("collision", 0.0);
   t = Clock::now();
   CollisionGeometry collision{loaded.mesh, loaded.convex_pieces};
-  if (collision.convex_pieces.empty()) {
-    collision.convex_pieces = VoxelConvexPieces(loaded.mesh, loaded.name, options.collision).pieces;
+  const bool decomposed = collision.convex_pieces.empty();
+  if (decomposed) {
+    ShellPiecesOptions shell = options.collision;
+    shell.seed = options.seed;
+    collision.convex_pieces = ShellConvexPieces(loaded.mesh, loaded.name, shell).pieces;
   }
   sum.convex_pieces = static_cast<int>(collision.convex_pieces.size());
+  sum.collision_fit = MeasurePieceFit(loaded.mesh, collision.convex_pieces, options.collision_fit);
   sum.collision_s = Seconds(t, Clock::now());
 
   report("write", 0.0);
@@ -355,6 +373,12 @@ BundleBuildSummary CompileBundle(const BundleSource& source, const BundleCompile
     WriteCdsModel(cds_group, cds.model);
     h5::Group collision_group = writer.CreateSection(kCollisionSection);
     WriteCollisionGeometry(collision_group, collision);
+    collision_group.SetAttr("pieces_method", decomposed ? "shell" : "shipped");
+    collision_group.SetAttr("pieces_count", static_cast<std::int64_t>(sum.convex_pieces));
+    collision_group.SetAttr("pieces_coverage_max_m", sum.collision_fit.coverage_max);
+    collision_group.SetAttr("pieces_phantom_max_m", sum.collision_fit.phantom_max);
+    collision_group.SetAttr("pieces_surface_closed",
+                            static_cast<std::int64_t>(sum.collision_fit.closed));
   }
   writer.Commit();
   sum.total_s = Seconds(t0, Clock::now());

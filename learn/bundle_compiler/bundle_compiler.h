@@ -25,7 +25,8 @@
 #include <vector>
 
 #include "grasp_db/database/grasp_database.h"
-#include "learn/bundle_compiler/voxel_convex_pieces.h"
+#include "learn/bundle_compiler/piece_fit.h"
+#include "learn/bundle_compiler/shell_convex_pieces.h"
 #include "learn/bundle_compiler/yaw_robust_grasps.h"
 #include "learn/cds/cds_learner.h"
 #include "learn/ppf/ppf_model_builder.h"
@@ -52,10 +53,11 @@ struct BundleSource {
 };
 
 struct BundleCompilerOptions {
-  PpfBuildOptions ppf;           // Drost/symmetric PPF model (mode follows the symmetry)
-  GraspDatabaseOptions grasps;   // BADGr + WSG 50 checks + quality
-  YawRobustOptions yaw_robust;   // z-symmetric objects keep only grasps that hold at every yaw
-  VoxelPiecesOptions collision;  // convex pieces of a mesh file (shipped objects bring theirs)
+  PpfBuildOptions ppf;            // Drost/symmetric PPF model (mode follows the symmetry)
+  GraspDatabaseOptions grasps;    // BADGr + WSG 50 checks + quality
+  YawRobustOptions yaw_robust;    // z-symmetric objects keep only grasps that hold at every yaw
+  ShellPiecesOptions collision;   // convex pieces of a mesh file (shipped objects bring theirs)
+  PieceFitOptions collision_fit;  // the pieces' two-way distances to the surface (every bundle)
   CdsOptions cds;          // reach dynamics from the demonstrations (master, slave, inference)
   std::uint32_t seed = 1;  // every random choice: PPF sampling, grasp database, learning
   bool force = false;      // rebuild even when the target is up to date
@@ -72,6 +74,7 @@ struct BundleBuildSummary {
   Symmetry symmetry = Symmetry::kNone;
   int triangles = 0;
   int convex_pieces = 0;
+  PieceFit collision_fit;       // filled when built: coverage and phantom distances of the pieces
   PpfBuildSummary ppf;          // filled when built
   GraspDatabaseSummary grasps;  // filled when built
   int grasps_stored = 0;        // grasps in the bundle (after the yaw-robustness filter)

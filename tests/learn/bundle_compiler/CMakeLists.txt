@@ -1,1 +1,2 @@
-kg_add_test(voxel_convex_pieces_test.cc DEPS kg::bundle_compiler kg::models)
+kg_add_test(shell_convex_pieces_test.cc DEPS kg::bundle_compiler kg::models)
+kg_add_test(piece_fit_test.cc DEPS kg::bundle_compiler kg::models)

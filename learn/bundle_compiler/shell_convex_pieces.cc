@@ -1,0 +1,402 @@
+#include "learn/bundle_compiler/shell_convex_pieces.h"
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/convex_hull_3.h>
+
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <random>
+#include <sstream>
+
+#include "learn/bundle_compiler/piece_fit.h"
+#include "learn/bundle_compiler/surface_queries.h"
+#include "runtime/common/error.h"
+
+namespace kg {
+namespace {
+
+using Epick = CGAL::Exact_predicates_inexact_constructions_kernel;
+
+// The convex hull of `pts` ((3 x n), metres) by CGAL's quickhull, as a
+// closed outward triangle mesh; empty when the points are coplanar.
+TriangleMesh Hull(const Eigen::Matrix3Xd& pts) {
+  if (pts.cols() < 4) return {};
+  // Coplanar (or collinear, or repeated) points have no volume: the spread
+  // across their flattest principal direction is (nearly) zero.
+  const Eigen::Matrix3Xd centred = pts.colwise() - pts.rowwise().mean();
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(centred * centred.transpose());
+  const double flat = eig.eigenvalues()(0), wide = eig.eigenvalues()(2);
+  if (!(flat > 1e-12 * wide) || !(wide > 0)) return {};
+  std::vector<Epick::Point_3> in;
+  in.reserve(pts.cols());
+  for (Eigen::Index i = 0; i < pts.cols(); ++i) in.emplace_back(pts(0, i), pts(1, i), pts(2, i));
+  CGAL::Surface_mesh<Epick::Point_3> hull;
+  CGAL::convex_hull_3(in.begin(), in.end(), hull);
+  if (hull.number_of_faces() < 4) return {};
+  TriangleMesh out;
+  out.vertices.resize(3, hull.number_of_vertices());
+  std::vector<int> index(hull.number_of_vertices(), -1);
+  int next = 0;
+  for (auto v : hull.vertices()) {
+    const Epick::Point_3& q = hull.point(v);
+    index[v.idx()] = next;
+    out.vertices.col(next++) = Eigen::Vector3d(q.x(), q.y(), q.z());
+  }
+  out.faces.resize(3, hull.number_of_faces());
+  int f = 0;
+  for (auto face : hull.faces()) {
+    int k = 0;
+    for (auto v : CGAL::vertices_around_face(hull.halfedge(face), hull))
+      out.faces(k++, f) = index[v.idx()];
+    ++f;
+  }
+  return out;
+}
+
+// About `n` surface samples spread evenly: 4n random samples thinned by
+// dart throwing so that no two kept ones are closer than 0.7 x `spacing`
+// (random samples alone leave gaps of several spacings, which the pieces
+// would not cover).
+Surflets EvenSamples(const TriangleMesh& mesh, Eigen::Index n, double spacing) {
+  std::mt19937 rng(0x5eed);
+  const Surflets dense = SampleSurface(mesh, 4 * n, rng);
+  const double r = 0.7 * spacing;
+  const double cell = r;
+  auto key = [&](const Eigen::Vector3d& p) {
+    const Eigen::Vector3i c = (p / cell).array().floor().cast<int>();
+    return std::array<int, 3>{c.x(), c.y(), c.z()};
+  };
+  std::map<std::array<int, 3>, std::vector<int>> grid;
+  std::vector<int> kept;
+  for (Eigen::Index i = 0; i < dense.size(); ++i) {
+    const Eigen::Vector3d p = dense.points.col(i);
+    const std::array<int, 3> c = key(p);
+    bool free = true;
+    for (int dx = -1; dx <= 1 && free; ++dx)
+      for (int dy = -1; dy <= 1 && free; ++dy)
+        for (int dz = -1; dz <= 1 && free; ++dz) {
+          const auto it = grid.find({c[0] + dx, c[1] + dy, c[2] + dz});
+          if (it == grid.end()) continue;
+          for (int j : it->second) {
+            if ((dense.points.col(j) - p).squaredNorm() < r * r) {
+              free = false;
+              break;
+            }
+          }
+        }
+    if (!free) continue;
+    grid[c].push_back(static_cast<int>(i));
+    kept.push_back(static_cast<int>(i));
+  }
+  Surflets out;
+  out.resize(static_cast<Eigen::Index>(kept.size()));
+  for (size_t k = 0; k < kept.size(); ++k) {
+    out.points.col(k) = dense.points.col(kept[k]);
+    out.normals.col(k) = dense.normals.col(kept[k]);
+  }
+  return out;
+}
+
+// Points on the faces (and as many in the volume) of a piece checked while
+// splitting and merging, and in the final check of every piece.
+constexpr int kQuickPoints = 128;
+constexpr int kFinalPoints = 768;
+
+// A group of samples and, once evaluated, its piece.
+struct Group {
+  std::vector<int> samples;                                // indices into the samples
+  TriangleMesh piece;                                      // empty until evaluated
+  double reach = std::numeric_limits<double>::infinity();  // metres outside the object
+  bool splittable = true;
+};
+
+class Decomposer {
+ public:
+  Decomposer(const TriangleMesh& mesh, const ShellPiecesOptions& options)
+      : options_(options), surface_(mesh), closed_(BoundsSolid(mesh)), rng_(options.seed) {
+    const double area = SurfaceArea(mesh);
+    const double wanted = area / (options.sample_spacing * options.sample_spacing);
+    const double n_wanted = std::clamp(wanted, 1000.0, static_cast<double>(options.max_samples));
+    const double spacing = std::sqrt(area / n_wanted);
+    samples_ = EvenSamples(mesh, static_cast<Eigen::Index>(n_wanted), spacing);
+    const Eigen::Index n = samples_.size();
+    const double diagonal = BoundingDiagonal(mesh);
+    const double max_depth = options.max_depth_rel * diagonal;
+    const double t_near = 1e-6 * diagonal;
+    depth_.resize(n);
+    for (Eigen::Index i = 0; i < n; ++i) {
+      depth_(i) = 0.0;  // a slab of +-sheet_half_thickness
+      if (!closed_) continue;
+      // Only a ray that leaves the solid through the wall's far side: one
+      // that slips through a crack or grazes an edge and meets an outer
+      // face would bridge a cavity.
+      const SurfaceQueries::Crossing c =
+          surface_.FirstCrossing(samples_.points.col(i), -samples_.normals.col(i), t_near);
+      if (c.exiting) depth_(i) = std::min(c.t, max_depth);
+    }
+  }
+
+  bool closed() const { return closed_; }
+  // Re-measures the group's piece with `n` points on its faces and `n` in
+  // its volume.
+  void Recheck(Group& g, int n) { g.reach = std::max(g.reach, Reach(g.piece, n)); }
+  Eigen::AlignedBox3d Box(const Group& g) const {
+    Eigen::AlignedBox3d box;
+    for (int i : g.samples) box.extend(samples_.points.col(i));
+    return box;
+  }
+  Eigen::Index num_samples() const { return samples_.size(); }
+  int evaluations() const { return evaluations_; }
+
+  // Builds the group's piece and its reach outside the object.
+  void Evaluate(Group& g) {
+    if (static_cast<int>(g.samples.size()) > options_.unsplit_above) return;
+    // Segments no deeper than the group is wide: where walls meet at an
+    // edge (a base and a side), deep segments of the two sides would span the
+    // corner beyond the solid; a small group stays near its patch.
+    const Eigen::AlignedBox3d box = Box(g);
+    const double cap = options_.depth_per_width * box.diagonal().norm();
+    Eigen::Matrix3Xd pts(3, 2 * g.samples.size());
+    for (size_t k = 0; k < g.samples.size(); ++k) {
+      const int i = g.samples[k];
+      const Eigen::Vector3d p = samples_.points.col(i);
+      const Eigen::Vector3d n = samples_.normals.col(i);
+      if (depth_(i) > 0) {
+        pts.col(2 * k) = p;
+        pts.col(2 * k + 1) = p - std::min(depth_(i), cap) * n;
+      } else {
+        pts.col(2 * k) = p + options_.sheet_half_thickness * n;
+        pts.col(2 * k + 1) = p - options_.sheet_half_thickness * n;
+      }
+    }
+    ++evaluations_;
+    g.piece = Hull(pts);
+    if (g.piece.empty()) {
+      // Too few, collinear or coplanar points (a group of one or two
+      // samples): a box of +-sheet_half_thickness about each point.
+      const double h = options_.sheet_half_thickness;
+      Eigen::Matrix3Xd boxed(3, 8 * pts.cols());
+      for (int c = 0; c < 8; ++c) {
+        const Eigen::Vector3d corner(c & 1 ? h : -h, c & 2 ? h : -h, c & 4 ? h : -h);
+        boxed.middleCols(c * pts.cols(), pts.cols()) = pts.colwise() + corner;
+      }
+      g.piece = Hull(boxed);
+    }
+    g.reach = Reach(g.piece, kQuickPoints);
+  }
+
+  // Splits across one of the two principal axes of the samples' positions,
+  // at their mean: the one whose halves' pieces reach least outside the
+  // object (both halves are evaluated).
+  std::pair<Group, Group> Split(const Group& g) {
+    Eigen::Matrix3Xd pts(3, g.samples.size());
+    for (size_t k = 0; k < g.samples.size(); ++k) pts.col(k) = samples_.points.col(g.samples[k]);
+    const Eigen::Vector3d mean = pts.rowwise().mean();
+    const Eigen::Matrix3d axes = PrincipalAxes(pts);
+    std::pair<Group, Group> best;
+    double best_reach = std::numeric_limits<double>::infinity();
+    for (int a = 2; a >= 1; --a) {
+      std::pair<Group, Group> out;
+      for (size_t k = 0; k < g.samples.size(); ++k) {
+        ((pts.col(k) - mean).dot(axes.col(a)) < 0 ? out.first : out.second)
+            .samples.push_back(g.samples[k]);
+      }
+      if (out.first.samples.empty() || out.second.samples.empty()) continue;
+      Evaluate(out.first);
+      Evaluate(out.second);
+      const double reach = std::max(out.first.reach, out.second.reach);
+      if (best.first.samples.empty() || reach < best_reach) {
+        best = std::move(out);
+        best_reach = reach;
+      }
+      if (static_cast<int>(g.samples.size()) > 2 * options_.unsplit_above) break;
+    }
+    return best;
+  }
+
+ private:
+  // Columns: eigenvectors of the points' covariance, ascending eigenvalues.
+  static Eigen::Matrix3d PrincipalAxes(const Eigen::Matrix3Xd& pts) {
+    const Eigen::Matrix3Xd c = pts.colwise() - pts.rowwise().mean();
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(c * c.transpose());
+    return eig.eigenvectors();
+  }
+
+  // Largest distance outside the object of the piece's vertices and of
+  // points on its faces and in its volume.
+  double Reach(const TriangleMesh& piece, int n) {
+    const Surflets on = SampleSurface(piece, n, rng_);
+    const Eigen::Vector3d centroid = piece.vertices.rowwise().mean();
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    double worst = 0.0;
+    auto test = [&](const Eigen::Vector3d& p) {
+      const double d = surface_.Distance(p);
+      if (d <= worst) return;
+      if (closed_ && surface_.IsInside(p)) return;
+      worst = d;
+    };
+    // A piece far beyond the tolerance needs no exact figure: stop early.
+    const double enough = 2 * options_.split_tolerance;
+    for (Eigen::Index v = 0; v < piece.num_vertices() && worst <= enough; ++v)
+      test(piece.vertices.col(v));
+    for (Eigen::Index i = 0; i < on.size() && worst <= enough; ++i) {
+      test(on.points.col(i));
+      test(centroid + std::cbrt(unit(rng_)) * (on.points.col(i) - centroid));
+    }
+    return worst;
+  }
+
+  const ShellPiecesOptions& options_;
+  SurfaceQueries surface_;
+  bool closed_;
+  std::mt19937 rng_;
+  Surflets samples_;
+  Eigen::VectorXd depth_;  // (N) metres of material inward of each sample; 0: a slab
+  int evaluations_ = 0;
+};
+
+}  // namespace
+
+// Splitting may go this many times past max_pieces before the merge pass.
+constexpr int kOversplit = 3;
+
+// Splits the group reaching farthest outside the object until every group
+// is within the tolerance or there are kOversplit x max_pieces groups.
+void SplitWorst(Decomposer& dec, const ShellPiecesOptions& options, std::vector<Group>& groups) {
+  while (true) {
+    int worst = -1;
+    for (size_t k = 0; k < groups.size(); ++k) {
+      const Group& g = groups[k];
+      if (!g.splittable || g.reach <= options.split_tolerance) continue;
+      if (worst < 0 || g.reach > groups[worst].reach) worst = static_cast<int>(k);
+    }
+    if (worst < 0 || static_cast<int>(groups.size()) >= kOversplit * options.max_pieces) break;
+    auto [a, b] = dec.Split(groups[worst]);
+    if (a.samples.empty() || b.samples.empty()) {
+      groups[worst].splittable = false;
+      continue;
+    }
+    groups[worst] = std::move(a);
+    groups.push_back(std::move(b));
+  }
+}
+
+// Merges pairs of neighbouring groups (their samples' boxes within two
+// sample spacings) whose joint piece stays within the tolerance, smallest
+// joint box first, until no pair merges: splitting worst-first leaves
+// halves that a neighbour from another branch could have taken.
+void MergeNeighbours(Decomposer& dec, const ShellPiecesOptions& options,
+                     std::vector<Group>& groups) {
+  const double gap = 2 * options.sample_spacing;
+  std::vector<Eigen::AlignedBox3d> boxes(groups.size());
+  for (size_t k = 0; k < groups.size(); ++k) boxes[k] = dec.Box(groups[k]);
+  std::vector<std::vector<char>> tried(groups.size(), std::vector<char>(groups.size(), 0));
+  while (true) {
+    int best_a = -1, best_b = -1;
+    double best_size = std::numeric_limits<double>::infinity();
+    for (size_t a = 0; a < groups.size(); ++a) {
+      for (size_t b = a + 1; b < groups.size(); ++b) {
+        if (tried[a][b]) continue;
+        Eigen::AlignedBox3d ea = boxes[a];
+        ea.min().array() -= gap;
+        ea.max().array() += gap;
+        if (!ea.intersects(boxes[b])) continue;
+        const double size = boxes[a].merged(boxes[b]).diagonal().norm();
+        if (size < best_size) {
+          best_size = size;
+          best_a = static_cast<int>(a);
+          best_b = static_cast<int>(b);
+        }
+      }
+    }
+    if (best_a < 0) return;
+    tried[best_a][best_b] = 1;
+    Group joint;
+    joint.samples = groups[best_a].samples;
+    joint.samples.insert(joint.samples.end(), groups[best_b].samples.begin(),
+                         groups[best_b].samples.end());
+    dec.Evaluate(joint);
+    if (joint.reach > options.split_tolerance) continue;
+    groups[best_a] = std::move(joint);
+    boxes[best_a] = boxes[best_a].merged(boxes[best_b]);
+    groups.erase(groups.begin() + best_b);
+    boxes.erase(boxes.begin() + best_b);
+    tried.erase(tried.begin() + best_b);
+    for (auto& row : tried) row.erase(row.begin() + best_b);
+    for (size_t k = 0; k < groups.size(); ++k)
+      tried[std::min<size_t>(k, best_a)][std::max<size_t>(k, best_a)] = 0;
+  }
+}
+
+bool ShellPiecesOptions::IsValid(std::string* error) const {
+  auto fail = [&](const char* why) {
+    if (error) *error = why;
+    return false;
+  };
+  if (max_pieces < 1) return fail("max_pieces must be >= 1");
+  if (!(split_tolerance > 0)) return fail("split_tolerance must be > 0");
+  if (!(sample_spacing > 0)) return fail("sample_spacing must be > 0");
+  if (max_samples < 1000) return fail("max_samples must be >= 1000");
+  if (!(sheet_half_thickness > 0)) return fail("sheet_half_thickness must be > 0");
+  if (!(max_depth_rel > 0)) return fail("max_depth_rel must be > 0");
+  if (!(depth_per_width > 0)) return fail("depth_per_width must be > 0");
+  if (unsplit_above < 8) return fail("unsplit_above must be >= 8");
+  return true;
+}
+
+ShellPiecesResult ShellConvexPieces(const TriangleMesh& mesh, const std::string& name,
+                                    const ShellPiecesOptions& options) {
+  std::string why;
+  KG_CHECK_ARG(options.IsValid(&why), "options: ", why);
+  KG_CHECK_ARG(!mesh.empty(), "mesh: no faces");
+  Decomposer dec(mesh, options);
+  std::vector<Group> groups(1);
+  groups[0].samples.resize(dec.num_samples());
+  for (Eigen::Index i = 0; i < dec.num_samples(); ++i) groups[0].samples[i] = static_cast<int>(i);
+  dec.Evaluate(groups[0]);
+  SplitWorst(dec, options, groups);
+  MergeNeighbours(dec, options, groups);
+  // The quick checks miss thin slivers now and then: check every piece with
+  // more points and split again where needed (no merging after that).
+  for (int round = 0; round < 3; ++round) {
+    bool all_within = true;
+    for (Group& g : groups) {
+      dec.Recheck(g, kFinalPoints);
+      all_within = all_within && g.reach <= options.split_tolerance;
+    }
+    if (all_within) break;
+    SplitWorst(dec, options, groups);
+  }
+  ShellPiecesResult out;
+  out.closed = dec.closed();
+  out.samples = static_cast<int>(dec.num_samples());
+  const Group* worst = &groups[0];
+  for (const Group& g : groups) {
+    if (g.reach > worst->reach) worst = &g;
+  }
+  out.worst_reach = worst->reach;
+  out.hull_evaluations = dec.evaluations();
+  if (out.worst_reach > options.split_tolerance ||
+      static_cast<int>(groups.size()) > options.max_pieces) {
+    std::ostringstream msg;
+    msg.precision(3);
+    msg << name << ": the collision decomposition needs more than " << options.max_pieces
+        << " convex pieces to keep every piece within " << 1000 * options.split_tolerance
+        << " mm of the surface (worst " << 1000 * out.worst_reach << " mm";
+    if (!worst->piece.empty()) {
+      const Eigen::Vector3d c = BoundingBox(worst->piece).center();
+      msg << ", a piece about (" << c.x() << ", " << c.y() << ", " << c.z() << ") m";
+    }
+    msg << "); the mesh has detail finer than the pieces can follow";
+    throw InputError(msg.str());
+  }
+  for (Group& g : groups) out.pieces.push_back(std::move(g.piece));
+  return out;
+}
+
+}  // namespace kg
