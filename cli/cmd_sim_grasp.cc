@@ -57,6 +57,7 @@ nlohmann::json ResultJson(int k, const Grasp& g, const GraspTrialResult& r) {
           {"reason", r.reason},
           {"lift_height_m", r.lift_height},
           {"object_rise_m", r.object_rise},
+          {"pinch_slip_m", r.pinch_slip},
           {"origin_rise_m", r.origin_rise},
           {"tilt_deg", r.tilt * 180.0 / M_PI},
           {"gripper_rise_m", r.gripper_rise},

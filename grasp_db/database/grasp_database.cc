@@ -47,10 +47,13 @@ std::string GraspDatabaseOptions::ToJson() const {
                 {"min_points", boxes.min_points},
                 {"grid_cells", boxes.cut.grid_cells},
                 {"max_boxes", boxes.max_boxes}};
-  j["hypotheses"] = {
-      {"clearance", hypotheses.clearance},       {"depths", hypotheses.depths},
-      {"offsets", hypotheses.offsets},           {"offset_spread", hypotheses.offset_spread},
-      {"rim_openings", hypotheses.rim_openings}, {"rim_tilts", hypotheses.rim_tilts}};
+  j["hypotheses"] = {{"clearance", hypotheses.clearance},
+                     {"min_clearance", hypotheses.min_clearance},
+                     {"depths", hypotheses.depths},
+                     {"offsets", hypotheses.offsets},
+                     {"offset_spread", hypotheses.offset_spread},
+                     {"rim_openings", hypotheses.rim_openings},
+                     {"rim_tilts", hypotheses.rim_tilts}};
   j["check"] = {{"standoff", check.standoff},
                 {"shift_rule", check.shift_rule},
                 {"shift_step", check.shift_step},
@@ -116,7 +119,8 @@ GraspDatabase BuildGraspDatabase(const TriangleMesh& mesh_O, const std::string& 
   const auto t2 = Clock::now();
 
   report("check", 0.0);
-  const HypothesisSet hyps = GenerateHypotheses(decomposition.boxes, options.hypotheses);
+  const HypothesisSet hyps =
+      GenerateHypotheses(decomposition.boxes, options.hypotheses, options.gripper.max_opening);
   sum.hypotheses = static_cast<int>(hyps.hypotheses.size());
   std::vector<std::pair<const GraspHypothesis*, HypothesisCheck>> kept;
   for (size_t i = 0; i < hyps.hypotheses.size(); ++i) {

@@ -43,6 +43,8 @@ bool HypothesisOptions::IsValid(std::string* error) const {
     return false;
   };
   if (!(clearance >= 0.0)) return fail("clearance must be >= 0");
+  if (!(min_clearance >= 0.0 && min_clearance <= clearance))
+    return fail("min_clearance must be in [0, clearance]");
   if (depths.empty()) return fail("depths must not be empty");
   for (double d : depths) {
     if (!(d >= 0.0)) return fail("depths must be >= 0");
@@ -59,9 +61,10 @@ bool HypothesisOptions::IsValid(std::string* error) const {
 }
 
 HypothesisSet GenerateHypotheses(const std::vector<OrientedBox>& boxes_O,
-                                 const HypothesisOptions& options) {
+                                 const HypothesisOptions& options, double max_opening) {
   std::string why;
   KG_CHECK_ARG(options.IsValid(&why), "invalid options: ", why);
+  KG_CHECK_ARG(max_opening > 0.0, "max_opening must be positive, got ", max_opening);
   HypothesisSet out;
   for (int b = 0; b < static_cast<int>(boxes_O.size()); ++b) {
     const OrientedBox& box = boxes_O[b];
@@ -84,7 +87,9 @@ HypothesisSet GenerateHypotheses(const std::vector<OrientedBox>& boxes_O,
         R_OG.col(0) = x;
         R_OG.col(1) = approach.cross(x);
         R_OG.col(2) = approach;
-        const double full = 2.0 * h[m] + 2.0 * options.clearance;
+        double full = 2.0 * h[m] + 2.0 * options.clearance;
+        if (full > max_opening && 2.0 * h[m] + 2.0 * options.min_clearance <= max_opening)
+          full = max_opening;
         // (centre offset along x_G, opening, rim?) of the finger placements.
         std::vector<std::tuple<double, double, bool>> placements = {{0.0, full, false}};
         for (double w : options.rim_openings) {

@@ -25,7 +25,10 @@ struct GraspHypothesis {
 };
 
 struct HypothesisOptions {
-  double clearance = 0.005;  // metres between each open pad and the box side it straddles
+  double clearance = 0.005;      // metres between each open pad and the box side it straddles
+  double min_clearance = 0.002;  // metres: a box too wide for `clearance` (a 102 mm can under
+                                 // the WSG 50's 110 mm stroke) is straddled with the pads fully
+                                 // open when this much is left on each side
   std::vector<double> depths = {0.005, 0.015, 0.030};  // metres from the face to the grasp centre
                                                        // along the approach, each clamped to half
                                                        // the box's depth
@@ -50,8 +53,10 @@ struct HypothesisSet {
   int hidden_faces = 0;
 };
 
-// Hypotheses for `boxes_O` (object frame). Throws kg::ArgumentError for invalid options.
+// Hypotheses for `boxes_O` (object frame) for a gripper whose stroke is
+// `max_opening` metres. Throws kg::ArgumentError for invalid options.
 HypothesisSet GenerateHypotheses(const std::vector<OrientedBox>& boxes_O,
-                                 const HypothesisOptions& options);
+                                 const HypothesisOptions& options,
+                                 double max_opening = Wsg50Geometry().max_opening);
 
 }  // namespace kg

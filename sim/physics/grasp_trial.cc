@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <vector>
 
@@ -130,6 +131,10 @@ const char* ToString(GraspOutcome outcome) {
   return "unknown";
 }
 
+// Points along each pad face (tip to the pad's proximal end) at which the
+// object's slip relative to the gripper is measured.
+constexpr int kPadPoints = 5;
+
 GraspTrialResult RunGraspTrial(SimWorld& world, int object, const Grasp& grasp,
                                const GraspTrialOptions& opt, std::mt19937& rng) {
   std::string why;
@@ -204,8 +209,20 @@ GraspTrialResult RunGraspTrial(SimWorld& world, int object, const Grasp& grasp,
   const Eigen::Vector3d p_closed = X_WO_closed.translation();
   result.object_shift = (p_closed - p_before).norm();
   const Eigen::Vector3d p_OG =
-      X_WO_closed.inverse() * X_WG.translation();  // grasp centre on the object
-  const double tool_z0 = arm.ForwardKinematics(arm.positions()).translation().z();
+      X_WO_closed.inverse() * X_WG.translation();                   // grasp centre on the object
+  const Pose X_WT_closed = arm.ForwardKinematics(arm.positions());  // measured tool frame
+  const double tool_z0 = X_WT_closed.translation().z();
+  // The object's material points on the pad faces at closing (object frame):
+  // the pinch holds the object at some of them, wherever along the pads.
+  const Wsg50Geometry& wsg = world.options().gripper;
+  std::vector<Eigen::Vector3d> pad_points_T, pad_points_O;
+  for (const Finger f : {Finger::kA, Finger::kB}) {
+    for (int k = 0; k < kPadPoints; ++k) {
+      const double z = wsg.tip_z() - wsg.pad_length * k / (kPadPoints - 1);
+      pad_points_T.emplace_back(Wsg50Geometry::PadFaceX(f, result.width_closed), 0.0, z);
+      pad_points_O.push_back(X_WO_closed.inverse() * (X_WT_closed * pad_points_T.back()));
+    }
+  }
   FollowPath(world, lift, segment_time, monitor);
   monitor.StepFor(world, opt.hold_time);
   result.table_contact = monitor.table_contact;
@@ -214,7 +231,13 @@ GraspTrialResult RunGraspTrial(SimWorld& world, int object, const Grasp& grasp,
   result.object_rise = (X_WO_end * p_OG).z() - (X_WO_closed * p_OG).z();
   result.origin_rise = X_WO_end.translation().z() - p_closed.z();
   result.tilt = RotationAngle(X_WO_closed.linear(), X_WO_end.linear());
-  result.gripper_rise = arm.ForwardKinematics(arm.positions()).translation().z() - tool_z0;
+  const Pose X_WT_end = arm.ForwardKinematics(arm.positions());
+  result.gripper_rise = X_WT_end.translation().z() - tool_z0;
+  result.pinch_slip = std::numeric_limits<double>::infinity();
+  for (size_t k = 0; k < pad_points_T.size(); ++k) {
+    const Eigen::Vector3d p_T_end = X_WT_end.inverse() * (X_WO_end * pad_points_O[k]);
+    result.pinch_slip = std::min(result.pinch_slip, (p_T_end - pad_points_T[k]).norm());
+  }
   result.width_final = gripper.width();
   result.holding = gripper.holding();
   result.finger_contacts = world.FingerContacts(object);
@@ -223,8 +246,15 @@ GraspTrialResult RunGraspTrial(SimWorld& world, int object, const Grasp& grasp,
   msg.precision(3);
   msg << std::fixed << "object rose " << result.object_rise << " m at the grasp with the gripper's "
       << result.gripper_rise << " m (tilt " << result.tilt * 180.0 / M_PI << " deg); fingers at "
-      << 1000.0 * result.width_final << " mm, " << result.finger_contacts << " finger contacts";
-  const bool lifted = result.object_rise >= opt.lifted_fraction * result.lift_height;
+      << 1000.0 * result.width_final << " mm, " << result.finger_contacts
+      << " finger contacts, slip at the pads " << result.pinch_slip << " m";
+  // Judged by what the object did relative to the gripper: the gripper came
+  // up and the object stayed in the pinch, however it turned about it (a
+  // tilted pinch turns the object about its contacts, which lowers the
+  // point at the grasp centre without any slip).
+  const double allowed_slip = (1.0 - opt.lifted_fraction) * result.lift_height;
+  const bool lifted = result.gripper_rise >= opt.lifted_fraction * result.lift_height &&
+                      result.pinch_slip <= allowed_slip && result.finger_contacts > 0;
   if (!lifted && result.width_closed <= 0.001) msg << "; the fingers closed on nothing";
   if (result.table_contact) msg << "; the robot touched the table";
   if (result.object_on_table) msg << "; the object still touches the table";

@@ -31,8 +31,9 @@ struct GraspTrialOptions {
   double hold_time = 0.5;             // s at the top of the lift before measuring
   double waypoint_spacing = 0.005;    // m between IK waypoints on straight tool paths
   double max_joint_jump = 0.25;  // rad between neighbouring waypoints (more: IK changed branch)
-  double lifted_fraction = 0.9;  // the object's point at the grasp centre must rise by this
-                                 // fraction of the lift height
+  double lifted_fraction = 0.9;  // the gripper must rise by this fraction of the lift height
+                                 // and the object slip at most (1 - it) x the lift height
+                                 // relative to the pads
   IkOptions ik;                  // solver for the pre-grasp (restarts) and the waypoints
 
   bool IsValid(std::string* error = nullptr) const;
@@ -52,8 +53,12 @@ struct GraspTrialResult {
   GraspOutcome outcome = GraspOutcome::kUnreachable;
   std::string reason;            // one line: what happened
   double object_rise = 0.0;      // m, rise of the object's material point at the grasp centre
-                                 // (after the lift minus before it): what decides "lifted"
-                                 // together with object_on_table
+                                 // (after the lift minus before it; less when it turns about
+                                 // the pinch)
+  double pinch_slip = 0.0;       // m, least displacement relative to the tool frame, over the
+                                 // lift, of the object's material points on the pad faces at
+                                 // closing: what decides "lifted" with gripper_rise and
+                                 // object_on_table
   double origin_rise = 0.0;      // m, rise of the object frame's origin (less when it tilts)
   double lift_height = 0.0;      // m, the LiftRule's for this grasp
   double tilt = 0.0;             // rad, rotation of the object over the lift

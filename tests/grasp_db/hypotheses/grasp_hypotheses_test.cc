@@ -163,6 +163,31 @@ TEST(GenerateHypotheses, OnePerFaceAxisPlacementDepthAndOffset) {
   EXPECT_GT(with_rims.hypotheses.size(), s.hypotheses.size());
 }
 
+// The WSG 50's stroke is 110 mm (datasheet): a 102 mm can fits with 4 mm on
+// each side, less than the usual 5 mm clearance but more than the least.
+TEST(GenerateHypotheses, ABoxNearTheStrokeIsStraddledWithThePadsFullyOpen) {
+  OrientedBox box;
+  HypothesisOptions o;
+  o.rim_openings.clear();
+  const double stroke = Wsg50Geometry().max_opening;
+  for (const double width : {0.102, 0.106, 0.107}) {
+    box.half_extents = Eigen::Vector3d(0.5 * width, 0.5 * width, 0.06);
+    const HypothesisSet s = GenerateHypotheses({box}, o, stroke);
+    int across = 0;  // hypotheses closing across the round body (x or y of the box)
+    for (const GraspHypothesis& h : s.hypotheses) {
+      if (std::abs(h.X_OG.linear().col(0).z()) > 0.5) continue;  // closing along the height
+      ++across;
+      if (width + 2 * o.min_clearance <= stroke) {
+        EXPECT_NEAR(h.opening, stroke, 1e-12) << width;
+      } else {
+        EXPECT_NEAR(h.opening, width + 2 * o.clearance, 1e-12) << width;
+        EXPECT_GT(h.opening, stroke);
+      }
+    }
+    EXPECT_GT(across, 0);
+  }
+}
+
 TEST(GenerateHypotheses, SkipsFacesHiddenByAnotherBox) {
   OrientedBox a, b;
   a.half_extents = b.half_extents = Eigen::Vector3d::Constant(0.02);

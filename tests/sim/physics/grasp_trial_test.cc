@@ -56,6 +56,7 @@ TEST(GraspTrialTest, GoodGraspLiftsTheCup) {
   EXPECT_EQ(r.outcome, GraspOutcome::kLifted) << r.reason;
   EXPECT_GE(r.object_rise, 0.09) << r.reason;
   EXPECT_GE(r.origin_rise, 0.09) << r.reason;
+  EXPECT_LT(r.pinch_slip, 0.005) << r.reason;  // the cup stayed in the pinch
   EXPECT_LT(r.tilt, 0.05);
   EXPECT_EQ(r.lift_height,
             kLift);  // a side grasp 70 mm up the 100 mm cup: no swing below the table
@@ -74,6 +75,7 @@ TEST(GraspTrialTest, BadGraspMissesAndDoesNotLift) {
   EXPECT_EQ(r.outcome, GraspOutcome::kNotLifted) << r.reason;
   EXPECT_LT(r.object_rise, 0.01) << r.reason;
   EXPECT_LT(r.origin_rise, 0.01) << r.reason;
+  EXPECT_GT(r.pinch_slip, 0.09) << r.reason;  // the gripper left it behind
   EXPECT_NEAR(r.gripper_rise, kLift, 0.005);
   EXPECT_LT(r.width_final, 0.001);
   EXPECT_FALSE(r.holding);
