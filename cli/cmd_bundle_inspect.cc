@@ -84,6 +84,7 @@ nlohmann::json CollisionFit(const BundleReader& reader) {
           {"method", g.GetString("pieces_method")},
           {"coverage_max_m", g.GetDouble("pieces_coverage_max_m")},
           {"phantom_max_m", g.GetDouble("pieces_phantom_max_m")},
+          {"split_tolerance_m", g.GetDouble("pieces_split_tolerance_m")},
           {"surface_closed", g.GetInt("pieces_surface_closed") != 0}};
 }
 
@@ -124,7 +125,10 @@ int Run(const Options& opt) {
               << 1000 * fit["coverage_max_m"].get<double>()
               << " mm of a piece, every piece point within "
               << 1000 * fit["phantom_max_m"].get<double>() << " mm of the "
-              << (fit["surface_closed"].get<bool>() ? "object" : "surface") << "\n";
+              << (fit["surface_closed"].get<bool>() ? "object" : "surface");
+    const double tol = fit["split_tolerance_m"].get<double>();
+    if (tol > 0) std::cout << " (split to " << 1000 * tol << " mm)";
+    std::cout << "\n";
   }
   std::cout << "  sections       " << (sections.empty() ? "(none)" : "") << "\n";
   for (const auto& [name, node] : sections.items()) {

@@ -22,6 +22,11 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
+// Attempts of the collision decomposition, the split tolerance grown by
+// kToleranceRelaxation after each that needs more than max_pieces.
+constexpr int kToleranceSteps = 3;
+constexpr double kToleranceRelaxation = 1.25;
+
 double Seconds(Clock::time_point a, Clock::time_point b) {
   return std::chrono::duration<double>(b - a).count();
 }
@@ -345,10 +350,24 @@ BundleBuildSummary CompileBundle(const BundleSource& source, const BundleCompile
   t = Clock::now();
   CollisionGeometry collision{loaded.mesh, loaded.convex_pieces};
   const bool decomposed = collision.convex_pieces.empty();
+  double split_tolerance = 0.0;  // metres the pieces were split to (0: shipped pieces)
   if (decomposed) {
+    // Fine relief (a scanned plate's foot ring, a can's beads) can need more
+    // pieces than allowed at the tolerance: then the tolerance is relaxed in
+    // steps, and the summary and the bundle say so.
     ShellPiecesOptions shell = options.collision;
     shell.seed = options.seed;
-    collision.convex_pieces = ShellConvexPieces(loaded.mesh, loaded.name, shell).pieces;
+    for (int step = 0;; ++step) {
+      try {
+        collision.convex_pieces = ShellConvexPieces(loaded.mesh, loaded.name, shell).pieces;
+        break;
+      } catch (const InputError&) {
+        if (step + 1 >= kToleranceSteps) throw;
+        shell.split_tolerance *= kToleranceRelaxation;
+      }
+    }
+    split_tolerance = shell.split_tolerance;
+    sum.collision_tolerance_relaxed = split_tolerance > options.collision.split_tolerance;
   }
   sum.convex_pieces = static_cast<int>(collision.convex_pieces.size());
   sum.collision_fit = MeasurePieceFit(loaded.mesh, collision.convex_pieces, options.collision_fit);
@@ -377,6 +396,7 @@ BundleBuildSummary CompileBundle(const BundleSource& source, const BundleCompile
     collision_group.SetAttr("pieces_count", static_cast<std::int64_t>(sum.convex_pieces));
     collision_group.SetAttr("pieces_coverage_max_m", sum.collision_fit.coverage_max);
     collision_group.SetAttr("pieces_phantom_max_m", sum.collision_fit.phantom_max);
+    collision_group.SetAttr("pieces_split_tolerance_m", split_tolerance);
     collision_group.SetAttr("pieces_surface_closed",
                             static_cast<std::int64_t>(sum.collision_fit.closed));
   }

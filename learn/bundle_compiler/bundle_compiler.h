@@ -74,12 +74,13 @@ struct BundleBuildSummary {
   Symmetry symmetry = Symmetry::kNone;
   int triangles = 0;
   int convex_pieces = 0;
-  PieceFit collision_fit;       // filled when built: coverage and phantom distances of the pieces
-  PpfBuildSummary ppf;          // filled when built
-  GraspDatabaseSummary grasps;  // filled when built
-  int grasps_stored = 0;        // grasps in the bundle (after the yaw-robustness filter)
-  int demos = 0;                // demonstrations used
-  CdsSummary cds;               // filled when built
+  PieceFit collision_fit;  // filled when built: coverage and phantom distances of the pieces
+  bool collision_tolerance_relaxed = false;  // max_pieces needed a looser split tolerance
+  PpfBuildSummary ppf;                       // filled when built
+  GraspDatabaseSummary grasps;               // filled when built
+  int grasps_stored = 0;  // grasps in the bundle (after the yaw-robustness filter)
+  int demos = 0;          // demonstrations used
+  CdsSummary cds;         // filled when built
   double ppf_s = 0, grasps_s = 0, cds_s = 0, collision_s = 0, total_s = 0;  // wall-clock seconds
 
   // A few lines: what was built, counts and times (or that the bundle was up to date).

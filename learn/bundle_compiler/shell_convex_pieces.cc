@@ -194,16 +194,28 @@ class Decomposer {
   // at their mean: the one whose halves' pieces reach least outside the
   // object (both halves are evaluated).
   std::pair<Group, Group> Split(const Group& g) {
-    Eigen::Matrix3Xd pts(3, g.samples.size());
-    for (size_t k = 0; k < g.samples.size(); ++k) pts.col(k) = samples_.points.col(g.samples[k]);
-    const Eigen::Vector3d mean = pts.rowwise().mean();
+    const auto n = static_cast<Eigen::Index>(g.samples.size());
+    Eigen::Matrix3Xd pts(3, n), nrm(3, n);
+    for (Eigen::Index k = 0; k < n; ++k) {
+      pts.col(k) = samples_.points.col(g.samples[k]);
+      nrm.col(k) = samples_.normals.col(g.samples[k]);
+    }
+    // Candidate cuts: across the two widest principal axes of the positions,
+    // and across the widest one of the normals (the two sides of a crease,
+    // a foot ring or a rim, which a cut by position would straddle).
     const Eigen::Matrix3d axes = PrincipalAxes(pts);
+    const std::array<std::pair<const Eigen::Matrix3Xd*, Eigen::Vector3d>, 3> cuts = {
+        std::make_pair(&pts, Eigen::Vector3d(axes.col(2))),
+        std::make_pair(&pts, Eigen::Vector3d(axes.col(1))),
+        std::make_pair(&nrm, Eigen::Vector3d(PrincipalAxes(nrm).col(2)))};
+    const bool large = static_cast<int>(n) > 2 * options_.unsplit_above;
     std::pair<Group, Group> best;
     double best_reach = std::numeric_limits<double>::infinity();
-    for (int a = 2; a >= 1; --a) {
+    for (const auto& [values, axis] : cuts) {
+      const Eigen::Vector3d mean = values->rowwise().mean();
       std::pair<Group, Group> out;
-      for (size_t k = 0; k < g.samples.size(); ++k) {
-        ((pts.col(k) - mean).dot(axes.col(a)) < 0 ? out.first : out.second)
+      for (Eigen::Index k = 0; k < n; ++k) {
+        ((values->col(k) - mean).dot(axis) < 0 ? out.first : out.second)
             .samples.push_back(g.samples[k]);
       }
       if (out.first.samples.empty() || out.second.samples.empty()) continue;
@@ -214,7 +226,7 @@ class Decomposer {
         best = std::move(out);
         best_reach = reach;
       }
-      if (static_cast<int>(g.samples.size()) > 2 * options_.unsplit_above) break;
+      if (large) break;  // too large for a hull: the widest cut
     }
     return best;
   }

@@ -8,14 +8,16 @@
 // sample inward along its normal to the opposite side of the wall (a ray
 // cast), at most max_depth_rel x the bounding diagonal deep; on an open
 // surface (a scan, a shell) a slab of +-sheet_half_thickness about it. The
-// samples are split recursively (at the mean, across their principal axis)
-// and each group's piece is the convex hull of its segments' ends. A group is
-// split again while its piece reaches more than split_tolerance outside the
-// object (the hull bridging a cavity, a handle's gap or the inside of a
-// curved wall), worst first, until every piece is within it or max_pieces is
-// reached. So pieces are large where the object is convex and small along
-// curved thin walls; no piece spans a cavity, and every surface sample lies
-// in a piece. The shipped kitchenware brings exact pieces of its own.
+// samples are split recursively (at the mean, across one of their positions'
+// two widest principal axes or across the widest axis of their normals,
+// whichever gives the halves that reach least outside) and each group's piece is the convex hull of
+// its segments' ends. A group is split again while its piece reaches more than split_tolerance
+// outside the object (the hull bridging a cavity, a handle's gap or the inside of a curved wall),
+// worst first, until every piece is within it or max_pieces is reached; then neighbouring groups
+// are merged where their joint piece stays within it, and every piece is checked again with more
+// points. So pieces are large where the object is convex and small along curved thin walls; no
+// piece spans a cavity, and every surface sample lies in a piece. The shipped kitchenware brings
+// exact pieces of its own.
 
 #include <cstdint>
 #include <string>
