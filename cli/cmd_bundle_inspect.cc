@@ -1,12 +1,16 @@
-// kgrasp bundle inspect FILE [--json]: print what a model bundle holds.
+// kgrasp bundle inspect FILE [--json] [--png P]: print what a model bundle holds (and draw its
+// collision pieces).
 
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
 
 #include "cli/command_registry.h"
+#include "learn/bundle_compiler/pieces_figure.h"
 #include "runtime/bundle/bundle_reader.h"
 #include "runtime/bundle/bundle_sections.h"
+#include "runtime/bundle/mesh_section.h"
+#include "runtime/common/error.h"
 
 namespace kg::cli {
 namespace {
@@ -14,6 +18,7 @@ namespace {
 struct Options {
   std::string file;
   bool json = false;
+  std::string png;  // picture of the collision pieces, or empty
 };
 
 const char* DTypeText(h5::DType t) {
@@ -91,6 +96,12 @@ nlohmann::json CollisionFit(const BundleReader& reader) {
 int Run(const Options& opt) {
   const BundleReader reader(opt.file);
   const BundleMeta& m = reader.meta();
+  if (!opt.png.empty()) {
+    if (!reader.HasSection(kCollisionSection))
+      throw InputError(opt.file + ": no /collision section to draw (rebuild the bundle)");
+    DrawPiecesFigure(ReadCollisionGeometry(reader.Section(kCollisionSection)),
+                     m.name + ": convex collision pieces", opt.png);
+  }
   nlohmann::json sections = nlohmann::json::object();
   for (const auto& s : reader.Sections()) sections[s] = Describe(reader.Section(s));
   if (opt.json) {
@@ -144,6 +155,9 @@ const Registrar kReg("bundle inspect",
                        auto opt = std::make_shared<Options>();
                        app.add_option("file", opt->file, "bundle file (.h5)")->required();
                        app.add_flag("--json", opt->json, "print JSON instead of text");
+                       app.add_option("--png", opt->png,
+                                      "also draw the convex collision pieces over the object "
+                                      "(three views) into this PNG");
                        return [opt] { return Run(*opt); };
                      });
 

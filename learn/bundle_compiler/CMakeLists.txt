@@ -5,8 +5,8 @@
 # (CGAL's AABB tree, header-only, for the surface queries).
 find_package(CGAL 5 REQUIRED)
 kg_add_library(NAME bundle_compiler
-  SOURCES surface_queries.cc piece_fit.cc shell_convex_pieces.cc yaw_robust_grasps.cc
-          bundle_compiler.cc
+  SOURCES surface_queries.cc piece_fit.cc shell_convex_pieces.cc pieces_figure.cc
+          yaw_robust_grasps.cc bundle_compiler.cc
   PUBLIC_DEPS kg::learn_ppf kg::graspdb kg::cds kg::models kg::bundle kg::geometry
-  PRIVATE_DEPS kg::grasp_hypotheses kg::grasp kg::demos_io kg::dynamics kg::common
+  PRIVATE_DEPS kg::viz kg::grasp_hypotheses kg::grasp kg::demos_io kg::dynamics kg::common
                nlohmann_json::nlohmann_json CGAL::CGAL)

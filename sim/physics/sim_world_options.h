@@ -43,7 +43,7 @@ struct SimWorldOptions {
   double finger_speed = 0.1;  // m/s per finger while opening or closing (WSG 50: up to 0.42)
   double finger_mass = 0.1;   // kg per finger (included in gripper.mass)
   int njmax = 500;            // constraint rows MuJoCo allocates (its stack grows as njmax^2)
-  int nconmax = 100;          // contacts MuJoCo allocates
+  int nconmax = 100;          // contacts MuJoCo allocates (at least 100 + 2 per object piece)
 
   // False (with a reason in *error when non-null) for non-positive or
   // non-finite values, or a gripper geometry that is not valid.

@@ -1,5 +1,6 @@
 #include "sim/physics/world_mjcf.h"
 
+#include <algorithm>
 #include <iomanip>
 #include <sstream>
 
@@ -92,6 +93,12 @@ std::string WorldMjcf(const Scene& scene, const ArmModel& arm, const SimWorldOpt
   }
   const Table& table = scene.table;
   const Wsg50Geometry& g = opt.gripper;
+  // An imported object of ~100 pieces resting on the table touches it with
+  // many of them at once: room for two contacts per piece beyond nconmax.
+  int pieces = 0;
+  for (const SceneObject& o : scene.objects)
+    pieces += static_cast<int>(o.geometry.convex_pieces.size());
+  const int nconmax = std::max(opt.nconmax, 100 + 2 * pieces);
 
   std::ostringstream out;
   out << std::setprecision(12);
@@ -99,7 +106,7 @@ std::string WorldMjcf(const Scene& scene, const ArmModel& arm, const SimWorldOpt
       << "  <compiler angle=\"radian\" autolimits=\"true\" inertiafromgeom=\"true\"/>\n"
       << "  <option timestep=\"" << opt.timestep << "\" cone=\"elliptic\" impratio=\""
       << opt.impratio << "\" integrator=\"Euler\" gravity=\"0 0 -9.81\"/>\n"
-      << "  <size njmax=\"" << opt.njmax << "\" nconmax=\"" << opt.nconmax << "\"/>\n"
+      << "  <size njmax=\"" << opt.njmax << "\" nconmax=\"" << nconmax << "\"/>\n"
       << "  <default>\n"
       << "    <geom friction=\"" << opt.friction << " 0.005 0.0001\" condim=\"3\" solref=\""
       << opt.contact_timeconst << " 1\" solimp=\"0.95 0.99 0.001\"/>\n"
