@@ -28,15 +28,15 @@
 namespace kg {
 
 struct ShellPiecesOptions {
-  int max_pieces = 128;                   // more needed: kg::InputError
-  double split_tolerance = 0.0018;        // metres, a piece's largest reach outside the object
-  double sample_spacing = 0.002;          // metres, surface samples about this far apart
-  int max_samples = 60000;                // cap of the samples (the spacing grows beyond it)
-  double sheet_half_thickness = 0.00075;  // metres, slab about an open surface
-  double max_depth_rel = 0.15;            // inward depth cap, x the bounding diagonal (closed)
-  double depth_per_width = 0.25;          // and x the diagonal of the group's samples
-  int unsplit_above = 4000;               // groups of more samples are split without a hull
-  std::uint32_t seed = 1;                 // of the std::mt19937 drawing the samples
+  int max_pieces = 128;                  // more needed: kg::InputError
+  double split_tolerance = 0.0018;       // metres, a piece's largest reach outside the object
+  double sample_spacing = 0.002;         // metres, surface samples about this far apart
+  int max_samples = 60000;               // cap of the samples (the spacing grows beyond it)
+  double sheet_half_thickness = 0.0005;  // metres, slab about an open surface
+  double max_depth_rel = 0.15;           // inward depth cap, x the bounding diagonal (closed)
+  double depth_per_width = 0.25;         // and x the diagonal of the group's samples
+  int unsplit_above = 4000;              // groups of more samples are split without a hull
+  std::uint32_t seed = 1;                // of the std::mt19937 drawing the samples
 
   bool IsValid(std::string* error) const;
 };
