@@ -1,12 +1,16 @@
-// kgrasp bundle inspect FILE [--json]: print what a model bundle holds.
+// kgrasp bundle inspect FILE [--json] [--png P]: print what a model bundle holds (and draw its
+// collision pieces).
 
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
 
 #include "cli/command_registry.h"
+#include "learn/bundle_compiler/pieces_figure.h"
 #include "runtime/bundle/bundle_reader.h"
 #include "runtime/bundle/bundle_sections.h"
+#include "runtime/bundle/mesh_section.h"
+#include "runtime/common/error.h"
 
 namespace kg::cli {
 namespace {
@@ -14,6 +18,7 @@ namespace {
 struct Options {
   std::string file;
   bool json = false;
+  std::string png;  // picture of the collision pieces, or empty
 };
 
 const char* DTypeText(h5::DType t) {
@@ -74,9 +79,29 @@ void PrintTree(const nlohmann::json& node, const std::string& indent) {
   }
 }
 
+// The collision pieces' figures the bundle compiler stores (null when the
+// bundle has none: built before they were measured).
+nlohmann::json CollisionFit(const BundleReader& reader) {
+  if (!reader.HasSection(kCollisionSection)) return nullptr;
+  const h5::Group g = reader.Section(kCollisionSection);
+  if (!g.HasAttr("pieces_phantom_max_m")) return nullptr;
+  return {{"pieces", g.GetInt("pieces_count")},
+          {"method", g.GetString("pieces_method")},
+          {"coverage_max_m", g.GetDouble("pieces_coverage_max_m")},
+          {"phantom_max_m", g.GetDouble("pieces_phantom_max_m")},
+          {"split_tolerance_m", g.GetDouble("pieces_split_tolerance_m")},
+          {"surface_closed", g.GetInt("pieces_surface_closed") != 0}};
+}
+
 int Run(const Options& opt) {
   const BundleReader reader(opt.file);
   const BundleMeta& m = reader.meta();
+  if (!opt.png.empty()) {
+    if (!reader.HasSection(kCollisionSection))
+      throw InputError(opt.file + ": no /collision section to draw (rebuild the bundle)");
+    DrawPiecesFigure(ReadCollisionGeometry(reader.Section(kCollisionSection)),
+                     m.name + ": convex collision pieces", opt.png);
+  }
   nlohmann::json sections = nlohmann::json::object();
   for (const auto& s : reader.Sections()) sections[s] = Describe(reader.Section(s));
   if (opt.json) {
@@ -91,6 +116,7 @@ int Run(const Options& opt) {
                  {"seed", m.seed},
                  {"source_hash", m.source_hash},
                  {"created_utc", m.created_utc}};
+    j["collision"] = CollisionFit(reader);
     j["sections"] = sections;
     std::cout << j.dump(2) << "\n";
     return 0;
@@ -102,8 +128,20 @@ int Run(const Options& opt) {
             << "  seed           " << m.seed << "\n"
             << "  source hash    " << m.source_hash << "\n"
             << "  created        " << m.created_utc << "\n"
-            << "  build params   " << m.build_params << "\n"
-            << "  sections       " << (sections.empty() ? "(none)" : "")
+            << "  build params   " << m.build_params << "\n";
+  const nlohmann::json fit = CollisionFit(reader);
+  if (!fit.is_null()) {
+    std::cout << "  collision      " << fit["pieces"].get<int>() << " convex pieces ("
+              << fit["method"].get<std::string>() << "), every surface sample within "
+              << 1000 * fit["coverage_max_m"].get<double>()
+              << " mm of a piece, every piece point within "
+              << 1000 * fit["phantom_max_m"].get<double>() << " mm of the "
+              << (fit["surface_closed"].get<bool>() ? "object" : "surface");
+    const double tol = fit["split_tolerance_m"].get<double>();
+    if (tol > 0) std::cout << " (split to " << 1000 * tol << " mm)";
+    std::cout << "\n";
+  }
+  std::cout << "  sections       " << (sections.empty() ? "(none)" : "")
             << (reader.HasSection(kGraspSection) ? ""
                                                  : "(no grasps: detection only, `kgrasp detect` "
                                                    "uses it, the grasping runtime refuses it)")
@@ -121,6 +159,9 @@ const Registrar kReg("bundle inspect",
                        auto opt = std::make_shared<Options>();
                        app.add_option("file", opt->file, "bundle file (.h5)")->required();
                        app.add_flag("--json", opt->json, "print JSON instead of text");
+                       app.add_option("--png", opt->png,
+                                      "also draw the convex collision pieces over the object "
+                                      "(three views) into this PNG");
                        return [opt] { return Run(*opt); };
                      });
 

@@ -25,7 +25,8 @@
 #include <vector>
 
 #include "grasp_db/database/grasp_database.h"
-#include "learn/bundle_compiler/voxel_convex_pieces.h"
+#include "learn/bundle_compiler/piece_fit.h"
+#include "learn/bundle_compiler/shell_convex_pieces.h"
 #include "learn/bundle_compiler/yaw_robust_grasps.h"
 #include "learn/cds/cds_learner.h"
 #include "learn/ppf/ppf_model_builder.h"
@@ -53,10 +54,11 @@ struct BundleSource {
 };
 
 struct BundleCompilerOptions {
-  PpfBuildOptions ppf;           // Drost/symmetric PPF model (mode follows the symmetry)
-  GraspDatabaseOptions grasps;   // BADGr + WSG 50 checks + quality
-  YawRobustOptions yaw_robust;   // z-symmetric objects keep only grasps that hold at every yaw
-  VoxelPiecesOptions collision;  // convex pieces of a mesh file (shipped objects bring theirs)
+  PpfBuildOptions ppf;            // Drost/symmetric PPF model (mode follows the symmetry)
+  GraspDatabaseOptions grasps;    // BADGr + WSG 50 checks + quality
+  YawRobustOptions yaw_robust;    // z-symmetric objects keep only grasps that hold at every yaw
+  ShellPiecesOptions collision;   // convex pieces of a mesh file (shipped objects bring theirs)
+  PieceFitOptions collision_fit;  // the pieces' two-way distances to the surface (every bundle)
   CdsOptions cds;          // reach dynamics from the demonstrations (master, slave, inference)
   std::uint32_t seed = 1;  // every random choice: PPF sampling, grasp database, learning
   bool force = false;      // rebuild even when the target is up to date
@@ -73,12 +75,14 @@ struct BundleBuildSummary {
   Symmetry symmetry = Symmetry::kNone;
   int triangles = 0;
   int convex_pieces = 0;
-  std::string preparation;      // a mesh file's unit, repair and frame (MeshPreparationReport)
-  PpfBuildSummary ppf;          // filled when built
-  GraspDatabaseSummary grasps;  // filled when built
-  int grasps_stored = 0;        // grasps in the bundle (after the yaw-robustness filter)
-  int demos = 0;                // demonstrations used
-  CdsSummary cds;               // filled when built
+  std::string preparation;  // a mesh file's unit, repair and frame (MeshPreparationReport)
+  PieceFit collision_fit;   // filled when built: coverage and phantom distances of the pieces
+  bool collision_tolerance_relaxed = false;  // max_pieces needed a looser split tolerance
+  PpfBuildSummary ppf;                       // filled when built
+  GraspDatabaseSummary grasps;               // filled when built
+  int grasps_stored = 0;  // grasps in the bundle (after the yaw-robustness filter)
+  int demos = 0;          // demonstrations used
+  CdsSummary cds;         // filled when built
   double ppf_s = 0, grasps_s = 0, cds_s = 0, collision_s = 0, total_s = 0;  // wall-clock seconds
 
   // A few lines: what was built, counts and times (or that the bundle was up to date).
