@@ -19,19 +19,19 @@ struct Options {
   std::string data = "../shared/data/lasa";
   std::string json;
   std::string png;
-  std::string bic;
-  int k = 10;
+  std::string k_range;
+  int k = LasaBenchSedsOptions().num_components;
   std::string objective = "mse";
   int threads = 2;
   std::vector<std::string> shapes;
-  int max_train_points = SedsOptions().max_train_points;
-  int max_evaluations = SedsOptions().max_evaluations;
-  double relative_margin = SedsOptions().relative_margin;
+  int points_per_demo = LasaBenchSedsOptions().subsample.points_per_demo;
+  int max_evaluations = LasaBenchSedsOptions().max_evaluations;
+  double relative_margin = LasaBenchSedsOptions().relative_margin;
 };
 
-void ParseBic(const std::string& text, int* kmin, int* kmax) {
+void ParseKRange(const std::string& text, int* kmin, int* kmax) {
   if (std::sscanf(text.c_str(), "%d:%d", kmin, kmax) != 2 || *kmin < 1 || *kmax < *kmin) {
-    throw ArgumentError("--bic: expected KMIN:KMAX with 1 <= KMIN <= KMAX, got '" + text + "'");
+    throw ArgumentError("--k-range: expected KMIN:KMAX with 1 <= KMIN <= KMAX, got '" + text + "'");
   }
 }
 
@@ -40,12 +40,13 @@ int Run(const Options& opt) {
   bo.data_dir = opt.data;
   bo.threads = opt.threads;
   bo.shapes = opt.shapes;
+  bo.seds = LasaBenchSedsOptions();
   bo.seds.num_components = opt.k;
-  bo.seds.max_train_points = opt.max_train_points;
+  bo.seds.subsample.points_per_demo = opt.points_per_demo;
   bo.seds.max_evaluations = opt.max_evaluations;
   bo.seds.relative_margin = opt.relative_margin;
-  if (!opt.bic.empty()) {
-    ParseBic(opt.bic, &bo.seds.bic_k_min, &bo.seds.bic_k_max);
+  if (!opt.k_range.empty()) {
+    ParseKRange(opt.k_range, &bo.seds.k_min, &bo.seds.k_max);
     bo.seds.num_components = 0;
   }
   if (opt.objective == "likelihood") {
@@ -84,13 +85,14 @@ const Registrar kReg(
       app.add_option("--json", opt->json, "write figures as JSON here");
       app.add_option("--png", opt->png, "PNG grid of the 30 models (default: JSON path .png)");
       app.add_option("-K", opt->k, "number of components")->capture_default_str();
-      app.add_option("--bic", opt->bic, "choose K by BIC in KMIN:KMAX instead of -K");
+      app.add_option("--k-range", opt->k_range,
+                     "choose K by cross-validation over the training demos in KMIN:KMAX");
       app.add_option("--objective", opt->objective, "mse or likelihood")->capture_default_str();
       app.add_option("--threads", opt->threads, "shapes trained in parallel")
           ->capture_default_str();
       app.add_option("--shapes", opt->shapes, "only these shapes (names without .csv)");
-      app.add_option("--max-train-points", opt->max_train_points,
-                     "subsampled training points per shape")
+      app.add_option("--points-per-demo", opt->points_per_demo,
+                     "training points per demo (uniform in time)")
           ->capture_default_str();
       app.add_option("--max-evaluations", opt->max_evaluations, "L-BFGS evaluation limit")
           ->capture_default_str();

@@ -1,5 +1,9 @@
-// kgrasp learn seds: learn a stable dynamical system (SEDS) from a
-// demonstration CSV, write it as a model bundle and a PNG of its streamlines.
+// kgrasp learn seds: clean a demonstration CSV, learn a stable dynamical
+// system (SEDS) from it, verify it, and write it as a model bundle with a PNG
+// of its streamlines. A model failing verification is not written (exit 1)
+// unless --allow-unverified, which writes it marked unverified.
+
+#include <sys/resource.h>
 
 #include <cstdio>
 #include <iostream>
@@ -9,7 +13,9 @@
 
 #include "cli/command_registry.h"
 #include "cli/progress_line.h"
+#include "learn/demos_io/demo_clean.h"
 #include "learn/demos_io/demo_csv.h"
+#include "learn/demos_io/demo_frames.h"
 #include "learn/seds/seds_learner.h"
 #include "learn/seds/seds_plot.h"
 #include "runtime/bundle/bundle_sections.h"
@@ -27,12 +33,16 @@ struct Options {
   std::string out;
   std::string png;
   int k = 0;
-  std::string bic = "2:10";
+  std::string k_range = "1:8";
   std::string objective = "mse";
   std::string target;
-  bool optimize_gating = false;
-  double margin = SedsOptions().relative_margin;
-  std::uint64_t seed = 1;
+  std::string subsample = "arc";
+  std::string resample = "none";
+  bool no_clean = false;
+  bool allow_unverified = false;
+  SedsOptions seds;
+  DemoCleanOptions clean;
+  VerificationOptions verification;
 };
 
 std::vector<double> ParseList(const std::string& text, const std::string& flag) {
@@ -49,104 +59,156 @@ std::vector<double> ParseList(const std::string& text, const std::string& flag) 
   return v;
 }
 
-int Run(const Options& opt) {
-  // With --target the model lives in the file's frame with x* = target;
-  // otherwise each demo is shifted so that its last sample is the origin.
-  DemoCsvOptions csv;
-  Eigen::VectorXd target;
-  if (!opt.target.empty()) {
-    const std::vector<double> t = ParseList(opt.target, "--target");
-    csv.target_frame = TargetFrame::kNone;
-    target = Eigen::Map<const Eigen::VectorXd>(t.data(), static_cast<int>(t.size()));
-  }
-  const DemoSet set = ReadDemoCsv(opt.demos, csv);
-  if (target.size() == 0) target = Eigen::VectorXd::Zero(set.dim());
-  if (target.size() != set.dim()) {
-    throw ArgumentError("--target has " + std::to_string(target.size()) +
-                        " values, the demos have " + std::to_string(set.dim()) + " dimensions");
-  }
-  SedsOptions so;
+double PeakMemoryMb() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return static_cast<double>(u.ru_maxrss) / 1024.0;
+}
+
+int Run(Options opt) {
+  SedsOptions& so = opt.seds;
   so.num_components = opt.k;
-  if (opt.k == 0) {
-    if (std::sscanf(opt.bic.c_str(), "%d:%d", &so.bic_k_min, &so.bic_k_max) != 2) {
-      throw ArgumentError("--bic: expected KMIN:KMAX, got '" + opt.bic + "'");
-    }
+  if (opt.k == 0 && std::sscanf(opt.k_range.c_str(), "%d:%d", &so.k_min, &so.k_max) != 2) {
+    throw ArgumentError("--k-range: expected KMIN:KMAX, got '" + opt.k_range + "'");
   }
   if (opt.objective == "likelihood") {
     so.objective = SedsObjective::kLikelihood;
   } else if (opt.objective != "mse") {
     throw ArgumentError("--objective: expected mse or likelihood, got '" + opt.objective + "'");
   }
-  so.optimize_gating = opt.optimize_gating;
-  so.relative_margin = opt.margin;
-  so.seed = opt.seed;
-  ProgressLine progress;
-  so.progress = [&](const std::string& stage) { progress.Update("learn seds: " + stage); };
+  so.subsample.mode = ParseSubsampleMode(opt.subsample);
+  opt.clean.resample = ParseResampleMode(opt.resample);
   std::string error;
   if (!so.IsValid(&error)) throw ArgumentError(error);
+  if (!opt.clean.IsValid(&error)) throw ArgumentError(error);
+  if (!opt.verification.IsValid(&error)) throw ArgumentError(error);
+
+  // The model lives in each demo's end-point frame (x* = 0) or, with
+  // --target, in the file's frame with x* = target, which every demo must
+  // end at.
+  DemoCsvOptions csv;
+  csv.target_frame = TargetFrame::kNone;
+  DemoSet set = ReadDemoCsv(opt.demos, csv);
   std::cerr << "learn seds: " << set.demos.size() << " demos of dimension " << set.dim() << " from "
             << opt.demos << (set.velocities_from_file ? "" : " (velocities differentiated)")
             << "\n";
-  const SedsResult res = LearnSeds(set.demos, target, so);
-  std::cerr << "\n";
-  const VerificationReport report = VerifyStability(res.model, VerificationOptions());
+  if (!opt.no_clean) {
+    DemoCleanReport report;
+    set = CleanDemos(set, opt.clean, &report);
+    std::cout << report.Text();
+  }
+  Eigen::VectorXd target = Eigen::VectorXd::Zero(set.dim());
+  if (!opt.target.empty()) {
+    const std::vector<double> t = ParseList(opt.target, "--target");
+    if (static_cast<int>(t.size()) != set.dim()) {
+      throw ArgumentError("--target has " + std::to_string(t.size()) + " values, the demos have " +
+                          std::to_string(set.dim()) + " dimensions");
+    }
+    target = Eigen::Map<const Eigen::VectorXd>(t.data(), static_cast<int>(t.size()));
+    CheckDemosEndAt(set, target, 0.05);
+  } else {
+    ShiftToEndPoints(&set);
+  }
+  ProgressLine progress;
+  so.progress = [&](const std::string& stage) { progress.Update("learn seds: " + stage); };
+  SedsResult res = LearnSeds(set.demos, target, so);
+  progress.Finish();
+  const VerificationReport report = VerifyStability(res.model, opt.verification);
+
+  std::cout << res.summary.BriefReport() << "\n";
+  if (!res.summary.cv_k.empty()) {
+    std::cout << "cross-validation (held-out velocity RMSE):";
+    for (size_t i = 0; i < res.summary.cv_k.size(); ++i) {
+      std::printf(" K=%d %.4g", res.summary.cv_k[i], res.summary.cv_rmse[i]);
+    }
+    std::cout << "\n";
+  }
+  std::printf("peak memory %.1f MB\n", PeakMemoryMb());
+  std::cout << "stability margin " << res.model.margin << " 1/s; verification:\n" << report.Text();
+  if (!report.passed() && !opt.allow_unverified) {
+    throw InputError(opt.demos + ": the learned model failed verification, not written (" +
+                     opt.out + "); --allow-unverified writes it marked unverified");
+  }
+  res.model.verified = report.passed();
 
   BundleMeta meta;
   meta.name = std::filesystem::path(opt.demos).stem().string();
-  meta.seed = static_cast<std::int64_t>(opt.seed);
+  meta.seed = static_cast<std::int64_t>(so.seed);
   meta.source_hash = HashFile(opt.demos);
   meta.build_params = nlohmann::json{{"command", "learn seds"},
                                      {"demos", opt.demos},
                                      {"K", res.summary.num_components},
-                                     {"bic", opt.k == 0 ? opt.bic : ""},
+                                     {"k_range", opt.k == 0 ? opt.k_range : ""},
                                      {"objective", opt.objective},
-                                     {"optimize_gating", opt.optimize_gating},
-                                     {"relative_margin", opt.margin},
+                                     {"optimize_gating", so.optimize_gating},
+                                     {"relative_margin", so.relative_margin},
+                                     {"points_per_demo", so.subsample.points_per_demo},
+                                     {"subsample", opt.subsample},
+                                     {"cleaned", !opt.no_clean},
+                                     {"verified", res.model.verified},
                                      {"target", opt.target.empty() ? "last sample" : opt.target}}
                           .dump();
   BundleWriter writer(opt.out, meta);
   h5::Group g = writer.CreateSection(kSedsSection);
   WriteSedsModel(g, res.model);
   writer.Commit();
-
-  std::cout << res.summary.BriefReport() << "\n";
-  if (!res.summary.bic_k.empty()) {
-    std::cout << "BIC:";
-    for (size_t i = 0; i < res.summary.bic_k.size(); ++i) {
-      std::printf(" K=%d %.1f", res.summary.bic_k[i], res.summary.bic[i]);
-    }
-    std::cout << "\n";
-  }
-  std::cout << "stability margin " << res.model.margin << " 1/s; verification:\n" << report.Text();
-  std::cout << "wrote " << opt.out << " (section /seds)\n";
+  std::cout << "wrote " << opt.out << " (section /seds"
+            << (res.model.verified ? "" : ", UNVERIFIED") << ")\n";
   const std::string png =
       opt.png.empty() ? std::filesystem::path(opt.out).replace_extension(".png").string() : opt.png;
   SedsPlotOptions po;
-  po.title = meta.name + ": SEDS (K = " + std::to_string(res.summary.num_components) +
-             ") streamlines and demonstrations";
-  WriteFileAtomically(png, SedsModelFigure(SedsDs(res.model), set.demos, po).EncodePng());
+  po.title = meta.name + ": SEDS (K = " + std::to_string(res.summary.num_components) + ")";
+  WriteFileAtomically(png, SedsModelFigure(SedsDs(res.model, false), set.demos, po).EncodePng());
   std::cout << "wrote " << png << "\n";
   return 0;
 }
 
 const Registrar kReg(
-    "learn seds", "Learn a globally stable dynamical system (SEDS) from a demonstration CSV",
+    "learn seds",
+    "Clean a demonstration CSV and learn a verified, globally stable dynamical system (SEDS)",
     [](CLI::App& app) -> RunFn {
       auto opt = std::make_shared<Options>();
+      SedsOptions& s = opt->seds;
+      DemoCleanOptions& c = opt->clean;
       app.add_option("--demos", opt->demos, "CSV demo,t,x,y[,z],[vx,vy[,vz]]")->required();
       app.add_option("-o,--out", opt->out, "model bundle to write (.h5)")->required();
       app.add_option("--png", opt->png, "streamline picture (default: the model path .png)");
-      app.add_option("-K", opt->k, "number of Gaussians (default: choose by BIC)");
-      app.add_option("--bic", opt->bic, "K range KMIN:KMAX for BIC when -K is not given")
+      app.add_option("-K", opt->k, "number of Gaussians (default: by cross-validation)");
+      app.add_option("--k-range", opt->k_range, "K range KMIN:KMAX for the cross-validation")
+          ->capture_default_str();
+      app.add_option("--cv-folds", s.cv_folds, "cross-validation folds of whole demos")
           ->capture_default_str();
       app.add_option("--objective", opt->objective, "mse or likelihood")->capture_default_str();
       app.add_option("--target", opt->target,
                      "attractor x,y,... in the file's frame (default: each demo's last sample)");
-      app.add_flag("--optimize-gating", opt->optimize_gating,
+      app.add_flag("--optimize-gating", s.optimize_gating,
                    "also optimise the gating means and covariances (original SEDS)");
-      app.add_option("--margin", opt->margin, "stability margin, x the data's rate scale")
+      app.add_option("--margin", s.relative_margin, "stability margin, x the data's rate scale")
           ->capture_default_str();
-      app.add_option("--seed", opt->seed, "seed of the EM initialisation")->capture_default_str();
+      app.add_option("--seed", s.seed, "seed of the EM initialisation")->capture_default_str();
+      app.add_option("--points-per-demo", s.subsample.points_per_demo,
+                     "training points taken from every demo")
+          ->capture_default_str();
+      app.add_option("--subsample", opt->subsample, "spread them by time or arc (length)")
+          ->capture_default_str();
+      app.add_option("--max-evaluations", s.max_evaluations, "L-BFGS evaluation limit per fit")
+          ->capture_default_str();
+      app.add_option("--max-seconds", s.max_seconds, "L-BFGS time limit per fit, s (0: none)")
+          ->capture_default_str();
+      app.add_option("--tolerance", s.relative_tolerance, "L-BFGS relative tolerance")
+          ->capture_default_str();
+      app.add_flag("--no-clean", opt->no_clean, "learn from the recordings as they are");
+      app.add_option("--smooth", c.smooth_half_window,
+                     "Savitzky-Golay half window in samples (0: none)")
+          ->capture_default_str();
+      app.add_option("--resample", opt->resample, "none, time or arc")->capture_default_str();
+      app.add_option("--resample-step", c.resample_step, "s (time) or position units (arc)");
+      app.add_option("--max-time", opt->verification.max_time,
+                     "verification: rollout time limit, s")
+          ->capture_default_str();
+      app.add_flag(
+          "--allow-unverified", opt->allow_unverified,
+          "write a model failing verification, marked unverified (the runtime refuses it)");
       return [opt] { return Run(*opt); };
     });
 

@@ -19,6 +19,15 @@
 
 namespace kg {
 
+SedsOptions LasaBenchSedsOptions() {
+  SedsOptions o;
+  o.num_components = 10;
+  o.subsample.mode = SubsampleMode::kTime;
+  o.subsample.points_per_demo = 125;
+  o.max_evaluations = 600;
+  return o;
+}
+
 bool LasaBenchmarkOptions::IsValid(std::string* error) const {
   std::string why;
   if (!seds.IsValid(&why))
@@ -324,7 +333,7 @@ nlohmann::json LasaBenchJson(const LasaBenchmarkResult& res) {
                         {"em_s", r.summary.em_seconds},
                         {"lbfgs_s", r.summary.optimisation_seconds},
                         {"evaluations", r.summary.evaluations},
-                        {"termination", r.summary.termination},
+                        {"termination", ToString(r.summary.termination)},
                         {"verified", r.verified},
                         {"starts_converged", r.starts_converged},
                         {"max_final_distance", r.max_final_distance}};
@@ -348,9 +357,10 @@ nlohmann::json LasaBenchJson(const LasaBenchmarkResult& res) {
 
 std::vector<std::string> LasaBenchReport(const LasaBenchmarkResult& res) {
   const SedsOptions& seds = res.options.seds;
-  const std::string k = seds.num_components > 0 ? std::to_string(seds.num_components)
-                                                : "by BIC " + std::to_string(seds.bic_k_min) + ":" +
-                                                      std::to_string(seds.bic_k_max);
+  const std::string k =
+      seds.num_components > 0
+          ? std::to_string(seds.num_components)
+          : "by cross-validation " + std::to_string(seds.k_min) + ":" + std::to_string(seds.k_max);
   std::string text =
       Format("LASA benchmark: SEDS-%s, K %s, train demos 0-3, test 4-6, every 2nd sample\n",
              ToString(seds.objective), k.c_str());

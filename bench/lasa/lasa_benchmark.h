@@ -23,7 +23,7 @@ namespace kg {
 
 struct LasaBenchmarkOptions {
   std::filesystem::path data_dir;      // folder with the 30 <Shape>.csv files
-  SedsOptions seds;                    // learner settings (K by BIC by default)
+  SedsOptions seds;                    // learner settings (see LasaBenchSedsOptions)
   std::vector<std::string> shapes;     // shape names to run; empty: every *.csv but anchors
   int threads = 2;                     // shapes trained concurrently (>= 1)
   double convergence_tolerance = 0.1;  // dataset units: a demo-start rollout must end this close
@@ -33,6 +33,11 @@ struct LasaBenchmarkOptions {
 
   bool IsValid(std::string* error) const;
 };
+
+// The benchmark's learner settings: K = 10, 125 points per training demo
+// uniform in time (every 4th sample of the 500 kept per demo), at most 600
+// L-BFGS evaluations.
+SedsOptions LasaBenchSedsOptions();
 
 struct LasaShapeResult {
   std::string name;

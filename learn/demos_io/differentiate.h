@@ -1,8 +1,8 @@
 #pragma once
-// A smoothing differentiator for sampled positions: at each sample, a
-// quadratic is fitted by least squares to the 2h+1 samples around it (the
-// window is shifted inwards at the ends) and its slope is taken. Works for
-// non-uniform sample times.
+// Local quadratic least-squares fits of sampled positions (Savitzky-Golay for
+// non-uniform sample times): at each sample a quadratic is fitted to the 2h+1
+// samples around it (the window is shifted inwards at the ends); its value
+// smooths the positions, its slope differentiates them.
 
 #include <Eigen/Core>
 
@@ -12,5 +12,9 @@ namespace kg {
 // half_window h >= 1; the window is min(2h+1, N) samples.
 Eigen::MatrixXd SmoothDerivative(const Eigen::VectorXd& t, const Eigen::MatrixXd& x,
                                  int half_window);
+
+// The same fit's value at each sample: (D x N) smoothed positions.
+Eigen::MatrixXd SmoothPositions(const Eigen::VectorXd& t, const Eigen::MatrixXd& x,
+                                int half_window);
 
 }  // namespace kg

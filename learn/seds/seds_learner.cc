@@ -1,6 +1,7 @@
 #include "learn/seds/seds_learner.h"
 
 #include <Eigen/Dense>
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -8,24 +9,51 @@
 #include <sstream>
 
 #include "learn/gmm/gmm_em.h"
+#include "learn/seds/ds_metrics.h"
 #include "learn/seds/seds_objective.h"
 #include "runtime/common/cpu_clock.h"
 #include "runtime/common/error.h"
 
 namespace kg {
 
+const char* ToString(SedsTermination t) {
+  switch (t) {
+    case SedsTermination::kFunctionTolerance:
+      return "relative tolerance reached";
+    case SedsTermination::kParameterTolerance:
+      return "parameter tolerance reached";
+    case SedsTermination::kMaxEvaluations:
+      return "evaluation limit reached";
+    case SedsTermination::kMaxTime:
+      return "time limit reached";
+    case SedsTermination::kRoundoffLimited:
+      return "roundoff limited";
+    default:
+      return "optimiser failure";
+  }
+}
+
+bool Converged(SedsTermination t) {
+  return t == SedsTermination::kFunctionTolerance || t == SedsTermination::kParameterTolerance ||
+         t == SedsTermination::kRoundoffLimited;
+}
+
 bool SedsOptions::IsValid(std::string* error) const {
   std::string why;
   if (num_components < 0)
-    why = "num_components must be >= 0 (0: choose by BIC)";
-  else if (num_components == 0 && (bic_k_min < 1 || bic_k_max < bic_k_min)) {
-    why = "need 1 <= bic_k_min <= bic_k_max";
-  } else if (!(relative_margin > 0))
+    why = "num_components must be >= 0 (0: choose by cross-validation)";
+  else if (num_components == 0 && (k_min < 1 || k_max < k_min)) {
+    why = "need 1 <= k_min <= k_max";
+  } else if (num_components == 0 && cv_folds < 2)
+    why = "cv_folds must be >= 2";
+  else if (!(relative_margin > 0))
     why = "relative_margin must be > 0";
-  else if (max_train_points < 2)
-    why = "max_train_points must be >= 2";
+  else if (subsample.points_per_demo < 2)
+    why = "points per demo must be >= 2";
   else if (max_evaluations < 1)
     why = "max_evaluations must be >= 1";
+  else if (!(max_seconds >= 0))
+    why = "max_seconds must be >= 0";
   else if (!(relative_tolerance >= 0))
     why = "relative_tolerance must be >= 0";
   else if (lbfgs_memory < 1)
@@ -41,11 +69,19 @@ bool SedsOptions::IsValid(std::string* error) const {
 std::string SedsSummary::BriefReport() const {
   std::ostringstream out;
   out.precision(4);
-  out << "SEDS: K = " << num_components << ", " << train_points << " training points (stride "
-      << stride << "), cost " << initial_cost << " -> " << final_cost << " in " << evaluations
-      << " evaluations (" << termination << "), EM " << em_seconds << " s, L-BFGS "
-      << optimisation_seconds << " s, total " << total_seconds << " s (CPU " << cpu_seconds
-      << " s)";
+  out << "SEDS: K = " << num_components;
+  if (!cv_k.empty()) {
+    out << " (by " << cv_folds << "-fold cross-validation over demos in K = " << cv_k.front()
+        << ".." << cv_k.back() << ")";
+  }
+  out << ", " << train_points << " training points (" << train_demos << " demos, up to "
+      << points_per_demo << " each by "
+      << (subsample_mode == SubsampleMode::kTime ? "time" : "arc length") << "), cost "
+      << initial_cost << " -> " << final_cost << " in " << evaluations << " evaluations ("
+      << ToString(termination) << "), EM " << em_seconds << " s, L-BFGS " << optimisation_seconds
+      << " s";
+  if (cv_seconds > 0) out << ", cross-validation " << cv_seconds << " s";
+  out << ", total " << total_seconds << " s (CPU " << cpu_seconds << " s)";
   return out.str();
 }
 
@@ -79,22 +115,20 @@ double NloptCallback(unsigned n, const double* x, double* grad, void* data) {
   return std::isfinite(J) ? J : std::numeric_limits<double>::max();
 }
 
-const char* ResultText(nlopt::result r) {
+SedsTermination FromNlopt(nlopt::result r) {
   switch (r) {
     case nlopt::SUCCESS:
-      return "success";
     case nlopt::STOPVAL_REACHED:
-      return "stopval reached";
     case nlopt::FTOL_REACHED:
-      return "relative tolerance reached";
+      return SedsTermination::kFunctionTolerance;
     case nlopt::XTOL_REACHED:
-      return "parameter tolerance reached";
+      return SedsTermination::kParameterTolerance;
     case nlopt::MAXEVAL_REACHED:
-      return "evaluation limit";
+      return SedsTermination::kMaxEvaluations;
     case nlopt::MAXTIME_REACHED:
-      return "time limit";
+      return SedsTermination::kMaxTime;
     default:
-      return "stopped";
+      return SedsTermination::kFailure;
   }
 }
 
@@ -154,23 +188,17 @@ SedsParameters InitialSedsParameters(const Eigen::MatrixXd& X, const Eigen::Matr
   return p;
 }
 
-SedsResult LearnSeds(const std::vector<Demo>& demos, const Eigen::VectorXd& target,
-                     const SedsOptions& options) {
+namespace {
+
+// One SEDS fit with K = options.num_components >= 1 on already subsampled demos.
+SedsResult FitSeds(const std::vector<Demo>& demos, const Eigen::VectorXd& target,
+                   const SedsOptions& options) {
   const auto t0 = Clock::now();
-  const double cpu0 = ThreadCpuSeconds();
-  std::string error;
-  KG_CHECK_ARG(options.IsValid(&error), "options: ", error);
-  KG_CHECK_ARG(!demos.empty(), "no demonstrations");
   const int D = static_cast<int>(demos.front().x.rows());
-  KG_CHECK_ARG(D >= 1 && D <= 6, "dimension ", D, " outside [1, 6]");
-  KG_CHECK_ARG(target.size() == D, "target has size ", target.size(), ", expected ", D);
-  int total = 0;
-  for (const auto& d : demos) total += static_cast<int>(d.x.cols());
   SedsResult result;
   SedsSummary& s = result.summary;
-  s.stride = std::max(1, (total + options.max_train_points - 1) / options.max_train_points);
   Eigen::MatrixXd X, Xdot;
-  StackSamples(demos, s.stride, &X, &Xdot);
+  StackSamples(demos, 1, &X, &Xdot);
   X.colwise() -= target;
   s.train_points = static_cast<int>(X.cols());
   KG_CHECK_ARG(s.train_points > 2 * D + 1, "too few training points: ", s.train_points);
@@ -190,21 +218,9 @@ SedsResult LearnSeds(const std::vector<Demo>& demos, const Eigen::VectorXd& targ
   em.seed = options.seed;
   Eigen::MatrixXd joint_data(2 * D, X.cols());
   joint_data << Xn, Vn;
-  EmResult em_fit;
-  if (options.num_components > 0) {
-    if (options.progress) options.progress("EM K = " + std::to_string(options.num_components));
-    em.num_components = options.num_components;
-    em_fit = FitGmmEm(joint_data, em);
-  } else {
-    for (int k = options.bic_k_min; k <= options.bic_k_max; ++k) {
-      if (options.progress) options.progress("EM K = " + std::to_string(k) + " (BIC)");
-      em.num_components = k;
-      EmResult fit = FitGmmEm(joint_data, em);
-      s.bic_k.push_back(k);
-      s.bic.push_back(fit.bic);
-      if (k == options.bic_k_min || fit.bic < em_fit.bic) em_fit = std::move(fit);
-    }
-  }
+  if (options.progress) options.progress("EM K = " + std::to_string(options.num_components));
+  em.num_components = options.num_components;
+  const EmResult em_fit = FitGmmEm(joint_data, em);
   const int K = em_fit.gmm.num_components();
   s.num_components = K;
   const auto t1 = Clock::now();
@@ -229,13 +245,14 @@ SedsResult LearnSeds(const std::vector<Demo>& demos, const Eigen::VectorXd& targ
   opt.set_maxeval(options.max_evaluations);
   opt.set_ftol_rel(options.relative_tolerance);
   opt.set_vector_storage(options.lbfgs_memory);
+  if (options.max_seconds > 0) opt.set_maxtime(options.max_seconds);
   double fval = 0;
   try {
-    s.termination = ResultText(opt.optimize(theta, fval));
+    s.termination = FromNlopt(opt.optimize(theta, fval));
   } catch (const nlopt::roundoff_limited&) {
-    s.termination = "roundoff limited";
-  } catch (const std::runtime_error& e) {
-    s.termination = std::string("stopped: ") + e.what();
+    s.termination = SedsTermination::kRoundoffLimited;
+  } catch (const std::runtime_error&) {
+    s.termination = SedsTermination::kFailure;
   }
   if (!data.best_theta.empty()) theta = data.best_theta;
   s.final_cost = std::isfinite(data.best) ? data.best : s.initial_cost;
@@ -266,6 +283,79 @@ SedsResult LearnSeds(const std::vector<Demo>& demos, const Eigen::VectorXd& targ
     m.data_max = m.data_max.cwiseMax(demos[i].x.rowwise().maxCoeff());
     m.demo_starts.col(static_cast<int>(i)) = demos[i].x.col(0);
   }
+  return result;
+}
+
+// Mean over the demos of their velocity RMSE under `model`.
+double HeldOutRmse(const SedsModel& model, const std::vector<Demo>& demos) {
+  const SedsDs ds(model);
+  double sum = 0;
+  for (const Demo& d : demos) sum += VelocityRmse(ds, d.x, d.xdot);
+  return sum / static_cast<double>(demos.size());
+}
+
+}  // namespace
+
+SedsResult LearnSeds(const std::vector<Demo>& demos, const Eigen::VectorXd& target,
+                     const SedsOptions& options) {
+  const auto t0 = Clock::now();
+  const double cpu0 = ThreadCpuSeconds();
+  std::string error;
+  KG_CHECK_ARG(options.IsValid(&error), "options: ", error);
+  KG_CHECK_ARG(!demos.empty(), "no demonstrations");
+  const int D = static_cast<int>(demos.front().x.rows());
+  KG_CHECK_ARG(D >= 1 && D <= 6, "dimension ", D, " outside [1, 6]");
+  KG_CHECK_ARG(target.size() == D, "target has size ", target.size(), ", expected ", D);
+  const std::vector<Demo> train = SubsampleDemos(demos, options.subsample);
+  SedsOptions final_options = options;
+  std::vector<int> cv_k;
+  std::vector<double> cv_rmse;
+  int folds = 0;
+  if (options.num_components == 0) {
+    const int M = static_cast<int>(train.size());
+    KG_CHECK_ARG(M >= 2, "choosing K by cross-validation needs at least 2 demos, got ", M,
+                 " (give K)");
+    folds = std::min(options.cv_folds, M);
+    for (int k = options.k_min; k <= options.k_max; ++k) {
+      SedsOptions o = options;
+      o.num_components = k;
+      o.progress = nullptr;
+      double sum = 0;
+      for (int f = 0; f < folds; ++f) {
+        if (options.progress) {
+          options.progress("cross-validation K = " + std::to_string(k) + ", fold " +
+                           std::to_string(f + 1) + "/" + std::to_string(folds));
+        }
+        std::vector<Demo> fit, held;
+        for (int m = 0; m < M; ++m) (m % folds == f ? held : fit).push_back(train[m]);
+        try {
+          sum += HeldOutRmse(FitSeds(fit, target, o).model, held) * held.size();
+        } catch (const ArgumentError&) {
+          sum = std::numeric_limits<double>::infinity();  // too little data for this K
+        }
+      }
+      cv_k.push_back(k);
+      cv_rmse.push_back(sum / M);
+    }
+    const double best = *std::min_element(cv_rmse.begin(), cv_rmse.end());
+    KG_CHECK_ARG(std::isfinite(best), "too little data for every K in [", options.k_min, ", ",
+                 options.k_max, "]");
+    // The smallest K within 1 % of the lowest held-out error: a larger K must
+    // earn its parameters.
+    size_t chosen = 0;
+    while (!(cv_rmse[chosen] <= 1.01 * best)) ++chosen;
+    final_options.num_components = cv_k[chosen];
+  }
+  const auto t1 = Clock::now();
+  SedsResult result = FitSeds(train, target, final_options);
+  SedsSummary& s = result.summary;
+  s.cv_k = std::move(cv_k);
+  s.cv_rmse = std::move(cv_rmse);
+  s.cv_folds = folds;
+  s.cv_seconds = folds > 0 ? Seconds(t0, t1) : 0;
+  s.train_demos = static_cast<int>(train.size());
+  s.points_per_demo = options.subsample.points_per_demo;
+  s.subsample_mode = options.subsample.mode;
   s.total_seconds = Seconds(t0, Clock::now());
   s.cpu_seconds = ThreadCpuSeconds() - cpu0;
   return result;

@@ -1,6 +1,9 @@
 #pragma once
-// Learns a SEDS model from demonstrations: EM on the joint (x, xdot) data
-// (K given or chosen by BIC), a stable initial guess projected from it, then
+// Learns a SEDS model from demonstrations: per-demo subsampling, EM on the
+// joint (x, xdot) data (K given, or chosen by cross-validation on held-out
+// demos: the smallest K whose held-out velocity RMSE is within 1 % of the
+// lowest), a stable initial guess
+// projected from it, then
 // NLopt L-BFGS with analytic gradients over a parametrisation whose every
 // point satisfies A_k + A_k^T <= -2 margin I. The result is globally
 // asymptotically stable at x* by construction, whatever the optimiser does.
@@ -12,25 +15,40 @@
 #include <vector>
 
 #include "learn/demos_io/demo_set.h"
+#include "learn/demos_io/demo_subsample.h"
 #include "learn/seds/seds_parameters.h"
 #include "runtime/dynamics/seds_model.h"
 
 namespace kg {
 
+// Why L-BFGS stopped (NLopt's result codes, as a type).
+enum class SedsTermination {
+  kFunctionTolerance,   // the objective improved by less than relative_tolerance
+  kParameterTolerance,  // the parameters moved by less than NLopt's x tolerance
+  kMaxEvaluations,      // max_evaluations reached: raise it (--max-evaluations) to go further
+  kMaxTime,             // max_seconds reached
+  kRoundoffLimited,     // no further progress possible in floating point
+  kFailure,             // NLopt failed; the best point seen is kept
+};
+const char* ToString(SedsTermination termination);
+// True for the terminations that mean the optimum was reached.
+bool Converged(SedsTermination termination);
+
 struct SedsOptions {
   SedsObjective objective = SedsObjective::kMse;
-  int num_components = 0;  // K >= 1, or 0 to choose K by BIC in [bic_k_min, bic_k_max]
+  int num_components = 0;  // K >= 1, or 0 to choose K by cross-validation in [k_min, k_max]
   // false: the gating means and covariances stay at their EM estimate and
   // L-BFGS fits the priors and the A_k (measured to generalise better on the
   // LASA test demos); true: every parameter, as in the original SEDS.
   bool optimize_gating = false;
-  int bic_k_min = 2;
-  int bic_k_max = 8;
+  int k_min = 1;
+  int k_max = 8;
+  int cv_folds = 5;                  // folds of whole demos (at most the number of demos, >= 2)
   double relative_margin = 0.01;     // eps of the parametrisation, x the data's rate scale
                                      // (RMS speed / RMS distance to x*); margin = eps in 1/s
-  int max_train_points = 500;        // training points: every n-th sample of each demo, n the
-                                     // smallest stride that keeps at most this many
-  int max_evaluations = 600;         // objective + gradient evaluations of L-BFGS
+  SubsampleOptions subsample;        // training points taken from every demo
+  int max_evaluations = 1000;        // objective + gradient evaluations of L-BFGS
+  double max_seconds = 0;            // wall-time limit of L-BFGS per fit, 0: none
   double relative_tolerance = 1e-7;  // L-BFGS stops when J improves by less than this fraction
   int lbfgs_memory = 10;             // L-BFGS correction pairs
   int em_restarts = 2;               // k-means++ seedings per K
@@ -45,16 +63,20 @@ struct SedsOptions {
 
 struct SedsSummary {
   int num_components = 0;
-  std::vector<int> bic_k;   // K values tried by BIC (empty when K was given)
-  std::vector<double> bic;  // their BIC
+  std::vector<int> cv_k;        // K values tried by cross-validation (empty when K was given)
+  std::vector<double> cv_rmse;  // their mean held-out velocity RMSE (data units / s)
+  int cv_folds = 0;
   int train_points = 0;
-  int stride = 1;           // sample stride used for training
+  int train_demos = 0;
+  int points_per_demo = 0;  // the subsampling asked for
+  SubsampleMode subsample_mode = SubsampleMode::kArcLength;
   double initial_cost = 0;  // objective at the EM-derived start (normalised units)
   double final_cost = 0;
   int evaluations = 0;
-  std::string termination;          // why L-BFGS stopped
-  double em_seconds = 0;            // wall time of EM (all K tried)
-  double optimisation_seconds = 0;  // wall time of L-BFGS
+  SedsTermination termination = SedsTermination::kFailure;
+  double em_seconds = 0;            // wall time of EM of the final fit
+  double cv_seconds = 0;            // wall time of the cross-validation
+  double optimisation_seconds = 0;  // wall time of L-BFGS of the final fit
   double total_seconds = 0;         // wall time of LearnSeds
   double cpu_seconds = 0;           // CPU time of the calling thread during LearnSeds
 
@@ -68,7 +90,9 @@ struct SedsResult {
 
 // demos: positions in the model frame, velocities per second; target: (D)
 // attractor x* in that frame (the origin for demos shifted into the target
-// frame). Throws kg::ArgumentError for bad options or too little data.
+// frame). Every demo is subsampled by options.subsample. Throws
+// kg::ArgumentError for bad options or too little data (cross-validation
+// needs at least 2 demos).
 SedsResult LearnSeds(const std::vector<Demo>& demos, const Eigen::VectorXd& target,
                      const SedsOptions& options);
 

@@ -60,6 +60,7 @@ void WriteCdsModel(h5::Group& group, const CdsModel& m) {
   group.SetAttr("psi", "norm");
   group.SetAttr("alpha", m.alpha);
   group.SetAttr("beta", m.beta);
+  group.SetAttr("verified", static_cast<std::int64_t>(m.verified ? 1 : 0));
   h5::Group master = group.CreateGroup("master");
   WriteSedsModel(master, m.master);
   h5::Group slave = group.CreateGroup("slave");
@@ -68,7 +69,7 @@ void WriteCdsModel(h5::Group& group, const CdsModel& m) {
   WriteGaussianMixture(inference, m.inference);
 }
 
-CdsModel ReadCdsModel(const h5::Group& group) {
+CdsModel ReadCdsModel(const h5::Group& group, bool require_certified) {
   if (!group.HasAttr("kind") || group.GetString("kind") != "cds") {
     throw InputError(group.Where() + ": not a CDS model group (attribute kind != \"cds\")");
   }
@@ -83,8 +84,14 @@ CdsModel ReadCdsModel(const h5::Group& group) {
   CdsModel m;
   m.alpha = group.GetDouble("alpha");
   m.beta = group.GetDouble("beta");
-  m.master = ReadSedsModel(group.OpenGroup("master"));
-  m.slave = ReadSedsModel(group.OpenGroup("slave"));
+  m.verified = !group.HasAttr("verified") || group.GetInt("verified") != 0;
+  if (require_certified && !m.verified) {
+    throw InputError(group.Where() +
+                     ": refusing a CDS model written unverified (learned with "
+                     "--allow-unverified); 'kgrasp learn verify' shows which check fails");
+  }
+  m.master = ReadSedsModel(group.OpenGroup("master"), require_certified);
+  m.slave = ReadSedsModel(group.OpenGroup("slave"), require_certified);
   m.inference = ReadGaussianMixture(group.OpenGroup("inference"));
   std::string error;
   if (!IsValid(m, &error)) throw InputError(group.Where() + ": " + error);

@@ -8,7 +8,8 @@
 //   them: the slave tracks E[xi_A | Psi(xi_T)] - E[xi_A | Psi(0)].
 //
 // Bundle section layout (/cds, kCdsSection in runtime/bundle/bundle_sections.h):
-//   @kind "cds", @psi "norm", @alpha, @beta
+//   @kind "cds", @psi "norm", @alpha, @beta, @verified (0: written with
+//   --allow-unverified after failing verification; absent in older bundles: 1)
 //   master/     SEDS group (dim 2, target 0), m and m/s
 //   slave/      SEDS group (dim 1, target 0), m and m/s
 //   inference/  priors, means, covariances of the 2-D mixture over (|xi_T|, xi_A), m
@@ -27,6 +28,7 @@ struct CdsModel {
   GaussianMixture inference;  // dim 2 over (|xi_T|, xi_A), m
   double alpha = 1.0;         // slave speed factor (> 0), the learner's default
   double beta = 1.0;          // coupling gain (> 0), the learner's default
+  bool verified = true;       // false: failed the learner's verification of the coupled system
 };
 
 // Sizes (master 2-D, slave 1-D, inference 2-D), validity of the parts, both
@@ -40,7 +42,9 @@ double ConditionalApproach(const GaussianMixture& inference, double psi);
 // BundleWriter::CreateSection(kCdsSection). Throws kg::ArgumentError for an
 // invalid model.
 void WriteCdsModel(h5::Group& section, const CdsModel& model);
-// Reads and validates; throws kg::InputError naming the file and group.
-CdsModel ReadCdsModel(const h5::Group& section);
+// Reads and validates; throws kg::InputError naming the file and group, also
+// for a model marked unverified unless require_certified is false (the
+// verifier and the evaluation tools).
+CdsModel ReadCdsModel(const h5::Group& section, bool require_certified = true);
 
 }  // namespace kg

@@ -74,6 +74,7 @@ void WriteSedsModel(h5::Group& group, const SedsModel& m) {
   group.SetAttr("num_components", static_cast<std::int64_t>(K));
   group.SetAttr("margin", m.margin);
   group.SetAttr("objective", m.objective);
+  group.SetAttr("verified", static_cast<std::int64_t>(m.verified ? 1 : 0));
   WriteGaussianMixture(group, m.gating);
   Eigen::MatrixXd A(K * D, D);
   for (int k = 0; k < K; ++k) A.middleRows(k * D, D) = m.A[k];
@@ -100,6 +101,7 @@ SedsModel ReadSedsModel(const h5::Group& group, bool require_certified) {
   }
   m.margin = group.GetDouble("margin");
   m.objective = group.GetString("objective");
+  m.verified = !group.HasAttr("verified") || group.GetInt("verified") != 0;
   const Eigen::MatrixXd A = group.ReadMatrix<double>("A", static_cast<std::int64_t>(K) * D, D);
   for (int k = 0; k < K; ++k) m.A.push_back(A.middleRows(k * D, D));
   auto vec = [&](const std::string& name) {
@@ -115,6 +117,11 @@ SedsModel ReadSedsModel(const h5::Group& group, bool require_certified) {
   if (require_certified && !PassesEigenvalueCheck(m, &error)) {
     throw InputError(group.Where() +
                      ": refusing a SEDS model that fails the stability check: " + error);
+  }
+  if (require_certified && !m.verified) {
+    throw InputError(group.Where() +
+                     ": refusing a model written unverified (learned with --allow-unverified); "
+                     "'kgrasp learn verify' shows which check fails");
   }
   return m;
 }

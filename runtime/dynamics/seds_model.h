@@ -8,7 +8,9 @@
 //
 // Bundle group layout (the /seds section, kSedsSection in
 // runtime/bundle/bundle_sections.h, and /cds/master, /cds/slave):
-//   @kind "seds", @dim, @num_components, @margin (1/s), @objective
+//   @kind "seds", @dim, @num_components, @margin (1/s), @objective,
+//   @verified (1, or 0 for a model its learner could not verify and wrote only
+//   because --allow-unverified was given; absent in older bundles: 1)
 //   priors (K), means (K x D), covariances (K*D x D)   the gating mixture
 //   A (K*D x D)       rows [k*D, (k+1)*D) hold A_k, 1/s
 //   target (D)        x*
@@ -33,6 +35,7 @@ struct SedsModel {
   Eigen::VectorXd data_max;        // (D) upper corner of the training positions
   Eigen::MatrixXd demo_starts;     // (D x M) first positions of the training demos
   std::string objective = "mse";   // how it was fitted: "mse" or "likelihood"
+  bool verified = true;            // false: failed its learner's verification (see @verified)
 
   int dim() const { return gating.dim(); }
   int num_components() const { return gating.num_components(); }
@@ -54,7 +57,8 @@ bool PassesEigenvalueCheck(const SedsModel& model, std::string* error);
 void WriteSedsModel(h5::Group& group, const SedsModel& model);
 // Reads and validates. Throws kg::InputError naming the file and group for
 // bad data, and refuses (kg::InputError) a model failing the eigenvalue check
-// unless require_certified is false (only the verifier reads such models).
+// or marked unverified unless require_certified is false (only the verifier
+// and the evaluation tools read such models).
 SedsModel ReadSedsModel(const h5::Group& group, bool require_certified = true);
 
 }  // namespace kg

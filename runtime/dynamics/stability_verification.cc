@@ -3,10 +3,12 @@
 #include <Eigen/SVD>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <random>
 #include <sstream>
 
 #include "runtime/common/error.h"
+#include "runtime/dynamics/cds_controller.h"
 #include "runtime/dynamics/ds_rollout.h"
 #include "runtime/dynamics/seds_ds.h"
 
@@ -212,23 +214,83 @@ VerificationReport VerifyStability(const SedsModel& model, const VerificationOpt
 std::string CdsVerificationReport::failed_part() const {
   if (!master.passed()) return "master";
   if (!slave.passed()) return "slave";
+  if (!coupled.passed()) return "coupled";
   return "";
 }
 
 const VerificationReport& CdsVerificationReport::part(const std::string& name) const {
   if (name == "master") return master;
-  KG_CHECK_ARG(name == "slave", "part must be \"master\" or \"slave\", got \"", name, "\"");
-  return slave;
+  if (name == "slave") return slave;
+  KG_CHECK_ARG(name == "coupled", "part must be \"master\", \"slave\" or \"coupled\", got \"", name,
+               "\"");
+  return coupled;
 }
 
 std::string CdsVerificationReport::Text() const {
-  return "master verification:\n" + master.Text() + "slave verification:\n" + slave.Text();
+  return "master verification:\n" + master.Text() + "slave verification:\n" + slave.Text() +
+         "coupled verification:\n" + coupled.Text();
 }
 
 CdsVerificationReport VerifyCds(const CdsModel& model, const VerificationOptions& options) {
   CdsVerificationReport report;
   report.master = VerifyStability(model.master, options);
   report.slave = VerifyStability(model.slave, options);
+  const int M = static_cast<int>(model.master.demo_starts.cols());
+  std::vector<Eigen::Vector3d> starts;
+  for (int m = 0; m < M && m < model.slave.demo_starts.cols(); ++m) {
+    starts.emplace_back(model.master.demo_starts(0, m), model.master.demo_starts(1, m),
+                        model.slave.demo_starts(0, m));
+  }
+  Eigen::Vector3d lo(model.master.data_min(0), model.master.data_min(1), model.slave.data_min(0));
+  Eigen::Vector3d hi(model.master.data_max(0), model.master.data_max(1), model.slave.data_max(0));
+  const double range = (hi - lo).norm();
+  Eigen::Vector3d slo = lo, shi = hi;
+  if (!starts.empty()) {
+    slo = shi = starts.front();
+    for (const auto& p : starts) {
+      slo = slo.cwiseMin(p);
+      shi = shi.cwiseMax(p);
+    }
+  }
+  const Eigen::Vector3d grow = 0.1 * (shi - slo).cwiseMax(Eigen::Vector3d::Constant(0.01 * range));
+  slo -= grow;
+  shi += grow;
+  std::mt19937_64 rng(options.seed + 2);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  for (int n = 0; n < options.random_starts; ++n) {
+    Eigen::Vector3d p;
+    for (int i = 0; i < 3; ++i) p(i) = slo(i) + (shi(i) - slo(i)) * unit(rng);
+    starts.push_back(p);
+  }
+  CdsRolloutOptions ro;
+  ro.tolerance = options.tolerance > 0 ? options.tolerance : 1e-3 * std::max(range, 1e-12);
+  ro.max_time = options.max_time > 0 ? options.max_time : 30.0;
+  ro.record_every = 1 << 20;
+  const CdsController controller(model);
+  VerificationReport& c = report.coupled;
+  for (const auto& p0 : starts) {
+    const CdsRollout r = RolloutCds(controller, p0, Eigen::Quaterniond::Identity(), ro);
+    ++c.rollouts;
+    if (r.converged) {
+      ++c.rollouts_converged;
+      report.slowest_convergence = std::max(report.slowest_convergence, r.duration);
+      report.max_approach_angle_deg =
+          std::max(report.max_approach_angle_deg, r.max_approach_angle_deg);
+    }
+    c.max_final_distance =
+        std::max(c.max_final_distance, std::isfinite(r.final_distance)
+                                           ? r.final_distance
+                                           : std::numeric_limits<double>::infinity());
+  }
+  VerificationCheck check = MakeCheck(
+      "e", "coupled CDS rollouts from the demo starts and a box around them reach the grasp point");
+  check.passed = c.rollouts > 0 && c.rollouts_converged == c.rollouts;
+  check.detail = std::to_string(c.rollouts_converged) + "/" + std::to_string(c.rollouts) +
+                 " within " + Fmt(ro.tolerance) + " m in " + Fmt(ro.max_time) + " s (slowest " +
+                 Fmt(report.slowest_convergence) + " s, worst approach angle " +
+                 Fmt(report.max_approach_angle_deg) + " deg), worst final distance " +
+                 Fmt(c.max_final_distance) + " m";
+  c.checks.push_back(check);
   return report;
 }
 

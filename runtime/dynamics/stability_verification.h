@@ -10,7 +10,10 @@
 //       converge to x*.
 // (a) alone implies global asymptotic stability (V = |x - x*|^2 gives
 // Vdot <= -2 margin |x - x*|^2); (b)-(d) test the evaluated model as shipped.
-// A CDS model is verified part by part: its master and its slave SEDS.
+// A CDS model is verified part by part (its master and its slave SEDS) and as
+// the coupled system: (e) closed-loop CDS rollouts from every demo start and
+// from random starts in a box around them reach the grasp point within
+// max_time.
 
 #include <cstdint>
 #include <string>
@@ -60,22 +63,30 @@ struct VerificationReport {
 // failing (a) is reported, not thrown).
 VerificationReport VerifyStability(const SedsModel& model, const VerificationOptions& options);
 
-// The verification of both learned systems of a CDS model (cds_model.h).
+// The verification of both learned systems of a CDS model (cds_model.h) and
+// of the coupled system they make.
 struct CdsVerificationReport {
-  VerificationReport master;  // the master f_T over xi_T (2-D, m, grasp frame)
-  VerificationReport slave;   // the slave f_A over xi_A (1-D, m, grasp frame)
+  VerificationReport master;          // the master f_T over xi_T (2-D, m, grasp frame)
+  VerificationReport slave;           // the slave f_A over xi_A (1-D, m, grasp frame)
+  VerificationReport coupled;         // check (e): closed-loop CDS rollouts, m, grasp frame
+  double slowest_convergence = 0;     // s, the slowest converged coupled rollout
+  double max_approach_angle_deg = 0;  // worst angle to z_G over the last 5 cm of those rollouts
 
-  bool passed() const { return master.passed() && slave.passed(); }
-  // The first part that failed, "master" before "slave"; "" when both passed.
+  bool passed() const { return master.passed() && slave.passed() && coupled.passed(); }
+  // The first part that failed, "master", "slave", "coupled"; "" when all passed.
   std::string failed_part() const;
-  // The report of the part named "master" or "slave". Throws
+  // The report of the part named "master", "slave" or "coupled". Throws
   // kg::ArgumentError for any other name.
   const VerificationReport& part(const std::string& name) const;
-  // Both reports, each under a "<part> verification:" line.
+  // The three reports, each under a "<part> verification:" line.
   std::string Text() const;
 };
 
-// Verifies model.master, then model.slave, each with `options`. Throws
+// Verifies model.master, then model.slave, each with `options`, then the
+// coupled system: CDS rollouts (controller defaults, dt 1 ms) from the demo
+// starts and options.random_starts random starts in their box grown by 10 %
+// of its size each way, converged when within options.tolerance (0: 1e-3 x
+// the data range) of the grasp point within options.max_time. Throws
 // kg::ArgumentError as VerifyStability does (a part failing (a) is
 // reported, not thrown).
 CdsVerificationReport VerifyCds(const CdsModel& model, const VerificationOptions& options);

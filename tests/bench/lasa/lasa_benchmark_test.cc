@@ -108,19 +108,20 @@ TEST(LasaBenchmarkTest, JsonReportAndFigureOfATinyRun) {
   EXPECT_EQ(LasaBenchFigure(r).EncodePng().substr(1, 3), "PNG");
 }
 
-TEST(LasaBenchmarkTest, TheReportNamesTheBicRange) {
+TEST(LasaBenchmarkTest, TheReportNamesTheCrossValidationRange) {
   const auto lasa = testing::LasaDirOrEmpty();
   if (lasa.empty()) GTEST_SKIP() << "LASA data not found (its licence forbids shipping it)";
   LasaBenchmarkOptions o = TwoShapes(lasa);
   o.shapes = {"Angle"};
   o.seds.num_components = 0;
-  o.seds.bic_k_min = 2;
-  o.seds.bic_k_max = 3;
+  o.seds.k_min = 2;
+  o.seds.k_max = 3;
   o.seds.objective = SedsObjective::kLikelihood;
   const LasaBenchmarkResult r = RunLasaBenchmark(o);
   EXPECT_EQ(
       LasaBenchReport(r)[0],
-      "LASA benchmark: SEDS-likelihood, K by BIC 2:3, train demos 0-3, test 4-6, every 2nd sample");
+      "LASA benchmark: SEDS-likelihood, K by cross-validation 2:3, train demos 0-3, test 4-6, "
+      "every 2nd sample");
   EXPECT_EQ(LasaBenchJson(r)["summary"]["objective"], "likelihood");
 }
 

@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -108,18 +109,74 @@ INSTANTIATE_TEST_SUITE_P(Generated, SedsLearnerTest,
                                            Case{3, SedsObjective::kLikelihood, true}),
                          CaseName);
 
-TEST(SedsLearnerTest, ChoosesKByBicAndReportsIt) {
+TEST(SedsLearnerTest, ChoosesKByCrossValidationAndReportsIt) {
   SedsOptions o;
   o.num_components = 0;
-  o.bic_k_min = 1;
-  o.bic_k_max = 4;
+  o.k_min = 1;
+  o.k_max = 4;
   const SedsResult r = LearnSeds(CurvedDemos(2, 4, 7), Eigen::VectorXd::Zero(2), o);
-  EXPECT_EQ(r.summary.bic_k, (std::vector<int>{1, 2, 3, 4}));
-  ASSERT_EQ(r.summary.bic.size(), 4u);
+  EXPECT_EQ(r.summary.cv_k, (std::vector<int>{1, 2, 3, 4}));
+  ASSERT_EQ(r.summary.cv_rmse.size(), 4u);
+  EXPECT_EQ(r.summary.cv_folds, 4);
   const int k = r.model.num_components();
-  EXPECT_GE(k, 1);
-  EXPECT_LE(k, 4);
-  for (double b : r.summary.bic) EXPECT_GE(b, r.summary.bic[k - 1]);
+  ASSERT_GE(k, 1);
+  ASSERT_LE(k, 4);
+  // The smallest K within 1 % of the lowest held-out error.
+  const double best = *std::min_element(r.summary.cv_rmse.begin(), r.summary.cv_rmse.end());
+  EXPECT_LE(r.summary.cv_rmse[k - 1], 1.01 * best);
+  for (int j = 1; j < k; ++j) EXPECT_GT(r.summary.cv_rmse[j - 1], 1.01 * best);
+}
+
+TEST(SedsLearnerTest, CrossValidationDoesNotRunToTheTopOfItsRange) {
+  // Demos of one linear system: every K fits them, so the smallest wins.
+  std::vector<Demo> demos;
+  Eigen::Matrix2d A;
+  A << -1.0, -2.0, 2.0, -1.0;
+  for (int m = 0; m < 4; ++m) {
+    Demo d;
+    d.id = m;
+    const int N = 200;
+    d.t.resize(N);
+    d.x.resize(2, N);
+    d.xdot.resize(2, N);
+    Eigen::Vector2d x(std::cos(1.3 * m + 0.2), std::sin(1.3 * m + 0.2));
+    for (int i = 0; i < N; ++i) {
+      d.t(i) = 0.02 * i;
+      d.x.col(i) = x;
+      d.xdot.col(i) = A * x;
+      x += 0.02 * A * x;
+    }
+    demos.push_back(d);
+  }
+  SedsOptions o;
+  o.num_components = 0;
+  o.k_min = 1;
+  o.k_max = 5;
+  const SedsResult r = LearnSeds(demos, Eigen::VectorXd::Zero(2), o);
+  EXPECT_LT(r.model.num_components(), 5) << r.summary.BriefReport();
+}
+
+TEST(SedsLearnerTest, ReportsWhyTheOptimiserStoppedAndTakesAnEvaluationLimit) {
+  SedsOptions o;
+  o.num_components = 3;
+  o.max_evaluations = 5;
+  const SedsResult r = LearnSeds(CurvedDemos(2, 3, 3), Eigen::VectorXd::Zero(2), o);
+  EXPECT_EQ(r.summary.termination, SedsTermination::kMaxEvaluations);
+  EXPECT_FALSE(Converged(r.summary.termination));
+  EXPECT_LE(r.summary.evaluations, 5);
+  EXPECT_NE(r.summary.BriefReport().find("evaluation limit reached"), std::string::npos);
+  o.max_evaluations = 5000;
+  const SedsResult full = LearnSeds(CurvedDemos(2, 3, 3), Eigen::VectorXd::Zero(2), o);
+  EXPECT_TRUE(Converged(full.summary.termination)) << full.summary.BriefReport();
+}
+
+TEST(SedsLearnerTest, TakesTheSamePointsFromEveryDemoWhateverTheirNumber) {
+  SedsOptions o;
+  o.num_components = 2;
+  o.subsample.points_per_demo = 20;
+  const SedsResult r = LearnSeds(CurvedDemos(2, 6, 5), Eigen::VectorXd::Zero(2), o);
+  EXPECT_EQ(r.summary.train_demos, 6);
+  EXPECT_EQ(r.summary.train_points, 6 * 20);
 }
 
 TEST(SedsLearnerTest, RejectsBadOptions) {
