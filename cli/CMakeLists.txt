@@ -23,7 +23,7 @@ kg_add_cli(kgrasp-build
   DEPS kg::models kg::bundle_compiler kg::graspdb kg::grasp kg::bundle kg::common nlohmann_json::nlohmann_json)
 kg_add_cli(kgrasp-learn
   SOURCES helper_main.cc cmd_learn_seds.cc cmd_learn_cds.cc cmd_learn_verify.cc cmd_demos_reach.cc
-          cmd_cds_rollout.cc
+          cmd_demos_clean.cc cmd_cds_rollout.cc cmd_ds_evaluate.cc cmd_ds_rollout.cc
   DEPS kg::seds kg::cds kg::demos_io kg::dynamics kg::bundle kg::common)
 kg_add_cli(kgrasp-sim
   SOURCES helper_main.cc cmd_sim_scene.cc cmd_sim_grasp.cc cmd_run.cc

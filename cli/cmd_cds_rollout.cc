@@ -77,7 +77,7 @@ int Run(const Options& opt) {
       "CDS rollout from " + opt.from + (opt.perturb.empty() ? "" : ", push " + opt.perturb));
   WriteFileAtomically(png, figure.EncodePng());
   std::cout << "wrote " << png << "\n";
-  return r.converged ? 0 : 2;
+  return r.converged ? 0 : 1;
 }
 
 const Registrar kReg(
