@@ -142,7 +142,7 @@ int Run(Options opt) {
                                      {"objective", opt.objective},
                                      {"optimize_gating", so.optimize_gating},
                                      {"relative_margin", so.relative_margin},
-                                     {"points_per_demo", so.subsample.points_per_demo},
+                                     {"points_per_demo", res.summary.points_per_demo},
                                      {"subsample", opt.subsample},
                                      {"cleaned", !opt.no_clean},
                                      {"verified", res.model.verified},
@@ -187,7 +187,7 @@ const Registrar kReg(
           ->capture_default_str();
       app.add_option("--seed", s.seed, "seed of the EM initialisation")->capture_default_str();
       app.add_option("--points-per-demo", s.subsample.points_per_demo,
-                     "training points taken from every demo")
+                     "training points taken from every demo (0: 100, fewer beyond 200 demos)")
           ->capture_default_str();
       app.add_option("--subsample", opt->subsample, "spread them by time or arc (length)")
           ->capture_default_str();

@@ -1,6 +1,7 @@
 // kgrasp learn verify MODEL: the stability verification of every learned
-// dynamical system in a bundle (/seds, or /cds/master and /cds/slave); prints
-// a report and exits 1 if any check fails.
+// dynamical system in a bundle (/seds; or /cds: its master, its slave and the
+// coupled system's rollouts from the demo starts and a box around them);
+// prints a report and exits 1 if any check fails.
 
 #include <iostream>
 #include <memory>
@@ -23,25 +24,28 @@ int Run(const Options& opt) {
   std::string error;
   if (!opt.verification.IsValid(&error)) throw ArgumentError(error);
   const BundleReader reader(opt.model);
-  std::vector<std::pair<std::string, h5::Group>> groups;
-  if (reader.HasSection(kSedsSection)) groups.emplace_back("/seds", reader.Section(kSedsSection));
-  if (reader.HasSection(kCdsSection)) {
-    const h5::Group cds = reader.Section(kCdsSection);
-    for (const char* part : {"master", "slave"}) {
-      if (!cds.Has(part)) throw InputError(cds.Where(part) + ": missing CDS part");
-      groups.emplace_back(std::string("/cds/") + part, cds.OpenGroup(part));
-    }
-  }
-  if (groups.empty()) {
+  if (!reader.HasSection(kSedsSection) && !reader.HasSection(kCdsSection)) {
     throw InputError(opt.model + ": no learned dynamics (neither a /seds nor a /cds section)");
   }
   bool all = true;
-  for (const auto& [name, group] : groups) {
-    const SedsModel model = ReadSedsModel(group, /*require_certified=*/false);
-    std::cerr << "verifying " << name << " ...\n";
+  if (reader.HasSection(kSedsSection)) {
+    const SedsModel model =
+        ReadSedsModel(reader.Section(kSedsSection), /*require_certified=*/false);
+    std::cerr << "verifying /seds ...\n";
     const VerificationReport report = VerifyStability(model, opt.verification);
-    std::cout << opt.model << ":" << name << "  (D = " << model.dim()
-              << ", K = " << model.num_components() << ", objective " << model.objective << ")\n"
+    std::cout << opt.model << ":/seds  (D = " << model.dim() << ", K = " << model.num_components()
+              << ", objective " << model.objective << (model.verified ? "" : ", marked UNVERIFIED")
+              << ")\n"
+              << report.Text() << "\n";
+    all = all && report.passed();
+  }
+  if (reader.HasSection(kCdsSection)) {
+    const CdsModel model = ReadCdsModel(reader.Section(kCdsSection), /*require_certified=*/false);
+    std::cerr << "verifying /cds (master, slave, coupled) ...\n";
+    const CdsVerificationReport report = VerifyCds(model, opt.verification);
+    std::cout << opt.model << ":/cds  (master K = " << model.master.num_components()
+              << ", slave K = " << model.slave.num_components()
+              << (model.verified ? "" : ", marked UNVERIFIED") << ")\n"
               << report.Text() << "\n";
     all = all && report.passed();
   }
@@ -65,7 +69,9 @@ const Registrar kReg(
           ->capture_default_str();
       app.add_option("--starts", v.random_starts, "random rollout starts of check (d)")
           ->capture_default_str();
-      app.add_option("--max-time", v.max_time, "rollout time limit, s")->capture_default_str();
+      app.add_option("--max-time", v.max_time,
+                     "rollout time limit (SEDS rollouts and coupled CDS rollouts), s")
+          ->capture_default_str();
       app.add_option("--tolerance", v.tolerance,
                      "convergence radius in model units (default 1e-3 x the data range)");
       app.add_option("--seed", v.seed, "seed of the random points and starts")

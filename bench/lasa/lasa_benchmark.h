@@ -35,8 +35,8 @@ struct LasaBenchmarkOptions {
 };
 
 // The benchmark's learner settings: K = 10, 125 points per training demo
-// uniform in time (every 4th sample of the 500 kept per demo), at most 600
-// L-BFGS evaluations.
+// uniform in time (every 4th of the 500 samples kept per demo, as the global
+// stride of 500 points in all did before), at most 600 L-BFGS evaluations.
 SedsOptions LasaBenchSedsOptions();
 
 struct LasaShapeResult {

@@ -1,8 +1,9 @@
 #pragma once
-// Training points per demonstration: `points_per_demo` recorded samples of
-// every demo, spread uniformly in time or in arc length (the sample nearest
-// to each of the uniform marks, first and last always kept). Every demo
-// contributes, however long: no global stride.
+// Training points per demonstration: up to `points_per_demo` recorded samples
+// of every demo, the sample nearest to each of uniform marks in time (every
+// ceil(N / points) mean sample intervals from the first sample) or in arc
+// length (first and last kept). Every demo contributes, however long: no
+// global stride.
 
 #include <string>
 #include <vector>
@@ -12,7 +13,7 @@
 namespace kg {
 
 enum class SubsampleMode {
-  kTime,       // uniform in time
+  kTime,       // uniform in time, from the first sample
   kArcLength,  // uniform in distance travelled (dense where the motion is fast)
 };
 
@@ -22,11 +23,17 @@ SubsampleMode ParseSubsampleMode(const std::string& text);
 
 struct SubsampleOptions {
   SubsampleMode mode = SubsampleMode::kArcLength;
-  int points_per_demo = 100;  // >= 2; a demo with fewer samples gives all of them
+  // >= 2; a demo with fewer samples gives all of them. 0: automatic,
+  // AutomaticPointsPerDemo(number of demos).
+  int points_per_demo = 0;
 };
 
+// The automatic choice: 100 per demo, fewer when there are more than 200
+// demos (20000 in all), never below 10.
+int AutomaticPointsPerDemo(int num_demos);
+
 // The subsampled demos (same order and ids). Throws kg::ArgumentError for
-// points_per_demo < 2 or an empty demo.
+// points_per_demo 1 or negative, or an empty demo.
 std::vector<Demo> SubsampleDemos(const std::vector<Demo>& demos, const SubsampleOptions& options);
 
 }  // namespace kg

@@ -48,8 +48,8 @@ bool SedsOptions::IsValid(std::string* error) const {
     why = "cv_folds must be >= 2";
   else if (!(relative_margin > 0))
     why = "relative_margin must be > 0";
-  else if (subsample.points_per_demo < 2)
-    why = "points per demo must be >= 2";
+  else if (subsample.points_per_demo != 0 && subsample.points_per_demo < 2)
+    why = "points per demo must be 0 (automatic) or >= 2";
   else if (max_evaluations < 1)
     why = "max_evaluations must be >= 1";
   else if (!(max_seconds >= 0))
@@ -354,7 +354,9 @@ SedsResult LearnSeds(const std::vector<Demo>& demos, const Eigen::VectorXd& targ
   s.cv_folds = folds;
   s.cv_seconds = folds > 0 ? Seconds(t0, t1) : 0;
   s.train_demos = static_cast<int>(train.size());
-  s.points_per_demo = options.subsample.points_per_demo;
+  s.points_per_demo = options.subsample.points_per_demo > 0
+                          ? options.subsample.points_per_demo
+                          : AutomaticPointsPerDemo(static_cast<int>(demos.size()));
   s.subsample_mode = options.subsample.mode;
   s.total_seconds = Seconds(t0, Clock::now());
   s.cpu_seconds = ThreadCpuSeconds() - cpu0;

@@ -68,7 +68,7 @@ struct SedsSummary {
   int cv_folds = 0;
   int train_points = 0;
   int train_demos = 0;
-  int points_per_demo = 0;  // the subsampling asked for
+  int points_per_demo = 0;  // the subsampling used (the automatic choice resolved)
   SubsampleMode subsample_mode = SubsampleMode::kArcLength;
   double initial_cost = 0;  // objective at the EM-derived start (normalised units)
   double final_cost = 0;
