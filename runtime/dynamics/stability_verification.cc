@@ -266,8 +266,15 @@ CdsVerificationReport VerifyCds(const CdsModel& model, const VerificationOptions
   ro.tolerance = options.tolerance > 0 ? options.tolerance : 1e-3 * std::max(range, 1e-12);
   ro.max_time = options.max_time > 0 ? options.max_time : 30.0;
   ro.record_every = 1 << 20;
-  const CdsController controller(model);
   VerificationReport& c = report.coupled;
+  VerificationCheck check = MakeCheck(
+      "e", "coupled CDS rollouts from the demo starts and a box around them reach the grasp point");
+  if (!report.master.passed() || !report.slave.passed()) {
+    check.detail = "not run: the " + report.failed_part() + " failed its verification";
+    c.checks.push_back(check);
+    return report;
+  }
+  const CdsController controller(model);
   for (const auto& p0 : starts) {
     const CdsRollout r = RolloutCds(controller, p0, Eigen::Quaterniond::Identity(), ro);
     ++c.rollouts;
@@ -282,8 +289,6 @@ CdsVerificationReport VerifyCds(const CdsModel& model, const VerificationOptions
                                            ? r.final_distance
                                            : std::numeric_limits<double>::infinity());
   }
-  VerificationCheck check = MakeCheck(
-      "e", "coupled CDS rollouts from the demo starts and a box around them reach the grasp point");
   check.passed = c.rollouts > 0 && c.rollouts_converged == c.rollouts;
   check.detail = std::to_string(c.rollouts_converged) + "/" + std::to_string(c.rollouts) +
                  " within " + Fmt(ro.tolerance) + " m in " + Fmt(ro.max_time) + " s (slowest " +

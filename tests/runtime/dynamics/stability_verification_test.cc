@@ -50,6 +50,11 @@ CdsModel StableCdsModel() {
   CdsModel m;
   m.master = TwoComponentModel();
   m.slave = OneDimensionalModel(1.5);
+  // One inference component with no correlation: E[xi_A | psi] = 0.
+  m.inference.priors = Eigen::VectorXd::Ones(1);
+  m.inference.means = Eigen::MatrixXd::Zero(2, 1);
+  m.inference.means(0, 0) = 5;
+  m.inference.covariances = {Eigen::Matrix2d::Identity() * 4};
   return m;
 }
 
@@ -121,8 +126,24 @@ TEST(CdsVerificationTest, VerifiesBothPartsOfAStableModel) {
   EXPECT_EQ(r.slave.Text(), slave.Text());
   EXPECT_EQ(&r.part("master"), &r.master);
   EXPECT_EQ(&r.part("slave"), &r.slave);
-  EXPECT_EQ(r.Text(),
-            "master verification:\n" + master.Text() + "slave verification:\n" + slave.Text());
+  EXPECT_EQ(&r.part("coupled"), &r.coupled);
+  EXPECT_EQ(r.Text(), "master verification:\n" + master.Text() + "slave verification:\n" +
+                          slave.Text() + "coupled verification:\n" + r.coupled.Text());
+  ASSERT_EQ(r.coupled.checks.size(), 1u);
+  EXPECT_EQ(r.coupled.checks[0].id, "e");
+  EXPECT_TRUE(r.coupled.checks[0].passed) << r.coupled.checks[0].detail;
+  EXPECT_EQ(r.coupled.rollouts, r.coupled.rollouts_converged);
+  EXPECT_GT(r.coupled.rollouts, FastOptions().random_starts);  // the demo starts and the box
+  EXPECT_GT(r.slowest_convergence, 0.0);
+}
+
+TEST(CdsVerificationTest, ACoupledSystemTooSlowForTheTimeLimitFails) {
+  VerificationOptions o = FastOptions();
+  o.max_time = 0.05;  // no reach gets there in 50 ms
+  const CdsVerificationReport r = VerifyCds(StableCdsModel(), o);
+  EXPECT_FALSE(r.passed());
+  EXPECT_FALSE(r.coupled.passed());
+  EXPECT_EQ(r.coupled.rollouts_converged, 0);
 }
 
 TEST(CdsVerificationTest, NamesThePartThatFails) {
@@ -140,6 +161,8 @@ TEST(CdsVerificationTest, NamesThePartThatFails) {
   EXPECT_FALSE(r.master.passed());
   EXPECT_FALSE(r.slave.passed());
   EXPECT_EQ(r.failed_part(), "master");
+  EXPECT_FALSE(r.coupled.passed());
+  EXPECT_NE(r.coupled.checks[0].detail.find("not run"), std::string::npos);
 }
 
 TEST(CdsVerificationTest, PartRejectsAnUnknownName) {
