@@ -16,6 +16,7 @@
 #include "learn/demos_io/demo_clean.h"
 #include "learn/demos_io/demo_csv.h"
 #include "learn/demos_io/demo_frames.h"
+#include "learn/seds/ds_projection_plot.h"
 #include "learn/seds/seds_learner.h"
 #include "learn/seds/seds_plot.h"
 #include "runtime/bundle/bundle_sections.h"
@@ -23,6 +24,7 @@
 #include "runtime/common/atomic_file.h"
 #include "runtime/common/error.h"
 #include "runtime/common/hash.h"
+#include "runtime/dynamics/ds_rollout.h"
 #include "runtime/dynamics/stability_verification.h"
 
 namespace kg::cli {
@@ -38,6 +40,7 @@ struct Options {
   std::string target;
   std::string subsample = "arc";
   std::string resample = "none";
+  std::string units = "m";
   bool no_clean = false;
   bool allow_unverified = false;
   SedsOptions seds;
@@ -156,9 +159,25 @@ int Run(Options opt) {
             << (res.model.verified ? "" : ", UNVERIFIED") << ")\n";
   const std::string png =
       opt.png.empty() ? std::filesystem::path(opt.out).replace_extension(".png").string() : opt.png;
-  SedsPlotOptions po;
-  po.title = meta.name + ": SEDS (K = " + std::to_string(res.summary.num_components) + ")";
-  WriteFileAtomically(png, SedsModelFigure(SedsDs(res.model, false), set.demos, po).EncodePng());
+  const std::string title =
+      meta.name + ": SEDS (K = " + std::to_string(res.summary.num_components) + ")";
+  auto ds = std::make_shared<const SedsDs>(res.model, false);
+  if (set.dim() >= 3) {
+    // Three projections with streamlines on the slices through the demos.
+    std::vector<Eigen::MatrixXd> rollouts;
+    for (const Demo& d : set.demos) {
+      rollouts.push_back(RolloutDs(*ds, d.x.col(0), RolloutOptions()).positions);
+    }
+    ProjectionPlotOptions po;
+    po.title = title + ": demonstrations against rollouts";
+    po.units = opt.units;
+    const VectorField field = [ds](const Eigen::VectorXd& x) { return ds->Velocity(x); };
+    WriteFileAtomically(png, ProjectionFigure(field, set.demos, rollouts, po).EncodePng());
+  } else {
+    SedsPlotOptions po;
+    po.title = title;
+    WriteFileAtomically(png, SedsModelFigure(*ds, set.demos, po).EncodePng());
+  }
   std::cout << "wrote " << png << "\n";
   return 0;
 }
@@ -173,6 +192,8 @@ const Registrar kReg(
       app.add_option("--demos", opt->demos, "CSV demo,t,x,y[,z],[vx,vy[,vz]]")->required();
       app.add_option("-o,--out", opt->out, "model bundle to write (.h5)")->required();
       app.add_option("--png", opt->png, "streamline picture (default: the model path .png)");
+      app.add_option("--units", opt->units, "position unit of the picture's axes")
+          ->capture_default_str();
       app.add_option("-K", opt->k, "number of Gaussians (default: by cross-validation)");
       app.add_option("--k-range", opt->k_range, "K range KMIN:KMAX for the cross-validation")
           ->capture_default_str();
