@@ -137,7 +137,7 @@ TEST(DemoCleanTest, TrimsRestAndResamplesByArcLength) {
 }
 
 TEST(DemoCleanTest, SubsamplesEveryDemoWhateverItsLength) {
-  std::vector<Demo> demos = {Arc(0), DropSamples(Arc(1), 0, 200)};
+  std::vector<Demo> demos = {Arc(0), DropSamples(Arc(1), 0, 150)};
   SubsampleOptions o;
   o.points_per_demo = 30;
   const std::vector<Demo> s = SubsampleDemos(demos, o);
