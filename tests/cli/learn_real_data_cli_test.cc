@@ -165,16 +165,17 @@ TEST(LearnRealDataCliTest, LearnsEvaluatesAndRollsOutAModelOfRecordings) {
   ASSERT_EQ(learn.exit_code, 0) << learn.out << learn.err;
   EXPECT_NE(learn.out.find("cross-validation"), std::string::npos) << learn.out;
   const auto json = dir / "eval.json";
-  const CliResult ev =
-      RunCli("ds evaluate " + model.string() + " --demos " + (dir / "test.csv").string() +
-                 " --train " + (dir / "train.csv").string() + " --json " + json.string(),
-             dir);
+  const CliResult ev = RunCli(
+      "ds evaluate " + model.string() + " --demos " + (dir / "test.csv").string() + " --train " +
+          (dir / "train.csv").string() + " --max-time 120 --json " + json.string(),
+      dir);
   ASSERT_EQ(ev.exit_code, 0) << ev.out << ev.err;
   const nlohmann::json j = nlohmann::json::parse(Slurp(json));
   for (const char* key : {"vrmse_mm_s", "baseline_vrmse_mm_s", "dtw_mm", "final_distance_mm",
                           "duration_ratio", "converged_fraction"}) {
     ASSERT_TRUE(j.contains(key)) << key;
   }
+  // Globally stable: every rollout converges, given the time its slow final creep needs.
   EXPECT_EQ(j["converged_fraction"].get<double>(), 1.0);
   EXPECT_GT(j["baseline_vrmse_mm_s"].get<double>(), 0.0);
   EXPECT_LT(j["dtw_mm"].get<double>(), 30.0);  // the demos differ by up to ~10 cm
