@@ -21,11 +21,16 @@
 
 namespace kg {
 
+// The benchmark's learner settings: K = 10, 125 points per training demo
+// uniform in time (every 4th of the 500 samples kept per demo, as the global
+// stride of 500 points in all did before), at most 600 L-BFGS evaluations.
+SedsOptions LasaBenchSedsOptions();
+
 struct LasaBenchmarkOptions {
-  std::filesystem::path data_dir;      // folder with the 30 <Shape>.csv files
-  SedsOptions seds;                    // learner settings (see LasaBenchSedsOptions)
-  std::vector<std::string> shapes;     // shape names to run; empty: every *.csv but anchors
-  int threads = 2;                     // shapes trained concurrently (>= 1)
+  std::filesystem::path data_dir;             // folder with the 30 <Shape>.csv files
+  SedsOptions seds = LasaBenchSedsOptions();  // learner settings
+  std::vector<std::string> shapes;            // shape names to run; empty: every *.csv but anchors
+  int threads = 2;                            // shapes trained concurrently (>= 1)
   double convergence_tolerance = 0.1;  // dataset units: a demo-start rollout must end this close
   double rollout_max_time = 100.0;     // s, limit of the convergence rollouts (dt 0.01 s)
   VerificationOptions verification;    // checks (a)-(d) per model
@@ -33,11 +38,6 @@ struct LasaBenchmarkOptions {
 
   bool IsValid(std::string* error) const;
 };
-
-// The benchmark's learner settings: K = 10, 125 points per training demo
-// uniform in time (every 4th of the 500 samples kept per demo, as the global
-// stride of 500 points in all did before), at most 600 L-BFGS evaluations.
-SedsOptions LasaBenchSedsOptions();
 
 struct LasaShapeResult {
   std::string name;
