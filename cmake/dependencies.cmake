@@ -31,6 +31,14 @@ else()
 endif()
 target_compile_definitions(kg_hdf5 INTERFACE ${HDF5_DEFINITIONS})
 
+# libpng for depth images (runtime/cloud_io). Linked as the bare library:
+# PNG::PNG would put zlib on the command line ahead of the static HDF5, which
+# needs it after.
+find_package(PNG REQUIRED)
+add_library(kg_png INTERFACE)
+target_include_directories(kg_png SYSTEM INTERFACE ${PNG_INCLUDE_DIRS})
+target_link_libraries(kg_png INTERFACE ${PNG_LIBRARY})
+
 find_package(NLopt REQUIRED CONFIG)          # NLopt::nlopt   (offline only)
 find_package(Ceres REQUIRED)                 # Ceres::ceres   (offline only)
 find_package(fcl REQUIRED CONFIG)            # fcl            (grasp database)

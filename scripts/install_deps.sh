@@ -8,7 +8,7 @@ packages=(
   libeigen3-dev libnlopt-cxx-dev libceres-dev libpcl-dev libfcl-dev
   libboost-dev libboost-filesystem-dev libhdf5-dev libassimp-dev
   libcli11-dev nlohmann-json3-dev libgtest-dev libgmock-dev libbenchmark-dev
-  libmujoco-dev libembree-dev liborocos-kdl-dev libcairo2-dev
+  libmujoco-dev libembree-dev liborocos-kdl-dev libcairo2-dev libpng-dev
   libopencv-contrib-dev clang-format
 )
 

@@ -4,5 +4,5 @@
 kg_add_library(NAME pipeline
   SOURCES object_model.cc model_library.cc scene_perception.cc grasp_selector.cc line_reach.cc cds_reach_generator.cc reach_generator.cc
           episode_result.cc grasp_pipeline.cc
-  PUBLIC_DEPS kg::ppf kg::dynamics kg::segmentation kg::grasp kg::arm kg::hardware kg::bundle kg::geometry
+  PUBLIC_DEPS kg::perception kg::ppf kg::dynamics kg::segmentation kg::grasp kg::arm kg::hardware kg::bundle kg::geometry
   PRIVATE_DEPS kg::common)

@@ -171,9 +171,9 @@ bool GraspPipeline::Perceive(Episode& e) {
   std::ostringstream d;
   d.precision(1);
   d << std::fixed << p.valid_points << " points, " << ToString(p.table_status) << ", "
-    << p.clusters.size() << " cluster(s), " << p.detections.size() << " detection(s) (capture "
-    << e.result.capture_ms << " ms, segmentation " << p.segmentation_ms << " ms, detection "
-    << p.detection_ms << " ms)";
+    << p.clusters.size() << " cluster(s), " << p.detections.size() << " detection(s), "
+    << p.unknown_clusters.size() << " unknown (capture " << e.result.capture_ms
+    << " ms, segmentation " << p.segmentation_ms << " ms, detection " << p.detection_ms << " ms)";
   if (p.table_status == TableTopStatus::kNoPlane)
     return e.Fail(FailureCause::kNoCluster, "no table plane; " + d.str());
   if (p.clusters.empty())

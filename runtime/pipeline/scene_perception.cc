@@ -12,14 +12,6 @@ double MsSince(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 }
 
-// The object's z axis within snap_max_tilt of the table's normal and its
-// origin (the bottom) within snap_max_gap of the plane.
-bool StandsOnTable(const Pose& X_WO, const TablePlane& table_W,
-                   const ScenePerceptionOptions& options) {
-  return AngleBetween(X_WO.linear().col(2), table_W.normal()) <= options.snap_max_tilt &&
-         std::abs(table_W.signedDistance(X_WO.translation())) <= options.snap_max_gap;
-}
-
 }  // namespace
 
 bool ScenePerceptionOptions::IsValid(std::string* error) const {
@@ -32,12 +24,12 @@ bool ScenePerceptionOptions::IsValid(std::string* error) const {
     if (error) *error = "detection: " + why;
     return false;
   }
-  if (!(snap_max_tilt >= 0.0) || !(snap_max_gap >= 0.0) || max_obstacle_points < 0) {
-    if (error) *error = "snap_max_tilt, snap_max_gap and max_obstacle_points must not be negative";
+  if (!interpretation.IsValid(&why)) {
+    if (error) *error = "interpretation: " + why;
     return false;
   }
-  if (!(upright_score_ratio >= 0.0 && upright_score_ratio <= 1.0)) {
-    if (error) *error = "upright_score_ratio must be in [0, 1]";
+  if (max_obstacle_points < 0) {
+    if (error) *error = "max_obstacle_points must not be negative";
     return false;
   }
   return true;
@@ -53,7 +45,7 @@ ScenePerceiver::ScenePerceiver(const ModelLibrary& library, ScenePerceptionOptio
           }(),
           [&] {
             // One cluster is one object: keep every hypothesis of the
-            // cluster so the upright prior can choose.
+            // cluster so that the upright prior and verification choose.
             DetectorOptions o = options_.detection;
             o.suppress_overlaps = false;
             return o;
@@ -78,53 +70,28 @@ ScenePerception ScenePerceiver::Perceive(const PointCloud& cloud_C, const Pose& 
   out.clusters = seg.clusters;
 
   t0 = std::chrono::steady_clock::now();
+  const Eigen::Hyperplane<float, 3> table_C(seg.normal, seg.offset);
+  const Eigen::Vector3f viewpoint_C = Eigen::Vector3f::Zero();
   for (size_t c = 0; c < out.clusters.size(); ++c) {
     const DetectionResult r = detector_.Detect(cloud_C, &out.clusters[c], workspace_);
-    if (r.detections.empty()) continue;
-    // The best hypothesis, or the best upright one if it scores well enough.
-    const double good_enough = options_.upright_score_ratio * r.detections.front().score;
-    const Detection* chosen = &r.detections.front();
-    for (const Detection& h : r.detections) {
-      if (h.score < good_enough) break;
-      if (StandsOnTable(X_WC * h.X_SO, out.table_W, options_)) {
-        chosen = &h;
-        break;
-      }
+    const ClusterInterpretation ci =
+        InterpretCluster(detector_, r, cloud_C, out.clusters[c], viewpoint_C, table_C,
+                         options_.interpretation, workspace_);
+    if (!ci.has_candidate) continue;
+    if (!ci.known) {
+      out.unknown_clusters.push_back(static_cast<int>(c));
+      continue;
     }
-    // An object symmetric about z standing on its top (a can, nearly alike
-    // at both ends) whose upright pose the votes missed: turned over about
-    // its centre and refined, it wins if it stands and scores well enough.
-    Detection flipped;
-    if (!StandsOnTable(X_WC * chosen->X_SO, out.table_W, options_) &&
-        detector_.models()[chosen->model_index]->symmetry() == Symmetry::kContinuousZ &&
-        AngleBetween((X_WC * chosen->X_SO).linear().col(2), -out.table_W.normal()) <=
-            options_.snap_max_tilt) {
-      const Eigen::Vector3d c_O = detector_.centre_O(chosen->model_index).cast<double>();
-      const Pose turn =
-          MakePose(AxisAngle(Eigen::Vector3d::UnitX(), M_PI), Eigen::Vector3d::Zero());
-      const Pose X_OF = Translation(c_O) * turn * Translation(-c_O);
-      flipped = detector_.Evaluate(chosen->model_index, chosen->X_SO * X_OF, workspace_.scene,
-                                   workspace_);
-      if (flipped.score >= good_enough &&
-          StandsOnTable(X_WC * flipped.X_SO, out.table_W, options_)) {
-        chosen = &flipped;
-      }
-    }
-    const Detection& d = *chosen;
     ObjectDetection od;
     od.cluster = static_cast<int>(c);
-    od.model = d.model_index;
-    od.object = d.object;
-    od.X_WO_detected = X_WC * d.X_SO;
-    od.X_WO = od.X_WO_detected;
-    od.score = d.score;
-    od.turned_over = chosen == &flipped;
-    if (options_.snap_to_table && StandsOnTable(od.X_WO, out.table_W, options_)) {
-      // Keep the detected x axis as far as the new z allows; origin onto the plane.
-      const Eigen::Matrix3d R = FrameFromZ(n_W.normalized(), od.X_WO.linear().col(0));
-      od.X_WO = MakePose(R, out.table_W.projection(od.X_WO.translation()));
-      od.snapped = true;
-    }
+    od.model = ci.model;
+    od.object = ci.object;
+    od.X_WO = X_WC * ci.X_SO;
+    od.X_WO_detected = X_WC * ci.X_SO_detected;
+    od.score = ci.verification.score;
+    od.detector_score = ci.detector_score;
+    od.snapped = ci.snapped;
+    od.turned_over = ci.turned_over;
     out.detections.push_back(od);
   }
   out.detection_ms = MsSince(t0);

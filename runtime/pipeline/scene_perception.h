@@ -1,25 +1,18 @@
 #pragma once
 // Perception of one camera frame: table-top segmentation, then PPF
-// detection against every model of the library in each cluster, then (for
-// objects standing on the table) the detected pose snapped onto the table:
-// the object's z axis along the table normal and its bottom on the plane.
-// Everything is returned in the world frame (X_WC from the camera).
-//
-// Upright prior (beyond the paper): kitchenware stands on the table, so of a
-// cluster's hypotheses (one cluster is one object: the detector's
-// overlap suppression is off for perception) the best one that stands
-// upright on the table wins when it scores at least upright_score_ratio of
-// the best hypothesis; otherwise the best. This settles the pose flips that
-// PPF scores alike, such as a can seen upside down. When no hypothesis
-// stands and the best one of an object symmetric about z stands on its
-// top, that pose turned over about the model's centre is refined and scored
-// (Detector::Evaluate) and wins on the same terms: the votes may not have
-// proposed the upright pose at all.
+// detection against every model of the library in each cluster, then the
+// decision `kgrasp detect` makes too (runtime/perception/
+// cluster_interpretation.h): per model the upright prior and the turned-over
+// check, snapping onto the table, verification, and the models competing on
+// the verification score; a cluster no model explains is unknown and is not
+// a target (its points stay obstacles). Everything is returned in the world
+// frame (X_WC from the camera).
 
 #include <string>
 #include <vector>
 
 #include "runtime/geometry/point_cloud.h"
+#include "runtime/perception/cluster_interpretation.h"
 #include "runtime/pipeline/grasp_selector.h"
 #include "runtime/pipeline/model_library.h"
 #include "runtime/ppf/detector.h"
@@ -31,13 +24,7 @@ struct ScenePerceptionOptions {
   TableTopOptions
       segmentation;           // RANSAC plane and Euclidean clusters (viewpoint: the camera origin)
   DetectorOptions detection;  // |S| budget, |Rs| = 5%, ICP, scoring
-  bool snap_to_table =
-      true;  // stand detections whose axis is within snap_max_tilt of the normal upright on it
-  double snap_max_tilt = 0.26;  // radians (15 deg)
-  double snap_max_gap = 0.02;   // metres: and whose bottom is within this of the plane
-  double upright_score_ratio =
-      0.8;  // upright prior: an upright hypothesis scoring this fraction of
-            // the best wins (1: always the best; 0: upright whenever one is)
+  InterpretationOptions interpretation;  // upright prior, snapping, verification, "unknown"
   int max_obstacle_points =
       3000;  // points of the other clusters kept for the clutter check (strided)
 
@@ -46,12 +33,13 @@ struct ScenePerceptionOptions {
 
 // The best detection of one cluster.
 struct ObjectDetection {
-  int cluster = -1;    // index into ScenePerception::clusters
-  int model = -1;      // index into the model library
-  std::string object;  // model name
-  Pose X_WO;           // object pose in W (snapped when `snapped`)
-  Pose X_WO_detected;  // the detector's pose in W, before snapping
-  double score = 0;    // detector score in [0, 1]
+  int cluster = -1;           // index into ScenePerception::clusters
+  int model = -1;             // index into the model library
+  std::string object;         // model name
+  Pose X_WO;                  // object pose in W (snapped when `snapped`)
+  Pose X_WO_detected;         // the detector's pose in W, before snapping
+  double score = 0;           // verification score in [0, 1] (the models compete on it)
+  double detector_score = 0;  // the detector's score of the pose
   bool snapped = false;
   bool turned_over = false;  // the upright prior turned the detector's best pose over
 };
@@ -60,7 +48,9 @@ struct ScenePerception {
   TableTopStatus table_status = TableTopStatus::kEmptyScene;
   TablePlane table_W;                       // n up, world frame (valid unless kNoPlane)
   std::vector<std::vector<int>> clusters;   // indices into the captured cloud, largest first
-  std::vector<ObjectDetection> detections;  // at most one per cluster, best score first
+  std::vector<ObjectDetection> detections;  // at most one per cluster, best score first; known
+                                            // objects only
+  std::vector<int> unknown_clusters;        // clusters with a candidate that failed verification
   int valid_points = 0;                     // finite points in the frame
   double segmentation_ms = 0;               // wall clock
   double detection_ms = 0;                  // wall clock, all clusters (scene preparation included)

@@ -1,0 +1,125 @@
+#include "runtime/perception/cluster_interpretation.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "runtime/common/error.h"
+
+namespace kg {
+namespace {
+
+using Plane = Eigen::Hyperplane<float, 3>;
+
+bool StandsOnTable(const Pose& X_SO, const Plane& table, const InterpretationOptions& options) {
+  return AngleBetween(X_SO.linear().col(2), table.normal().cast<double>()) <=
+             options.upright_max_tilt &&
+         std::abs(table.signedDistance(X_SO.translation().cast<float>())) <=
+             options.upright_max_gap;
+}
+
+// Model m's candidate under the upright prior (its hypotheses are `own`,
+// best first).
+Detection UprightCandidate(const Detector& detector, const std::vector<const Detection*>& own,
+                           const Plane& table, const InterpretationOptions& options,
+                           DetectorWorkspace& ws, bool* turned_over) {
+  *turned_over = false;
+  const double good_enough = options.upright_score_ratio * own.front()->score;
+  for (const Detection* h : own) {
+    if (h->score < good_enough) break;
+    if (StandsOnTable(h->X_SO, table, options)) return *h;
+  }
+  const Detection& best = *own.front();
+  const int m = best.model_index;
+  if (detector.models()[m]->symmetry() != Symmetry::kContinuousZ ||
+      AngleBetween(best.X_SO.linear().col(2), -table.normal().cast<double>()) >
+          options.upright_max_tilt) {
+    return best;
+  }
+  // A can nearly alike at both ends, standing on its top, whose upright
+  // pose the votes missed: turned over about its centre and refined.
+  const Eigen::Vector3d c_O = detector.centre_O(m).cast<double>();
+  const Pose turn = MakePose(AxisAngle(Eigen::Vector3d::UnitX(), M_PI), Eigen::Vector3d::Zero());
+  const Pose X_OF = Translation(c_O) * turn * Translation(-c_O);
+  const Detection flipped = detector.Evaluate(m, best.X_SO * X_OF, ws.scene, ws);
+  if (flipped.score >= good_enough && StandsOnTable(flipped.X_SO, table, options)) {
+    *turned_over = true;
+    return flipped;
+  }
+  return best;
+}
+
+}  // namespace
+
+bool InterpretationOptions::IsValid(std::string* error) const {
+  std::ostringstream why;
+  std::string sub;
+  if (!(upright_max_tilt >= 0) || !(upright_max_gap >= 0))
+    why << "upright_max_tilt and upright_max_gap must not be negative";
+  else if (!(upright_score_ratio >= 0 && upright_score_ratio <= 1))
+    why << "upright_score_ratio must be in [0, 1], got " << upright_score_ratio;
+  else if (!(min_score >= 0 && min_score <= 1))
+    why << "min_score must be in [0, 1], got " << min_score;
+  else if (!verification.IsValid(&sub))
+    why << "verification: " << sub;
+  if (why.tellp() == 0) return true;
+  if (error) *error = why.str();
+  return false;
+}
+
+ClusterInterpretation InterpretCluster(const Detector& detector, const DetectionResult& hypotheses,
+                                       const PointCloud& cloud, const std::vector<int>& cluster,
+                                       const Eigen::Vector3f& viewpoint,
+                                       const std::optional<Plane>& table,
+                                       const InterpretationOptions& options,
+                                       DetectorWorkspace& ws) {
+  std::string why;
+  KG_CHECK_ARG(options.IsValid(&why), "InterpretationOptions: ", why);
+  KG_CHECK_ARG(!cluster.empty(), "InterpretCluster: empty cluster");
+  ClusterInterpretation out;
+  out.object = kUnknownObject;
+  if (hypotheses.detections.empty()) return out;
+  out.has_candidate = true;
+
+  double reach = 0;
+  for (const auto& m : detector.models()) reach = std::max(reach, m->diameter());
+  const SceneFitter scene(cloud, cluster, viewpoint, table, reach);
+
+  const int models = static_cast<int>(detector.models().size());
+  std::vector<std::vector<const Detection*>> by_model(static_cast<std::size_t>(models));
+  for (const Detection& d : hypotheses.detections) by_model[d.model_index].push_back(&d);
+  bool first = true;
+  for (int m = 0; m < models; ++m) {
+    if (by_model[m].empty()) continue;
+    bool turned_over = false;
+    const Detection d =
+        table ? UprightCandidate(detector, by_model[m], *table, options, ws, &turned_over)
+              : *by_model[m].front();
+    Pose X_SO = d.X_SO;
+    bool snapped = false;
+    if (table && options.snap_to_table && StandsOnTable(X_SO, *table, options)) {
+      const Eigen::Vector3d n = table->normal().cast<double>().normalized();
+      const Eigen::Vector3d p = X_SO.translation();
+      X_SO = MakePose(FrameFromZ(n, X_SO.linear().col(0)),
+                      p - static_cast<double>(table->signedDistance(p.cast<float>())) * n);
+      snapped = true;
+    }
+    const SceneFit v = scene.Verify(*detector.models()[m], X_SO, options.verification);
+    if (first || v.score > out.verification.score) {
+      first = false;
+      out.candidate = d.object;
+      out.model = m;
+      out.X_SO = X_SO;
+      out.X_SO_detected = d.X_SO;
+      out.detector_score = d.score;
+      out.snapped = snapped;
+      out.turned_over = turned_over;
+      out.verification = v;
+    }
+  }
+  out.known = out.verification.score >= options.min_score;
+  if (out.known) out.object = out.candidate;
+  return out;
+}
+
+}  // namespace kg
