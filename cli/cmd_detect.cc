@@ -127,6 +127,8 @@ int Run(const Options& opt) {
                          {"candidate", ci.candidate}, {"detector_score", ci.detector_score},
                          {"support", v.support},      {"violation", v.violation},
                          {"explained", v.explained},  {"size_ok", v.size_ok},
+                         {"model_top", v.model_top},  {"cluster_top", v.cluster_top},
+                         {"visible", v.visible},      {"observed", v.observed},
                          {"snapped", ci.snapped},     {"turned_over", ci.turned_over},
                          {"X_SO", PoseJson(ci.X_SO)}};
     if (table.status != TableTopStatus::kNoPlane) {

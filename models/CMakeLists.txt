@@ -10,6 +10,7 @@ kg_add_library(NAME models
     convex_pieces.cc
     piece_coverage.cc
     kitchenware.cc
+    kitchenware_variants.cc
     mesh_import.cc
     mesh_export.cc
   PUBLIC_DEPS kg::geometry kg::common Eigen3::Eigen

@@ -62,6 +62,8 @@ BenchScene MakeBenchScene(const BenchObject& object, const BenchSceneOptions& op
   seg.viewpoint = Eigen::Vector3f::Zero();
   const TableTopResult tt = SegmentTableTop(out.cloud_C, seg);
   out.status = tt.status;
+  out.table_normal = tt.normal;
+  out.table_offset = tt.offset;
   out.segmentation_ms = tt.plane_ms + tt.cluster_ms;
   // The cluster that holds most of the object's pixels.
   int best = -1, best_overlap = 0;

@@ -37,7 +37,9 @@ struct BenchScene {
   double occlusion = 0;      // fraction of the cluster cut away
   int object_pixels = 0;     // pixels that see the object
   TableTopStatus status = TableTopStatus::kEmptyScene;
-  double segmentation_ms = 0;  // plane + clusters, wall clock
+  Eigen::Vector3f table_normal = Eigen::Vector3f::Zero();  // camera frame, up (unless kNoPlane)
+  float table_offset = 0;                                  // normal . p + offset = 0, metres
+  double segmentation_ms = 0;                              // plane + clusters, wall clock
 };
 
 // Throws kg::ArgumentError for invalid options.

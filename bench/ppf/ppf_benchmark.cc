@@ -41,6 +41,8 @@ bool PpfBenchOptions::IsValid(std::string* error) const {
     why << "sweep_scenes must be in [0, scenes_per_level], got " << sweep_scenes;
   else if (sweep_resolution_scale < 1 || sweep_resolution_scale > 4)
     why << "sweep_resolution_scale must be in [1, 4], got " << sweep_resolution_scale;
+  else if (open_set_scenes < 0)
+    why << "open_set_scenes must be >= 0, got " << open_set_scenes;
   else if (!build.IsValid(&sub))
     why << "build: " << sub;
   else if (!detector.IsValid(&sub))
@@ -175,6 +177,7 @@ PpfBenchResult RunPpfBenchmark(const PpfBenchOptions& options, const PpfBenchPro
   };
   std::int64_t opencv_pairs = 0, pcl_pairs = 0;
   bool example_taken = false;
+  std::vector<std::shared_ptr<const PpfModel>> all_pruned, all_full;  // for the open set
 
   for (std::size_t oi = 0; oi < objects.size(); ++oi) {
     current = oi;
@@ -198,6 +201,8 @@ PpfBenchResult RunPpfBenchmark(const PpfBenchOptions& options, const PpfBenchPro
     } else {
       o.full = o.pruned;
     }
+    all_pruned.push_back(o.pruned);
+    all_full.push_back(o.full);
     o.det_pruned = std::make_unique<Detector>(
         std::vector<std::shared_ptr<const PpfModel>>{o.pruned}, options.detector);
     o.det_full = std::make_unique<Detector>(std::vector<std::shared_ptr<const PpfModel>>{o.full},
@@ -317,6 +322,22 @@ PpfBenchResult RunPpfBenchmark(const PpfBenchOptions& options, const PpfBenchPro
           }
         }
       }
+    }
+  }
+  if (options.open_set_scenes > 0) {
+    OpenSetOptions os;
+    os.scenes_per_object = options.open_set_scenes;
+    os.noise_level = options.reference_noise;
+    os.max_occlusion = options.max_occlusion;
+    os.seed = options.seed;
+    os.detector = options.detector;
+    for (const auto& [method, models] :
+         {std::pair<const char*, const std::vector<std::shared_ptr<const PpfModel>>*>{kSymmetric,
+                                                                                      &all_pruned},
+          {kDrost, &all_full}}) {
+      result.open_set.emplace_back(
+          method, RunOpenSet(*models, objects, os,
+                             [&](const std::string& s) { say(std::string(method) + " " + s); }));
     }
   }
   if (opencv_pairs > 0) result.baseline_pairs.emplace_back(kOpenCv, opencv_pairs);
@@ -446,6 +467,16 @@ nlohmann::json PpfBenchJson(const PpfBenchResult& r) {
     e["scenes_asymmetric"] = asym.n;
     e["pairs_stored"] = stored;
     e["pairs_discarded_fraction"] = discarded;
+    e["unknown_correct_rate"] = nullptr;
+    e["wrong_name_rate"] = nullptr;
+    for (const auto& [method, os] : r.open_set) {
+      if (method != m) continue;
+      const OpenSetRates rates = RatesAt(os, os.options.interpretation.min_score);
+      e["unknown_correct_rate"] = rates.unknown_correct_rate;
+      e["wrong_name_rate"] = rates.wrong_name_rate;
+      e["open_set_known_correct_rate"] = rates.known_correct_rate;
+      e["open_set_scenes"] = {{"known", rates.known}, {"unknown", rates.unknown}};
+    }
     j["summary"].push_back(e);
   }
   j["by_noise"] = nlohmann::json::array();
@@ -634,6 +665,15 @@ std::vector<std::string> PpfBenchReport(const PpfBenchResult& r) {
         s["median_vote_ms"].get<double>(), s["median_cluster_ms"].get<double>(),
         s["median_refine_ms"].get<double>(), s["median_scene_points"].get<double>(),
         s["pairs_stored"].get<long long>(), 100.0 * s["pairs_discarded_fraction"].get<double>());
+    out.push_back(line);
+  }
+  for (const auto& [method, os] : r.open_set) {
+    const OpenSetRates rates = RatesAt(os, os.options.interpretation.min_score);
+    std::snprintf(line, sizeof(line),
+                  "open set %-10s %d known / %d unknown scenes: unknown answered unknown %5.1f%%, "
+                  "wrong names %4.1f%%, known named right %5.1f%% (min_score %.2f)",
+                  method.c_str(), rates.known, rates.unknown, 100.0 * rates.unknown_correct_rate,
+                  100.0 * rates.wrong_name_rate, 100.0 * rates.known_correct_rate, rates.threshold);
     out.push_back(line);
   }
   for (const auto& n : j["by_noise"]) {

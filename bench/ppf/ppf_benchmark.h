@@ -19,6 +19,7 @@
 #include <string>
 #include <vector>
 
+#include "bench/ppf/open_set.h"
 #include "learn/ppf/ppf_model_builder.h"
 #include "runtime/ppf/detector.h"
 
@@ -42,6 +43,7 @@ struct PpfBenchOptions {
                              // noise) so that one object gives |S| ~ 5000; OpenCV and PCL join the
                              // sweep at its largest budget on the first baseline_scenes scenes
   std::uint32_t seed = 1;    // scenes (each gets seed + index) and model sampling
+  int open_set_scenes = 5;   // per object, known and unknown, for each of our two modes (0: none)
   PpfBuildOptions build;     // model building (mode is set per method)
   DetectorOptions detector;  // our detector, both modes
   bool IsValid(std::string* error) const;
@@ -91,6 +93,9 @@ struct PpfBenchResult {
   Eigen::MatrixXf example_depth;
   std::vector<double> example_u, example_v;
   std::string example_caption;
+  // Open-set recognition per method of ours (open_set.h): the benchmark's
+  // objects with that method's models, against the unknown variants.
+  std::vector<std::pair<std::string, OpenSetResult>> open_set;
   double seconds = 0;  // wall clock of the whole run
 };
 
@@ -103,7 +108,9 @@ PpfBenchResult RunPpfBenchmark(const PpfBenchOptions& options,
                                const PpfBenchProgress& progress = nullptr);
 
 // The JSON report: options, models, per-method `summary` (method,
-// recognition_rate, median_ms, pairs_stored, pairs_discarded_fraction, ...),
+// recognition_rate, median_ms, pairs_stored, pairs_discarded_fraction, and
+// for our methods unknown_correct_rate and wrong_name_rate at the runtime's
+// verification threshold, ...),
 // per-noise rows (Fig. 6), the sweep, ratios and every record.
 nlohmann::json PpfBenchJson(const PpfBenchResult& result);
 

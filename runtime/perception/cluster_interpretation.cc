@@ -49,6 +49,27 @@ Detection UprightCandidate(const Detector& detector, const std::vector<const Det
   return best;
 }
 
+// True for a model declared symmetric about z whose surface is not quite
+// (a mug's handle): its yaw, which the votes leave arbitrary, matters to
+// the scene fit.
+bool YawMatters(const PpfModel& model) {
+  if (model.symmetry() != Symmetry::kContinuousZ) return false;
+  const Eigen::Matrix3Xf& P = model.refine_points();
+  const double step =
+      model.stats().refine_step > 0 ? model.stats().refine_step : model.stats().sampling_step;
+  const float far2 = static_cast<float>(4.0 * step * step);
+  const Eigen::Matrix3f quarter = AxisAngle(Eigen::Vector3d::UnitZ(), M_PI / 2).cast<float>();
+  constexpr Eigen::Index kSamples = 400;
+  const Eigen::Index stride = std::max<Eigen::Index>(1, P.cols() / kSamples);
+  int tested = 0, off = 0;
+  float d2 = 0;
+  for (Eigen::Index i = 0; i < P.cols(); i += stride) {
+    ++tested;
+    off += model.refine_tree().Nearest(quarter * P.col(i), far2, &d2) < 0 ? 1 : 0;
+  }
+  return off > tested / 100;
+}
+
 }  // namespace
 
 bool InterpretationOptions::IsValid(std::string* error) const {
@@ -58,6 +79,8 @@ bool InterpretationOptions::IsValid(std::string* error) const {
     why << "upright_max_tilt and upright_max_gap must not be negative";
   else if (!(upright_score_ratio >= 0 && upright_score_ratio <= 1))
     why << "upright_score_ratio must be in [0, 1], got " << upright_score_ratio;
+  else if (yaw_steps < 1)
+    why << "yaw_steps must be >= 1, got " << yaw_steps;
   else if (!(min_score >= 0 && min_score <= 1))
     why << "min_score must be in [0, 1], got " << min_score;
   else if (!verification.IsValid(&sub))
@@ -104,7 +127,20 @@ ClusterInterpretation InterpretCluster(const Detector& detector, const Detection
                       p - static_cast<double>(table->signedDistance(p.cast<float>())) * n);
       snapped = true;
     }
-    const SceneFit v = scene.Verify(*detector.models()[m], X_SO, options.verification);
+    const PpfModel& model = *detector.models()[m];
+    SceneFit v = scene.Verify(model, X_SO, options.verification);
+    if (options.yaw_steps > 1 && YawMatters(model)) {
+      for (int k = 1; k < options.yaw_steps; ++k) {
+        const Pose X_yaw =
+            X_SO * MakePose(AxisAngle(Eigen::Vector3d::UnitZ(), 2.0 * M_PI * k / options.yaw_steps),
+                            Eigen::Vector3d::Zero());
+        const SceneFit w = scene.Verify(model, X_yaw, options.verification);
+        if (w.score > v.score) {
+          v = w;
+          X_SO = X_yaw;
+        }
+      }
+    }
     if (first || v.score > out.verification.score) {
       first = false;
       out.candidate = d.object;

@@ -38,11 +38,12 @@ struct InterpretationOptions {
   double upright_max_gap = 0.02;     // metres
   double upright_score_ratio = 0.8;  // 1: always the model's best; 0: upright whenever one is
   bool snap_to_table = true;
+  int yaw_steps = 8;  // yaws tried for a nearly symmetric model (1: the detector's only)
   SceneFitOptions verification;
   // SceneFit score a candidate needs to be named; calibrated with
   // `kgrasp bench verify` (simulated scenes of the shipped objects against
   // procedural variants the models do not know).
-  double min_score = 0.45;
+  double min_score = 0.55;
   bool IsValid(std::string* error) const;
 };
 

@@ -209,7 +209,7 @@ SceneFit SceneFitter::Verify(const PpfModel& model, const Pose& X_SO,
     if (b < 0 || m.depth > model_front[b] + self_occlusion) continue;
     ++out.visible;
     const int bi = b % nu, bj = b / nu;
-    bool confirm = false, any = seen[b] < kInf;
+    bool confirm = false, other = false, any = seen[b] < kInf;
     float nearest_seen = seen[b];
     for (int dj = -1; dj <= 1 && !confirm; ++dj) {
       for (int di = -1; di <= 1; ++di) {
@@ -223,13 +223,14 @@ SceneFit SceneFitter::Verify(const PpfModel& model, const Pose& X_SO,
         if (seen[n] < kInf) {
           if (!any) nearest_seen = seen[n];
           any = true;
+          other = other || std::abs(seen[n] - m.depth) <= tol;
         }
       }
     }
     if (confirm) {
       ++confirmed;
-    } else if (!any) {
-      continue;  // no return near this line of sight: no evidence either way
+    } else if (!any || other) {
+      continue;  // no return near this line of sight, or another cluster's surface: no evidence
     } else if (nearest_seen > m.depth + depth_tol) {
       ++violated;  // the sensor saw through the model's surface
     } else if (nearest_seen < m.depth - tol && !(seen[b] < kInf && front_is_cluster[b])) {

@@ -10,7 +10,8 @@
 //               point confirms within `tolerance` along the line of sight;
 //               model surface where the sensor saw through it (observed depth
 //               behind it: a free-space violation) or where the cluster lies in
-//               front of it counts against; surface hidden behind other points
+//               front of it counts against; surface hidden behind other points,
+//               explained by points of another cluster (an object split in two)
 //               or without any return does not count
 //   violation   the free-space violations' share of that surface, plus the
 //               model's surface sunk below the table plane

@@ -1,7 +1,9 @@
 // SegmentCloud + DetectCloud against the serial pipeline they replace
 // (segmentation, then one detector workspace over the clusters in order):
 // the same clusters and the same detections, bit for bit, on any number of
-// threads; the units guess; clouds without a table or without points.
+// threads; every cluster named right and standing; a cluster of an object
+// without a model "unknown"; the units guess; clouds without a table or
+// without points; units and viewpoints that make no table plausible.
 
 #include "runtime/perception/cloud_detection.h"
 
@@ -86,7 +88,9 @@ TEST_F(CloudDetectionTest, MatchesTheSerialPipelineOnAnyNumberOfThreads) {
   const TableTopResult table = SegmentTableTop(*cloud_);
   ASSERT_EQ(table.status, TableTopStatus::kOk);
   ASSERT_EQ(table.clusters.size(), 3u);
-  const Detector detector(*models_);
+  DetectorOptions unsuppressed;
+  unsuppressed.suppress_overlaps = false;  // one cluster is one object
+  const Detector detector(*models_, unsuppressed);
   DetectorWorkspace ws;
   std::vector<DetectionResult> serial;
   for (const std::vector<int>& cluster : table.clusters)
@@ -112,11 +116,42 @@ TEST_F(CloudDetectionTest, MatchesTheSerialPipelineOnAnyNumberOfThreads) {
       EXPECT_EQ(r.threads, std::min(threads, 3));
     }
     ASSERT_EQ(r.clusters.size(), 3u);
+    int frusta = 0, prisms = 0;
     for (std::size_t c = 0; c < 3; ++c) {
       EXPECT_EQ(r.clusters[c].indices, table.clusters[c]) << c;
       ExpectSameDetections(r.clusters[c].result, serial[c]);
+      const ClusterInterpretation& ci = r.clusters[c].interpretation;
+      ASSERT_TRUE(ci.known) << c << " " << ci.candidate << " " << ci.verification.score;
+      frusta += ci.object == "frustum" ? 1 : 0;
+      prisms += ci.object == "prism" ? 1 : 0;
+      EXPECT_GT(ci.verification.score, 0.6) << c;
+      if (ci.object == "frustum") {
+        EXPECT_TRUE(ci.snapped) << c;
+        EXPECT_LT(AngleBetween(ci.X_SO.linear().col(2), table.normal.cast<double>()), 1e-6) << c;
+      }
     }
+    EXPECT_EQ(frusta, 2);
+    EXPECT_EQ(prisms, 1);
   }
+}
+
+// Without the prism's model its cluster is unknown: the frustum's best pose
+// in it does not explain it.
+TEST_F(CloudDetectionTest, AClusterNoModelExplainsIsUnknown) {
+  const std::vector<std::shared_ptr<const PpfModel>> frustum_only = {(*models_)[0]};
+  const CloudDetection r = Detect(frustum_only, *cloud_);
+  ASSERT_EQ(r.clusters.size(), 3u);
+  int unknown = 0, frusta = 0;
+  for (const ClusterDetection& c : r.clusters) {
+    const SceneFit& f = c.interpretation.verification;
+    SCOPED_TRACE(c.interpretation.object + " score " + std::to_string(f.score) + " support " +
+                 std::to_string(f.support) + " explained " + std::to_string(f.explained) + " top " +
+                 std::to_string(f.model_top) + "/" + std::to_string(f.cluster_top));
+    unknown += c.interpretation.object == kUnknownObject ? 1 : 0;
+    frusta += c.interpretation.object == "frustum" ? 1 : 0;
+  }
+  EXPECT_EQ(unknown, 1);
+  EXPECT_EQ(frusta, 2);
 }
 
 TEST_F(CloudDetectionTest, GuessesMillimetres) {
@@ -135,8 +170,19 @@ TEST_F(CloudDetectionTest, GuessesMillimetres) {
               0.002);
   }
   CloudDetectionOptions told;
-  told.units = CloudUnit::kMetres;  // told, not guessed: the coordinates stay as they are
-  EXPECT_EQ(Detect(*models_, mm, told).units, CloudUnit::kMetres);
+  told.units = CloudUnit::kMetres;  // told, not guessed: millimetres as metres span kilometres
+  told.source = "scene_mm.pcd";
+  try {
+    SegmentCloud(mm, told);
+    ADD_FAILURE() << "millimetres read as metres should be an error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("scene_mm.pcd: no table is plausible"), std::string::npos)
+        << e.what();
+    EXPECT_NE(std::string(e.what()).find("--units mm"), std::string::npos) << e.what();
+  }
+  PointCloud tiny = *cloud_;
+  tiny.points *= 0.001f;  // metres read as millimetres
+  EXPECT_THROW(SegmentCloud(tiny, told), InputError);
   told.units = CloudUnit::kMillimetres;
   EXPECT_EQ(Detect(*models_, mm, told).table.normal, guessed.table.normal);
 }
@@ -151,10 +197,35 @@ TEST_F(CloudDetectionTest, WithoutATableTheCloudIsOneCluster) {
 
   PointCloud nan = *cloud_;
   nan.points.setConstant(std::nanf(""));
-  EXPECT_TRUE(Detect(*models_, nan, o).clusters.empty());
-  const CloudDetection segmented = Detect(*models_, nan);
-  EXPECT_EQ(segmented.table.status, TableTopStatus::kEmptyScene);
-  EXPECT_TRUE(segmented.clusters.empty());
+  o.source = "nan.pcd";
+  try {
+    SegmentCloud(nan, o);
+    ADD_FAILURE() << "an all-NaN cloud should be an error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("nan.pcd: no valid point"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(SegmentCloud(nan), InputError);
+}
+
+// The viewpoint mirrored through the table plane puts the sensor under the
+// table top: the objects would be hidden by it.
+TEST_F(CloudDetectionTest, AViewpointUnderTheTableIsAnError) {
+  const TableTopResult table = SegmentTableTop(*cloud_);
+  ASSERT_EQ(table.status, TableTopStatus::kOk);
+  CloudDetectionOptions o;
+  o.viewpoint = -2.0f * table.offset * table.normal;  // the origin's mirror image
+  o.source = "scene.pcd";
+  try {
+    SegmentCloud(*cloud_, o);
+    ADD_FAILURE() << "a viewpoint under the table should be an error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("scene.pcd: no table is plausible from the viewpoint"),
+              std::string::npos)
+        << e.what();
+    EXPECT_NE(std::string(e.what()).find("--viewpoint"), std::string::npos) << e.what();
+  }
+  o.viewpoint = Eigen::Vector3f(0.05f, -0.02f, 0.0f);  // near the true origin: fine
+  EXPECT_NO_THROW(SegmentCloud(*cloud_, o));
 }
 
 TEST_F(CloudDetectionTest, RejectsBadArguments) {
