@@ -55,12 +55,8 @@ int Run(const Options& opt) {
   // transparent huge pages (runtime/common/huge_page_heap.h).
   ReserveHugePageHeap(std::size_t{64} << 20);
   if (opt.viewpoint.size() != 3) throw ArgumentError("--viewpoint: expected x,y,z");
-  if (opt.cloud.empty() == opt.depth.empty())
+  if (opt.cloud.empty() && opt.depth.empty())
     throw ArgumentError("give --cloud F.pcd|F.ply or --depth D.png --intrinsics K.json");
-  if (!opt.depth.empty() && opt.intrinsics.empty())
-    throw ArgumentError("--depth needs --intrinsics K.json (fx, fy, cx, cy, width, height)");
-  if (opt.depth.empty() && !opt.intrinsics.empty())
-    throw ArgumentError("--intrinsics goes with --depth");
   const SensorSource source{opt.cloud, opt.depth, opt.intrinsics};
   CloudDetectionOptions options;
   const std::optional<CloudUnit> units = ParseCloudUnit(opt.units);
@@ -163,10 +159,15 @@ int Run(const Options& opt) {
 const Registrar kReg("detect", TopLevelDescription("detect"), [](CLI::App& app) -> RunFn {
   auto opt = std::make_shared<Options>();
   app.add_option("--bundles", opt->bundles, "folder of model bundles (*.h5)")->required();
-  app.add_option("--cloud", opt->cloud, "point cloud (.pcd or .ply)");
-  app.add_option("--depth", opt->depth, "16-bit depth PNG (with --intrinsics)");
-  app.add_option("--intrinsics", opt->intrinsics,
-                 "JSON: fx, fy, cx, cy, width, height, depth_scale (metres per unit, 0.001)");
+  CLI::Option* cloud = app.add_option("--cloud", opt->cloud, "point cloud (.pcd or .ply)");
+  CLI::Option* depth =
+      app.add_option("--depth", opt->depth, "16-bit depth PNG (with --intrinsics)");
+  CLI::Option* intrinsics =
+      app.add_option("--intrinsics", opt->intrinsics,
+                     "JSON: fx, fy, cx, cy, width, height, depth_scale (metres per unit, 0.001)");
+  cloud->excludes(depth);
+  depth->needs(intrinsics);
+  intrinsics->needs(depth);
   app.add_option("--units", opt->units, "units of the cloud: m, mm or auto (default)");
   app.add_option("--viewpoint", opt->viewpoint, "sensor origin in the cloud frame (default 0,0,0)")
       ->delimiter(',')

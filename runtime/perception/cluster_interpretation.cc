@@ -18,35 +18,24 @@ bool StandsOnTable(const Pose& X_SO, const Plane& table, const InterpretationOpt
              options.upright_max_gap;
 }
 
-// Model m's candidate under the upright prior (its hypotheses are `own`,
-// best first).
-Detection UprightCandidate(const Detector& detector, const std::vector<const Detection*>& own,
-                           const Plane& table, const InterpretationOptions& options,
-                           DetectorWorkspace& ws, bool* turned_over) {
-  *turned_over = false;
-  const double good_enough = options.upright_score_ratio * own.front()->score;
-  for (const Detection* h : own) {
-    if (h->score < good_enough) break;
-    if (StandsOnTable(h->X_SO, table, options)) return *h;
-  }
-  const Detection& best = *own.front();
+// The pose turned over about the model's centre, refined and scored: for a
+// can nearly alike at both ends, standing on its top, whose upright pose the
+// votes missed. Empty when the model is not symmetric about z or the best
+// pose does not stand on its top.
+std::optional<Detection> TurnedOver(const Detector& detector, const Detection& best,
+                                    const Plane& table, const InterpretationOptions& options,
+                                    DetectorWorkspace& ws) {
   const int m = best.model_index;
   if (detector.models()[m]->symmetry() != Symmetry::kContinuousZ ||
+      StandsOnTable(best.X_SO, table, options) ||
       AngleBetween(best.X_SO.linear().col(2), -table.normal().cast<double>()) >
           options.upright_max_tilt) {
-    return best;
+    return std::nullopt;
   }
-  // A can nearly alike at both ends, standing on its top, whose upright
-  // pose the votes missed: turned over about its centre and refined.
   const Eigen::Vector3d c_O = detector.centre_O(m).cast<double>();
   const Pose turn = MakePose(AxisAngle(Eigen::Vector3d::UnitX(), M_PI), Eigen::Vector3d::Zero());
   const Pose X_OF = Translation(c_O) * turn * Translation(-c_O);
-  const Detection flipped = detector.Evaluate(m, best.X_SO * X_OF, ws.scene, ws);
-  if (flipped.score >= good_enough && StandsOnTable(flipped.X_SO, table, options)) {
-    *turned_over = true;
-    return flipped;
-  }
-  return best;
+  return detector.Evaluate(m, best.X_SO * X_OF, ws.scene, ws);
 }
 
 // True for a model declared symmetric about z whose surface is not quite
@@ -111,46 +100,69 @@ ClusterInterpretation InterpretCluster(const Detector& detector, const Detection
   const int models = static_cast<int>(detector.models().size());
   std::vector<std::vector<const Detection*>> by_model(static_cast<std::size_t>(models));
   for (const Detection& d : hypotheses.detections) by_model[d.model_index].push_back(&d);
+  struct Candidate {
+    Detection detection;
+    bool turned_over = false;
+    bool snapped = false;
+    Pose X_SO;
+    SceneFit fit;
+  };
   bool first = true;
   for (int m = 0; m < models; ++m) {
     if (by_model[m].empty()) continue;
-    bool turned_over = false;
-    const Detection d =
-        table ? UprightCandidate(detector, by_model[m], *table, options, ws, &turned_over)
-              : *by_model[m].front();
-    Pose X_SO = d.X_SO;
-    bool snapped = false;
-    if (table && options.snap_to_table && StandsOnTable(X_SO, *table, options)) {
-      const Eigen::Vector3d n = table->normal().cast<double>().normalized();
-      const Eigen::Vector3d p = X_SO.translation();
-      X_SO = MakePose(FrameFromZ(n, X_SO.linear().col(0)),
-                      p - static_cast<double>(table->signedDistance(p.cast<float>())) * n);
-      snapped = true;
-    }
     const PpfModel& model = *detector.models()[m];
-    SceneFit v = scene.Verify(model, X_SO, options.verification);
-    if (options.yaw_steps > 1 && YawMatters(model)) {
-      for (int k = 1; k < options.yaw_steps; ++k) {
-        const Pose X_yaw =
-            X_SO * MakePose(AxisAngle(Eigen::Vector3d::UnitZ(), 2.0 * M_PI * k / options.yaw_steps),
-                            Eigen::Vector3d::Zero());
-        const SceneFit w = scene.Verify(model, X_yaw, options.verification);
-        if (w.score > v.score) {
-          v = w;
-          X_SO = X_yaw;
-        }
+    const bool yaw_matters = options.yaw_steps > 1 && YawMatters(model);
+    std::vector<Candidate> candidates;
+    for (const Detection* h : by_model[m]) candidates.push_back({*h, false, false, {}, {}});
+    if (table) {
+      if (std::optional<Detection> t =
+              TurnedOver(detector, *by_model[m].front(), *table, options, ws)) {
+        candidates.push_back({*t, true, false, {}, {}});
       }
     }
-    if (first || v.score > out.verification.score) {
+    const Candidate* best = nullptr;
+    const Candidate* best_standing = nullptr;
+    for (Candidate& c : candidates) {
+      c.X_SO = c.detection.X_SO;
+      if (table && options.snap_to_table && StandsOnTable(c.X_SO, *table, options)) {
+        const Eigen::Vector3d n = table->normal().cast<double>().normalized();
+        const Eigen::Vector3d p = c.X_SO.translation();
+        c.X_SO = MakePose(FrameFromZ(n, c.X_SO.linear().col(0)),
+                          p - static_cast<double>(table->signedDistance(p.cast<float>())) * n);
+        c.snapped = true;
+      }
+      c.fit = scene.Verify(model, c.X_SO, options.verification);
+      for (int k = 1; yaw_matters && k < options.yaw_steps; ++k) {
+        const Pose X_yaw = c.X_SO * MakePose(AxisAngle(Eigen::Vector3d::UnitZ(),
+                                                       2.0 * M_PI * k / options.yaw_steps),
+                                             Eigen::Vector3d::Zero());
+        const SceneFit w = scene.Verify(model, X_yaw, options.verification);
+        if (w.score > c.fit.score) {
+          c.fit = w;
+          c.X_SO = X_yaw;
+        }
+      }
+      if (!best || c.fit.score > best->fit.score) best = &c;
+      if (table && StandsOnTable(c.X_SO, *table, options) &&
+          (!best_standing || c.fit.score > best_standing->fit.score)) {
+        best_standing = &c;
+      }
+    }
+    // The upright prior: a standing candidate that fits nearly as well wins.
+    const Candidate& chosen =
+        best_standing && best_standing->fit.score >= options.upright_score_ratio * best->fit.score
+            ? *best_standing
+            : *best;
+    if (first || chosen.fit.score > out.verification.score) {
       first = false;
-      out.candidate = d.object;
+      out.candidate = chosen.detection.object;
       out.model = m;
-      out.X_SO = X_SO;
-      out.X_SO_detected = d.X_SO;
-      out.detector_score = d.score;
-      out.snapped = snapped;
-      out.turned_over = turned_over;
-      out.verification = v;
+      out.X_SO = chosen.X_SO;
+      out.X_SO_detected = chosen.detection.X_SO;
+      out.detector_score = chosen.detection.score;
+      out.snapped = chosen.snapped;
+      out.turned_over = chosen.turned_over;
+      out.verification = chosen.fit;
     }
   }
   out.known = out.verification.score >= options.min_score;

@@ -3,19 +3,22 @@
 // (runtime/perception/cloud_detection) and the grasping pipeline
 // (runtime/pipeline/scene_perception) share. One cluster is one object.
 //
-// 1. Per model, the upright prior (beyond the paper): kitchenware stands on
-//    the table, so of the model's hypotheses the best one that stands upright
-//    (z axis within upright_max_tilt of the table normal, bottom within
-//    upright_max_gap of the plane) wins when it scores at least
-//    upright_score_ratio of the model's best; otherwise the best. This
-//    settles the flips that PPF scores alike, such as a can upside down. When
-//    none stands and the best of a model symmetric about z stands on its top,
-//    that pose turned over about the model's centre is refined and scored
-//    (Detector::Evaluate) and wins on the same terms.
-// 2. A candidate that stands is snapped onto the table (z along the normal,
-//    bottom on the plane; the detected x axis kept as far as it can be).
-// 3. Each model's candidate is verified (scene_fit.h): the
-//    models compete on the verification score, which means the same for
+// 1. Per model, every hypothesis of the detector is a candidate, and when the
+//    best one of a model symmetric about z stands on its top (a can nearly
+//    alike at both ends), that pose turned over about the model's centre,
+//    refined and scored (Detector::Evaluate): the votes may have missed the
+//    upright pose.
+// 2. A candidate that stands (z axis within upright_max_tilt of the table
+//    normal, bottom within upright_max_gap of the plane) is snapped onto the
+//    table (z along the normal, bottom on the plane; the detected x axis kept
+//    as far as it can be).
+// 3. Each candidate is verified (scene_fit.h). A model declared symmetric
+//    about z whose surface is not quite (a mug's handle) is verified at
+//    yaw_steps yaws about its axis, the best kept: the votes leave its yaw
+//    arbitrary. Upright prior (beyond the paper): kitchenware stands on the
+//    table, so the model's best standing candidate wins when it scores at
+//    least upright_score_ratio of the model's best candidate.
+// 4. The models compete on the verification score, which means the same for
 //    every model. Below min_score, or failing the size gate, the cluster is
 //    "unknown".
 // Without a table there is no prior and no snapping; verification still runs.

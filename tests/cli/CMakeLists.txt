@@ -2,7 +2,8 @@
 kg_add_test(sim_scene_cli_test.cc DEPS kg::bundle kg::cloud_io kg::sim_scene)
 kg_add_test(learn_cli_test.cc DEPS kg::dynamics)
 kg_add_test(models_cli_test.cc DEPS kg::models kg::bundle nlohmann_json::nlohmann_json)
-kg_add_test(detect_cli_test.cc DEPS kg::learn_ppf kg::bundle kg::cloud_io kg_ppf_test_shapes nlohmann_json::nlohmann_json)
+kg_add_test(detect_cli_test.cc DEPS kg::learn_ppf kg::bundle kg::cloud_io kg::sim_camera kg::sim_scene kg_ppf_test_shapes
+            nlohmann_json::nlohmann_json)
 foreach(_t sim_scene_cli_test learn_cli_test models_cli_test detect_cli_test)
   add_dependencies(${_t} kgrasp)
 endforeach()
