@@ -37,6 +37,7 @@ struct Options {
   double alpha_th_deg = PpfBuildOptions().alpha_th * 180.0 / M_PI;
   double sampling_step_rel = PpfBuildOptions().sampling_step_rel;
   std::uint32_t seed = PpfBenchOptions().seed;
+  int open_set_scenes = PpfBenchOptions().open_set_scenes;
 };
 
 int Run(const Options& opt) {
@@ -51,6 +52,7 @@ int Run(const Options& opt) {
   bo.run_opencv = !opt.no_opencv;
   bo.run_pcl = !opt.no_pcl;
   bo.seed = opt.seed;
+  bo.open_set_scenes = opt.open_set_scenes;
   bo.build.d_th_rel = opt.d_th_rel;
   bo.build.alpha_th = opt.alpha_th_deg * M_PI / 180.0;
   bo.build.sampling_step_rel = opt.sampling_step_rel;
@@ -112,6 +114,10 @@ const Registrar kReg(
                      "largest fraction of an object's cluster cut away");
       app.add_flag("--no-opencv", opt->no_opencv, "skip the OpenCV surface_matching baseline");
       app.add_flag("--no-pcl", opt->no_pcl, "skip the PCL PPFRegistration baseline");
+      app.add_option("--open-set-scenes", opt->open_set_scenes,
+                     "scenes per object, known and unknown variants, for the unknown-object rates "
+                     "(0: none)")
+          ->capture_default_str();
       app.add_flag("--quick", opt->quick,
                    "a small run (3 noise levels, 3 scenes, 1 baseline scene)");
       app.add_option("--seed", opt->seed, "seed of the scenes and the model sampling");
