@@ -11,6 +11,7 @@ kg_add_library(NAME models
     convex_pieces.cc
     piece_coverage.cc
     kitchenware.cc
+    kitchenware_variants.cc
     mesh_import.cc
     mesh_export.cc
     object_frame.cc
