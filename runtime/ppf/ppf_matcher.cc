@@ -5,6 +5,7 @@
 #include <cstddef>
 #include <random>
 #include <sstream>
+#include <thread>
 
 #include "runtime/common/error.h"
 #include "runtime/ppf/simd/ppf_vote_kernels.h"
@@ -21,6 +22,8 @@ bool PpfVoteOptions::IsValid(std::string* error) const {
     why << "peaks_per_reference must be in [1, 16], got " << peaks_per_reference;
   } else if (!(peak_ratio > 0) || peak_ratio > 1) {
     why << "peak_ratio must be in (0, 1], got " << peak_ratio;
+  } else if (threads < 1 || threads > 64) {
+    why << "threads must be in [1, 64], got " << threads;
   } else if (!IsPpfSimdLevelSupported(simd)) {
     why << "simd level " << ToString(simd) << " is not supported by this build and CPU";
   }
@@ -106,6 +109,107 @@ double PeakAlpha(const std::uint32_t* row_cells, int bin, int num_bins) {
   return (bin + 0.5 + offset) * 2.0 * M_PI / num_bins;
 }
 
+// Everything the reference loop reads, shared by the threads.
+struct VoteContext {
+  const PpfModel* model;
+  const PpfVoteOptions* options;
+  const PpfVoteWorkspace* ws;
+  Grid grid;
+  const ppf_simd::VoteKernels* kernels;
+  ppf_simd::VoteLayout layout;
+  PpfHashTable::Index index;
+  std::size_t cells = 0;  // rows x alpha bins
+  int banks = 1;
+  std::size_t buffer = 0;  // vote buffer entries
+};
+
+// Votes of the reference points ws.references[begin, end) into `sc`
+// (hypotheses appended to *out, counts added to sc.stats).
+void VoteReferences(const VoteContext& c, int begin, int end, PpfVoteScratch& sc,
+                    std::vector<PoseHypothesis>* out) {
+  const PpfModel& model = *c.model;
+  const PpfVoteWorkspace& ws = *c.ws;
+  const Grid& g = c.grid;
+  const PpfQuantisation& q = model.quantisation();
+  const int n = static_cast<int>(ws.x.size());
+  const int num_alpha = q.num_alpha_bins;
+  const std::size_t cells = c.cells;
+  if (sc.accumulator.size() < c.banks * cells) sc.accumulator.assign(c.banks * cells, 0);
+  sc.keys.resize(n);
+  sc.phis.resize(n);
+  sc.hits.resize(kChunk);
+  sc.hit_phis.resize(kChunk);
+  if (sc.vote_cells.size() < c.buffer) {
+    sc.vote_cells.resize(c.buffer);
+    sc.vote_weights.resize(c.buffer);
+  }
+  std::uint32_t* const acc = sc.accumulator.data();
+  const ppf_simd::VoteKernels& kernels = *c.kernels;
+  PpfVoteStats& stats = sc.stats;
+  for (int k = begin; k < end; ++k) {
+    const int r = ws.references[k];
+    const PpfReference ref = MakeReference(Eigen::Vector3f(ws.x[r], ws.y[r], ws.z[r]),
+                                           Eigen::Vector3f(ws.nx[r], ws.ny[r], ws.nz[r]));
+    const ppf_simd::PairConstants pair = ppf_simd::MakePairConstants(ref, q);
+    const int cx = g.Coord(ws.x[r], g.lo.x(), 0), cy = g.Coord(ws.y[r], g.lo.y(), 1);
+    const int cz = g.Coord(ws.z[r], g.lo.z(), 2);
+    const int x0 = std::max(cx - 1, 0), x1 = std::min(cx + 1, g.dims[0] - 1);
+    for (int zz = std::max(cz - 1, 0); zz <= std::min(cz + 1, g.dims[2] - 1); ++zz) {
+      for (int yy = std::max(cy - 1, 0); yy <= std::min(cy + 1, g.dims[1] - 1); ++yy) {
+        const int row_cell = (zz * g.dims[1] + yy) * g.dims[0];
+        const int first = ws.cell_start[row_cell + x0], last = ws.cell_start[row_cell + x1 + 1];
+        if (first == last) continue;
+        kernels.pair_features(pair, &ws.x[first], &ws.y[first], &ws.z[first], &ws.nx[first],
+                              &ws.ny[first], &ws.nz[first], last - first, &sc.keys[first],
+                              &sc.phis[first]);
+        stats.pairs += last - first;
+        // In chunks: look every key up and prefetch its entries, then vote,
+        // so that the entry loads (the table exceeds the caches) overlap.
+        // Only the hits are kept (written unconditionally, counted
+        // branch-free: most keys of a noisy scene are absent).
+        for (int chunk = first; chunk < last; chunk += kChunk) {
+          const int stop = std::min(last, chunk + kChunk);
+          const int found = kernels.find_hits(c.index, &sc.keys[chunk], &sc.phis[chunk],
+                                              stop - chunk, sc.hits.data(), sc.hit_phis.data());
+          stats.hits += found;
+          stats.matches += kernels.cast_votes(sc.hits.data(), sc.hit_phis.data(), found, c.layout,
+                                              acc, sc.vote_cells.data(), sc.vote_weights.data());
+        }
+      }
+    }
+    // Fold the banks, find the peak(s), clear for the next reference. The
+    // peak is the first cell holding the largest count.
+    const std::uint32_t best = kernels.fold_banks(acc, c.banks, cells);
+    const std::size_t best_cell =
+        best > 0 ? static_cast<std::size_t>(std::find(acc, acc + cells, best) - acc) : 0;
+    if (best > 0) {
+      sc.peaks.clear();
+      sc.peaks.push_back(static_cast<std::uint32_t>(best_cell));
+      if (c.options->peaks_per_reference > 1) {
+        const double threshold = c.options->peak_ratio * best;
+        for (std::size_t cell = 0; cell < cells; ++cell) {
+          if (cell != best_cell && acc[cell] >= threshold)
+            sc.peaks.push_back(static_cast<std::uint32_t>(cell));
+        }
+        const std::size_t kept =
+            std::min<std::size_t>(sc.peaks.size(), c.options->peaks_per_reference);
+        std::partial_sort(sc.peaks.begin() + 1, sc.peaks.begin() + kept, sc.peaks.end(),
+                          [&](std::uint32_t a, std::uint32_t b) { return acc[a] > acc[b]; });
+        sc.peaks.resize(kept);
+      }
+      for (std::uint32_t cell : sc.peaks) {
+        const int row = static_cast<int>(cell / num_alpha),
+                  bin = static_cast<int>(cell % num_alpha);
+        const double alpha =
+            PeakAlpha(acc + static_cast<std::size_t>(row) * num_alpha, bin, num_alpha);
+        out->push_back(
+            PoseHypothesis{PoseFromVote(model, ref, row, alpha), static_cast<double>(acc[cell])});
+      }
+    }
+    std::fill(acc, acc + cells, 0u);
+  }
+}
+
 }  // namespace
 
 PpfVoteStats VotePoses(const PpfModel& model, const SceneSurflets& scene,
@@ -137,96 +241,54 @@ PpfVoteStats VotePoses(const PpfModel& model, const SceneSurflets& scene,
   std::sort(ws.references.begin(), ws.references.end());
   stats.reference_points = num_refs;
 
-  const int num_alpha = q.num_alpha_bins;
-  const std::size_t cells = static_cast<std::size_t>(model.num_rows()) * num_alpha;
+  VoteContext c;
+  c.model = &model;
+  c.options = &options;
+  c.ws = &ws;
+  c.grid = g;
+  c.cells = static_cast<std::size_t>(model.num_rows()) * q.num_alpha_bins;
   // A small accumulator (symmetric models: a few dozen rows) takes many
   // votes per cell, and increments of one cell in quick succession stall on
   // each other: consecutive targets then vote into different copies (banks),
   // summed before the peak search. Large accumulators use one bank.
-  const std::size_t bytes = cells * sizeof(std::uint32_t);
-  const int banks = bytes * 4 <= kBankBytes ? 4 : (bytes * 2 <= kBankBytes ? 2 : 1);
-  if (ws.accumulator.size() < banks * cells) ws.accumulator.assign(banks * cells, 0);
-  ws.keys.resize(n);
-  ws.phis.resize(n);
-  ws.hits.resize(kChunk);
-  ws.hit_phis.resize(kChunk);
-  std::uint32_t* const acc = ws.accumulator.data();
+  const std::size_t bytes = c.cells * sizeof(std::uint32_t);
+  c.banks = bytes * 4 <= kBankBytes ? 4 : (bytes * 2 <= kBankBytes ? 2 : 1);
   const PpfHashTable& table = model.table();
-  const PpfHashTable::Index index = table.index();
+  c.index = table.index();
   // The kernels are picked once (and the pair constants once per reference):
-  // the loops below call those of ComputePairFeatures and
+  // the loops call those of ComputePairFeatures and
   // PpfHashTable::FindHits directly.
-  const ppf_simd::VoteKernels& kernels = ppf_simd::VoteKernelsFor(options.simd);
-  ppf_simd::VoteLayout layout;
-  layout.num_alpha = static_cast<std::uint32_t>(num_alpha);
-  layout.bank_mask = banks - 1;
+  c.kernels = &ppf_simd::VoteKernelsFor(options.simd);
+  c.layout.num_alpha = static_cast<std::uint32_t>(q.num_alpha_bins);
+  c.layout.bank_mask = c.banks - 1;
   for (int i = 0; i < 32; ++i)
-    layout.bank_offset[i] = static_cast<std::uint32_t>((i & (banks - 1)) * cells);
-  const std::size_t buffer = ppf_simd::kFlush + table.largest_range() + ppf_simd::kWideGroup;
-  if (ws.vote_cells.size() < buffer) {
-    ws.vote_cells.resize(buffer);
-    ws.vote_weights.resize(buffer);
-  }
+    c.layout.bank_offset[i] = static_cast<std::uint32_t>((i & (c.banks - 1)) * c.cells);
+  c.buffer = ppf_simd::kFlush + table.largest_range() + ppf_simd::kWideGroup;
 
-  for (int r : ws.references) {
-    const PpfReference ref = MakeReference(Eigen::Vector3f(ws.x[r], ws.y[r], ws.z[r]),
-                                           Eigen::Vector3f(ws.nx[r], ws.ny[r], ws.nz[r]));
-    const ppf_simd::PairConstants pair = ppf_simd::MakePairConstants(ref, q);
-    const int cx = g.Coord(ws.x[r], g.lo.x(), 0), cy = g.Coord(ws.y[r], g.lo.y(), 1);
-    const int cz = g.Coord(ws.z[r], g.lo.z(), 2);
-    const int x0 = std::max(cx - 1, 0), x1 = std::min(cx + 1, g.dims[0] - 1);
-    for (int zz = std::max(cz - 1, 0); zz <= std::min(cz + 1, g.dims[2] - 1); ++zz) {
-      for (int yy = std::max(cy - 1, 0); yy <= std::min(cy + 1, g.dims[1] - 1); ++yy) {
-        const int row_cell = (zz * g.dims[1] + yy) * g.dims[0];
-        const int begin = ws.cell_start[row_cell + x0], end = ws.cell_start[row_cell + x1 + 1];
-        if (begin == end) continue;
-        kernels.pair_features(pair, &ws.x[begin], &ws.y[begin], &ws.z[begin], &ws.nx[begin],
-                              &ws.ny[begin], &ws.nz[begin], end - begin, &ws.keys[begin],
-                              &ws.phis[begin]);
-        stats.pairs += end - begin;
-        // In chunks: look every key up and prefetch its entries, then vote,
-        // so that the entry loads (the table exceeds the caches) overlap.
-        // Only the hits are kept (written unconditionally, counted
-        // branch-free: most keys of a noisy scene are absent).
-        for (int chunk = begin; chunk < end; chunk += kChunk) {
-          const int stop = std::min(end, chunk + kChunk);
-          const int found = kernels.find_hits(index, &ws.keys[chunk], &ws.phis[chunk], stop - chunk,
-                                              ws.hits.data(), ws.hit_phis.data());
-          stats.hits += found;
-          stats.matches += kernels.cast_votes(ws.hits.data(), ws.hit_phis.data(), found, layout,
-                                              acc, ws.vote_cells.data(), ws.vote_weights.data());
-        }
-      }
-    }
-    // Fold the banks, find the peak(s), clear for the next reference. The
-    // peak is the first cell holding the largest count.
-    const std::uint32_t best = kernels.fold_banks(acc, banks, cells);
-    const std::size_t best_cell =
-        best > 0 ? static_cast<std::size_t>(std::find(acc, acc + cells, best) - acc) : 0;
-    if (best > 0) {
-      ws.peaks.clear();
-      ws.peaks.push_back(static_cast<std::uint32_t>(best_cell));
-      if (options.peaks_per_reference > 1) {
-        const double threshold = options.peak_ratio * best;
-        for (std::size_t c = 0; c < cells; ++c) {
-          if (c != best_cell && acc[c] >= threshold)
-            ws.peaks.push_back(static_cast<std::uint32_t>(c));
-        }
-        const std::size_t k = std::min<std::size_t>(ws.peaks.size(), options.peaks_per_reference);
-        std::partial_sort(ws.peaks.begin() + 1, ws.peaks.begin() + k, ws.peaks.end(),
-                          [&](std::uint32_t a, std::uint32_t b) { return acc[a] > acc[b]; });
-        ws.peaks.resize(k);
-      }
-      for (std::uint32_t cell : ws.peaks) {
-        const int row = static_cast<int>(cell / num_alpha),
-                  bin = static_cast<int>(cell % num_alpha);
-        const double alpha =
-            PeakAlpha(acc + static_cast<std::size_t>(row) * num_alpha, bin, num_alpha);
-        out->push_back(
-            PoseHypothesis{PoseFromVote(model, ref, row, alpha), static_cast<double>(acc[cell])});
-      }
-    }
-    std::fill(acc, acc + cells, 0u);
+  // Contiguous shares of the references, one per thread; the helpers'
+  // hypotheses follow this thread's in reference order.
+  const int threads = std::min(options.threads, std::max(1, num_refs / 8));
+  if (static_cast<int>(ws.scratch.size()) < threads) ws.scratch.resize(threads);
+  for (int t = 0; t < threads; ++t) {
+    ws.scratch[t].stats = PpfVoteStats{};
+    ws.scratch[t].hypotheses.clear();
+  }
+  const auto share = [&](int t) { return static_cast<int>(static_cast<long>(num_refs) * t / threads); };
+  std::vector<std::thread> helpers;
+  for (int t = 1; t < threads; ++t) {
+    helpers.emplace_back([&, t] {
+      VoteReferences(c, share(t), share(t + 1), ws.scratch[t], &ws.scratch[t].hypotheses);
+    });
+  }
+  VoteReferences(c, 0, share(1), ws.scratch[0], out);
+  for (std::thread& h : helpers) h.join();
+  for (int t = 0; t < threads; ++t) {
+    const PpfVoteStats& s = ws.scratch[t].stats;
+    stats.pairs += s.pairs;
+    stats.hits += s.hits;
+    stats.matches += s.matches;
+    if (t > 0)
+      out->insert(out->end(), ws.scratch[t].hypotheses.begin(), ws.scratch[t].hypotheses.end());
   }
   return stats;
 }

@@ -30,6 +30,8 @@ struct PpfVoteOptions {
   std::uint32_t seed = 1;            // choice of the reference points
   PpfSimdLevel simd = PpfSimdLevel::kAuto;  // kernel variant (same votes at every level; kAuto: the
                                             // best this CPU runs, see ppf_simd.h)
+  int threads = 1;  // threads sharing the reference points (this one included); the hypotheses
+                    // do not depend on it
   bool IsValid(std::string* error) const;   // false also for a level this CPU does not run
 };
 
@@ -42,12 +44,8 @@ struct PpfVoteStats {
   std::int64_t matches = 0;  // model entries visited (votes cast)
 };
 
-// Reusable buffers of VotePoses (never shrunk).
-struct PpfVoteWorkspace {
-  std::vector<float> x, y, z, nx, ny, nz;   // (N) scene surflets sorted by grid cell
-  std::vector<int> cell_start;              // (cells + 1) first sorted point of each cell
-  std::vector<int> cell_of;                 // (N) cell of each scene surflet (input order)
-  std::vector<int> references;              // (|Rs|) sorted positions of the reference points
+// The buffers of one thread's share of the reference points.
+struct PpfVoteScratch {
   std::vector<std::uint32_t> keys;          // (N) pair keys of the current reference
   std::vector<std::uint16_t> phis;          // (N) pair planar angles of the current reference
   std::vector<PpfHashTable::Range> hits;    // (chunk) table entries of the chunk's hits
@@ -56,6 +54,17 @@ struct PpfVoteWorkspace {
   std::vector<std::uint32_t> vote_weights;  // (buffer) their weights
   std::vector<std::uint32_t> accumulator;   // (banks x rows x alpha bins), zero between references
   std::vector<std::uint32_t> peaks;         // cells of the current reference's extra peaks
+  std::vector<PoseHypothesis> hypotheses;   // this share's hypotheses (helper threads)
+  PpfVoteStats stats;                       // this share's counts
+};
+
+// Reusable buffers of VotePoses (never shrunk).
+struct PpfVoteWorkspace {
+  std::vector<float> x, y, z, nx, ny, nz;  // (N) scene surflets sorted by grid cell
+  std::vector<int> cell_start;             // (cells + 1) first sorted point of each cell
+  std::vector<int> cell_of;                // (N) cell of each scene surflet (input order)
+  std::vector<int> references;             // (|Rs|) sorted positions of the reference points
+  std::vector<PpfVoteScratch> scratch;     // (threads) per-thread buffers
 };
 
 // Appends hypotheses (object pose in the frame of `scene`) to `out` and

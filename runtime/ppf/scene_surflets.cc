@@ -27,6 +27,8 @@ bool ScenePrepOptions::IsValid(std::string* error) const {
     why << "max_points must be >= 1, got " << max_points;
   else if (!(normal_radius > 0))
     why << "normal_radius must be positive, got " << normal_radius;
+  else if (!(normal_radius_rel >= 0) || !std::isfinite(normal_radius_rel))
+    why << "normal_radius_rel must be >= 0, got " << normal_radius_rel;
   else if (organised_window < 1 || organised_window > 15)
     why << "organised_window must be in [1, 15], got " << organised_window;
   else if (min_normal_neighbours < 3)
@@ -97,6 +99,31 @@ bool PcaNormal(const PointCloud& cloud, const std::vector<int>& nbrs, Eigen::Vec
   if (!v.allFinite() || v.norm() < 0.5f) return false;
   *n = v.normalized();
   return true;
+}
+
+
+// Widest organised window, pixels either side.
+constexpr int kMaxWindowPixels = 40;
+
+// Angle between the rays of neighbouring pixels of an organised cloud
+// (1 / fx of a pinhole camera), the median over up to 64 valid horizontal
+// neighbours of the points listed; 0 when none is found. Points lie on
+// their pixel's ray whatever their depth noise, so this is noise-free.
+float PixelAngle(const PointCloud& cloud, const std::vector<int>& points,
+                 const Eigen::Vector3f& viewpoint) {
+  std::vector<float> angles;
+  const std::size_t stride = std::max<std::size_t>(1, points.size() / 64);
+  for (std::size_t k = 0; k < points.size(); k += stride) {
+    const int i = points[k];
+    if (i % cloud.width + 1 >= cloud.width || !cloud.valid(i + 1)) continue;
+    const Eigen::Vector3f a = (cloud.points.col(i) - viewpoint).normalized();
+    const Eigen::Vector3f b = (cloud.points.col(i + 1) - viewpoint).normalized();
+    const float angle = std::atan2(a.cross(b).norm(), a.dot(b));
+    if (std::isfinite(angle) && angle > 0) angles.push_back(angle);
+  }
+  if (angles.empty()) return 0.0f;
+  std::nth_element(angles.begin(), angles.begin() + angles.size() / 2, angles.end());
+  return angles[angles.size() / 2];
 }
 
 }  // namespace
@@ -170,6 +197,9 @@ ScenePrepSummary PrepareSceneSurflets(const PointCloud& cloud, const std::vector
     summary.voxel_step = step;
   }
 
+  const double step = std::max(options.sampling_step, summary.voxel_step);
+  summary.normal_radius = std::max(options.normal_radius, options.normal_radius_rel * step);
+  if (getenv("KG_NR")) summary.normal_radius = atof(getenv("KG_NR"));  // TEMP
   const auto orient = [&](const Eigen::Vector3f& p, Eigen::Vector3f nrm) {
     return nrm.dot(options.viewpoint - p) < 0 ? Eigen::Vector3f(-nrm) : nrm;
   };
@@ -182,16 +212,26 @@ ScenePrepSummary PrepareSceneSurflets(const PointCloud& cloud, const std::vector
       out->push_back(cloud.points.col(i), orient(cloud.points.col(i), nrm / len));
     }
   } else if (cloud.organised()) {
-    const float r2 = static_cast<float>(options.normal_radius * options.normal_radius);
+    // The window spans the radius at each point's range, sampled every
+    // `stride` pixels so that about (2w + 1)^2 pixels enter the PCA whatever
+    // the radius: a wide, sparse patch averages the axial noise out.
+    const float radius = static_cast<float>(summary.normal_radius);
+    const float r2 = radius * radius;
+    const float pitch = PixelAngle(cloud, ws.kept, options.viewpoint);
     const int w = options.organised_window;
     for (int i : ws.kept) {
       const Eigen::Vector3f p = cloud.points.col(i);
+      const float range = (p - options.viewpoint).norm();
+      const int half = pitch > 0 ? std::clamp(static_cast<int>(std::ceil(radius / (range * pitch))),
+                                              w, kMaxWindowPixels)
+                                 : w;
+      const int stride = std::max(1, (half + w - 1) / w);
       const int u = i % cloud.width, v = i / cloud.width;
       ws.neighbours.clear();
-      for (int dv = -w; dv <= w; ++dv) {
+      for (int dv = -(half / stride) * stride; dv <= half; dv += stride) {
         const int vv = v + dv;
         if (vv < 0 || vv >= cloud.height) continue;
-        for (int du = -w; du <= w; ++du) {
+        for (int du = -(half / stride) * stride; du <= half; du += stride) {
           const int uu = u + du;
           if (uu < 0 || uu >= cloud.width) continue;
           const int j = vv * cloud.width + uu;
@@ -205,16 +245,25 @@ ScenePrepSummary PrepareSceneSurflets(const PointCloud& cloud, const std::vector
       out->push_back(p, orient(p, nrm));
     }
   } else {
+    const float radius = static_cast<float>(summary.normal_radius);
     ws.valid_points.resize(3, static_cast<Eigen::Index>(ws.valid.size()));
     for (std::size_t k = 0; k < ws.valid.size(); ++k)
       ws.valid_points.col(k) = cloud.points.col(ws.valid[k]);
     ws.tree = KdTree3f(ws.valid_points);
+    const std::size_t cap = static_cast<std::size_t>((2 * options.organised_window + 1) *
+                                                     (2 * options.organised_window + 1));
     for (int i : ws.kept) {
       const Eigen::Vector3f p = cloud.points.col(i);
       ws.neighbours.clear();
-      ws.tree.Radius(p, static_cast<float>(options.normal_radius), &ws.neighbours);
+      ws.tree.Radius(p, radius, &ws.neighbours);
       if (static_cast<int>(ws.neighbours.size()) < options.min_normal_neighbours) continue;
-      for (int& j : ws.neighbours) j = ws.valid[j];
+      // A dense neighbourhood is thinned evenly to about as many points as
+      // an organised window holds (the radius query returns them unordered).
+      const std::size_t stride = std::max<std::size_t>(1, ws.neighbours.size() / cap);
+      std::size_t used = 0;
+      for (std::size_t k = 0; k < ws.neighbours.size(); k += stride)
+        ws.neighbours[used++] = ws.valid[ws.neighbours[k]];
+      ws.neighbours.resize(used);
       Eigen::Vector3f nrm;
       if (!PcaNormal(cloud, ws.neighbours, &nrm)) continue;
       out->push_back(p, orient(p, nrm));

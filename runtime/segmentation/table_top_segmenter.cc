@@ -36,6 +36,8 @@ bool TableTopOptions::IsValid(std::string* error) const {
     why << "min_plane_size must be >= 0, got " << min_plane_size;
   else if (!(min_height >= 0) || !(max_height > min_height))
     why << "need 0 <= min_height < max_height, got " << min_height << " and " << max_height;
+  else if (!(noise_sigmas >= 0) || !std::isfinite(noise_sigmas))
+    why << "noise_sigmas must be >= 0, got " << noise_sigmas;
   else if (!(cluster_tolerance > 0))
     why << "cluster_tolerance must be positive, got " << cluster_tolerance;
   else if (min_cluster_points < 1 || max_cluster_points < min_cluster_points)
@@ -81,6 +83,53 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double Ms(Clock::time_point a, Clock::time_point b) {
   return std::chrono::duration<double, std::milli>(b - a).count();
+}
+
+
+// Table noise as a function of the range r from the viewpoint: sigma(r) =
+// c0 + c2 r^2, metres.
+struct NoiseModel {
+  float c0 = 0, c2 = 0;
+};
+
+NoiseModel FitTableNoise(const pcl::PointCloud<pcl::PointXYZ>& sample, const Eigen::Vector3f& n,
+                         float d, const TableTopOptions& options) {
+  constexpr int kBins = 40;
+  constexpr float kBinWidth = 0.1f;  // metres of range per bin
+  constexpr int kMinPerBin = 30;
+  const float depth = 4.0f * static_cast<float>(options.plane_distance);
+  double sum[kBins] = {}, count[kBins] = {};
+  for (const pcl::PointXYZ& q : sample) {
+    const Eigen::Vector3f p = q.getVector3fMap();
+    const float h = n.dot(p) + d;
+    if (!(h < 0) || h < -depth) continue;
+    const int bin = static_cast<int>((p - options.viewpoint).norm() / kBinWidth);
+    if (bin >= kBins) continue;
+    sum[bin] += static_cast<double>(h) * h;
+    count[bin] += 1;
+  }
+  // Weighted least squares of sigma = c0 + c2 r^2 over the bins.
+  Eigen::Matrix2d a = Eigen::Matrix2d::Zero();
+  Eigen::Vector2d b = Eigen::Vector2d::Zero();
+  int bins = 0;
+  for (int k = 0; k < kBins; ++k) {
+    if (count[k] < kMinPerBin) continue;
+    const double r = (k + 0.5) * kBinWidth;
+    const Eigen::Vector2d x(1.0, r * r);
+    a += count[k] * x * x.transpose();
+    b += count[k] * x * std::sqrt(sum[k] / count[k]);
+    ++bins;
+  }
+  NoiseModel m;
+  if (bins >= 2) {
+    const Eigen::Vector2d c = a.ldlt().solve(b);
+    if (c.allFinite() && c[1] >= 0) {
+      m.c0 = static_cast<float>(c[0]);
+      m.c2 = static_cast<float>(c[1]);
+    }
+  }
+  if (m.c0 == 0 && m.c2 == 0 && bins >= 1) m.c0 = static_cast<float>(b[0] / a(0, 0));
+  return m;
 }
 
 }  // namespace
@@ -217,14 +266,28 @@ TableTopResult TableTopSegmenter::Segment(const PointCloud& cloud) {
   }
   result.normal = n;
   result.offset = d;
+  // The table's depth noise by range: a sensor's axial noise grows with
+  // depth (about quadratically for structured light and stereo), so a fixed
+  // height above the plane lets far table points through on a noisy frame.
+  // Points below the plane are table noise alone (nothing stands under
+  // it): sigma^2(r) = mean h^2 of those, per range bin, fitted by
+  // sigma = c0 + c2 r^2 and floored by min_height.
+  const NoiseModel noise = FitTableNoise(sample, n, d, options);
+  result.noise_c0 = noise.c0;
+  result.noise_c2 = noise.c2;
   // One pass over every valid point: the plane's inliers, and the points above it.
   pcl::Indices& above = *b.above;
   above.clear();
   int inliers = 0;
+  const float k = static_cast<float>(options.noise_sigmas);
+  const float min_height = static_cast<float>(options.min_height);
   for (int i : valid) {
-    const float h = n.dot(cloud.points.col(i)) + d;
+    const Eigen::Vector3f p = cloud.points.col(i);
+    const float h = n.dot(p) + d;
     if (std::abs(h) <= band) ++inliers;
-    if (h > options.min_height && h < options.max_height) above.push_back(i);
+    if (h >= options.max_height || h <= min_height) continue;
+    const float r2 = (p - options.viewpoint).squaredNorm();
+    if (h > k * (noise.c0 + noise.c2 * r2)) above.push_back(i);
   }
   result.plane_inliers = inliers;
   result.plane_ms = Ms(t0, Clock::now());

@@ -20,7 +20,9 @@ struct TableTopOptions {
   int ransac_points = 20000;         // RANSAC runs on at most this many points (evenly strided)
   double min_plane_fraction = 0.15;  // a table holds at least this fraction of the valid points
   double min_plane_size = 0.2;       // metres: and spans at least this along both in-plane axes
-  double min_height = 0.006;         // metres above the plane where objects begin
+  double min_height = 0.006;         // metres above the plane where objects begin, at least
+  double noise_sigmas = 3.0;  // and at least this x the table's depth noise at the point's range
+                              // (measured on the frame: the points below the plane)
   double max_height = 0.6;           // metres above the plane where they end
   double cluster_tolerance = 0.012;  // metres: Euclidean clustering distance
   int min_cluster_points = 80;
@@ -45,6 +47,8 @@ struct TableTopResult {
   float offset = 0;             // plane: normal . p + offset = 0, metres
   int valid_points = 0;         // finite points in the cloud
   int plane_inliers = 0;        // points within plane_distance of the plane
+  float noise_c0 = 0, noise_c2 = 0;  // the table's measured depth noise: sigma(r) = c0 + c2 r^2
+                                     // metres, r the range from the viewpoint
   std::vector<std::vector<int>> clusters;  // indices into the cloud, largest cluster first
   double plane_ms = 0, cluster_ms = 0;     // wall-clock milliseconds
 };
