@@ -2,6 +2,7 @@
 
 #include <Eigen/Cholesky>
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -19,6 +20,8 @@ bool IcpOptions::IsValid(std::string* error) const {
     why << "final_distance must be in (0, initial_distance], got " << final_distance;
   else if (min_normal_cos < -1 || min_normal_cos > 1)
     why << "min_normal_cos must be in [-1, 1], got " << min_normal_cos;
+  else if (!(noise_gate_sigmas >= 0))
+    why << "noise_gate_sigmas must be >= 0, got " << noise_gate_sigmas;
   else if (!(min_step > 0))
     why << "min_step must be positive, got " << min_step;
   else if (min_correspondences < 6)
@@ -92,7 +95,12 @@ IcpResult RefinePose(const PpfModel& model, const Eigen::Matrix3Xf& p_S,
     if (angle > 0) step.linear() = Eigen::AngleAxisd(angle, omega / angle).toRotationMatrix();
     step.translation() = delta.tail<3>();
     X_OS = step * X_OS;
-    gate = std::max(options.final_distance, gate * shrink);
+    // The gate shrinks on schedule but not below noise_gate_sigmas x the
+    // residuals: a gate narrower than the depth noise keeps only the points
+    // that happen to lie on one side of the surface and biases the pose.
+    // (For Gaussian residuals truncated at 3 sigma their RMS is 0.99 sigma,
+    // so the gate settles near 3 sigma.)
+    gate = std::max({options.final_distance, gate * shrink, options.noise_gate_sigmas * result.rmse});
     if (angle + delta.tail<3>().norm() < options.min_step) {
       result.converged = true;
       break;

@@ -279,7 +279,7 @@ TableTopResult TableTopSegmenter::Segment(const PointCloud& cloud) {
   pcl::Indices& above = *b.above;
   above.clear();
   int inliers = 0;
-  const float k = static_cast<float>(options.noise_sigmas);
+  const float k = getenv("KG_KS") ? atof(getenv("KG_KS")) : static_cast<float>(options.noise_sigmas);
   const float min_height = static_cast<float>(options.min_height);
   for (int i : valid) {
     const Eigen::Vector3f p = cloud.points.col(i);
