@@ -100,7 +100,8 @@ IcpResult RefinePose(const PpfModel& model, const Eigen::Matrix3Xf& p_S,
     // that happen to lie on one side of the surface and biases the pose.
     // (For Gaussian residuals truncated at 3 sigma their RMS is 0.99 sigma,
     // so the gate settles near 3 sigma.)
-    gate = std::max({options.final_distance, gate * shrink, options.noise_gate_sigmas * result.rmse});
+    gate =
+        std::max({options.final_distance, gate * shrink, options.noise_gate_sigmas * result.rmse});
     if (angle + delta.tail<3>().norm() < options.min_step) {
       result.converged = true;
       break;

@@ -2,7 +2,8 @@
 // Point-to-plane ICP (Chen & Medioni) of scene points against a model's
 // dense surflets, Gauss-Newton on SE(3) with Eigen (the runtime does not use
 // Ceres). Correspondences: nearest model point with a compatible normal
-// within a shrinking distance (kept above the residuals' noise); residuals weighted by Tukey's biweight.
+// within a shrinking distance (kept above the residuals' noise); residuals weighted by Tukey's
+// biweight.
 
 #include <Eigen/Core>
 #include <string>
@@ -20,9 +21,9 @@ struct IcpOptions {
       0.0;  // metres: the gate shrinks geometrically to this (Detector: 0.02 x diameter)
   double noise_gate_sigmas = 3.0;  // and never below this x the last iteration's residual RMS
                                    // (0: the schedule alone)
-  double min_normal_cos = 0.5;   // cosine between scene and model normals for a correspondence
-  double min_step = 1e-5;        // stop when the update (rad + metres) is below this
-  int min_correspondences = 12;  // fewer: stop and report failure
+  double min_normal_cos = 0.5;     // cosine between scene and model normals for a correspondence
+  double min_step = 1e-5;          // stop when the update (rad + metres) is below this
+  int min_correspondences = 12;    // fewer: stop and report failure
   bool IsValid(std::string* error) const;
 };
 

@@ -273,7 +273,9 @@ PpfVoteStats VotePoses(const PpfModel& model, const SceneSurflets& scene,
     ws.scratch[t].stats = PpfVoteStats{};
     ws.scratch[t].hypotheses.clear();
   }
-  const auto share = [&](int t) { return static_cast<int>(static_cast<long>(num_refs) * t / threads); };
+  const auto share = [&](int t) {
+    return static_cast<int>(static_cast<long>(num_refs) * t / threads);
+  };
   std::vector<std::thread> helpers;
   for (int t = 1; t < threads; ++t) {
     helpers.emplace_back([&, t] {

@@ -32,7 +32,7 @@ struct PpfVoteOptions {
                                             // best this CPU runs, see ppf_simd.h)
   int threads = 1;  // threads sharing the reference points (this one included); the hypotheses
                     // do not depend on it
-  bool IsValid(std::string* error) const;   // false also for a level this CPU does not run
+  bool IsValid(std::string* error) const;  // false also for a level this CPU does not run
 };
 
 // What one vote did (counts, not times).

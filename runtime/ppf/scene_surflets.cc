@@ -101,7 +101,6 @@ bool PcaNormal(const PointCloud& cloud, const std::vector<int>& nbrs, Eigen::Vec
   return true;
 }
 
-
 // Widest organised window, pixels either side.
 constexpr int kMaxWindowPixels = 40;
 
@@ -199,7 +198,6 @@ ScenePrepSummary PrepareSceneSurflets(const PointCloud& cloud, const std::vector
 
   const double step = std::max(options.sampling_step, summary.voxel_step);
   summary.normal_radius = std::max(options.normal_radius, options.normal_radius_rel * step);
-  if (getenv("KG_NR")) summary.normal_radius = atof(getenv("KG_NR"));  // TEMP
   const auto orient = [&](const Eigen::Vector3f& p, Eigen::Vector3f nrm) {
     return nrm.dot(options.viewpoint - p) < 0 ? Eigen::Vector3f(-nrm) : nrm;
   };

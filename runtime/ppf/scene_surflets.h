@@ -30,13 +30,14 @@ struct SceneSurflets {
 struct ScenePrepOptions {
   double sampling_step = 0;      // metres: voxel size of the subsampling (0: only the budget below)
   int max_points = 5000;         // |S| budget: a coarser voxel size when the step leaves more
-  double normal_radius = 0.008;  // metres: PCA neighbourhood radius, at least
-  double normal_radius_rel = 2.5;  // and at least this x the sampling step (the larger of
+  double normal_radius = 0.016;  // metres: PCA neighbourhood radius, at least (8 mm held to 1x
+                                 // Xtion noise only, see README)
+  double normal_radius_rel = 3.0;  // and at least this x the sampling step (the larger of
                                    // sampling_step and the budget's voxel step)
-  int organised_window = 3;  // PCA over about (2w + 1)^2 points: organised clouds take a pixel
-                             // window spanning the radius, sampled every few pixels; radius
-                             // queries on other clouds are thinned to that many
-  int min_normal_neighbours = 5;                        // fewer neighbours: the point is dropped
+  int organised_window = 3;       // PCA over about (2w + 1)^2 points: organised clouds take a pixel
+                                  // window spanning the radius, sampled every few pixels; radius
+                                  // queries on other clouds are thinned to that many
+  int min_normal_neighbours = 5;  // fewer neighbours: the point is dropped
   Eigen::Vector3f viewpoint = Eigen::Vector3f::Zero();  // sensor origin in the cloud frame, metres
   bool IsValid(std::string* error) const;
 };

@@ -14,11 +14,11 @@
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
 #include <pcl/search/kdtree.h>
-#include <pcl/search/organized.h>
 #include <pcl/segmentation/extract_clusters.h>
 #include <pcl/segmentation/sac_segmentation.h>
 
 #include "runtime/common/error.h"
+#include "runtime/segmentation/organised_clusters.h"
 
 namespace kg {
 
@@ -85,7 +85,6 @@ double Ms(Clock::time_point a, Clock::time_point b) {
   return std::chrono::duration<double, std::milli>(b - a).count();
 }
 
-
 // Table noise as a function of the range r from the viewpoint: sigma(r) =
 // c0 + c2 r^2, metres.
 struct NoiseModel {
@@ -142,6 +141,7 @@ struct TableTopSegmenter::Buffers {
   pcl::IndicesPtr above{new pcl::Indices};          // cloud indices above the plane
   pcl::IndicesPtr cluster_input{new pcl::Indices};  // into `points`
   std::vector<int> plane_sample;                    // subset rows near the plane
+  OrganisedClusterWorkspace organised;              // image-space clustering
   int reserved = 0;                                 // points Reserve() sized for
 };
 
@@ -169,6 +169,8 @@ void TableTopSegmenter::Reserve(int points) {
   touch(*b.cluster_input, points);
   touch(b.plane_sample, subset);
   b.points->resize(points);
+  b.organised.parent.resize(points);
+  b.organised.root_cluster.resize(points);
   b.sample->resize(subset);
   b.sample->clear();
 }
@@ -279,7 +281,7 @@ TableTopResult TableTopSegmenter::Segment(const PointCloud& cloud) {
   pcl::Indices& above = *b.above;
   above.clear();
   int inliers = 0;
-  const float k = getenv("KG_KS") ? atof(getenv("KG_KS")) : static_cast<float>(options.noise_sigmas);
+  const float k = static_cast<float>(options.noise_sigmas);
   const float min_height = static_cast<float>(options.min_height);
   for (int i : valid) {
     const Eigen::Vector3f p = cloud.points.col(i);
@@ -295,31 +297,23 @@ TableTopResult TableTopSegmenter::Segment(const PointCloud& cloud) {
     result.status = TableTopStatus::kNoPlane;
     return result;
   }
-  // The points above the plane, clustered: on an organised cloud the
-  // neighbour search walks the image (pcl::search::OrganizedNeighbor projects
-  // the search sphere into it), otherwise a k-d tree over those points.
+  // The points above the plane, clustered: on an organised cloud by linking
+  // neighbouring pixels (organised_clusters.h), otherwise PCL's Euclidean
+  // clustering over a k-d tree of those points.
   const auto t1 = Clock::now();
   if (static_cast<int>(above.size()) < options.min_cluster_points) {
     result.status = TableTopStatus::kEmptyScene;
     result.cluster_ms = Ms(t1, Clock::now());
     return result;
   }
-  pcl::PointCloud<pcl::PointXYZ>& points = *b.points;
-  pcl::search::Search<pcl::PointXYZ>::Ptr search;
   if (cloud.organised()) {
-    const float nan = std::numeric_limits<float>::quiet_NaN();
-    points.resize(cloud.size());
-    points.width = cloud.width;
-    points.height = cloud.height;
-    points.is_dense = false;
-    for (Eigen::Index i = 0; i < cloud.size(); ++i) {
-      const auto p = cloud.points.col(i);
-      points[i] =
-          cloud.valid(i) ? pcl::PointXYZ(p.x(), p.y(), p.z()) : pcl::PointXYZ(nan, nan, nan);
-    }
-    *b.cluster_input = above;
-    search.reset(new pcl::search::OrganizedNeighbor<pcl::PointXYZ>(false));
+    OrganisedClusterOptions oc;
+    oc.tolerance = static_cast<float>(options.cluster_tolerance);
+    oc.min_points = options.min_cluster_points;
+    oc.max_points = options.max_cluster_points;
+    result.clusters = OrganisedEuclideanClusters(cloud, above, oc, b.organised);
   } else {
+    pcl::PointCloud<pcl::PointXYZ>& points = *b.points;
     points.clear();
     b.cluster_input->resize(above.size());
     for (std::size_t k = 0; k < above.size(); ++k) {
@@ -327,24 +321,24 @@ TableTopResult TableTopSegmenter::Segment(const PointCloud& cloud) {
       points.push_back(pcl::PointXYZ(p.x(), p.y(), p.z()));
       (*b.cluster_input)[k] = static_cast<int>(k);
     }
-    search.reset(new pcl::search::KdTree<pcl::PointXYZ>(false));
-  }
-  search->setInputCloud(b.points, b.cluster_input);
-  pcl::EuclideanClusterExtraction<pcl::PointXYZ> ec;
-  ec.setClusterTolerance(options.cluster_tolerance);
-  ec.setMinClusterSize(options.min_cluster_points);
-  ec.setMaxClusterSize(options.max_cluster_points);
-  ec.setSearchMethod(search);
-  ec.setInputCloud(b.points);
-  ec.setIndices(b.cluster_input);
-  std::vector<pcl::PointIndices> clusters;
-  ec.extract(clusters);
-  for (const pcl::PointIndices& c : clusters) {
-    std::vector<int> ids;
-    ids.reserve(c.indices.size());
-    for (int k : c.indices) ids.push_back(cloud.organised() ? k : above[k]);
-    std::sort(ids.begin(), ids.end());
-    result.clusters.push_back(std::move(ids));
+    pcl::search::Search<pcl::PointXYZ>::Ptr search(new pcl::search::KdTree<pcl::PointXYZ>(false));
+    search->setInputCloud(b.points, b.cluster_input);
+    pcl::EuclideanClusterExtraction<pcl::PointXYZ> ec;
+    ec.setClusterTolerance(options.cluster_tolerance);
+    ec.setMinClusterSize(options.min_cluster_points);
+    ec.setMaxClusterSize(options.max_cluster_points);
+    ec.setSearchMethod(search);
+    ec.setInputCloud(b.points);
+    ec.setIndices(b.cluster_input);
+    std::vector<pcl::PointIndices> clusters;
+    ec.extract(clusters);
+    for (const pcl::PointIndices& c : clusters) {
+      std::vector<int> ids;
+      ids.reserve(c.indices.size());
+      for (int k : c.indices) ids.push_back(above[k]);
+      std::sort(ids.begin(), ids.end());
+      result.clusters.push_back(std::move(ids));
+    }
   }
   std::stable_sort(
       result.clusters.begin(), result.clusters.end(),

@@ -21,9 +21,9 @@ struct TableTopOptions {
   double min_plane_fraction = 0.15;  // a table holds at least this fraction of the valid points
   double min_plane_size = 0.2;       // metres: and spans at least this along both in-plane axes
   double min_height = 0.006;         // metres above the plane where objects begin, at least
-  double noise_sigmas = 3.0;  // and at least this x the table's depth noise at the point's range
+  double noise_sigmas = 2.0;  // and at least this x the table's depth noise at the point's range
                               // (measured on the frame: the points below the plane)
-  double max_height = 0.6;           // metres above the plane where they end
+  double max_height = 0.6;    // metres above the plane where they end
   double cluster_tolerance = 0.012;  // metres: Euclidean clustering distance
   int min_cluster_points = 80;
   int max_cluster_points = 300000;

@@ -44,5 +44,39 @@ TEST(PointToPlaneIcp, ConvergesFromAPerturbedPose) {
   EXPECT_THROW(RefinePose(model, p, n, X_SO, icp), ArgumentError);
 }
 
+// Depth noise of 4 mm along the rays against a final gate of 3 mm: the
+// gate follows the residuals (3 x their RMS) and the pose stays unbiased;
+// the schedule alone keeps the points on one side of the surface.
+TEST(PointToPlaneIcp, GateFollowsTheNoise) {
+  const TriangleMesh mesh = testing::MakeIrregularPrism();
+  PpfBuildOptions o;
+  o.sampling_step_rel = 0.08;
+  const PpfModel model = BuildPpfModel(mesh, Symmetry::kNone, "prism", o).model;
+  const Pose X_SO =
+      MakePose(AxisAngle(Eigen::Vector3d(1, -1, 2), 0.7), Eigen::Vector3d(0.05, 0.0, 0.6));
+  const Surflets s = testing::VisibleSurflets(mesh, X_SO.inverse().translation(), X_SO, 3000, 5);
+  Eigen::Matrix3Xf p = s.points.cast<float>();
+  const Eigen::Matrix3Xf n = s.normals.cast<float>();
+  std::mt19937 rng(3);
+  std::normal_distribution<float> g(0.0f, 0.004f);
+  for (Eigen::Index i = 0; i < p.cols(); ++i) p.col(i) += g(rng) * p.col(i).normalized();
+  IcpOptions icp;
+  icp.max_iterations = 12;
+  icp.initial_distance = 0.02;
+  icp.final_distance = 0.003;
+  const IcpResult followed = RefinePose(model, p, n, X_SO, icp);
+  icp.noise_gate_sigmas = 0;
+  const IcpResult scheduled = RefinePose(model, p, n, X_SO, icp);
+  ASSERT_FALSE(followed.failed);
+  ASSERT_FALSE(scheduled.failed);
+  const double e_followed = (followed.X_SO.translation() - X_SO.translation()).norm();
+  const double e_scheduled = (scheduled.X_SO.translation() - X_SO.translation()).norm();
+  EXPECT_LT(e_followed, 1e-3);
+  EXPECT_GT(followed.rmse, 0.003);  // the residuals are the noise's
+  EXPECT_LT(e_followed, e_scheduled);
+  icp.noise_gate_sigmas = -1;
+  EXPECT_THROW(RefinePose(model, p, n, X_SO, icp), ArgumentError);
+}
+
 }  // namespace
 }  // namespace kg

@@ -163,6 +163,34 @@ TEST_P(PpfMatcherAtLevel, HypothesesEqualTheScalarOnesBitForBit) {
   }
 }
 
+// Threads sharing the references give the one-thread hypotheses bit for
+// bit, in the same order, with the same counts.
+TEST_P(PpfMatcherAtLevel, ThreadsGiveTheOneThreadHypotheses) {
+  for (std::size_t seed = 0; seed < scenes_->size(); ++seed) {
+    SCOPED_TRACE(::testing::Message() << "scene " << seed);
+    PpfVoteOptions vo;
+    vo.reference_fraction = 0.3;
+    vo.peaks_per_reference = 2;
+    vo.simd = GetParam();
+    PpfVoteWorkspace ws;
+    std::vector<PoseHypothesis> one, three;
+    const PpfVoteStats s1 = VotePoses(*pruned_, (*scenes_)[seed], vo, ws, &one);
+    vo.threads = 3;
+    const PpfVoteStats s3 = VotePoses(*pruned_, (*scenes_)[seed], vo, ws, &three);
+    EXPECT_EQ(s3.reference_points, s1.reference_points);
+    EXPECT_EQ(s3.pairs, s1.pairs);
+    EXPECT_EQ(s3.matches, s1.matches);
+    ASSERT_EQ(three.size(), one.size());
+    for (std::size_t k = 0; k < one.size(); ++k) {
+      ASSERT_EQ(std::memcmp(three[k].X_SO.matrix().data(), one[k].X_SO.matrix().data(),
+                            16 * sizeof(double)),
+                0)
+          << "hypothesis " << k;
+      ASSERT_EQ(three[k].votes, one[k].votes);
+    }
+  }
+}
+
 // Every scene point a reference, paired with every point: at every level
 // the batch features, lookups and votes fill the accumulator, banked in 1,
 // 2 or 4 copies, exactly as the scalar kernels do; folded, it equals the

@@ -7,6 +7,7 @@
 #include <map>
 
 #include "runtime/common/error.h"
+#include "runtime/segmentation/organised_clusters.h"
 #include "sim/camera/sim_camera.h"
 #include "sim/scene/camera_placement.h"
 #include "tests/testing/ppf_test_shapes.h"
@@ -21,7 +22,7 @@ struct Rendered {
   Eigen::Vector3f up_C;  // table normal in the camera frame
 };
 
-Rendered Render(const std::vector<Eigen::Vector2d>& spots, bool table = true) {
+Rendered Render(const std::vector<Eigen::Vector2d>& spots, bool table = true, double noise = 1.0) {
   Scene scene;
   scene.X_WC = DefaultCameraPose(scene.table, scene.X_WB);
   for (std::size_t k = 0; k < spots.size(); ++k) {
@@ -33,6 +34,8 @@ Rendered Render(const std::vector<Eigen::Vector2d>& spots, bool table = true) {
   }
   SimCameraOptions opt;
   opt.render_table = table;
+  opt.noise.axial_scale = noise;
+  opt.noise.lateral_sigma_px *= noise;
   SimCamera camera(scene, opt);
   Rendered r;
   camera.CaptureLabelled(r.cloud, r.labels);
@@ -62,6 +65,62 @@ TEST(TableTopSegmenter, FindsTheTableAndOneClusterPerObject) {
     ++owner[best->first];
   }
   EXPECT_EQ(owner.size(), 2u);
+}
+
+// At 3x the Xtion's depth noise the far table points rise well above a
+// fixed 6 mm: the measured noise keeps them out of the objects' clusters.
+TEST(TableTopSegmenter, MeasuredTableNoiseKeepsNoisyTablePointsOut) {
+  const Scene defaults;
+  const Eigen::Vector2d c = defaults.table.centre;
+  const Rendered r =
+      Render({c + Eigen::Vector2d(-0.1, -0.12), c + Eigen::Vector2d(-0.05, 0.12)}, true, 3.0);
+  const TableTopResult t = SegmentTableTop(r.cloud);
+  ASSERT_EQ(t.status, TableTopStatus::kOk);
+  // The Xtion model's axial sigma at 1 m is 1.9 mm (x 3), more at grazing incidence.
+  const float sigma_1m = t.noise_c0 + t.noise_c2;
+  EXPECT_GT(sigma_1m, 0.004f);
+  EXPECT_LT(sigma_1m, 0.02f);
+  ASSERT_EQ(t.clusters.size(), 2u);
+  for (const auto& cluster : t.clusters) {
+    int table = 0;
+    for (int i : cluster) table += r.labels[i] < 0 ? 1 : 0;
+    EXPECT_LT(table, static_cast<int>(0.05 * cluster.size()));
+  }
+  TableTopOptions fixed;
+  fixed.noise_sigmas = 0;  // a fixed 6 mm: the table joins
+  const TableTopResult f = SegmentTableTop(r.cloud, fixed);
+  std::size_t largest = 0;
+  for (const auto& cluster : f.clusters) largest = std::max(largest, cluster.size());
+  EXPECT_GT(largest, 2 * t.clusters[0].size());
+}
+
+// Image-space clustering bridges missing returns inside an object and
+// keeps apart objects that only a strip of table pixels separates.
+TEST(OrganisedClusters, BridgesHolesButNotTableStrips) {
+  PointCloud cloud;
+  cloud.width = 40, cloud.height = 10;
+  cloud.points.resize(3, 400);
+  for (int v = 0; v < 10; ++v) {
+    for (int u = 0; u < 40; ++u)
+      cloud.points.col(v * 40 + u) = Eigen::Vector3f(0.002f * u, 0.002f * v, 1.0f);
+  }
+  std::vector<int> chosen;
+  for (int i = 0; i < 400; ++i) {
+    const int u = i % 40;
+    if (u == 5 || u == 6)
+      cloud.points.col(i).setConstant(std::nanf(""));  // a hole
+    else if (u != 20)
+      chosen.push_back(i);  // column 20 is table
+  }
+  OrganisedClusterOptions options;
+  options.min_points = 10;
+  OrganisedClusterWorkspace ws;
+  const auto clusters = OrganisedEuclideanClusters(cloud, chosen, options, ws);
+  ASSERT_EQ(clusters.size(), 2u);
+  EXPECT_EQ(clusters[0].size(), 180u);  // columns 0-19 but the hole
+  EXPECT_EQ(clusters[1].size(), 190u);  // columns 21-39
+  options.max_gap = 1;                  // the hole is 2 pixels wide
+  EXPECT_EQ(OrganisedEuclideanClusters(cloud, chosen, options, ws).size(), 3u);
 }
 
 // The organised fast path (image-space neighbour search) against the k-d
