@@ -61,6 +61,7 @@ namespace {
 
 const char* kSymmetric = "symmetric";
 const char* kDrost = "drost";
+const char* kSymmetric2 = "symmetric_2threads";  // sweep only: wall clock, votes on two threads
 const char* kOpenCv = "opencv";
 const char* kPcl = "pcl";
 
@@ -69,6 +70,7 @@ struct ObjectSetup {
   BenchObject object;
   std::shared_ptr<const PpfModel> pruned, full;  // pruned == full for objects without symmetry
   std::unique_ptr<Detector> det_pruned, det_full;
+  std::unique_ptr<Detector> det_pruned_2;  // the pruned model, votes on two threads
   std::unique_ptr<PoseEstimator> opencv, pcl;
 };
 
@@ -202,6 +204,10 @@ PpfBenchResult RunPpfBenchmark(const PpfBenchOptions& options, const PpfBenchPro
         std::vector<std::shared_ptr<const PpfModel>>{o.pruned}, options.detector);
     o.det_full = std::make_unique<Detector>(std::vector<std::shared_ptr<const PpfModel>>{o.full},
                                             options.detector);
+    DetectorOptions two = options.detector;
+    two.vote.threads = 2;
+    o.det_pruned_2 =
+        std::make_unique<Detector>(std::vector<std::shared_ptr<const PpfModel>>{o.pruned}, two);
     if (options.baseline_scenes > 0 && options.run_opencv) {
       say(o.object.name + ": training OpenCV surface_matching");
       auto cv = std::make_unique<OpenCvPpfBaseline>(*o.full);
@@ -309,6 +315,21 @@ PpfBenchResult RunPpfBenchmark(const PpfBenchOptions& options, const PpfBenchPro
                   {kDrost, o.det_full.get()}}) {
               DetectionResult dr;
               add(RunOurs(o, *det, method, scene, big.X_CO, ws, &dr), dr.vote);
+            }
+            {  // two threads: wall clock (the CPU time of both threads is the one-thread figure)
+              const auto w0 = std::chrono::steady_clock::now();
+              DetectionResult dr = o.det_pruned_2->Detect(scene, ws);
+              const double wall =
+                  std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - w0)
+                      .count();
+              std::vector<Pose> poses;
+              if (!dr.detections.empty()) poses.push_back(dr.detections[0].X_SO);
+              PpfBenchRecord rec = Evaluate(o, kSymmetric2, poses, big.X_CO);
+              rec.total_ms = wall;
+              rec.vote_ms = dr.timings.vote_ms;  // this thread's CPU time per stage
+              rec.cluster_ms = dr.timings.cluster_ms;
+              rec.refine_ms = dr.timings.refine_ms;
+              add(rec, dr.vote);
             }
             if (budget == largest && k < options.baseline_scenes) {
               if (o.opencv) add(RunBaseline(o, *o.opencv, kOpenCv, scene, big.X_CO), {});
@@ -526,7 +547,7 @@ nlohmann::json PpfBenchJson(const PpfBenchResult& r) {
   j["ratios"] = ratios;
   j["sweep"] = nlohmann::json::array();
   for (int budget : o.size_sweep) {
-    for (const char* m : {kSymmetric, kDrost, kOpenCv, kPcl}) {
+    for (const char* m : {kSymmetric, kSymmetric2, kDrost, kOpenCv, kPcl}) {
       Group g;
       std::vector<double> refs, pairs, votes;
       for (const PpfSweepRecord& s : r.sweep) {
@@ -721,7 +742,7 @@ void SavePpfBenchFigure(const PpfBenchResult& r, const std::string& png_path) {
   sweep.SetLabels("|S| (scene surflets)", "CPU ms per detection");
   sweep.SetLogY(true);
   colour = 0;
-  for (const char* m : {kSymmetric, kDrost, kOpenCv, kPcl}) {
+  for (const char* m : {kSymmetric, kSymmetric2, kDrost, kOpenCv, kPcl}) {
     std::vector<double> x, y;
     for (const auto& s : j["sweep"]) {
       if (s["method"] != m) continue;
