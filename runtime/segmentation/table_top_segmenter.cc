@@ -38,6 +38,11 @@ bool TableTopOptions::IsValid(std::string* error) const {
     why << "need 0 <= min_height < max_height, got " << min_height << " and " << max_height;
   else if (!(noise_sigmas >= 0) || !std::isfinite(noise_sigmas))
     why << "noise_sigmas must be >= 0, got " << noise_sigmas;
+  else if (!(support_gap >= 0) || !(fragment_distance >= 0) || !(fragment_fraction >= 0))
+    why << "support_gap, fragment_distance and fragment_fraction must be >= 0, got " << support_gap
+        << ", " << fragment_distance << " and " << fragment_fraction;
+  else if (blob_points < 0)
+    why << "blob_points must be >= 0, got " << blob_points;
   else if (!(cluster_tolerance > 0))
     why << "cluster_tolerance must be positive, got " << cluster_tolerance;
   else if (min_cluster_points < 1 || max_cluster_points < min_cluster_points)
@@ -129,6 +134,75 @@ NoiseModel FitTableNoise(const pcl::PointCloud<pcl::PointXYZ>& sample, const Eig
   }
   if (m.c0 == 0 && m.c2 == 0 && bins >= 1) m.c0 = static_cast<float>(b[0] / a(0, 0));
   return m;
+}
+
+// Smallest distance between the points of clusters a and b, each strided
+// to at most a few hundred points.
+float ClusterGap(const PointCloud& cloud, const std::vector<int>& a, const std::vector<int>& b) {
+  const std::size_t sa = std::max<std::size_t>(1, a.size() / 200);
+  const std::size_t sb = std::max<std::size_t>(1, b.size() / 800);
+  float best = std::numeric_limits<float>::infinity();
+  for (std::size_t i = 0; i < a.size(); i += sa) {
+    const Eigen::Vector3f p = cloud.points.col(a[i]);
+    for (std::size_t j = 0; j < b.size(); j += sb)
+      best = std::min(best, (cloud.points.col(b[j]) - p).squaredNorm());
+  }
+  return std::sqrt(best);
+}
+
+// Clusters (largest first) that do not reach down to the table are
+// fragments: one within fragment_distance of a larger cluster that stands,
+// with at most fragment_fraction of its points, joins it (a mug's handle
+// seen apart from its body); one that joins none and is smaller than
+// blob_points is a stray blob (flying pixels at depth edges) and is
+// dropped. A cluster stands when its lowest point is within support_gap of
+// the height where objects begin (min_height, or the table noise there).
+void MergeFragments(const PointCloud& cloud, const Eigen::Vector3f& n, float d,
+                    const NoiseModel& noise, const TableTopOptions& options,
+                    std::vector<std::vector<int>>* clusters) {
+  const std::size_t count = clusters->size();
+  std::vector<bool> stands(count, false);
+  for (std::size_t c = 0; c < count; ++c) {
+    float clearance = std::numeric_limits<float>::infinity();
+    for (int i : (*clusters)[c]) {
+      const Eigen::Vector3f p = cloud.points.col(i);
+      const float r2 = (p - options.viewpoint).squaredNorm();
+      const float base =
+          std::max(static_cast<float>(options.min_height),
+                   static_cast<float>(options.noise_sigmas) * (noise.c0 + noise.c2 * r2));
+      clearance = std::min(clearance, n.dot(p) + d - base);
+    }
+    stands[c] = clearance <= options.support_gap;
+  }
+  std::vector<bool> gone(count, false);
+  for (std::size_t f = count; f-- > 0;) {
+    if (stands[f]) continue;
+    const std::vector<int>& frag = (*clusters)[f];
+    int host = -1;
+    float best = static_cast<float>(options.fragment_distance);
+    for (std::size_t h = 0; h < count; ++h) {
+      if (h == f || gone[h] || !stands[h]) continue;
+      if (frag.size() > options.fragment_fraction * (*clusters)[h].size()) continue;
+      const float gap = ClusterGap(cloud, frag, (*clusters)[h]);
+      if (gap <= best) best = gap, host = static_cast<int>(h);
+    }
+    if (host >= 0) {
+      std::vector<int>& into = (*clusters)[host];
+      into.insert(into.end(), frag.begin(), frag.end());
+      std::sort(into.begin(), into.end());
+      gone[f] = true;
+    } else if (static_cast<int>(frag.size()) < options.blob_points) {
+      gone[f] = true;
+    }
+  }
+  std::vector<std::vector<int>> kept;
+  for (std::size_t c = 0; c < count; ++c) {
+    if (!gone[c]) kept.push_back(std::move((*clusters)[c]));
+  }
+  std::stable_sort(
+      kept.begin(), kept.end(),
+      [](const std::vector<int>& a, const std::vector<int>& b) { return a.size() > b.size(); });
+  *clusters = std::move(kept);
 }
 
 }  // namespace
@@ -343,6 +417,7 @@ TableTopResult TableTopSegmenter::Segment(const PointCloud& cloud) {
   std::stable_sort(
       result.clusters.begin(), result.clusters.end(),
       [](const std::vector<int>& a, const std::vector<int>& b) { return a.size() > b.size(); });
+  MergeFragments(cloud, n, d, noise, options, &result.clusters);
   result.status = result.clusters.empty() ? TableTopStatus::kEmptyScene : TableTopStatus::kOk;
   result.cluster_ms = Ms(t1, Clock::now());
   return result;

@@ -1,9 +1,10 @@
 #pragma once
 // Table-top segmentation (the paper's ROS service, with PCL inside the .cc):
-// RANSAC fit of the dominant plane, the points above it, and their Euclidean
-// clusters. Organised clouds with NaN for missing returns are fine. A cloud
-// without a table (a single object, a cluster cut out by hand) is reported
-// as such (kNoPlane), so the caller can treat the whole cloud as one cluster.
+// RANSAC fit of the dominant plane, the points above it (above the table's
+// measured depth noise), their Euclidean clusters, and fragments (handles)
+// merged back into the object they belong to. Organised clouds with NaN for missing returns are
+// fine. A cloud without a table (a single object, a cluster cut out by hand) is reported as such
+// (kNoPlane), so the caller can treat the whole cloud as one cluster.
 
 #include <Eigen/Core>
 #include <memory>
@@ -27,6 +28,16 @@ struct TableTopOptions {
   double cluster_tolerance = 0.012;  // metres: Euclidean clustering distance
   int min_cluster_points = 80;
   int max_cluster_points = 300000;
+  // Fragments: a cluster whose lowest point is more than support_gap above
+  // the height where objects begin does not stand on the table. It joins a
+  // standing cluster within fragment_distance that has at least
+  // 1 / fragment_fraction times its points (a mug's handle seen apart from
+  // the body); one that joins none with fewer than blob_points points is a
+  // stray blob and is dropped.
+  double support_gap = 0.015;       // metres
+  double fragment_distance = 0.03;  // metres, closest points
+  double fragment_fraction = 0.3;
+  int blob_points = 300;
   Eigen::Vector3f viewpoint =
       Eigen::Vector3f::Zero();  // sensor origin in the cloud frame: "above" faces it
   bool IsValid(std::string* error) const;

@@ -94,6 +94,49 @@ TEST(TableTopSegmenter, MeasuredTableNoiseKeepsNoisyTablePointsOut) {
   EXPECT_GT(largest, 2 * t.clusters[0].size());
 }
 
+// An unorganised cloud seen from above: a 60 cm table, a 4 x 4 x 8 cm box
+// standing on it, a handle-like blob 2 cm beside the box that does not
+// reach the table, and a small blob floating far from both.
+TEST(TableTopSegmenter, MergesFragmentsAndDropsStrayBlobs) {
+  std::vector<Eigen::Vector3f> pts;
+  for (float x = -0.3f; x <= 0.3f; x += 0.004f) {
+    for (float y = -0.3f; y <= 0.3f; y += 0.004f) pts.emplace_back(x, y, 0.0f);
+  }
+  const auto box = [&](Eigen::Vector3f lo, Eigen::Vector3f hi, float step) {
+    for (float x = lo.x(); x <= hi.x(); x += step) {
+      for (float y = lo.y(); y <= hi.y(); y += step) {
+        for (float z = lo.z(); z <= hi.z(); z += step) pts.emplace_back(x, y, z);
+      }
+    }
+  };
+  const std::size_t body_start = pts.size();
+  box({0.0f, 0.0f, 0.002f}, {0.04f, 0.04f, 0.08f}, 0.004f);
+  const std::size_t handle_start = pts.size();
+  box({0.06f, 0.015f, 0.03f}, {0.07f, 0.025f, 0.06f}, 0.003f);
+  const std::size_t blob_start = pts.size();
+  box({-0.2f, -0.2f, 0.15f}, {-0.19f, -0.19f, 0.16f}, 0.0025f);  // about 100 points
+  PointCloud cloud;
+  cloud.points.resize(3, static_cast<Eigen::Index>(pts.size()));
+  for (std::size_t k = 0; k < pts.size(); ++k) cloud.points.col(k) = pts[k];
+  cloud.width = static_cast<int>(pts.size());
+  TableTopOptions options;
+  options.viewpoint = Eigen::Vector3f(0, 0, 1);
+  options.min_cluster_points = 20;
+  const TableTopResult t = SegmentTableTop(cloud, options);
+  ASSERT_EQ(t.status, TableTopStatus::kOk);
+  ASSERT_EQ(t.clusters.size(), 1u);
+  const std::vector<int>& c = t.clusters[0];
+  const auto has = [&](std::size_t i) {
+    return std::binary_search(c.begin(), c.end(), static_cast<int>(i));
+  };
+  EXPECT_TRUE(has(handle_start));
+  EXPECT_TRUE(has(body_start + 100));
+  EXPECT_FALSE(has(blob_start));
+  options.fragment_distance = 0.01;  // the handle too far: kept apart (larger than a blob)
+  options.blob_points = 150;         // the handle has about 170 points
+  EXPECT_EQ(SegmentTableTop(cloud, options).clusters.size(), 2u);
+}
+
 // Image-space clustering bridges missing returns inside an object and
 // keeps apart objects that only a strip of table pixels separates.
 TEST(OrganisedClusters, BridgesHolesButNotTableStrips) {
