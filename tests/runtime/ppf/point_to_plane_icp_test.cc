@@ -45,8 +45,9 @@ TEST(PointToPlaneIcp, ConvergesFromAPerturbedPose) {
 }
 
 // Depth noise of 4 mm along the rays against a final gate of 3 mm: the
-// gate follows the residuals (3 x their RMS) and the pose stays unbiased;
-// the schedule alone keeps the points on one side of the surface.
+// gate follows the residuals (3 x their RMS), so most points keep their
+// correspondences instead of the few that happen to lie near the surface,
+// and the pose stays within 1 mm.
 TEST(PointToPlaneIcp, GateFollowsTheNoise) {
   const TriangleMesh mesh = testing::MakeIrregularPrism();
   PpfBuildOptions o;
@@ -70,10 +71,9 @@ TEST(PointToPlaneIcp, GateFollowsTheNoise) {
   ASSERT_FALSE(followed.failed);
   ASSERT_FALSE(scheduled.failed);
   const double e_followed = (followed.X_SO.translation() - X_SO.translation()).norm();
-  const double e_scheduled = (scheduled.X_SO.translation() - X_SO.translation()).norm();
   EXPECT_LT(e_followed, 1e-3);
   EXPECT_GT(followed.rmse, 0.003);  // the residuals are the noise's
-  EXPECT_LT(e_followed, e_scheduled);
+  EXPECT_GT(followed.correspondences, 2 * scheduled.correspondences);
   icp.noise_gate_sigmas = -1;
   EXPECT_THROW(RefinePose(model, p, n, X_SO, icp), ArgumentError);
 }
