@@ -47,6 +47,9 @@ std::vector<std::vector<int>> OrganisedEuclideanClusters(const PointCloud& cloud
   for (int i : chosen) {
     const int u = i % width, v = i / width;
     const auto p = cloud.points.col(i);
+    const float r2 = (p - options.viewpoint).squaredNorm();
+    const float noise = options.noise_k * (options.noise_c0 + options.noise_c2 * r2);
+    const float link2 = std::max(tol2, noise * noise);
     for (const auto& s : steps) {
       int uu = u, vv = v;
       for (int k = 0; k <= options.max_gap; ++k) {
@@ -54,7 +57,7 @@ std::vector<std::vector<int>> OrganisedEuclideanClusters(const PointCloud& cloud
         if (uu < 0 || uu >= width || vv >= height) break;
         const int j = vv * width + uu;
         if (!cloud.valid(j)) continue;  // a missing return: look one pixel further
-        if (ws.parent[j] >= 0 && (cloud.points.col(j) - p).squaredNorm() <= tol2)
+        if (ws.parent[j] >= 0 && (cloud.points.col(j) - p).squaredNorm() <= link2)
           Unite(ws.parent, i, j);
         break;
       }

@@ -16,10 +16,15 @@
 namespace kg {
 
 struct OrganisedClusterOptions {
-  float tolerance = 0.012f;  // metres between linked neighbours
-  int max_gap = 4;           // missing returns skipped along a direction, pixels
-  int min_points = 80;       // smaller components are dropped
-  int max_points = 300000;   // larger ones too
+  float tolerance = 0.012f;  // metres between linked neighbours, at least
+  // and at least noise_k x (noise_c0 + noise_c2 r^2), r the point's range
+  // from the viewpoint: the difference of two noisy depths (the table's
+  // measured noise, TableTopResult)
+  float noise_k = 0, noise_c0 = 0, noise_c2 = 0;
+  Eigen::Vector3f viewpoint = Eigen::Vector3f::Zero();
+  int max_gap = 4;          // missing returns skipped along a direction, pixels
+  int min_points = 80;      // smaller components are dropped
+  int max_points = 300000;  // larger ones too
 };
 
 // Reusable buffers (never shrunk).

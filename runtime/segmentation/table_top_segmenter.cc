@@ -38,9 +38,9 @@ bool TableTopOptions::IsValid(std::string* error) const {
     why << "need 0 <= min_height < max_height, got " << min_height << " and " << max_height;
   else if (!(noise_sigmas >= 0) || !std::isfinite(noise_sigmas))
     why << "noise_sigmas must be >= 0, got " << noise_sigmas;
-  else if (!(support_gap >= 0) || !(fragment_distance >= 0) || !(fragment_fraction >= 0))
-    why << "support_gap, fragment_distance and fragment_fraction must be >= 0, got " << support_gap
-        << ", " << fragment_distance << " and " << fragment_fraction;
+  else if (!(support_gap >= 0) || !(fragment_distance >= 0))
+    why << "support_gap and fragment_distance must be >= 0, got " << support_gap << " and "
+        << fragment_distance;
   else if (blob_points < 0)
     why << "blob_points must be >= 0, got " << blob_points;
   else if (!(cluster_tolerance > 0))
@@ -151,9 +151,9 @@ float ClusterGap(const PointCloud& cloud, const std::vector<int>& a, const std::
 }
 
 // Clusters (largest first) that do not reach down to the table are
-// fragments: one within fragment_distance of a larger cluster that stands,
-// with at most fragment_fraction of its points, joins it (a mug's handle
-// seen apart from its body); one that joins none and is smaller than
+// fragments: one within fragment_distance of a cluster that stands joins
+// the nearest (a mug's handle seen apart from its body, a wine glass's bowl
+// apart from its stem); one that joins none and is smaller than
 // blob_points is a stray blob (flying pixels at depth edges) and is
 // dropped. A cluster stands when its lowest point is within support_gap of
 // the height where objects begin (min_height, or the table noise there).
@@ -182,7 +182,6 @@ void MergeFragments(const PointCloud& cloud, const Eigen::Vector3f& n, float d,
     float best = static_cast<float>(options.fragment_distance);
     for (std::size_t h = 0; h < count; ++h) {
       if (h == f || gone[h] || !stands[h]) continue;
-      if (frag.size() > options.fragment_fraction * (*clusters)[h].size()) continue;
       const float gap = ClusterGap(cloud, frag, (*clusters)[h]);
       if (gap <= best) best = gap, host = static_cast<int>(h);
     }
@@ -385,6 +384,11 @@ TableTopResult TableTopSegmenter::Segment(const PointCloud& cloud) {
     oc.tolerance = static_cast<float>(options.cluster_tolerance);
     oc.min_points = options.min_cluster_points;
     oc.max_points = options.max_cluster_points;
+    // Two neighbours' depths differ by sqrt(2) sigma: linked up to 3 of those.
+    oc.noise_k = 3.0f * std::sqrt(2.0f);
+    oc.noise_c0 = noise.c0;
+    oc.noise_c2 = noise.c2;
+    oc.viewpoint = options.viewpoint;
     result.clusters = OrganisedEuclideanClusters(cloud, above, oc, b.organised);
   } else {
     pcl::PointCloud<pcl::PointXYZ>& points = *b.points;

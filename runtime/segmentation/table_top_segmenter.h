@@ -25,18 +25,18 @@ struct TableTopOptions {
   double noise_sigmas = 2.0;  // and at least this x the table's depth noise at the point's range
                               // (measured on the frame: the points below the plane)
   double max_height = 0.6;    // metres above the plane where they end
-  double cluster_tolerance = 0.012;  // metres: Euclidean clustering distance
+  double cluster_tolerance = 0.012;  // metres: Euclidean clustering distance (organised clouds:
+                                     // at least 3 sigma of two neighbours' depth difference)
   int min_cluster_points = 80;
   int max_cluster_points = 300000;
   // Fragments: a cluster whose lowest point is more than support_gap above
-  // the height where objects begin does not stand on the table. It joins a
-  // standing cluster within fragment_distance that has at least
-  // 1 / fragment_fraction times its points (a mug's handle seen apart from
-  // the body); one that joins none with fewer than blob_points points is a
-  // stray blob and is dropped.
+  // the height where objects begin does not stand on the table. It joins
+  // the nearest standing cluster within fragment_distance (a mug's handle
+  // seen apart from the body, a wine glass's bowl apart from its stem); one
+  // that joins none with fewer than blob_points points is a stray blob and
+  // is dropped.
   double support_gap = 0.015;       // metres
   double fragment_distance = 0.03;  // metres, closest points
-  double fragment_fraction = 0.3;
   int blob_points = 300;
   Eigen::Vector3f viewpoint =
       Eigen::Vector3f::Zero();  // sensor origin in the cloud frame: "above" faces it
