@@ -14,11 +14,11 @@
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
 #include <pcl/search/kdtree.h>
-#include <pcl/search/organized.h>
 #include <pcl/segmentation/extract_clusters.h>
 #include <pcl/segmentation/sac_segmentation.h>
 
 #include "runtime/common/error.h"
+#include "runtime/segmentation/organised_clusters.h"
 
 namespace kg {
 
@@ -36,6 +36,13 @@ bool TableTopOptions::IsValid(std::string* error) const {
     why << "min_plane_size must be >= 0, got " << min_plane_size;
   else if (!(min_height >= 0) || !(max_height > min_height))
     why << "need 0 <= min_height < max_height, got " << min_height << " and " << max_height;
+  else if (!(noise_sigmas >= 0) || !std::isfinite(noise_sigmas))
+    why << "noise_sigmas must be >= 0, got " << noise_sigmas;
+  else if (!(support_gap >= 0) || !(fragment_distance >= 0))
+    why << "support_gap and fragment_distance must be >= 0, got " << support_gap << " and "
+        << fragment_distance;
+  else if (blob_points < 0)
+    why << "blob_points must be >= 0, got " << blob_points;
   else if (!(cluster_tolerance > 0))
     why << "cluster_tolerance must be positive, got " << cluster_tolerance;
   else if (min_cluster_points < 1 || max_cluster_points < min_cluster_points)
@@ -83,6 +90,120 @@ double Ms(Clock::time_point a, Clock::time_point b) {
   return std::chrono::duration<double, std::milli>(b - a).count();
 }
 
+// Table noise as a function of the range r from the viewpoint: sigma(r) =
+// c0 + c2 r^2, metres.
+struct NoiseModel {
+  float c0 = 0, c2 = 0;
+};
+
+NoiseModel FitTableNoise(const pcl::PointCloud<pcl::PointXYZ>& sample, const Eigen::Vector3f& n,
+                         float d, const TableTopOptions& options) {
+  constexpr int kBins = 40;
+  constexpr float kBinWidth = 0.1f;  // metres of range per bin
+  constexpr int kMinPerBin = 30;
+  const float depth = 4.0f * static_cast<float>(options.plane_distance);
+  double sum[kBins] = {}, count[kBins] = {};
+  for (const pcl::PointXYZ& q : sample) {
+    const Eigen::Vector3f p = q.getVector3fMap();
+    const float h = n.dot(p) + d;
+    if (!(h < 0) || h < -depth) continue;
+    const int bin = static_cast<int>((p - options.viewpoint).norm() / kBinWidth);
+    if (bin >= kBins) continue;
+    sum[bin] += static_cast<double>(h) * h;
+    count[bin] += 1;
+  }
+  // Weighted least squares of sigma = c0 + c2 r^2 over the bins.
+  Eigen::Matrix2d a = Eigen::Matrix2d::Zero();
+  Eigen::Vector2d b = Eigen::Vector2d::Zero();
+  int bins = 0;
+  for (int k = 0; k < kBins; ++k) {
+    if (count[k] < kMinPerBin) continue;
+    const double r = (k + 0.5) * kBinWidth;
+    const Eigen::Vector2d x(1.0, r * r);
+    a += count[k] * x * x.transpose();
+    b += count[k] * x * std::sqrt(sum[k] / count[k]);
+    ++bins;
+  }
+  NoiseModel m;
+  if (bins >= 2) {
+    const Eigen::Vector2d c = a.ldlt().solve(b);
+    if (c.allFinite() && c[1] >= 0) {
+      m.c0 = static_cast<float>(c[0]);
+      m.c2 = static_cast<float>(c[1]);
+    }
+  }
+  if (m.c0 == 0 && m.c2 == 0 && bins >= 1) m.c0 = static_cast<float>(b[0] / a(0, 0));
+  return m;
+}
+
+// Smallest distance between the points of clusters a and b, each strided
+// to at most a few hundred points.
+float ClusterGap(const PointCloud& cloud, const std::vector<int>& a, const std::vector<int>& b) {
+  const std::size_t sa = std::max<std::size_t>(1, a.size() / 200);
+  const std::size_t sb = std::max<std::size_t>(1, b.size() / 800);
+  float best = std::numeric_limits<float>::infinity();
+  for (std::size_t i = 0; i < a.size(); i += sa) {
+    const Eigen::Vector3f p = cloud.points.col(a[i]);
+    for (std::size_t j = 0; j < b.size(); j += sb)
+      best = std::min(best, (cloud.points.col(b[j]) - p).squaredNorm());
+  }
+  return std::sqrt(best);
+}
+
+// Clusters (largest first) that do not reach down to the table are
+// fragments: one within fragment_distance of a cluster that stands joins
+// the nearest (a mug's handle seen apart from its body, a wine glass's bowl
+// apart from its stem); one that joins none and is smaller than
+// blob_points is a stray blob (flying pixels at depth edges) and is
+// dropped. A cluster stands when its lowest point is within support_gap of
+// the height where objects begin (min_height, or the table noise there).
+void MergeFragments(const PointCloud& cloud, const Eigen::Vector3f& n, float d,
+                    const NoiseModel& noise, const TableTopOptions& options,
+                    std::vector<std::vector<int>>* clusters) {
+  const std::size_t count = clusters->size();
+  std::vector<bool> stands(count, false);
+  for (std::size_t c = 0; c < count; ++c) {
+    float clearance = std::numeric_limits<float>::infinity();
+    for (int i : (*clusters)[c]) {
+      const Eigen::Vector3f p = cloud.points.col(i);
+      const float r2 = (p - options.viewpoint).squaredNorm();
+      const float base =
+          std::max(static_cast<float>(options.min_height),
+                   static_cast<float>(options.noise_sigmas) * (noise.c0 + noise.c2 * r2));
+      clearance = std::min(clearance, n.dot(p) + d - base);
+    }
+    stands[c] = clearance <= options.support_gap;
+  }
+  std::vector<bool> gone(count, false);
+  for (std::size_t f = count; f-- > 0;) {
+    if (stands[f]) continue;
+    const std::vector<int>& frag = (*clusters)[f];
+    int host = -1;
+    float best = static_cast<float>(options.fragment_distance);
+    for (std::size_t h = 0; h < count; ++h) {
+      if (h == f || gone[h] || !stands[h]) continue;
+      const float gap = ClusterGap(cloud, frag, (*clusters)[h]);
+      if (gap <= best) best = gap, host = static_cast<int>(h);
+    }
+    if (host >= 0) {
+      std::vector<int>& into = (*clusters)[host];
+      into.insert(into.end(), frag.begin(), frag.end());
+      std::sort(into.begin(), into.end());
+      gone[f] = true;
+    } else if (static_cast<int>(frag.size()) < options.blob_points) {
+      gone[f] = true;
+    }
+  }
+  std::vector<std::vector<int>> kept;
+  for (std::size_t c = 0; c < count; ++c) {
+    if (!gone[c]) kept.push_back(std::move((*clusters)[c]));
+  }
+  std::stable_sort(
+      kept.begin(), kept.end(),
+      [](const std::vector<int>& a, const std::vector<int>& b) { return a.size() > b.size(); });
+  *clusters = std::move(kept);
+}
+
 }  // namespace
 
 struct TableTopSegmenter::Buffers {
@@ -93,6 +214,7 @@ struct TableTopSegmenter::Buffers {
   pcl::IndicesPtr above{new pcl::Indices};          // cloud indices above the plane
   pcl::IndicesPtr cluster_input{new pcl::Indices};  // into `points`
   std::vector<int> plane_sample;                    // subset rows near the plane
+  OrganisedClusterWorkspace organised;              // image-space clustering
   int reserved = 0;                                 // points Reserve() sized for
 };
 
@@ -120,6 +242,8 @@ void TableTopSegmenter::Reserve(int points) {
   touch(*b.cluster_input, points);
   touch(b.plane_sample, subset);
   b.points->resize(points);
+  b.organised.parent.resize(points);
+  b.organised.root_cluster.resize(points);
   b.sample->resize(subset);
   b.sample->clear();
 }
@@ -217,14 +341,28 @@ TableTopResult TableTopSegmenter::Segment(const PointCloud& cloud) {
   }
   result.normal = n;
   result.offset = d;
+  // The table's depth noise by range: a sensor's axial noise grows with
+  // depth (about quadratically for structured light and stereo), so a fixed
+  // height above the plane lets far table points through on a noisy frame.
+  // Points below the plane are table noise alone (nothing stands under
+  // it): sigma^2(r) = mean h^2 of those, per range bin, fitted by
+  // sigma = c0 + c2 r^2 and floored by min_height.
+  const NoiseModel noise = FitTableNoise(sample, n, d, options);
+  result.noise_c0 = noise.c0;
+  result.noise_c2 = noise.c2;
   // One pass over every valid point: the plane's inliers, and the points above it.
   pcl::Indices& above = *b.above;
   above.clear();
   int inliers = 0;
+  const float k = static_cast<float>(options.noise_sigmas);
+  const float min_height = static_cast<float>(options.min_height);
   for (int i : valid) {
-    const float h = n.dot(cloud.points.col(i)) + d;
+    const Eigen::Vector3f p = cloud.points.col(i);
+    const float h = n.dot(p) + d;
     if (std::abs(h) <= band) ++inliers;
-    if (h > options.min_height && h < options.max_height) above.push_back(i);
+    if (h >= options.max_height || h <= min_height) continue;
+    const float r2 = (p - options.viewpoint).squaredNorm();
+    if (h > k * (noise.c0 + noise.c2 * r2)) above.push_back(i);
   }
   result.plane_inliers = inliers;
   result.plane_ms = Ms(t0, Clock::now());
@@ -232,31 +370,28 @@ TableTopResult TableTopSegmenter::Segment(const PointCloud& cloud) {
     result.status = TableTopStatus::kNoPlane;
     return result;
   }
-  // The points above the plane, clustered: on an organised cloud the
-  // neighbour search walks the image (pcl::search::OrganizedNeighbor projects
-  // the search sphere into it), otherwise a k-d tree over those points.
+  // The points above the plane, clustered: on an organised cloud by linking
+  // neighbouring pixels (organised_clusters.h), otherwise PCL's Euclidean
+  // clustering over a k-d tree of those points.
   const auto t1 = Clock::now();
   if (static_cast<int>(above.size()) < options.min_cluster_points) {
     result.status = TableTopStatus::kEmptyScene;
     result.cluster_ms = Ms(t1, Clock::now());
     return result;
   }
-  pcl::PointCloud<pcl::PointXYZ>& points = *b.points;
-  pcl::search::Search<pcl::PointXYZ>::Ptr search;
   if (cloud.organised()) {
-    const float nan = std::numeric_limits<float>::quiet_NaN();
-    points.resize(cloud.size());
-    points.width = cloud.width;
-    points.height = cloud.height;
-    points.is_dense = false;
-    for (Eigen::Index i = 0; i < cloud.size(); ++i) {
-      const auto p = cloud.points.col(i);
-      points[i] =
-          cloud.valid(i) ? pcl::PointXYZ(p.x(), p.y(), p.z()) : pcl::PointXYZ(nan, nan, nan);
-    }
-    *b.cluster_input = above;
-    search.reset(new pcl::search::OrganizedNeighbor<pcl::PointXYZ>(false));
+    OrganisedClusterOptions oc;
+    oc.tolerance = static_cast<float>(options.cluster_tolerance);
+    oc.min_points = options.min_cluster_points;
+    oc.max_points = options.max_cluster_points;
+    // Two neighbours' depths differ by sqrt(2) sigma: linked up to 3 of those.
+    oc.noise_k = 3.0f * std::sqrt(2.0f);
+    oc.noise_c0 = noise.c0;
+    oc.noise_c2 = noise.c2;
+    oc.viewpoint = options.viewpoint;
+    result.clusters = OrganisedEuclideanClusters(cloud, above, oc, b.organised);
   } else {
+    pcl::PointCloud<pcl::PointXYZ>& points = *b.points;
     points.clear();
     b.cluster_input->resize(above.size());
     for (std::size_t k = 0; k < above.size(); ++k) {
@@ -264,28 +399,29 @@ TableTopResult TableTopSegmenter::Segment(const PointCloud& cloud) {
       points.push_back(pcl::PointXYZ(p.x(), p.y(), p.z()));
       (*b.cluster_input)[k] = static_cast<int>(k);
     }
-    search.reset(new pcl::search::KdTree<pcl::PointXYZ>(false));
-  }
-  search->setInputCloud(b.points, b.cluster_input);
-  pcl::EuclideanClusterExtraction<pcl::PointXYZ> ec;
-  ec.setClusterTolerance(options.cluster_tolerance);
-  ec.setMinClusterSize(options.min_cluster_points);
-  ec.setMaxClusterSize(options.max_cluster_points);
-  ec.setSearchMethod(search);
-  ec.setInputCloud(b.points);
-  ec.setIndices(b.cluster_input);
-  std::vector<pcl::PointIndices> clusters;
-  ec.extract(clusters);
-  for (const pcl::PointIndices& c : clusters) {
-    std::vector<int> ids;
-    ids.reserve(c.indices.size());
-    for (int k : c.indices) ids.push_back(cloud.organised() ? k : above[k]);
-    std::sort(ids.begin(), ids.end());
-    result.clusters.push_back(std::move(ids));
+    pcl::search::Search<pcl::PointXYZ>::Ptr search(new pcl::search::KdTree<pcl::PointXYZ>(false));
+    search->setInputCloud(b.points, b.cluster_input);
+    pcl::EuclideanClusterExtraction<pcl::PointXYZ> ec;
+    ec.setClusterTolerance(options.cluster_tolerance);
+    ec.setMinClusterSize(options.min_cluster_points);
+    ec.setMaxClusterSize(options.max_cluster_points);
+    ec.setSearchMethod(search);
+    ec.setInputCloud(b.points);
+    ec.setIndices(b.cluster_input);
+    std::vector<pcl::PointIndices> clusters;
+    ec.extract(clusters);
+    for (const pcl::PointIndices& c : clusters) {
+      std::vector<int> ids;
+      ids.reserve(c.indices.size());
+      for (int k : c.indices) ids.push_back(above[k]);
+      std::sort(ids.begin(), ids.end());
+      result.clusters.push_back(std::move(ids));
+    }
   }
   std::stable_sort(
       result.clusters.begin(), result.clusters.end(),
       [](const std::vector<int>& a, const std::vector<int>& b) { return a.size() > b.size(); });
+  MergeFragments(cloud, n, d, noise, options, &result.clusters);
   result.status = result.clusters.empty() ? TableTopStatus::kEmptyScene : TableTopStatus::kOk;
   result.cluster_ms = Ms(t1, Clock::now());
   return result;

@@ -1,9 +1,10 @@
 #pragma once
 // Table-top segmentation (the paper's ROS service, with PCL inside the .cc):
-// RANSAC fit of the dominant plane, the points above it, and their Euclidean
-// clusters. Organised clouds with NaN for missing returns are fine. A cloud
-// without a table (a single object, a cluster cut out by hand) is reported
-// as such (kNoPlane), so the caller can treat the whole cloud as one cluster.
+// RANSAC fit of the dominant plane, the points above it (above the table's
+// measured depth noise), their Euclidean clusters, and fragments (handles)
+// merged back into the object they belong to. Organised clouds with NaN for missing returns are
+// fine. A cloud without a table (a single object, a cluster cut out by hand) is reported as such
+// (kNoPlane), so the caller can treat the whole cloud as one cluster.
 
 #include <Eigen/Core>
 #include <memory>
@@ -20,11 +21,23 @@ struct TableTopOptions {
   int ransac_points = 20000;         // RANSAC runs on at most this many points (evenly strided)
   double min_plane_fraction = 0.15;  // a table holds at least this fraction of the valid points
   double min_plane_size = 0.2;       // metres: and spans at least this along both in-plane axes
-  double min_height = 0.006;         // metres above the plane where objects begin
-  double max_height = 0.6;           // metres above the plane where they end
-  double cluster_tolerance = 0.012;  // metres: Euclidean clustering distance
+  double min_height = 0.006;         // metres above the plane where objects begin, at least
+  double noise_sigmas = 2.0;  // and at least this x the table's depth noise at the point's range
+                              // (measured on the frame: the points below the plane)
+  double max_height = 0.6;    // metres above the plane where they end
+  double cluster_tolerance = 0.012;  // metres: Euclidean clustering distance (organised clouds:
+                                     // at least 3 sigma of two neighbours' depth difference)
   int min_cluster_points = 80;
   int max_cluster_points = 300000;
+  // Fragments: a cluster whose lowest point is more than support_gap above
+  // the height where objects begin does not stand on the table. It joins
+  // the nearest standing cluster within fragment_distance (a mug's handle
+  // seen apart from the body, a wine glass's bowl apart from its stem); one
+  // that joins none with fewer than blob_points points is a stray blob and
+  // is dropped.
+  double support_gap = 0.015;       // metres
+  double fragment_distance = 0.03;  // metres, closest points
+  int blob_points = 300;
   Eigen::Vector3f viewpoint =
       Eigen::Vector3f::Zero();  // sensor origin in the cloud frame: "above" faces it
   bool IsValid(std::string* error) const;
@@ -45,6 +58,8 @@ struct TableTopResult {
   float offset = 0;             // plane: normal . p + offset = 0, metres
   int valid_points = 0;         // finite points in the cloud
   int plane_inliers = 0;        // points within plane_distance of the plane
+  float noise_c0 = 0, noise_c2 = 0;  // the table's measured depth noise: sigma(r) = c0 + c2 r^2
+                                     // metres, r the range from the viewpoint
   std::vector<std::vector<int>> clusters;  // indices into the cloud, largest cluster first
   double plane_ms = 0, cluster_ms = 0;     // wall-clock milliseconds
 };

@@ -4,9 +4,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <map>
 
 #include "runtime/common/error.h"
+#include "runtime/segmentation/organised_clusters.h"
 #include "sim/camera/sim_camera.h"
 #include "sim/scene/camera_placement.h"
 #include "tests/testing/ppf_test_shapes.h"
@@ -21,7 +23,7 @@ struct Rendered {
   Eigen::Vector3f up_C;  // table normal in the camera frame
 };
 
-Rendered Render(const std::vector<Eigen::Vector2d>& spots, bool table = true) {
+Rendered Render(const std::vector<Eigen::Vector2d>& spots, bool table = true, double noise = 1.0) {
   Scene scene;
   scene.X_WC = DefaultCameraPose(scene.table, scene.X_WB);
   for (std::size_t k = 0; k < spots.size(); ++k) {
@@ -33,6 +35,8 @@ Rendered Render(const std::vector<Eigen::Vector2d>& spots, bool table = true) {
   }
   SimCameraOptions opt;
   opt.render_table = table;
+  opt.noise.axial_scale = noise;
+  opt.noise.lateral_sigma_px *= noise;
   SimCamera camera(scene, opt);
   Rendered r;
   camera.CaptureLabelled(r.cloud, r.labels);
@@ -64,8 +68,101 @@ TEST(TableTopSegmenter, FindsTheTableAndOneClusterPerObject) {
   EXPECT_EQ(owner.size(), 2u);
 }
 
-// The organised fast path (image-space neighbour search) against the k-d
-// tree over the same points given as an unorganised cloud.
+// At 3x the Xtion's depth noise the table points rise well above a fixed
+// 6 mm: the measured noise keeps them out of the objects' clusters.
+TEST(TableTopSegmenter, MeasuredTableNoiseKeepsNoisyTablePointsOut) {
+  const Scene defaults;
+  const Eigen::Vector2d c = defaults.table.centre;
+  const Rendered r =
+      Render({c + Eigen::Vector2d(-0.1, -0.12), c + Eigen::Vector2d(-0.05, 0.12)}, true, 3.0);
+  const TableTopResult t = SegmentTableTop(r.cloud);
+  ASSERT_EQ(t.status, TableTopStatus::kOk);
+  // The Xtion model's axial sigma at 1 m is 1.9 mm (x 3), more at grazing incidence.
+  const float sigma_1m = t.noise_c0 + t.noise_c2;
+  EXPECT_GT(sigma_1m, 0.004f);
+  EXPECT_LT(sigma_1m, 0.02f);
+  ASSERT_EQ(t.clusters.size(), 2u);
+  for (const auto& cluster : t.clusters) {
+    int table = 0;
+    for (int i : cluster) table += r.labels[i] < 0 ? 1 : 0;
+    EXPECT_LT(table, static_cast<int>(0.05 * cluster.size()));
+  }
+}
+
+// An unorganised cloud seen from above: a 60 cm table, a 4 x 4 x 8 cm box
+// standing on it, a handle-like blob 2 cm beside the box that does not
+// reach the table, and a small blob floating far from both.
+TEST(TableTopSegmenter, MergesFragmentsAndDropsStrayBlobs) {
+  std::vector<Eigen::Vector3f> pts;
+  for (float x = -0.3f; x <= 0.3f; x += 0.004f) {
+    for (float y = -0.3f; y <= 0.3f; y += 0.004f) pts.emplace_back(x, y, 0.0f);
+  }
+  const auto box = [&](Eigen::Vector3f lo, Eigen::Vector3f hi, float step) {
+    for (float x = lo.x(); x <= hi.x(); x += step) {
+      for (float y = lo.y(); y <= hi.y(); y += step) {
+        for (float z = lo.z(); z <= hi.z(); z += step) pts.emplace_back(x, y, z);
+      }
+    }
+  };
+  const std::size_t body_start = pts.size();
+  box({0.0f, 0.0f, 0.002f}, {0.04f, 0.04f, 0.08f}, 0.004f);
+  const std::size_t handle_start = pts.size();
+  box({0.06f, 0.015f, 0.03f}, {0.07f, 0.025f, 0.06f}, 0.003f);
+  const std::size_t blob_start = pts.size();
+  box({-0.2f, -0.2f, 0.15f}, {-0.19f, -0.19f, 0.16f}, 0.0025f);  // about 100 points
+  PointCloud cloud;
+  cloud.points.resize(3, static_cast<Eigen::Index>(pts.size()));
+  for (std::size_t k = 0; k < pts.size(); ++k) cloud.points.col(k) = pts[k];
+  cloud.width = static_cast<int>(pts.size());
+  TableTopOptions options;
+  options.viewpoint = Eigen::Vector3f(0, 0, 1);
+  options.min_cluster_points = 20;
+  const TableTopResult t = SegmentTableTop(cloud, options);
+  ASSERT_EQ(t.status, TableTopStatus::kOk);
+  ASSERT_EQ(t.clusters.size(), 1u);
+  const std::vector<int>& c = t.clusters[0];
+  const auto has = [&](std::size_t i) {
+    return std::binary_search(c.begin(), c.end(), static_cast<int>(i));
+  };
+  EXPECT_TRUE(has(handle_start));
+  EXPECT_TRUE(has(body_start + 105));  // a point 2.2 cm up the box
+  EXPECT_FALSE(has(blob_start));
+  options.fragment_distance = 0.01;  // the handle too far: kept apart (larger than a blob)
+  options.blob_points = 150;         // the handle has about 170 points
+  EXPECT_EQ(SegmentTableTop(cloud, options).clusters.size(), 2u);
+}
+
+// Image-space clustering bridges missing returns inside an object and
+// keeps apart objects that only a strip of table pixels separates.
+TEST(OrganisedClusters, BridgesHolesButNotTableStrips) {
+  PointCloud cloud;
+  cloud.width = 40, cloud.height = 10;
+  cloud.points.resize(3, 400);
+  for (int v = 0; v < 10; ++v) {
+    for (int u = 0; u < 40; ++u)
+      cloud.points.col(v * 40 + u) = Eigen::Vector3f(0.002f * u, 0.002f * v, 1.0f);
+  }
+  std::vector<int> chosen;
+  for (int i = 0; i < 400; ++i) {
+    const int u = i % 40;
+    if (u == 5 || u == 6)
+      cloud.points.col(i).setConstant(std::nanf(""));  // a hole
+    else if (u != 20)
+      chosen.push_back(i);  // column 20 is table
+  }
+  OrganisedClusterOptions options;
+  options.min_points = 10;
+  OrganisedClusterWorkspace ws;
+  const auto clusters = OrganisedEuclideanClusters(cloud, chosen, options, ws);
+  ASSERT_EQ(clusters.size(), 2u);
+  EXPECT_EQ(clusters[0].size(), 180u);  // columns 0-19 but the hole
+  EXPECT_EQ(clusters[1].size(), 190u);  // columns 21-39
+  options.max_gap = 1;                  // the hole is 2 pixels wide
+  EXPECT_EQ(OrganisedEuclideanClusters(cloud, chosen, options, ws).size(), 3u);
+}
+
+// The organised fast path (image-space links) against the k-d tree over
+// the same points given as an unorganised cloud.
 TEST(TableTopSegmenter, OrganisedAndUnorganisedCloudsGiveTheSameClusters) {
   const Scene defaults;
   const Eigen::Vector2d c = defaults.table.centre;
@@ -82,11 +179,16 @@ TEST(TableTopSegmenter, OrganisedAndUnorganisedCloudsGiveTheSameClusters) {
   ASSERT_EQ(b.status, TableTopStatus::kOk);
   EXPECT_EQ(a.plane_inliers, b.plane_inliers);
   ASSERT_EQ(a.clusters.size(), b.clusters.size());
+  // Image-space links see only surface neighbours: a few edge pixels that
+  // the 3-D search links across the image differ, no more.
   for (std::size_t k = 0; k < a.clusters.size(); ++k) {
-    std::vector<int> mapped;
+    std::vector<int> mapped, common;
     for (int i : b.clusters[k]) mapped.push_back(valid[i]);
     std::sort(mapped.begin(), mapped.end());
-    EXPECT_EQ(a.clusters[k], mapped) << "cluster " << k;
+    std::set_intersection(a.clusters[k].begin(), a.clusters[k].end(), mapped.begin(), mapped.end(),
+                          std::back_inserter(common));
+    EXPECT_GT(common.size(), 0.98 * std::max(a.clusters[k].size(), mapped.size()))
+        << "cluster " << k;
   }
 }
 
