@@ -212,18 +212,18 @@ TEST_F(GraspPipelineTest, TheCompilerRejectsMissingOrWrongDemonstrations) {
 }
 
 // The soda can of `kgrasp run --random --seed 660026491 --objects soda_can`
-// (episode 242 of the 300-episode experiment, seed 1): PPF scored it upside
-// down and proposed no upright pose, so the upright prior turns the best pose
-// over about the can's centre, refines and scores it.
-TEST_F(GraspPipelineTest, ACanDetectedUpsideDownIsTurnedOver) {
+// (episode 242 of the 300-episode experiment, seed 1): PPF once scored it
+// upside down and proposed no upright pose, and only the turned-over check
+// (runtime/perception/cluster_interpretation) saved it. With the noise-aware
+// scene normals the detector proposes the upright pose itself; the episode
+// must still succeed with the can upright.
+TEST_F(GraspPipelineTest, ACanOnceDetectedUpsideDownIsGraspedUpright) {
   const unsigned seed = 660026491;
   const ExperimentOptions ex;
   const Scene scene = RandomReachableScene(*pipeline_, {"soda_can"}, ex, seed);
   std::mt19937 rng(seed);
   const SimEpisodeResult r = RunSimEpisode(scene, *pipeline_, ex.episode, rng);
   ASSERT_FALSE(r.pipeline.stages.empty());
-  EXPECT_NE(r.pipeline.stages[0].detail.find("(turned over)"), std::string::npos)
-      << r.pipeline.stages[0].detail;
   EXPECT_TRUE(r.success) << ToString(r.cause) << " -- " << r.detail;
   EXPECT_TRUE(r.detection_correct) << r.axis_error << " rad, " << r.translation_error << " m";
   EXPECT_LT(r.axis_error, 0.05);
