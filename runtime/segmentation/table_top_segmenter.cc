@@ -150,10 +150,48 @@ float ClusterGap(const PointCloud& cloud, const std::vector<int>& a, const std::
   return std::sqrt(best);
 }
 
+// The point's projection onto the table plane n.p + d = 0.
+Eigen::Vector3f OnPlane(const Eigen::Vector3f& p, const Eigen::Vector3f& n, float d) {
+  return p - n * (n.dot(p) + d);
+}
+
+// The standing cluster (not gone) under a floating fragment: the one whose
+// footprint on the table, widened by fragment_distance, holds the
+// fragment's centroid seen from above, nearest first; or -1. Something
+// sizeable that floats over an object is a part of it the sensor saw apart
+// (a wine glass's bowl over its foot when the thin stem has no returns).
+int SupportingCluster(const PointCloud& cloud, const Eigen::Vector3f& n, float d,
+                      const std::vector<int>& frag, const std::vector<std::vector<int>>& clusters,
+                      const std::vector<bool>& stands, const std::vector<bool>& gone,
+                      const TableTopOptions& options) {
+  Eigen::Vector3f cf = Eigen::Vector3f::Zero();
+  for (int i : frag) cf += OnPlane(cloud.points.col(i), n, d);
+  cf /= static_cast<float>(frag.size());
+  int host = -1;
+  float best = std::numeric_limits<float>::infinity();
+  for (std::size_t h = 0; h < clusters.size(); ++h) {
+    if (!stands[h] || gone[h] || clusters[h].empty()) continue;
+    Eigen::Vector3f ch = Eigen::Vector3f::Zero();
+    for (int i : clusters[h]) ch += OnPlane(cloud.points.col(i), n, d);
+    ch /= static_cast<float>(clusters[h].size());
+    float radius = 0;
+    for (int i : clusters[h]) {
+      radius = std::max(radius, (OnPlane(cloud.points.col(i), n, d) - ch).norm());
+    }
+    const float offset = (cf - ch).norm();
+    if (offset <= radius + static_cast<float>(options.fragment_distance) && offset < best) {
+      best = offset;
+      host = static_cast<int>(h);
+    }
+  }
+  return host;
+}
+
 // Clusters (largest first) that do not reach down to the table are
 // fragments: one within fragment_distance of a cluster that stands joins
 // the nearest (a mug's handle seen apart from its body, a wine glass's bowl
-// apart from its stem); one that joins none and is smaller than
+// apart from its stem), else one of at least blob_points floating over a
+// standing cluster joins it (SupportingCluster); one that joins none and is smaller than
 // blob_points is a stray blob (flying pixels at depth edges) and is
 // dropped. A cluster stands when its lowest point is within support_gap of
 // the height where objects begin (min_height, or the table noise there).
@@ -185,6 +223,8 @@ void MergeFragments(const PointCloud& cloud, const Eigen::Vector3f& n, float d,
       const float gap = ClusterGap(cloud, frag, (*clusters)[h]);
       if (gap <= best) best = gap, host = static_cast<int>(h);
     }
+    if (host < 0 && static_cast<int>(frag.size()) >= options.blob_points)
+      host = SupportingCluster(cloud, n, d, frag, *clusters, stands, gone, options);
     if (host >= 0) {
       std::vector<int>& into = (*clusters)[host];
       into.insert(into.end(), frag.begin(), frag.end());

@@ -132,6 +132,45 @@ TEST(TableTopSegmenter, MergesFragmentsAndDropsStrayBlobs) {
   EXPECT_EQ(SegmentTableTop(cloud, options).clusters.size(), 2u);
 }
 
+// A wine glass whose stem has no returns: the bowl floats 6 cm over the
+// foot, too far to join it by distance, but over its footprint, so it joins
+// it; a stray blob over the foot (fewer than blob_points) is still dropped.
+TEST(TableTopSegmenter, MergesAFragmentFloatingOverAStandingCluster) {
+  std::vector<Eigen::Vector3f> pts;
+  for (float x = -0.3f; x <= 0.3f; x += 0.004f) {
+    for (float y = -0.3f; y <= 0.3f; y += 0.004f) pts.emplace_back(x, y, 0.0f);
+  }
+  const auto box = [&](Eigen::Vector3f lo, Eigen::Vector3f hi, float step) {
+    for (float x = lo.x(); x <= hi.x(); x += step) {
+      for (float y = lo.y(); y <= hi.y(); y += step) {
+        for (float z = lo.z(); z <= hi.z(); z += step) pts.emplace_back(x, y, z);
+      }
+    }
+  };
+  box({0.0f, 0.0f, 0.002f}, {0.06f, 0.06f, 0.014f}, 0.004f);
+  const std::size_t bowl_start = pts.size();
+  box({0.005f, 0.005f, 0.075f}, {0.055f, 0.055f, 0.12f}, 0.005f);
+  const std::size_t blob_start = pts.size();
+  box({0.02f, 0.02f, 0.2f}, {0.03f, 0.03f, 0.21f}, 0.0025f);  // about 100 points
+  PointCloud cloud;
+  cloud.points.resize(3, static_cast<Eigen::Index>(pts.size()));
+  for (std::size_t k = 0; k < pts.size(); ++k) cloud.points.col(k) = pts[k];
+  cloud.width = static_cast<int>(pts.size());
+  TableTopOptions options;
+  options.viewpoint = Eigen::Vector3f(0, 0, 1);
+  options.min_cluster_points = 20;
+  const TableTopResult t = SegmentTableTop(cloud, options);
+  ASSERT_EQ(t.status, TableTopStatus::kOk);
+  ASSERT_EQ(t.clusters.size(), 1u);
+  const std::vector<int>& c = t.clusters[0];
+  const auto has = [&](std::size_t i) {
+    return std::binary_search(c.begin(), c.end(), static_cast<int>(i));
+  };
+  EXPECT_TRUE(has(bowl_start - 1));  // the foot's top corner
+  EXPECT_TRUE(has(bowl_start));
+  EXPECT_FALSE(has(blob_start));
+}
+
 // Image-space clustering bridges missing returns inside an object and
 // keeps apart objects that only a strip of table pixels separates.
 TEST(OrganisedClusters, BridgesHolesButNotTableStrips) {
