@@ -8,11 +8,10 @@
 #include <csignal>
 #include <cstdio>
 #include <cstring>
-#include <fstream>
-#include <iterator>
 #include <random>
 
 #include "runtime/common/error.h"
+#include "runtime/common/file_bytes.h"
 #include "runtime/pipeline/object_model.h"
 
 namespace kg {
@@ -26,12 +25,6 @@ struct Trial {
   Outcome outcome = Outcome::kRefused;
   std::string reason;  // the refusal's message without the file name
 };
-
-std::string ReadAll(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  if (!in) throw InputError(p.string() + ": cannot read");
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
 
 void WriteNew(const fs::path& p, const char* data, std::size_t n) {
   const int fd = ::open(p.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
@@ -209,7 +202,7 @@ BundleCorruptionResult RunBundleCorruption(const BundleCorruptionOptions& option
                        (as_is.reason.empty() ? "no reason" : as_is.reason) +
                        "): nothing to corrupt");
     }
-    const std::string bytes = ReadAll(bundle);
+    const std::string bytes = ReadFileBytes(bundle, "the bundle");
     BundleCorruptionRow row;
     row.bundle = bundle;
     row.bytes = static_cast<std::int64_t>(bytes.size());

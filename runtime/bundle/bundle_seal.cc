@@ -7,14 +7,13 @@
 #include <array>
 #include <cerrno>
 #include <cstring>
-#include <fstream>
-#include <iterator>
 #include <string>
 #include <vector>
 
 #include "runtime/common/atomic_file.h"
 #include "runtime/common/crc32c.h"
 #include "runtime/common/error.h"
+#include "runtime/common/file_bytes.h"
 
 namespace kg {
 namespace {
@@ -110,9 +109,7 @@ void SealBundleImage(std::string& image) {
 }
 
 void SealBundleFile(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path.string() + ": cannot open");
-  std::string image{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  std::string image = ReadFileBytes(path, "the bundle");
   if (image.size() < static_cast<std::size_t>(kBundleSealBytes)) {
     throw InputError(path.string() + ": cannot seal: " + std::to_string(image.size()) +
                      " bytes, shorter than the " + std::to_string(kBundleSealBytes) +

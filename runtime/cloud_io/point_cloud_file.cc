@@ -1,15 +1,14 @@
 #include "runtime/cloud_io/point_cloud_file.h"
 
-#include <algorithm>
 #include <cctype>
 #include <cmath>
-#include <fstream>
 #include <string>
 
 #include "runtime/cloud_io/pcd_format.h"
 #include "runtime/cloud_io/ply_format.h"
 #include "runtime/common/atomic_file.h"
 #include "runtime/common/error.h"
+#include "runtime/common/file_bytes.h"
 
 namespace kg {
 namespace {
@@ -27,20 +26,6 @@ Format FormatOf(const std::filesystem::path& path) {
 }
 
 float Scale(LengthUnit unit) { return unit == LengthUnit::kMillimetres ? 1000.0f : 1.0f; }
-
-// The whole file.
-std::string ReadBytes(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary | std::ios::ate);
-  if (!in) throw InputError(path.string() + ": cannot open the point cloud file");
-  const std::streamoff size = in.tellg();
-  std::string bytes(static_cast<size_t>(std::max<std::streamoff>(size, 0)), '\0');
-  in.seekg(0);
-  in.read(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-  if (size < 0 || in.gcount() != size) {
-    throw InputError(path.string() + ": cannot read the point cloud file");
-  }
-  return bytes;
-}
 
 }  // namespace
 
@@ -83,7 +68,7 @@ PointCloud ReadPointCloud(const std::filesystem::path& path, LengthUnit unit, Po
   if (!std::filesystem::is_regular_file(path)) {
     throw InputError(path.string() + ": no such point cloud file");
   }
-  const std::string bytes = ReadBytes(path);
+  const std::string bytes = ReadFileBytes(path, "the point cloud file");
   PcdViewpoint viewpoint;
   PointCloud out = format == Format::kPcd ? DecodePcd(bytes, path.string(), &viewpoint)
                                           : DecodePly(bytes, path.string());

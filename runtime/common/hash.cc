@@ -1,10 +1,8 @@
 #include "runtime/common/hash.h"
 
 #include <cstdio>
-#include <fstream>
-#include <iterator>
 
-#include "runtime/common/error.h"
+#include "runtime/common/file_bytes.h"
 
 namespace kg {
 
@@ -18,10 +16,7 @@ std::uint64_t Fnv1a64(std::string_view bytes, std::uint64_t seed) {
 }
 
 std::string HashFile(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path.string() + ": cannot open file for hashing");
-  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  return ToHex64(Fnv1a64(bytes));
+  return ToHex64(Fnv1a64(ReadFileBytes(path, "file for hashing")));
 }
 
 std::string ToHex64(std::uint64_t value) {

@@ -92,28 +92,41 @@ TEST(TableTopSegmenter, MeasuredTableNoiseKeepsNoisyTablePointsOut) {
 // An unorganised cloud seen from above: a 60 cm table, a 4 x 4 x 8 cm box
 // standing on it, a handle-like blob 2 cm beside the box that does not
 // reach the table, and a small blob floating far from both.
-TEST(TableTopSegmenter, MergesFragmentsAndDropsStrayBlobs) {
+// An unorganised cloud of boxes of points on a 0.6 m square table at z = 0.
+struct BoxCloud {
   std::vector<Eigen::Vector3f> pts;
-  for (float x = -0.3f; x <= 0.3f; x += 0.004f) {
-    for (float y = -0.3f; y <= 0.3f; y += 0.004f) pts.emplace_back(x, y, 0.0f);
+  BoxCloud() {
+    for (float x = -0.3f; x <= 0.3f; x += 0.004f) {
+      for (float y = -0.3f; y <= 0.3f; y += 0.004f) pts.emplace_back(x, y, 0.0f);
+    }
   }
-  const auto box = [&](Eigen::Vector3f lo, Eigen::Vector3f hi, float step) {
+  // Adds a grid of points filling [lo, hi]; returns the index of its first point.
+  std::size_t Box(Eigen::Vector3f lo, Eigen::Vector3f hi, float step) {
+    const std::size_t start = pts.size();
     for (float x = lo.x(); x <= hi.x(); x += step) {
       for (float y = lo.y(); y <= hi.y(); y += step) {
         for (float z = lo.z(); z <= hi.z(); z += step) pts.emplace_back(x, y, z);
       }
     }
-  };
-  const std::size_t body_start = pts.size();
-  box({0.0f, 0.0f, 0.002f}, {0.04f, 0.04f, 0.08f}, 0.004f);
-  const std::size_t handle_start = pts.size();
-  box({0.06f, 0.015f, 0.03f}, {0.07f, 0.025f, 0.06f}, 0.003f);
-  const std::size_t blob_start = pts.size();
-  box({-0.2f, -0.2f, 0.15f}, {-0.19f, -0.19f, 0.16f}, 0.0025f);  // about 100 points
-  PointCloud cloud;
-  cloud.points.resize(3, static_cast<Eigen::Index>(pts.size()));
-  for (std::size_t k = 0; k < pts.size(); ++k) cloud.points.col(k) = pts[k];
-  cloud.width = static_cast<int>(pts.size());
+    return start;
+  }
+  PointCloud Cloud() const {
+    PointCloud cloud;
+    cloud.points.resize(3, static_cast<Eigen::Index>(pts.size()));
+    for (std::size_t k = 0; k < pts.size(); ++k) cloud.points.col(k) = pts[k];
+    cloud.width = static_cast<int>(pts.size());
+    return cloud;
+  }
+};
+
+TEST(TableTopSegmenter, MergesFragmentsAndDropsStrayBlobs) {
+  BoxCloud scene;
+  const std::size_t body_start = scene.Box({0.0f, 0.0f, 0.002f}, {0.04f, 0.04f, 0.08f}, 0.004f);
+  const std::size_t handle_start =
+      scene.Box({0.06f, 0.015f, 0.03f}, {0.07f, 0.025f, 0.06f}, 0.003f);
+  const std::size_t blob_start =
+      scene.Box({-0.2f, -0.2f, 0.15f}, {-0.19f, -0.19f, 0.16f}, 0.0025f);  // about 100 points
+  const PointCloud cloud = scene.Cloud();
   TableTopOptions options;
   options.viewpoint = Eigen::Vector3f(0, 0, 1);
   options.min_cluster_points = 20;
@@ -136,26 +149,13 @@ TEST(TableTopSegmenter, MergesFragmentsAndDropsStrayBlobs) {
 // foot, too far to join it by distance, but over its footprint, so it joins
 // it; a stray blob over the foot (fewer than blob_points) is still dropped.
 TEST(TableTopSegmenter, MergesAFragmentFloatingOverAStandingCluster) {
-  std::vector<Eigen::Vector3f> pts;
-  for (float x = -0.3f; x <= 0.3f; x += 0.004f) {
-    for (float y = -0.3f; y <= 0.3f; y += 0.004f) pts.emplace_back(x, y, 0.0f);
-  }
-  const auto box = [&](Eigen::Vector3f lo, Eigen::Vector3f hi, float step) {
-    for (float x = lo.x(); x <= hi.x(); x += step) {
-      for (float y = lo.y(); y <= hi.y(); y += step) {
-        for (float z = lo.z(); z <= hi.z(); z += step) pts.emplace_back(x, y, z);
-      }
-    }
-  };
-  box({0.0f, 0.0f, 0.002f}, {0.06f, 0.06f, 0.014f}, 0.004f);
-  const std::size_t bowl_start = pts.size();
-  box({0.005f, 0.005f, 0.075f}, {0.055f, 0.055f, 0.12f}, 0.005f);
-  const std::size_t blob_start = pts.size();
-  box({0.02f, 0.02f, 0.2f}, {0.03f, 0.03f, 0.21f}, 0.0025f);  // about 100 points
-  PointCloud cloud;
-  cloud.points.resize(3, static_cast<Eigen::Index>(pts.size()));
-  for (std::size_t k = 0; k < pts.size(); ++k) cloud.points.col(k) = pts[k];
-  cloud.width = static_cast<int>(pts.size());
+  BoxCloud scene;
+  scene.Box({0.0f, 0.0f, 0.002f}, {0.06f, 0.06f, 0.014f}, 0.004f);  // the foot
+  const std::size_t bowl_start =
+      scene.Box({0.005f, 0.005f, 0.075f}, {0.055f, 0.055f, 0.12f}, 0.005f);
+  const std::size_t blob_start =
+      scene.Box({0.02f, 0.02f, 0.2f}, {0.03f, 0.03f, 0.21f}, 0.0025f);  // about 100 points
+  const PointCloud cloud = scene.Cloud();
   TableTopOptions options;
   options.viewpoint = Eigen::Vector3f(0, 0, 1);
   options.min_cluster_points = 20;
