@@ -1,8 +1,11 @@
 // kgrasp experiment --objects LIST --trials N --seed S --json FILE [--png FILE]
 //   [--bundles DIR] [--push-fraction F] [--no-noise] [--reach cds|line]
+//   [--faults all|KIND[:RATE],...]
 // Randomised simulated grasping episodes (object pose, camera noise, optional
 // pushes mid-reach) and their statistics: success rate per object with 95%
-// Wilson intervals, failure causes, detection accuracy, time per stage.
+// Wilson intervals, failure causes, detection accuracy, time per stage; with
+// --faults, hardware faults injected in the simulation and each kind's
+// recovery rate, and the safety invariants' violations.
 
 #include <cstdio>
 #include <filesystem>
@@ -33,6 +36,7 @@ struct Options {
   std::string reach = "cds";
   double push_fraction = 0.0;
   bool no_noise = false;
+  std::string faults;
 };
 
 int Run(const Options& opt) {
@@ -43,6 +47,7 @@ int Run(const Options& opt) {
   ex.seed = opt.seed;
   ex.push_fraction = opt.push_fraction;
   ex.episode.camera.noise.enabled = !opt.no_noise;
+  if (!opt.faults.empty()) ex.faults = ParseFaultRates(opt.faults);
   for (const std::string& name : ex.objects) {
     if (library.Find(name) < 0)
       throw InputError(opt.bundles + ": no bundle for object '" + name + "'");
@@ -60,7 +65,8 @@ int Run(const Options& opt) {
   progress.Finish();
   std::cout << "experiment: " << s.total.episodes << " episodes, seed " << opt.seed
             << ", camera noise " << (opt.no_noise ? "off" : "on") << ", push fraction "
-            << opt.push_fraction << ", reach " << pipeline.reach().name() << "\n"
+            << opt.push_fraction << ", reach " << pipeline.reach().name()
+            << (ex.faults.empty() ? "" : ", faults " + ex.faults.ToString()) << "\n"
             << s.Table();
   if (!opt.json.empty()) {
     WriteFileAtomically(opt.json, s.ToJson(ex));
@@ -96,6 +102,18 @@ const Registrar kReg("experiment", TopLevelDescription("experiment"), [](CLI::Ap
       ->capture_default_str()
       ->check(CLI::Range(0.0, 1.0));
   app.add_flag("--no-noise", opt->no_noise, "turn the camera's depth noise off");
+  app.add_option("--faults", opt->faults,
+                 "inject hardware faults: 'all' (one in every episode, kind drawn per episode) or "
+                 "KIND[:RATE],... of dropped_frame, nan_frame, half_frame, object_pushed, "
+                 "closed_on_nothing, lift_slip, command_refused (RATE in [0, 1], default 1)")
+      ->check([](const std::string& text) {
+        try {
+          ParseFaultRates(text);
+        } catch (const InputError& e) {
+          return std::string(e.what());
+        }
+        return std::string();
+      });
   return [opt] { return Run(*opt); };
 });
 

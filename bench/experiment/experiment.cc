@@ -102,7 +102,16 @@ bool ExperimentOptions::IsValid(std::string* error) const {
     return fail("push_fraction must be in [0, 1]");
   if (!scene.IsValid(&why)) return fail("scene: " + why);
   if (!episode.IsValid(&why)) return fail("episode: " + why);
+  for (const auto& [kind, rate] : faults.rates) {
+    if (!(rate >= 0.0 && rate <= 1.0)) return fail("fault rates must be in [0, 1]");
+  }
   return true;
+}
+
+int ExperimentSummary::total_safety_violations() const {
+  int n = 0;
+  for (const int v : safety_violations) n += v;
+  return n;
 }
 
 std::string ExperimentSummary::Table() const {
@@ -138,6 +147,27 @@ std::string ExperimentSummary::Table() const {
     << SpreadLine("close (simulated)", close_s, "s") << SpreadLine("lift (simulated)", lift_s, "s")
     << SpreadLine("hold (simulated)", hold_s, "s")
     << SpreadLine("episode wall clock", episode_wall_s, "s");
+  if (!faults.empty()) {
+    s << "faults            injected  fired  recovered     rate  safe ends  failure causes\n";
+    for (const auto& [name, t] : faults) {
+      char line[160];
+      std::snprintf(line, sizeof(line), "  %-17s %7d %6d %10d %8s %10d  ", name.c_str(), t.episodes,
+                    t.fired, t.recovered, Percent(t.recovery_rate()).c_str(), t.safe_ends);
+      s << line;
+      std::string causes;
+      for (const auto& [cause, n] : t.failure_causes) {
+        causes += (causes.empty() ? "" : ", ") + cause + " " + std::to_string(n);
+      }
+      s << (causes.empty() ? "-" : causes) << "\n";
+    }
+  }
+  s << "safety invariants: " << total_safety_violations() << " violation(s) in " << safety_checks
+    << " checks (";
+  for (int i = 0; i < kNumSafetyInvariants; ++i) {
+    s << (i ? ", " : "") << ToString(static_cast<SafetyInvariant>(i)) << " "
+      << safety_violations[i];
+  }
+  s << "); arm at rest after " << episodes_at_rest << " of " << total.episodes << " episodes\n";
   char buf[96];
   std::snprintf(buf, sizeof(buf), "total wall clock %.1f s\n", wall_s);
   s << buf;
@@ -183,6 +213,27 @@ std::string ExperimentSummary::ToJson(const ExperimentOptions& options) const {
                             {"objects", options.objects},
                             {"push_fraction", options.push_fraction},
                             {"camera_noise", options.episode.camera.noise.enabled}};
+  nlohmann::json fault_json = nlohmann::json::object();
+  for (const auto& [name, t] : faults) {
+    fault_json[name] = {{"episodes", t.episodes},   {"fired", t.fired},
+                        {"recovered", t.recovered}, {"recovery_rate", t.recovery_rate()},
+                        {"safe_ends", t.safe_ends}, {"failure_causes", t.failure_causes}};
+  }
+  nlohmann::json violations = nlohmann::json::object();
+  for (int i = 0; i < kNumSafetyInvariants; ++i) {
+    violations[ToString(static_cast<SafetyInvariant>(i))] = safety_violations[i];
+  }
+  summary["faults"] = {{"spec", options.faults.empty() ? "" : options.faults.ToString()},
+                       {"per_kind", fault_json}};
+  summary["safety"] = {{"violations", total_safety_violations()},
+                       {"per_invariant", violations},
+                       {"checks", safety_checks},
+                       {"episodes_at_rest", episodes_at_rest}};
+  auto names = [](const std::vector<FaultKind>& kinds) {
+    std::vector<std::string> out;
+    for (const FaultKind k : kinds) out.push_back(ToString(k));
+    return out;
+  };
   nlohmann::json eps = nlohmann::json::array();
   for (const EpisodeRecord& e : episodes) {
     nlohmann::json stages = nlohmann::json::array();
@@ -212,6 +263,17 @@ std::string ExperimentSummary::ToJson(const ExperimentOptions& options) const {
                    {"reach_s", e.reach_s},
                    {"push_deflection_m", e.push_deflection},
                    {"wall_s", e.wall_s},
+                   {"faults", names(e.faults)},
+                   {"faults_fired", names(e.faults_fired)},
+                   {"fault_log", e.fault_log},
+                   {"attempts", e.attempts},
+                   {"frames_retried", e.frames_retried},
+                   {"target_checks", e.target_checks},
+                   {"replans", e.replans},
+                   {"commands_refused", e.commands_refused},
+                   {"safety_violations", e.safety.total()},
+                   {"first_safety_violation", e.safety.first},
+                   {"ended_at_rest", e.ended_at_rest},
                    {"stages", stages}});
   }
   return nlohmann::json({{"summary", summary}, {"episodes", eps}}).dump(2);
@@ -240,6 +302,14 @@ ExperimentSummary RunExperiment(GraspPipeline& pipeline, const ExperimentOptions
     SimEpisodeOptions episode = options.episode;
     rec.pushed = std::uniform_real_distribution<double>(0.0, 1.0)(rng) < options.push_fraction;
     if (rec.pushed) episode.push = options.push;
+    if (!options.faults.empty()) {
+      // The faults' own stream: the episode's other draws are those of a fault-free run.
+      std::seed_seq fault_seq{options.seed, static_cast<unsigned>(k), 0xFA17u};
+      std::mt19937 fault_rng(fault_seq);
+      episode.faults = DrawFaults(options.faults, fault_rng);
+      episode.fault_seed = static_cast<unsigned>(fault_rng());
+    }
+    rec.faults = episode.faults;
     const SimEpisodeResult r = RunSimEpisode(scene, pipeline, episode, rng);
 
     const EpisodeResult& p = r.pipeline;
@@ -258,13 +328,39 @@ ExperimentSummary RunExperiment(GraspPipeline& pipeline, const ExperimentOptions
     rec.selection_ms = p.perception_ms - rec.segmentation_ms - rec.detection_ms;
     rec.perception_ms = p.perception_ms;
     rec.perception_cpu_ms = p.perception_cpu_ms;
-    auto sim_s = [&](EpisodeState s) { return p.Stage(s) ? p.Stage(s)->clock_s : 0.0; };
+    auto sim_s = [&](EpisodeState s) { return p.ClockSeconds(s); };
     rec.reach_s = sim_s(EpisodeState::kReach);
     rec.close_s = sim_s(EpisodeState::kClose);
     rec.lift_s = sim_s(EpisodeState::kLift);
     rec.hold_s = sim_s(EpisodeState::kHold);
     rec.push_deflection = r.push_deflection;
     rec.wall_s = r.wall_s;
+    rec.faults_fired = r.faults_fired;
+    rec.fault_log = r.fault_log;
+    rec.attempts = p.attempts;
+    rec.frames_retried = p.frames_retried;
+    rec.target_checks = p.target_checks;
+    rec.replans = p.replans;
+    rec.commands_refused = p.commands_refused;
+    rec.safety = p.safety;
+    rec.ended_at_rest = r.ended_at_rest;
+    for (int i = 0; i < kNumSafetyInvariants; ++i)
+      sum.safety_violations[i] += p.safety.violations[i];
+    sum.safety_checks += p.safety.checks;
+    sum.episodes_at_rest += r.ended_at_rest;
+    for (const FaultKind f : rec.faults) {
+      FaultTally& t = sum.faults[ToString(f)];
+      ++t.episodes;
+      if (std::find(rec.faults_fired.begin(), rec.faults_fired.end(), f) == rec.faults_fired.end())
+        continue;
+      ++t.fired;
+      if (rec.success) {
+        ++t.recovered;
+      } else {
+        ++t.failure_causes[ToString(rec.cause)];
+        t.safe_ends += r.ended_at_rest && p.safety.total() == 0;
+      }
+    }
 
     SuccessCount& per = sum.per_object[rec.object];
     ++per.episodes;

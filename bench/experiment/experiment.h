@@ -10,6 +10,8 @@
 // at its true pose; see RandomReachableScene), seeds the camera noise, the
 // push and the pipeline's IK.
 
+#include <array>
+#include <cstdint>
 #include <functional>
 #include <map>
 #include <string>
@@ -17,6 +19,7 @@
 
 #include "bench/experiment/wilson_interval.h"
 #include "runtime/pipeline/grasp_pipeline.h"
+#include "sim/episode/fault_rates.h"
 #include "sim/episode/sim_episode.h"
 #include "sim/scene/random_scene.h"
 
@@ -31,6 +34,7 @@ struct ExperimentOptions {
   PushOptions push;            // the push of those episodes
   RandomSceneOptions scene;    // table, arm base at the table top, reach region
   SimEpisodeOptions episode;   // physics at 1 kHz, camera noise on, ground-truth tolerances
+  FaultRates faults;           // faults injected (drawn per episode); none by default
 
   bool IsValid(std::string* error) const;
 };
@@ -55,7 +59,23 @@ struct EpisodeRecord {
   double reach_s = 0, close_s = 0, lift_s = 0, hold_s = 0;  // simulated seconds (0: not reached)
   double push_deflection = 0;                               // m
   double wall_s = 0;
-  std::vector<StageRecord> stages;  // every state the episode went through, in order
+  std::vector<StageRecord> stages;      // every state the episode went through, in order
+  std::vector<FaultKind> faults;        // injected in this episode
+  std::vector<FaultKind> faults_fired;  // of those, the ones that took effect
+  std::vector<std::string> fault_log;   // what each did
+  int attempts = 0, frames_retried = 0, target_checks = 0, replans = 0, commands_refused = 0;
+  SafetyReport safety;         // the pipeline's safety monitor
+  bool ended_at_rest = false;  // the arm came to rest after the episode
+};
+
+// What the episodes with one fault kind came to.
+struct FaultTally {
+  int episodes = 0;   // the fault was injected
+  int fired = 0;      // it took effect
+  int recovered = 0;  // of those, the episode still succeeded
+  int safe_ends = 0;  // of those that failed: the arm at rest, no safety violation
+  std::map<std::string, int> failure_causes;  // of those that failed
+  double recovery_rate() const { return fired > 0 ? static_cast<double>(recovered) / fired : 0.0; }
 };
 
 // Order statistics of one measured quantity.
@@ -84,6 +104,12 @@ struct ExperimentSummary {
   Spread reach_s, close_s, lift_s, hold_s, episode_wall_s;
   double wall_s = 0;
   std::vector<EpisodeRecord> episodes;
+  std::map<std::string, FaultTally> faults;  // per fault kind injected (empty without faults)
+  std::array<int, kNumSafetyInvariants> safety_violations{};  // summed over the episodes
+  std::int64_t safety_checks = 0;                             // control steps checked, summed
+  int episodes_at_rest = 0;  // the arm came to rest after the episode
+
+  int total_safety_violations() const;
 
   double detection_accuracy() const {
     return detections > 0 ? static_cast<double>(detections_correct) / detections : 0.0;

@@ -42,7 +42,8 @@ class Camera {
   virtual Pose pose() const = 0;
   // Captures one organised frame (width x height, row-major, NaN where there
   // is no return) into `cloud_C`, in the camera frame, metres. Reuses the
-  // cloud's storage.
+  // cloud's storage. A frame the sensor did not deliver (a dropped frame)
+  // leaves the cloud empty (0 points).
   virtual void Capture(PointCloud& cloud_C) = 0;
 };
 

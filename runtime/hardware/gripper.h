@@ -14,6 +14,8 @@ class Gripper {
   // True when the fingers have stopped on an object at the force limit
   // (width above the closed width).
   virtual bool holding() const = 0;
+  // The grip force the fingers apply now, newtons (magnitude).
+  virtual double force() const = 0;
   // Largest opening, metres.
   virtual double max_width() const = 0;
 };

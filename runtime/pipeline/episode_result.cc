@@ -16,6 +16,10 @@ const char* ToString(EpisodeState state) {
       return "lift";
     case EpisodeState::kHold:
       return "hold";
+    case EpisodeState::kVerify:
+      return "verify";
+    case EpisodeState::kRecover:
+      return "recover";
     case EpisodeState::kSucceeded:
       return "succeeded";
     case EpisodeState::kFailed:
@@ -42,18 +46,22 @@ const char* ToString(FailureCause cause) {
       return "collision before closing";
     case FailureCause::kSlip:
       return "slip";
+    case FailureCause::kSensorFailure:
+      return "no usable frame";
+    case FailureCause::kArmRefused:
+      return "arm refused commands";
+    case FailureCause::kSafetyStop:
+      return "safety stop";
   }
   return "?";
 }
 
 std::vector<FailureCause> AllFailureCauses() {
-  return {FailureCause::kNoCluster,
-          FailureCause::kNoDetection,
-          FailureCause::kWrongDetection,
-          FailureCause::kNoReachableGrasp,
-          FailureCause::kIkFailure,
-          FailureCause::kCollisionBeforeClosing,
-          FailureCause::kSlip};
+  return {FailureCause::kNoCluster,      FailureCause::kNoDetection,
+          FailureCause::kWrongDetection, FailureCause::kNoReachableGrasp,
+          FailureCause::kIkFailure,      FailureCause::kCollisionBeforeClosing,
+          FailureCause::kSlip,           FailureCause::kSensorFailure,
+          FailureCause::kArmRefused,     FailureCause::kSafetyStop};
 }
 
 const StageRecord* EpisodeResult::Stage(EpisodeState state) const {
@@ -61,6 +69,14 @@ const StageRecord* EpisodeResult::Stage(EpisodeState state) const {
     if (s.state == state) return &s;
   }
   return nullptr;
+}
+
+double EpisodeResult::ClockSeconds(EpisodeState state) const {
+  double t = 0.0;
+  for (const StageRecord& s : stages) {
+    if (s.state == state) t += s.clock_s;
+  }
+  return t;
 }
 
 }  // namespace kg

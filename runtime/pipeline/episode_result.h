@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "runtime/pipeline/grasp_selector.h"
+#include "runtime/pipeline/safety_monitor.h"
 #include "runtime/pipeline/scene_perception.h"
 
 namespace kg {
@@ -21,6 +22,8 @@ enum class EpisodeState {
   kClose,     // closing the fingers
   kLift,      // straight up by the lift height
   kHold,      // holding still, watching the grip
+  kVerify,    // re-perceiving the target before the final approach
+  kRecover,   // after a failed grasp: fingers open, backing off, to try again
   kSucceeded,
   kFailed,
 };
@@ -34,6 +37,9 @@ enum class FailureCause {
   kIkFailure,         // the reach target could not be tracked within the joint limits, or timed out
   kCollisionBeforeClosing,  // the arm was stopped or deflected on the final approach
   kSlip,                    // the object was held after closing but lost while lifting or holding
+  kSensorFailure,  // the camera gave no usable frame (dropped, no returns, too many missing)
+  kArmRefused,     // the arm refused joint commands for longer than the pipeline waits
+  kSafetyStop,     // a command would have broken a safety invariant: not sent, the arm stopped
 };
 
 // "perceive", "select", ... and "no cluster", "no detection", ... ("none" for kNone).
@@ -66,21 +72,30 @@ struct EpisodeResult {
   FailureCause cause = FailureCause::kNone;
   std::string detail;                  // one line on how the episode ended
   std::vector<StageRecord> stages;     // in the order visited
-  ScenePerception perception;          // what was seen
+  ScenePerception perception;          // what was seen (the frame the executed grasp came from)
+  int perception_stage = -1;           // index into stages of the visit that saw `perception`
   int target = -1;                     // index into perception.detections of the object grasped
   std::optional<SelectedGrasp> grasp;  // the grasp executed
   GraspSelectionStats selection;       // of the target (or the last detection tried)
   double perception_ms = 0;            // segmentation + detection + selection, wall clock
   double perception_cpu_ms =
-      0;                    // the same as CPU time of the calling thread (robust to machine load)
-  double capture_ms = 0;    // Camera::Capture, wall clock (not part of perception_ms)
-  bool arm_moved = false;   // any joint command was sent
-  int pushes_answered = 0;  // times the reach re-read a displaced state
-  double closed_width = 0;  // m, finger opening after closing
+      0;                   // the same as CPU time of the calling thread (robust to machine load)
+  double capture_ms = 0;   // Camera::Capture, wall clock (not part of perception_ms)
+  bool arm_moved = false;  // any joint command was sent
+  int attempts = 0;        // grasp attempts begun (perceive ... hold; retried after a miss or slip)
+  int frames_retried = 0;  // camera frames not usable (dropped, no returns, too many missing)
+  int target_checks = 0;   // re-perceptions of the target before the final approach
+  int replans = 0;         // of those, the target had moved: the grasp was planned again
+  int commands_refused = 0;  // joint commands the arm refused (each re-sent)
+  SafetyReport safety;       // the invariants checked every control step
+  int pushes_answered = 0;   // times the reach re-read a displaced state
+  double closed_width = 0;   // m, finger opening after closing
   std::vector<TrajectorySample> trajectory;
 
-  // The record of `state`, or null when it was not visited.
+  // The record of `state`'s first visit, or null when it was not visited.
   const StageRecord* Stage(EpisodeState state) const;
+  // Control-clock seconds spent in `state` over all its visits.
+  double ClockSeconds(EpisodeState state) const;
 };
 
 }  // namespace kg

@@ -3,11 +3,16 @@
 // machine over the hardware interfaces (Camera, Arm, Gripper) and a
 // ControlClock:
 //
-//   perceive -> select -> reach -> close -> lift -> hold -> succeeded
+//   perceive -> select -> reach -> verify -> reach -> close -> lift -> hold
+//            -> succeeded
+//   a missed grasp or a slip -> recover -> perceive (up to max_attempts)
 //   any state -> failed, with exactly one cause:
 //
-//   perceive  capture a frame; segment the table top; detect every cluster
-//             against every model.                 no cluster | no detection
+//   perceive  capture a frame (a dropped frame, one with no returns or with
+//             more than 1 - min_valid_fraction of its pixels missing is
+//             captured again, up to max_capture_attempts); segment the table
+//             top; detect every cluster against every model.
+//                                 no usable frame | no cluster | no detection
 //   select    grasps of the best detection in W, the paper's rule plus
 //             table, clutter and reachability checks; falls back to the next
 //             detection.                                  no reachable grasp
@@ -18,14 +23,31 @@
 //             the reference, so the motion continues from where the arm is.
 //             IK failure (target not tracked, timeout) | collision before
 //             closing (deflected on the final approach, or stopped short)
+//   verify    where the reference enters the final approach, the arm waits
+//             for a new frame and the target is found again (the same model,
+//             nearest to where it was); when it moved more than
+//             verify_move_threshold the grasp is selected again at its new
+//             pose and the reach continues from where the arm is.
+//                                     no detection | no reachable grasp
 //   close     fingers to zero at the grip force until they stop; the width
-//             they stop at must match the grasp's.          wrong detection
+//             they stop at must match the grasp's.  wrong detection (retried)
 //   lift      straight up in W by the selected grasp's lift height (its
 //             LiftRule). The object may turn in the fingers as it comes up
 //             (a plate pinched at its rim swings down to hang from it), so
-//             the fingers may close further; they must not meet.       slip
+//             the fingers may close further; they must not meet. slip (retried)
 //   hold      still for hold_time; the fingers must stay where they were
-//             at the top (closing further: the object slides out).     slip
+//             at the top (closing further: the object slides out). slip (retried)
+//   recover   fingers open, the tool backs off straight up by retreat_height;
+//             then a new attempt from perceive.                   IK failure
+//
+// Every joint command is limited to command_speed_fraction of the arm's
+// joint speeds per control period, then goes through the SafetyMonitor: a command that would
+// leave the LWR 4 ranges or speeds, or put the gripper or arm below the
+// perceived table, is not sent (safety stop); the measured joints, speeds
+// and grip force are checked after each period. A command the arm refuses
+// is sent again each period; refused for longer than
+// command_refusal_timeout, the episode ends (arm refused commands) with the
+// arm holding its last accepted command.
 //
 // The grip is judged by the finger width, not only by Gripper::holding():
 // a thin wall (a rim) stops the fingers before the simulated WSG 50's
@@ -44,12 +66,14 @@
 #include <string>
 
 #include "runtime/arm/ik_solver.h"
+#include "runtime/arm/safety_limits.h"
 #include "runtime/hardware/arm.h"
 #include "runtime/hardware/camera.h"
 #include "runtime/hardware/gripper.h"
 #include "runtime/pipeline/control_clock.h"
 #include "runtime/pipeline/episode_result.h"
 #include "runtime/pipeline/reach_generator.h"
+#include "runtime/pipeline/safety_monitor.h"
 
 namespace kg {
 
@@ -87,6 +111,17 @@ struct PipelineOptions {
   double lift_speed = 0.05;        // m/s mean
   double hold_time = 2.0;          // s
   int trajectory_decimation = 10;  // record every n-th control tick
+  // Faults and recovery.
+  int max_capture_attempts = 3;            // frames tried before "no usable frame"
+  double capture_retry_wait = 1.0 / 30.0;  // s between frames (the Xtion's 30 Hz)
+  double min_valid_fraction = 0.5;       // a frame with fewer returns than this fraction is damaged
+  double verify_move_threshold = 0.015;  // m the target may have moved before it is re-planned
+  int max_attempts = 3;                  // grasp attempts (a missed grasp or a slip is retried)
+  double retreat_height = 0.10;          // m the tool backs off upwards before a new attempt
+  double open_timeout = 1.5;             // s for the fingers to open before backing off
+  double command_refusal_timeout = 0.5;  // s of refused arm commands before giving up
+  double command_speed_fraction = 0.9;   // joint steps limited to this fraction of the arm's speeds
+  SafetyLimits safety = Lwr4Wsg50SafetyLimits();  // checked every control step
 
   bool IsValid(std::string* error) const;
 };
@@ -117,8 +152,18 @@ class GraspPipeline {
  private:
   struct Episode;  // per-run state (grasp_pipeline.cc)
   bool Perceive(Episode& e);
+  // Captures into cloud_C_ until a frame is usable (max_capture_attempts);
+  // `retried` gets what was wrong with the frames before it (empty: none).
+  bool CaptureFrame(Episode& e, std::string& retried);
   bool SelectTarget(Episode& e);
+  // Grasp selection for detection k of e.result.perception; on success the
+  // target and grasp are set. `reason` gets why not otherwise.
+  bool SelectFor(Episode& e, size_t k, std::string& reason);
   bool Reach(Episode& e);
+  // Re-perceives the target; sets `replanned` when it moved and a new grasp
+  // was selected.
+  bool Verify(Episode& e, bool& replanned);
+  bool Recover(Episode& e);
   bool Close(Episode& e);
   bool Lift(Episode& e);
   bool Hold(Episode& e);
@@ -133,6 +178,7 @@ class GraspPipeline {
   ScenePerceiver perceiver_;
   GraspSelector selector_;
   IkSolver tracker_;
+  SafetyMonitor safety_;
   PointCloud cloud_C_;  // the frame buffer, reused
 };
 

@@ -32,6 +32,7 @@ void SimClock::Advance(double dt) {
         has_push_ && world_.time() >= push_.start && world_.time() < push_.start + push_.duration;
     for (int k = 0; k < 3; ++k) f[k] = pushing ? push_.force_W[k] : 0.0;
     world_.Step();
+    if (step_hook_) step_hook_();
     robot_touched_table_ = robot_touched_table_ || world_.RobotTableContacts() > 0;
     if (pushing) {
       const SimArm& arm = world_.arm();

@@ -4,6 +4,7 @@
 // world frame) while it lasts, and notes any robot-table contact.
 
 #include <Eigen/Core>
+#include <functional>
 
 #include "runtime/pipeline/control_clock.h"
 #include "sim/physics/sim_world.h"
@@ -32,6 +33,8 @@ class SimClock : public ControlClock {
   // under the commanded joint positions, sampled while the push lasted (0
   // before any push).
   double push_deflection() const { return push_deflection_; }
+  // Called after every physics step (fault injection); replaces any earlier hook.
+  void SetStepHook(std::function<void()> hook) { step_hook_ = std::move(hook); }
   // True once the arm or the gripper has touched the table.
   bool robot_touched_table() const { return robot_touched_table_; }
 
@@ -42,6 +45,7 @@ class SimClock : public ControlClock {
   bool has_push_ = false;
   double push_deflection_ = 0.0;
   bool robot_touched_table_ = false;
+  std::function<void()> step_hook_;
 };
 
 }  // namespace kg

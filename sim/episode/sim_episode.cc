@@ -7,6 +7,7 @@
 
 #include "runtime/arm/kuka_lwr4.h"
 #include "runtime/common/error.h"
+#include "sim/episode/live_camera.h"
 
 namespace kg {
 namespace {
@@ -38,6 +39,9 @@ bool SimEpisodeOptions::IsValid(std::string* error) const {
       !(moved_tolerance > 0.0)) {
     return fail("ground-truth tolerances must be positive");
   }
+  if (!fault_options.IsValid(&why)) return fail("fault_options: " + why);
+  if (!(rest_check_time >= 0.0) || !(rest_speed > 0.0))
+    return fail("rest_check_time must not be negative, rest_speed must be positive");
   return true;
 }
 
@@ -56,13 +60,21 @@ SimEpisodeResult RunSimEpisode(const Scene& scene, GraspPipeline& pipeline,
     X_WO_start.push_back(world.ObjectPose(i));
     seen.objects[i].X_WO = X_WO_start.back();
   }
-  SimCamera camera(seen, options.camera);
+  SimCamera sim_camera(seen, options.camera);
+  FaultInjector injector(world, options.fault_object, options.faults, options.fault_options,
+                         options.fault_seed);
+  LiveCamera camera(sim_camera, world, [&](PointCloud& cloud_C) { injector.OnFrame(cloud_C); });
   SimClock clock(world);
+  if (!options.faults.empty()) clock.SetStepHook([&] { injector.OnStep(); });
   const double t_start = world.time();
 
-  std::vector<Pose> X_WO_close;
+  std::vector<std::vector<Pose>> X_WO_stage;  // the objects where each stage ended
+  std::vector<Pose> X_WO_close;               // where the last reach ended
+  bool push_scheduled = false;
   const StageCallback watch = [&](const StageRecord& s) {
-    if (s.state == EpisodeState::kSelect && options.push && !s.failed) {
+    injector.OnStage(s);
+    if (s.state == EpisodeState::kSelect && options.push && !s.failed && !push_scheduled) {
+      push_scheduled = true;
       const double heading = std::uniform_real_distribution<double>(-M_PI, M_PI)(rng);
       Push push;
       push.start = world.time() + options.push->delay;
@@ -71,9 +83,10 @@ SimEpisodeResult RunSimEpisode(const Scene& scene, GraspPipeline& pipeline,
           options.push->force * Eigen::Vector3d(std::cos(heading), std::sin(heading), 0.0);
       clock.SchedulePush(push);
     }
-    if (s.state == EpisodeState::kReach) {
-      for (int i = 0; i < world.num_objects(); ++i) X_WO_close.push_back(world.ObjectPose(i));
-    }
+    std::vector<Pose> now;
+    for (int i = 0; i < world.num_objects(); ++i) now.push_back(world.ObjectPose(i));
+    if (s.state == EpisodeState::kReach) X_WO_close = now;
+    X_WO_stage.push_back(std::move(now));
     if (on_stage) on_stage(s);
   };
   SimEpisodeResult out;
@@ -84,12 +97,19 @@ SimEpisodeResult RunSimEpisode(const Scene& scene, GraspPipeline& pipeline,
   out.push_deflection = clock.push_deflection();
   out.cause = r.cause;
   out.detail = r.detail;
+  out.faults_fired = injector.fired();
+  out.fault_log = injector.log();
+  // Where the objects were when the frame of the executed grasp was taken.
+  const std::vector<Pose>& X_WO_seen =
+      r.perception_stage >= 0 && r.perception_stage < static_cast<int>(X_WO_stage.size())
+          ? X_WO_stage[r.perception_stage]
+          : X_WO_start;
 
   if (r.target >= 0) {
     const ObjectDetection& d = r.perception.detections[r.target];
     double best = std::numeric_limits<double>::infinity();
     for (int i = 0; i < world.num_objects(); ++i) {
-      const double dist = (X_WO_start[i].translation() - d.X_WO.translation()).norm();
+      const double dist = (X_WO_seen[i].translation() - d.X_WO.translation()).norm();
       if (dist < best) {
         best = dist;
         out.true_object = i;
@@ -101,8 +121,8 @@ SimEpisodeResult RunSimEpisode(const Scene& scene, GraspPipeline& pipeline,
     const ObjectDetection& d = r.perception.detections[r.target];
     const ObjectModel& model = pipeline.library()[d.model];
     out.true_name = scene.objects[i].name;
-    out.translation_error = (d.X_WO.translation() - X_WO_start[i].translation()).norm();
-    out.axis_error = AngleBetween(d.X_WO.linear().col(2), X_WO_start[i].linear().col(2));
+    out.translation_error = (d.X_WO.translation() - X_WO_seen[i].translation()).norm();
+    out.axis_error = AngleBetween(d.X_WO.linear().col(2), X_WO_seen[i].linear().col(2));
     const double diameter = model.ppf->diameter();
     bool pose_ok;
     if (model.symmetry() == Symmetry::kContinuousZ) {
@@ -110,7 +130,7 @@ SimEpisodeResult RunSimEpisode(const Scene& scene, GraspPipeline& pipeline,
                 out.translation_error < options.translation_tolerance_rel * diameter;
     } else {
       pose_ok =
-          AverageDistance(*model.ppf, d.X_WO, X_WO_start[i]) < options.add_tolerance_rel * diameter;
+          AverageDistance(*model.ppf, d.X_WO, X_WO_seen[i]) < options.add_tolerance_rel * diameter;
     }
     out.detection_correct = d.object == out.true_name && pose_ok;
     // The rise of the object's point at the executed grasp centre (its origin
@@ -118,12 +138,12 @@ SimEpisodeResult RunSimEpisode(const Scene& scene, GraspPipeline& pipeline,
     // fingers, which lowers its origin while the grasped part came up.
     const Pose X_WO_end = world.ObjectPose(i);
     const Eigen::Vector3d p_O =
-        r.grasp ? Eigen::Vector3d(X_WO_start[i].inverse() * r.grasp->X_WG.translation())
+        r.grasp ? Eigen::Vector3d(X_WO_seen[i].inverse() * r.grasp->X_WG.translation())
                 : Eigen::Vector3d::Zero();
-    out.object_rise = (X_WO_end * p_O).z() - (X_WO_start[i] * p_O).z();
+    out.object_rise = (X_WO_end * p_O).z() - (X_WO_seen[i] * p_O).z();
     out.object_on_table = world.ObjectTableContacts(i) > 0;
     const Pose& X_close = X_WO_close.empty() ? X_WO_end : X_WO_close[i];
-    out.moved_before_close = (X_close.translation() - X_WO_start[i].translation()).norm();
+    out.moved_before_close = (X_close.translation() - X_WO_seen[i].translation()).norm();
   }
 
   // Ground truth over the pipeline's verdict.
@@ -156,6 +176,10 @@ SimEpisodeResult RunSimEpisode(const Scene& scene, GraspPipeline& pipeline,
     out.detail =
         "ground truth: the object was pushed before closing; the pipeline said " + r.detail;
   }
+  // The end state: the arm under its last command must come to rest.
+  world.StepFor(options.rest_check_time);
+  out.final_joint_speed = world.arm().velocities().cwiseAbs().maxCoeff();
+  out.ended_at_rest = out.final_joint_speed <= options.rest_speed;
   out.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   return out;
 }

@@ -15,6 +15,14 @@
 //   - a "wrong detection" of a correctly detected object that was pushed away
 //     (moved_tolerance) before the fingers closed, or while the robot touched
 //     the table, is a collision before closing.
+// The detection is judged against where the object was when the frame the
+// executed grasp came from was taken (a re-perception after a push or a
+// missed grasp sees it elsewhere).
+//
+// Faults (SimEpisodeOptions::faults, see fault_injector.h) are injected in
+// the simulated camera, world, arm and gripper only. After the pipeline
+// returns, the arm is left for rest_check_time under its last command and
+// must come to rest (ended_at_rest).
 
 #include <optional>
 #include <random>
@@ -22,6 +30,8 @@
 
 #include "runtime/pipeline/grasp_pipeline.h"
 #include "sim/camera/sim_camera.h"
+#include "sim/episode/fault_injector.h"
+#include "sim/episode/fault_kind.h"
 #include "sim/episode/sim_clock.h"
 #include "sim/physics/sim_world_options.h"
 #include "sim/scene/scene.h"
@@ -52,6 +62,14 @@ struct SimEpisodeOptions {
   double add_tolerance_rel =
       0.1;  // x diameter: mean model-point distance (objects without symmetry)
   double moved_tolerance = 0.01;  // m the target may move before closing
+  // Faults.
+  std::vector<FaultKind> faults;  // injected in this episode (none: a fault-free episode)
+  FaultOptions fault_options;     // their sizes and timings
+  unsigned fault_seed = 0;        // seeds the faults' draws (not the pipeline's rng)
+  int fault_object = 0;           // scene object the object faults act on
+  // The end state.
+  double rest_check_time = 0.3;  // s the arm is left under its last command after the episode
+  double rest_speed = 0.02;      // rad/s: the largest joint speed then for "at rest"
 
   bool IsValid(std::string* error) const;
 };
@@ -71,8 +89,12 @@ struct SimEpisodeResult {
   double moved_before_close = 0;     // m the target moved before the fingers closed
   bool robot_table_contact = false;  // the arm or gripper touched the table during the episode
   double push_deflection = 0;        // m, largest tool deflection the push caused (0 without one)
-  double sim_time = 0;               // s of simulated time
-  double wall_s = 0;                 // s of wall-clock time, world building included
+  std::vector<FaultKind> faults_fired;  // of options.faults, those that took effect
+  std::vector<std::string> fault_log;   // what each fault did, one line each
+  bool ended_at_rest = false;           // the arm came to rest after the episode
+  double final_joint_speed = 0;         // rad/s, largest joint speed at the end of the rest check
+  double sim_time = 0;                  // s of simulated time
+  double wall_s = 0;                    // s of wall-clock time, world building included
 };
 
 // Runs one episode. `scene` must have its objects' geometry loaded; the

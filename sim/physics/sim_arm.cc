@@ -2,6 +2,8 @@
 
 #include <mujoco/mujoco.h>
 
+#include <cmath>
+
 #include "runtime/common/error.h"
 #include "sim/physics/world_mjcf.h"
 
@@ -32,10 +34,21 @@ JointVector SimArm::velocities() const {
   return v;
 }
 
-void SimArm::CommandPositions(const JointVector& q) {
+CommandStatus SimArm::CommandPositions(const JointVector& q) {
   KG_CHECK_ARG(q.allFinite(), "joint command is not finite");
+  if (d_->time >= refuse_from_ && d_->time < refuse_until_) {
+    ++refused_;
+    return CommandStatus::kRefused;
+  }
   command_ = q.cwiseMax(limits().lower).cwiseMin(limits().upper);
   for (int k = 0; k < kArmDof; ++k) d_->ctrl[actuator_[k]] = command_[k];
+  return CommandStatus::kAccepted;
+}
+
+void SimArm::RefuseCommands(double from, double until) {
+  KG_CHECK_ARG(std::isfinite(from) && std::isfinite(until), "refusal window must be finite");
+  refuse_from_ = from;
+  refuse_until_ = until;
 }
 
 void SimArm::Reset(const JointVector& q) {
@@ -44,8 +57,9 @@ void SimArm::Reset(const JointVector& q) {
   for (int k = 0; k < kArmDof; ++k) {
     d_->qpos[qpos_[k]] = qc[k];
     d_->qvel[dof_[k]] = 0.0;
+    d_->ctrl[actuator_[k]] = qc[k];
   }
-  CommandPositions(qc);
+  command_ = qc;
 }
 
 void SimArm::ApplyControl() {

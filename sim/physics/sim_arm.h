@@ -22,9 +22,10 @@ class SimArm : public Arm {
   const JointLimits& limits() const override { return kinematics_.limits(); }
   JointVector positions() const override;
   JointVector velocities() const override;
-  // Commands joint positions (rad), clamped into the limits. Throws
-  // kg::ArgumentError for non-finite values.
-  void CommandPositions(const JointVector& q) override;
+  // Commands joint positions (rad), clamped into the limits; refused (the
+  // command is dropped) while simulated time is inside a window set by
+  // RefuseCommands. Throws kg::ArgumentError for non-finite values.
+  CommandStatus CommandPositions(const JointVector& q) override;
   Pose ForwardKinematics(const JointVector& q) const override {
     return X_WB_ * kinematics_.ToolPose(q);
   }
@@ -34,6 +35,12 @@ class SimArm : public Arm {
   const ArmKinematics& kinematics() const { return kinematics_; }
   // X_WB: the arm base in the world.
   const Pose& base_pose() const { return X_WB_; }
+
+  // Fault injection: commands sent while the simulated time t satisfies
+  // from <= t < until are refused (one window; a new call replaces it).
+  void RefuseCommands(double from, double until);
+  // Commands refused so far.
+  int refused_commands() const { return refused_; }
 
   // Places the joints at q with zero velocity and commands q (no dynamics:
   // call SimWorld::Forward afterwards).
@@ -50,6 +57,9 @@ class SimArm : public Arm {
   int dof_[kArmDof];
   int actuator_[kArmDof];
   JointVector command_;
+  double refuse_from_ = 0.0;
+  double refuse_until_ = 0.0;
+  int refused_ = 0;
 };
 
 }  // namespace kg

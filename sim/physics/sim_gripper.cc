@@ -46,7 +46,15 @@ void SimGripper::Move(double width, double force_limit) {
                "force_limit must be in (0, ", geometry_.max_force, "] N, got ", force_limit);
   target_width_ = width;
   force_limit_ = force_limit;
+  force_cap_ = -1.0;
   pressing_[0] = pressing_[1] = false;
+}
+
+double SimGripper::force() const { return std::max(std::abs(force_[0]), std::abs(force_[1])); }
+
+void SimGripper::WeakenGrip(double force_cap) {
+  KG_CHECK_ARG(force_cap >= 0.0, "force_cap must not be negative, got ", force_cap);
+  force_cap_ = force_cap;
 }
 
 double SimGripper::travel(Finger f) const { return d_->qpos[qpos_[static_cast<int>(f)]]; }
@@ -83,6 +91,7 @@ void SimGripper::Reset(double width) {
 void SimGripper::ApplyControl() {
   const double target_travel = 0.5 * (geometry_.max_opening - target_width_);
   const double max_change = gains_.speed * m_->opt.timestep;
+  const double limit = force_cap_ >= 0.0 ? std::min(force_limit_, force_cap_) : force_limit_;
   const double lead = kWindup * force_limit_ / gains_.kp;
   // > 0: the width is short of its target while closing (< 0 while opening).
   const double width_short = width() - target_width_;
@@ -112,9 +121,9 @@ void SimGripper::ApplyControl() {
     // A pressing finger pushes with the force limit, damped (so that two
     // pressing fingers and the object between them do not drift freely).
     const double f = pressing_[i]
-                         ? std::copysign(force_limit_, width_short) - gains_.kd * d_->qvel[dof_[i]]
+                         ? std::copysign(limit, width_short) - gains_.kd * d_->qvel[dof_[i]]
                          : gains_.kp * (reference_[i] - q) - gains_.kd * d_->qvel[dof_[i]];
-    force_[i] = std::clamp(f, -force_limit_, force_limit_);
+    force_[i] = std::clamp(f, -limit, limit);
     d_->ctrl[actuator_[i]] = force_[i];
     d_->qfrc_applied[dof_[i]] = d_->qfrc_bias[dof_[i]];
   }

@@ -43,6 +43,11 @@ class SimGripper : public Gripper {
   // independently (the arm does not yield as the DB's closing model assumes,
   // so an off-centre object meets one finger at its target).
   bool holding() const override;
+  // The larger of the two fingers' commanded forces, N.
+  double force() const override;
+  // Fault injection: the fingers' force is capped at `force_cap` newtons
+  // (below the commanded limit: a weakened grip) until the next Move.
+  void WeakenGrip(double force_cap);
   // Finger f is stopped by an object and pressing at the force limit.
   bool pressing(Finger f) const { return pressing_[static_cast<int>(f)]; }
   double max_width() const override { return geometry_.max_opening; }
@@ -74,6 +79,7 @@ class SimGripper : public Gripper {
   double force_[2] = {0.0, 0.0};       // last commanded finger forces, N (positive closes)
   bool pressing_[2] = {false, false};  // stopped by an object, pushing at the force limit
   double width_rate_ = 0.0;            // m/s, low-passed rate of the width
+  double force_cap_ = -1.0;            // N, < 0: none (WeakenGrip)
 };
 
 }  // namespace kg

@@ -44,13 +44,18 @@ class KinematicArm : public Arm {
   const JointLimits& limits() const override { return kinematics_.model().limits; }
   JointVector positions() const override { return q_; }
   JointVector velocities() const override { return JointVector::Zero(); }
-  void CommandPositions(const JointVector& q) override {
+  CommandStatus CommandPositions(const JointVector& q) override {
     q_ = q;
-    if (!measuring) return;
+    if (!measuring) {
+      counting_ = false;
+      return CommandStatus::kAccepted;
+    }
     const std::size_t now = testing::ThreadAllocations();
-    if (ticks > 0) worst_tick_allocations = std::max(worst_tick_allocations, now - last_);
+    if (counting_) worst_tick_allocations = std::max(worst_tick_allocations, now - last_);
+    counting_ = true;  // from the second tick of a measured stretch on
     last_ = now;
     ++ticks;
+    return CommandStatus::kAccepted;
   }
   Pose ForwardKinematics(const JointVector& q) const override {
     return X_WB_ * kinematics_.ToolPose(q);
@@ -65,6 +70,7 @@ class KinematicArm : public Arm {
   Pose X_WB_;
   JointVector q_;
   std::size_t last_ = 0;
+  bool counting_ = false;
 };
 
 // Fingers that are at once where they were sent; they never hold.
@@ -76,6 +82,7 @@ class InstantGripper : public Gripper {
   }
   double width() const override { return width_; }
   bool holding() const override { return false; }
+  double force() const override { return 0.0; }
   double max_width() const override { return max_width_; }
 
  private:
@@ -265,8 +272,10 @@ TEST_F(GraspPipelineTest, AReachTickDoesNotAllocate) {
   std::mt19937 rng(5);
   const EpisodeResult r =
       pipeline_->Run(camera, arm, gripper, clock, rng, [&](const StageRecord& s) {
-        arm.measuring = s.state == EpisodeState::kSelect &&
-                        !s.failed;  // on from the end of select to the end of reach
+        // On from the end of select (or of the target check before the
+        // final approach) to the end of the reach's stretch.
+        arm.measuring =
+            (s.state == EpisodeState::kSelect || s.state == EpisodeState::kVerify) && !s.failed;
       });
   const StageRecord* reach = r.Stage(EpisodeState::kReach);
   ASSERT_NE(reach, nullptr) << r.detail;
