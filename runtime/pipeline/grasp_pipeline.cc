@@ -273,38 +273,57 @@ bool GraspPipeline::CaptureFrame(Episode& e, std::string& retried) {
 
 bool GraspPipeline::Perceive(Episode& e) {
   e.Begin(EpisodeState::kPerceive);
-  std::string retried;
-  if (!CaptureFrame(e, retried)) return false;
-  const double cpu_start_ms = ThreadCpuMs();
-  ScenePerception perceived = perceiver_.Perceive(cloud_C_, e.camera.pose());
-  if (e.first_plan) {
-    e.cpu_start_ms = cpu_start_ms;
-    e.result.perception_ms = perceived.segmentation_ms + perceived.detection_ms;
+  // A frame that shows nothing (no table, no cluster, no match) is taken
+  // again before the episode gives up: a damaged frame can pass the
+  // completeness check (half its rows lost where they showed only floor).
+  std::string earlier;
+  for (int frame = 1;; ++frame) {
+    std::string retried;
+    if (!CaptureFrame(e, retried)) return false;
+    const double cpu_start_ms = ThreadCpuMs();
+    ScenePerception perceived = perceiver_.Perceive(cloud_C_, e.camera.pose());
+    if (e.first_plan) {
+      e.cpu_start_ms = cpu_start_ms;
+      e.result.perception_ms = perceived.segmentation_ms + perceived.detection_ms;
+    }
+    e.result.perception = std::move(perceived);
+    e.result.perception_stage = static_cast<int>(e.result.stages.size());
+    e.result.target = -1;
+    e.result.grasp.reset();
+    const ScenePerception& p = e.result.perception;
+    if (p.table_status != TableTopStatus::kNoPlane) safety_.SetTable(p.table_W);
+    std::ostringstream d;
+    d.precision(1);
+    d << std::fixed << earlier << (retried.empty() ? "" : retried + "; ") << p.valid_points
+      << " points, " << ToString(p.table_status) << ", " << p.clusters.size() << " cluster(s), "
+      << p.detections.size() << " detection(s), " << p.unknown_clusters.size()
+      << " unknown (capture " << e.result.capture_ms << " ms, segmentation " << p.segmentation_ms
+      << " ms, detection " << p.detection_ms << " ms)";
+    FailureCause cause = FailureCause::kNone;
+    std::string why;
+    if (p.table_status == TableTopStatus::kNoPlane) {
+      cause = FailureCause::kNoCluster;
+      why = "no table plane";
+    } else if (p.clusters.empty()) {
+      cause = FailureCause::kNoCluster;
+      why = "nothing on the table";
+    } else if (p.detections.empty()) {
+      cause = FailureCause::kNoDetection;
+      why = "no model matched";
+    }
+    if (cause == FailureCause::kNone) {
+      for (const ObjectDetection& od : p.detections) {
+        d << "; " << od.object << " " << od.score << (od.turned_over ? " (turned over)" : "");
+      }
+      e.End(d.str());
+      return true;
+    }
+    if (frame >= options_.max_capture_attempts) {
+      return e.Fail(cause, why + " in " + std::to_string(frame) + " frame(s); " + d.str());
+    }
+    earlier += "frame " + std::to_string(frame) + ": " + why + "; ";
+    e.clock.Advance(options_.capture_retry_wait);
   }
-  e.result.perception = std::move(perceived);
-  e.result.perception_stage = static_cast<int>(e.result.stages.size());
-  e.result.target = -1;
-  e.result.grasp.reset();
-  const ScenePerception& p = e.result.perception;
-  if (p.table_status != TableTopStatus::kNoPlane) safety_.SetTable(p.table_W);
-  std::ostringstream d;
-  d.precision(1);
-  d << std::fixed << (retried.empty() ? "" : retried + "; ") << p.valid_points << " points, "
-    << ToString(p.table_status) << ", " << p.clusters.size() << " cluster(s), "
-    << p.detections.size() << " detection(s), " << p.unknown_clusters.size() << " unknown (capture "
-    << e.result.capture_ms << " ms, segmentation " << p.segmentation_ms << " ms, detection "
-    << p.detection_ms << " ms)";
-  if (p.table_status == TableTopStatus::kNoPlane)
-    return e.Fail(FailureCause::kNoCluster, "no table plane; " + d.str());
-  if (p.clusters.empty())
-    return e.Fail(FailureCause::kNoCluster, "nothing on the table; " + d.str());
-  if (p.detections.empty())
-    return e.Fail(FailureCause::kNoDetection, "no model matched; " + d.str());
-  for (const ObjectDetection& od : p.detections) {
-    d << "; " << od.object << " " << od.score << (od.turned_over ? " (turned over)" : "");
-  }
-  e.End(d.str());
-  return true;
 }
 
 bool GraspPipeline::SelectFor(Episode& e, size_t k, std::string& reason) {

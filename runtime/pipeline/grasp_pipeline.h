@@ -11,7 +11,9 @@
 //   perceive  capture a frame (a dropped frame, one with no returns or with
 //             more than 1 - min_valid_fraction of its pixels missing is
 //             captured again, up to max_capture_attempts); segment the table
-//             top; detect every cluster against every model.
+//             top; detect every cluster against every model; a frame that
+//             shows no table, no cluster or no match is taken again (up to
+//             max_capture_attempts frames).
 //                                 no usable frame | no cluster | no detection
 //   select    grasps of the best detection in W, the paper's rule plus
 //             table, clutter and reachability checks; falls back to the next
@@ -114,7 +116,8 @@ struct PipelineOptions {
   // Faults and recovery.
   int max_capture_attempts = 3;            // frames tried before "no usable frame"
   double capture_retry_wait = 1.0 / 30.0;  // s between frames (the Xtion's 30 Hz)
-  double min_valid_fraction = 0.5;       // a frame with fewer returns than this fraction is damaged
+  double min_valid_fraction = 0.6;       // fewer returns than this fraction of the pixels: damaged
+                                         // (a table-top view returns on about 90 %)
   double verify_move_threshold = 0.015;  // m the target may have moved before it is re-planned
   int max_attempts = 3;                  // grasp attempts (a missed grasp or a slip is retried)
   double retreat_height = 0.10;          // m the tool backs off upwards before a new attempt
