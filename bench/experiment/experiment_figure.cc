@@ -102,12 +102,55 @@ void StagePanel(viz::Panel& p, const ExperimentSummary& s) {
   p.SetLimits(-0.6, static_cast<double>(std::size(stages)) - 0.4, -0.09 * top, 1.1 * top);
 }
 
+// With --faults: per fault kind, the share of the episodes it took effect in
+// that still succeeded (recovered) and that failed with the arm at rest and
+// no safety violation (safe end).
+void FaultPanel(viz::Panel& p, const ExperimentSummary& s) {
+  double x = 0.0;
+  for (const auto& [name, t] : s.faults) {
+    const double fired = std::max(t.fired, 1);
+    p.Bars({x - 0.18}, {100.0 * t.recovered / fired}, 0.34, viz::Palette(2),
+           x == 0.0 ? "recovered" : "");
+    p.Bars({x + 0.18}, {100.0 * t.safe_ends / fired}, 0.34, viz::Palette(1),
+           x == 0.0 ? "failed, safe end" : "");
+    p.Text(x - 0.45, -8.0, name, viz::kBlack, 9.0);
+    p.Text(x - 0.4, 104.0, std::to_string(t.recovered) + "/" + std::to_string(t.fired), viz::kBlack,
+           10.0);
+    x += 1.0;
+  }
+  p.SetTitle("faults: recovered / took effect");
+  p.SetLabels("fault", "%");
+  p.SetLimits(-0.6, std::max(x, 1.0) - 0.4, -12.0, 112.0);
+}
+
+// The safety invariants' violations over every control step of the run.
+void SafetyPanel(viz::Panel& p, const ExperimentSummary& s) {
+  int most = 1;
+  for (const int v : s.safety_violations) most = std::max(most, v);
+  for (int i = 0; i < kNumSafetyInvariants; ++i) {
+    const double y = kNumSafetyInvariants - 1.0 - i;
+    const int v = s.safety_violations[i];
+    if (v > 0) {
+      p.Polygon({0.0, 1.0 * v, 1.0 * v, 0.0}, {y - 0.3, y - 0.3, y + 0.3, y + 0.3}, viz::Palette(3),
+                viz::Palette(3));
+    }
+    p.Text(-0.75 * most, y - 0.1, ToString(static_cast<SafetyInvariant>(i)), viz::kBlack, 10.0);
+    p.Text(v + 0.02 * most, y - 0.1, std::to_string(v), viz::kBlack, 10.0);
+  }
+  p.SetTitle("safety violations: " + std::to_string(s.total_safety_violations()) + " in " +
+             std::to_string(s.safety_checks) + " checks; arm at rest after " +
+             std::to_string(s.episodes_at_rest) + "/" + std::to_string(s.total.episodes));
+  p.SetLabels("violations", "");
+  p.SetLimits(-0.8 * most, 1.15 * most, -0.7, kNumSafetyInvariants - 0.3);
+}
+
 }  // namespace
 
 void WriteExperimentFigure(const ExperimentSummary& summary, const std::filesystem::path& png) {
   KG_CHECK_ARG(!summary.episodes.empty() && summary.total.episodes > 0,
                "WriteExperimentFigure: no episodes");
-  viz::Figure fig(1400, 900, 2, 2);
+  const bool faults = !summary.faults.empty();
+  viz::Figure fig(1400, faults ? 1350 : 900, faults ? 3 : 2, 2);
   fig.SetTitle("kgrasp experiment: " + std::to_string(summary.total.successes) + " of " +
                std::to_string(summary.total.episodes) + " episodes succeeded (" +
                Percent(summary.total.rate()) + ")");
@@ -115,6 +158,10 @@ void WriteExperimentFigure(const ExperimentSummary& summary, const std::filesyst
   CausePanel(fig.panel(0, 1), summary);
   LatencyPanel(fig.panel(1, 0), summary);
   StagePanel(fig.panel(1, 1), summary);
+  if (faults) {
+    FaultPanel(fig.panel(2, 0), summary);
+    SafetyPanel(fig.panel(2, 1), summary);
+  }
   WriteFileAtomically(png, fig.EncodePng());
 }
 

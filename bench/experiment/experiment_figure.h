@@ -3,7 +3,8 @@
 // panels: success rate per object with its 95% Wilson interval; episodes
 // per failure cause; perception-to-first-motion latency (thread CPU time)
 // per episode, by object, against the 50 ms goal; median and p95 time of
-// each perception stage.
+// each perception stage. With faults injected, two more: each fault kind's
+// recovered and safely ended shares, and the safety invariants' violations.
 
 #include <filesystem>
 
