@@ -33,7 +33,7 @@ namespace {
 const BundleCompilerOptions
     kDefaults;  // the compiler's defaults, as `kgrasp bundle build` uses them
 
-// An arm that is where it was last commanded (no dynamics). While `measuring`,
+// An arm that is where it was last commanded (no dynamics). While measuring,
 // it counts the control ticks (CommandPositions calls) and the largest
 // number of heap allocations the calling thread made between two of them:
 // one pass of the pipeline's control loop.
@@ -46,10 +46,7 @@ class KinematicArm : public Arm {
   JointVector velocities() const override { return JointVector::Zero(); }
   CommandStatus CommandPositions(const JointVector& q) override {
     q_ = q;
-    if (!measuring) {
-      counting_ = false;
-      return CommandStatus::kAccepted;
-    }
+    if (!measuring_) return CommandStatus::kAccepted;
     const std::size_t now = testing::ThreadAllocations();
     if (counting_) worst_tick_allocations = std::max(worst_tick_allocations, now - last_);
     counting_ = true;  // from the second tick of a measured stretch on
@@ -61,7 +58,12 @@ class KinematicArm : public Arm {
     return X_WB_ * kinematics_.ToolPose(q);
   }
 
-  bool measuring = false;
+  // Counting on or off; a stretch counts from its second tick on (what
+  // happens between two stretches is not a control tick).
+  void SetMeasuring(bool on) {
+    measuring_ = on;
+    if (!on) counting_ = false;
+  }
   int ticks = 0;
   std::size_t worst_tick_allocations = 0;
 
@@ -70,6 +72,7 @@ class KinematicArm : public Arm {
   Pose X_WB_;
   JointVector q_;
   std::size_t last_ = 0;
+  bool measuring_ = false;
   bool counting_ = false;
 };
 
@@ -274,14 +277,17 @@ TEST_F(GraspPipelineTest, AReachTickDoesNotAllocate) {
       pipeline_->Run(camera, arm, gripper, clock, rng, [&](const StageRecord& s) {
         // On from the end of select (or of the target check before the
         // final approach) to the end of the reach's stretch.
-        arm.measuring =
-            (s.state == EpisodeState::kSelect || s.state == EpisodeState::kVerify) && !s.failed;
+        arm.SetMeasuring((s.state == EpisodeState::kSelect || s.state == EpisodeState::kVerify) &&
+                         !s.failed);
       });
   const StageRecord* reach = r.Stage(EpisodeState::kReach);
   ASSERT_NE(reach, nullptr) << r.detail;
   EXPECT_FALSE(reach->failed) << reach->detail;
   EXPECT_GT(arm.ticks, 1000) << reach->detail;
-  EXPECT_EQ(arm.worst_tick_allocations, 0u) << "over " << arm.ticks << " reach ticks";
+  std::string stages;
+  for (const StageRecord& st : r.stages)
+    stages += std::string(ToString(st.state)) + ": " + st.detail + "\n";
+  EXPECT_EQ(arm.worst_tick_allocations, 0u) << "over " << arm.ticks << " reach ticks\n" << stages;
 }
 
 TEST_F(GraspPipelineTest, RebuildingAnUpToDateBundleIsSkipped) {
