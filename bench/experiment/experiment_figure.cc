@@ -1,6 +1,7 @@
 #include "bench/experiment/experiment_figure.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <string>
 #include <vector>
@@ -113,14 +114,14 @@ void FaultPanel(viz::Panel& p, const ExperimentSummary& s) {
            x == 0.0 ? "recovered" : "");
     p.Bars({x + 0.18}, {100.0 * t.safe_ends / fired}, 0.34, viz::Palette(1),
            x == 0.0 ? "failed, safe end" : "");
-    p.Text(x - 0.45, -8.0, name, viz::kBlack, 9.0);
+    p.Text(x - 0.45, x == std::floor(x / 2.0) * 2.0 ? -5.0 : -10.0, name, viz::kBlack, 9.0);
     p.Text(x - 0.4, 104.0, std::to_string(t.recovered) + "/" + std::to_string(t.fired), viz::kBlack,
            10.0);
     x += 1.0;
   }
   p.SetTitle("faults: recovered / took effect");
   p.SetLabels("fault", "%");
-  p.SetLimits(-0.6, std::max(x, 1.0) - 0.4, -12.0, 112.0);
+  p.SetLimits(-0.6, std::max(x, 1.0) - 0.4, -14.0, 112.0);
 }
 
 // The safety invariants' violations over every control step of the run.

@@ -240,8 +240,7 @@ EpisodeResult GraspPipeline::Run(Camera& camera, Arm& arm, Gripper& gripper, Con
 }
 
 bool GraspPipeline::CaptureFrame(Episode& e, std::string& retried) {
-  std::string& damaged = retried;
-  damaged.clear();
+  retried.clear();
   for (int attempt = 1;; ++attempt) {
     const auto t0 = WallClock::now();
     e.camera.Capture(cloud_C_);
@@ -258,13 +257,13 @@ bool GraspPipeline::CaptureFrame(Episode& e, std::string& retried) {
           << 100.0 * (1.0 - static_cast<double>(valid) / static_cast<double>(cloud_C_.size()))
           << "% of its pixels missing";
     } else {
-      if (!damaged.empty()) damaged += "; frame " + std::to_string(attempt) + " usable";
+      if (!retried.empty()) retried += "; frame " + std::to_string(attempt) + " usable";
       break;
     }
     ++e.result.frames_retried;
-    damaged += (damaged.empty() ? "" : "; ") + why.str();
+    retried += (retried.empty() ? "" : "; ") + why.str();
     if (attempt >= options_.max_capture_attempts) {
-      return e.Fail(FailureCause::kSensorFailure, damaged);
+      return e.Fail(FailureCause::kSensorFailure, retried);
     }
     e.clock.Advance(options_.capture_retry_wait);
   }

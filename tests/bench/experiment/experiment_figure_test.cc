@@ -42,6 +42,30 @@ TEST(ExperimentFigureTest, WritesAPng) {
   EXPECT_GT(std::filesystem::file_size(png), 10000u);
 }
 
+// With faults the picture has a third row (fault recovery, safety
+// violations): taller than the four-panel one.
+TEST(ExperimentFigureTest, FaultsAddARowOfPanels) {
+  const auto dir = testing::FreshTempDir("experiment_figure_faults");
+  ExperimentSummary s = TwoObjectSummary();
+  WriteExperimentFigure(s, dir / "plain.png");
+  FaultTally& t = s.faults["lift_slip"];
+  t.episodes = t.fired = 3;
+  t.recovered = 2;
+  t.safe_ends = 1;
+  t.failure_causes["slip"] = 1;
+  s.safety_violations[static_cast<int>(SafetyInvariant::kTable)] = 1;
+  s.safety_checks = 1000;
+  WriteExperimentFigure(s, dir / "faults.png");
+  auto height = [](const std::filesystem::path& png) {
+    std::ifstream in(png, std::ios::binary);
+    unsigned char h[24] = {};
+    in.read(reinterpret_cast<char*>(h), 24);  // IHDR: height at bytes 20-23, big-endian
+    return (h[20] << 24) | (h[21] << 16) | (h[22] << 8) | h[23];
+  };
+  EXPECT_EQ(height(dir / "plain.png"), 900);
+  EXPECT_EQ(height(dir / "faults.png"), 1350);
+}
+
 TEST(ExperimentFigureTest, NoEpisodesIsAnError) {
   const auto png = testing::FreshTempDir("experiment_figure_empty") / "experiment.png";
   EXPECT_THROW(WriteExperimentFigure(ExperimentSummary(), png), ArgumentError);
