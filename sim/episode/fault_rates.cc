@@ -36,13 +36,13 @@ FaultRates ParseFaultRates(const std::string& text) {
     const std::string name = item.substr(0, colon);
     if (name == "all") {
       if (colon != std::string::npos)
-        throw InputError("--faults: 'all' takes no rate (one fault in every episode)");
+        throw InputError("'all' takes no rate (one fault in every episode)");
       out.all = true;
       continue;
     }
     const std::optional<FaultKind> kind = FaultKindFromString(name);
     if (!kind) {
-      throw InputError("--faults: unknown fault '" + name + "' (known: " + KnownKinds() + ")");
+      throw InputError("unknown fault '" + name + "' (known: " + KnownKinds() + ")");
     }
     double rate = 1.0;
     if (colon != std::string::npos) {
@@ -50,18 +50,16 @@ FaultRates ParseFaultRates(const std::string& text) {
       char* end = nullptr;
       rate = std::strtod(r.c_str(), &end);
       if (r.empty() || *end != '\0' || !(rate >= 0.0 && rate <= 1.0)) {
-        throw InputError("--faults: the rate of '" + name + "' must be a number in [0, 1], got '" +
-                         r + "'");
+        throw InputError("the rate of '" + name + "' must be a number in [0, 1], got '" + r + "'");
       }
     }
     for (const auto& [k, unused] : out.rates) {
-      if (k == *kind) throw InputError("--faults: '" + name + "' is named twice");
+      if (k == *kind) throw InputError("'" + name + "' is named twice");
     }
     out.rates.emplace_back(*kind, rate);
   }
-  if (items == 0) throw InputError("--faults: empty list (known: " + KnownKinds() + ")");
-  if (out.all && items > 1)
-    throw InputError("--faults: 'all' cannot be combined with other faults");
+  if (items == 0) throw InputError("empty list (known: " + KnownKinds() + ")");
+  if (out.all && items > 1) throw InputError("'all' cannot be combined with other faults");
   return out;
 }
 
