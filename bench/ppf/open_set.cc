@@ -93,10 +93,9 @@ OpenSetResult RunOpenSet(const std::vector<std::shared_ptr<const PpfModel>>& mod
         if (ci.has_candidate) {
           t.candidate = ci.candidate;
           t.score = ci.verification.score;
-          t.support = ci.verification.support;
-          t.explained = ci.verification.explained;
-          t.violation = ci.verification.violation;
-          t.size_ok = ci.verification.size_ok;
+          t.fit = ci.verification;
+          t.tilt = AngleBetween(ci.X_SO.linear().col(2), table.normal().cast<double>());
+          t.snapped = ci.snapped;
           if (is_known && ci.candidate == object.name) {
             const PpfModel& m = *models[model_of.at(object.name)];
             t.pose_correct =
@@ -166,16 +165,26 @@ nlohmann::json OpenSetJson(const OpenSetResult& result) {
     j["roc"].push_back(RatesJson(RatesAt(result, i * kRocStep)));
   j["trials"] = nlohmann::json::array();
   for (const OpenSetTrial& t : result.trials) {
-    j["trials"].push_back({{"object", t.object},
-                           {"known", t.known},
-                           {"segmented", t.segmented},
-                           {"candidate", t.candidate},
-                           {"score", t.score},
-                           {"pose_correct", t.pose_correct},
-                           {"support", t.support},
-                           {"explained", t.explained},
-                           {"violation", t.violation},
-                           {"size_ok", t.size_ok}});
+    j["trials"].push_back(
+        {{"object", t.object},
+         {"known", t.known},
+         {"segmented", t.segmented},
+         {"candidate", t.candidate},
+         {"score", t.score},
+         {"pose_correct", t.pose_correct},
+         {"tilt_deg", t.tilt * 180 / M_PI},
+         {"snapped", t.snapped},
+         {"support", t.fit.support},
+         {"explained", t.fit.explained},
+         {"violation", t.fit.violation},
+         {"size_ok", t.fit.size_ok},
+         {"extent_ok", t.fit.extent_ok},
+         {"model_extent_m", {t.fit.model_extent.x(), t.fit.model_extent.y()}},
+         {"cluster_extent_m", {t.fit.cluster_extent.x(), t.fit.cluster_extent.y()}},
+         {"model_top_m", t.fit.model_top},
+         {"cluster_top_m", t.fit.cluster_top},
+         {"model_bottom_m", t.fit.model_bottom},
+         {"cluster_bottom_m", t.fit.cluster_bottom}});
   }
   j["seconds"] = result.seconds;
   return j;

@@ -40,8 +40,9 @@ struct OpenSetTrial {
   std::string candidate;      // best candidate's model ("" when no pose was proposed)
   double score = 0;           // its verification score
   bool pose_correct = false;  // the candidate is the object and its pose passes bench ppf's test
-  double support = 0, explained = 0, violation = 0;
-  bool size_ok = false;
+  SceneFit fit;               // the candidate's verification (its figures and gates)
+  double tilt = 0;            // radians, its z axis against the table normal
+  bool snapped = false;       // it stood and was snapped onto the table
 };
 
 struct OpenSetRates {

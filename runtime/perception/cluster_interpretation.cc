@@ -18,6 +18,24 @@ bool StandsOnTable(const Pose& X_SO, const Plane& table, const InterpretationOpt
              options.upright_max_gap;
 }
 
+// Height of the model's lowest surface point above the table at pose X_SO.
+float LowestPoint(const PpfModel& model, const Pose& X_SO, const Plane& table) {
+  const Eigen::Vector3f n_O = X_SO.linear().transpose().cast<float>() * table.normal();
+  const Eigen::Matrix3Xf& P = model.refine_points();
+  const float lowest = P.cols() > 0 ? (n_O.transpose() * P).minCoeff() : 0.0f;
+  return lowest + table.signedDistance(X_SO.translation().cast<float>());
+}
+
+// True for a pose upside down on the table: z axis within upright_max_tilt
+// of the table's downward normal and the model's lowest point within
+// upright_max_gap of the plane (a cup or bowl put down on its rim).
+bool RestsOnItsTop(const PpfModel& model, const Pose& X_SO, const Plane& table,
+                   const InterpretationOptions& options) {
+  return AngleBetween(X_SO.linear().col(2), -table.normal().cast<double>()) <=
+             options.upright_max_tilt &&
+         std::abs(LowestPoint(model, X_SO, table)) <= options.upright_max_gap;
+}
+
 // The pose turned over about the model's centre, refined and scored: for a
 // can nearly alike at both ends, standing on its top, whose upright pose the
 // votes missed. Empty when the model is not symmetric about z or the best
@@ -124,12 +142,18 @@ ClusterInterpretation InterpretCluster(const Detector& detector, const Detection
     const Candidate* best_standing = nullptr;
     for (Candidate& c : candidates) {
       c.X_SO = c.detection.X_SO;
-      if (table && options.snap_to_table && StandsOnTable(c.X_SO, *table, options)) {
+      if (table && options.snap_to_table) {
         const Eigen::Vector3d n = table->normal().cast<double>().normalized();
         const Eigen::Vector3d p = c.X_SO.translation();
-        c.X_SO = MakePose(FrameFromZ(n, c.X_SO.linear().col(0)),
-                          p - static_cast<double>(table->signedDistance(p.cast<float>())) * n);
-        c.snapped = true;
+        if (StandsOnTable(c.X_SO, *table, options)) {
+          c.X_SO = MakePose(FrameFromZ(n, c.X_SO.linear().col(0)),
+                            p - static_cast<double>(table->signedDistance(p.cast<float>())) * n);
+          c.snapped = true;
+        } else if (RestsOnItsTop(model, c.X_SO, *table, options)) {
+          c.X_SO = MakePose(FrameFromZ(-n, c.X_SO.linear().col(0)), p);
+          c.X_SO.translation() -= static_cast<double>(LowestPoint(model, c.X_SO, *table)) * n;
+          c.snapped = true;
+        }
       }
       c.fit = scene.Verify(model, c.X_SO, options.verification);
       for (int k = 1; yaw_matters && k < options.yaw_steps; ++k) {

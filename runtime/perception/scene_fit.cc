@@ -47,6 +47,13 @@ double MedianSpacing(const Eigen::Matrix3Xf& points) {
   return spacing[spacing.size() / 2];
 }
 
+// The value at fraction q of the sorted values (reorders them).
+float Percentile(std::vector<float>& values, double q) {
+  const std::size_t k = std::min(values.size() - 1, static_cast<std::size_t>(q * values.size()));
+  std::nth_element(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(k), values.end());
+  return values[k];
+}
+
 }  // namespace
 
 bool SceneFitOptions::IsValid(std::string* error) const {
@@ -59,8 +66,12 @@ bool SceneFitOptions::IsValid(std::string* error) const {
     why << "max_model_points and max_cluster_points must be >= 1";
   else if (!(height_tolerance >= 0) || !(height_tolerance_rel >= 0) || !(max_sink >= 0))
     why << "height_tolerance, height_tolerance_rel and max_sink must not be negative";
+  else if (!(max_sunk_fraction >= 0 && max_sunk_fraction <= 1))
+    why << "max_sunk_fraction must be in [0, 1], got " << max_sunk_fraction;
   else if (min_observed < 1)
     why << "min_observed must be >= 1, got " << min_observed;
+  else if (!(extent_tolerance >= 0) || !(extent_tolerance_rel >= 0))
+    why << "extent_tolerance and extent_tolerance_rel must not be negative";
   if (why.tellp() == 0) return true;
   if (error) *error = why.str();
   return false;
@@ -93,13 +104,25 @@ SceneFitter::SceneFitter(const PointCloud& cloud, const std::vector<int>& cluste
   down_ = forward_.cross(right_);
   depth_ = (centroid - viewpoint_).dot(forward_);
   spacing_ = MedianSpacing(cluster_);
+  axis_[0] = right_;
+  axis_[1] = down_;
   if (table_) {
+    const Eigen::Vector3f across = forward_.cross(table_->normal());
+    if (across.norm() > 0.1f) {
+      axis_[0] = across.normalized();
+      axis_[1] = axis_[0].cross(forward_);
+    }
     std::vector<float> heights(cluster.size());
     for (std::size_t k = 0; k < cluster.size(); ++k)
       heights[k] = table_->signedDistance(cluster_.col(static_cast<Eigen::Index>(k)));
-    const std::size_t q = (heights.size() * 98) / 100;
-    std::nth_element(heights.begin(), heights.begin() + q, heights.end());
-    cluster_top_ = heights[q];
+    cluster_top_ = Percentile(heights, 0.98);
+    cluster_bottom_ = Percentile(heights, 0.02);
+  }
+  std::vector<float> across(cluster.size());
+  for (int a = 0; a < 2; ++a) {
+    for (std::size_t k = 0; k < cluster.size(); ++k)
+      across[k] = Across(cluster_.col(static_cast<Eigen::Index>(k)), a);
+    cluster_extent_[a] = Percentile(across, 0.99) - Percentile(across, 0.01);
   }
 
   // The cluster's extent in the image, widened by `reach` at its depth.
@@ -124,6 +147,12 @@ SceneFitter::SceneFitter(const PointCloud& cloud, const std::vector<int>& cluste
   }
 }
 
+float SceneFitter::Across(const Eigen::Vector3f& p, int k) const {
+  const Eigen::Vector3f d = p - viewpoint_;
+  const float z = d.dot(forward_);
+  return static_cast<float>(depth_) * d.dot(axis_[k]) / std::max(z, 1e-3f);
+}
+
 SceneFit SceneFitter::Verify(const PpfModel& model, const Pose& X_SO,
                              const SceneFitOptions& options) const {
   std::string why;
@@ -146,14 +175,21 @@ SceneFit SceneFitter::Verify(const PpfModel& model, const Pose& X_SO,
     float u, v, depth;
   };
   std::vector<ModelPoint> facing;
-  float top = -kInf;
+  float top = -kInf, bottom = kInf;
+  Eigen::Vector2f lo(kInf, kInf), hi(-kInf, -kInf);
   int tested = 0, sunk = 0;
   for (Eigen::Index i = 0; i < P.cols(); i += stride) {
     const Eigen::Vector3f p = R * P.col(i) + t;
     ++tested;
+    for (int a = 0; a < 2; ++a) {
+      const float s = Across(p, a);
+      lo[a] = std::min(lo[a], s);
+      hi[a] = std::max(hi[a], s);
+    }
     if (table_) {
       const float h = table_->signedDistance(p);
       top = std::max(top, h);
+      bottom = std::min(bottom, h);
       if (h < -static_cast<float>(options.max_sink)) ++sunk;
     }
     const Eigen::Vector3f d = p - viewpoint_;
@@ -161,11 +197,21 @@ SceneFit SceneFitter::Verify(const PpfModel& model, const Pose& X_SO,
     if (z <= 0 || (R * N.col(i)).dot(d) >= 0) continue;
     facing.push_back({d.dot(right_) / z, d.dot(down_) / z, z});
   }
+  out.cluster_extent = cluster_extent_;
+  if (tested > 0) out.model_extent = (hi - lo).cast<double>();
+  for (int a = 0; a < 2; ++a) {
+    out.extent_ok = out.extent_ok && out.cluster_extent[a] <=
+                                         out.model_extent[a] * (1 + options.extent_tolerance_rel) +
+                                             options.extent_tolerance;
+  }
   if (table_) {
     out.model_top = top;
     out.cluster_top = cluster_top_;
+    out.model_bottom = bottom;
+    out.cluster_bottom = cluster_bottom_;
+    out.sunk = tested > 0 ? static_cast<double>(sunk) / tested : 0.0;
     const double allowed = std::max(options.height_tolerance, options.height_tolerance_rel * top);
-    out.size_ok = std::abs(top - cluster_top_) <= allowed;
+    out.size_ok = std::abs(top - cluster_top_) <= allowed && out.sunk <= options.max_sunk_fraction;
   }
   if (facing.empty()) return out;
 
@@ -240,10 +286,9 @@ SceneFit SceneFitter::Verify(const PpfModel& model, const Pose& X_SO,
     }
   }
   out.observed = confirmed + violated + contradicted;
-  const double sunk_fraction = tested > 0 ? static_cast<double>(sunk) / tested : 0.0;
   if (out.observed > 0) {
     out.support = static_cast<double>(confirmed) / out.observed;
-    out.violation = static_cast<double>(violated) / out.observed + sunk_fraction;
+    out.violation = static_cast<double>(violated) / out.observed + out.sunk;
   }
 
   // The share of the cluster the model explains.
@@ -258,8 +303,8 @@ SceneFit SceneFitter::Verify(const PpfModel& model, const Pose& X_SO,
     if (model.refine_tree().Nearest(R_OS * cluster_.col(k) + t_OS, tol * tol, &d2) >= 0) ++near;
   }
   out.explained = total > 0 ? static_cast<double>(near) / total : 0.0;
-  if (out.size_ok && out.observed >= options.min_observed)
-    out.score = out.support * out.explained * std::max(0.0, 1.0 - sunk_fraction);
+  if (out.size_ok && out.extent_ok && out.observed >= options.min_observed)
+    out.score = out.support * out.explained;
   return out;
 }
 

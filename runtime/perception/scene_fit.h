@@ -18,8 +18,17 @@
 //   explained   the fraction of the cluster's points within `tolerance` of
 //               the model surface
 //   size gate   with a table: the model's top above the table against the
-//               cluster's, both ways (a model too tall or too short fails)
-//   score       support x explained (0 when the size gate fails)
+//               cluster's, both ways (a model too tall or too short fails),
+//               and no more than a trace of the model sunk into the table (a
+//               rigid object rests on it: a can upside down in a wider jar's
+//               cluster reaches through the table top)
+//   extent gate the cluster's extent across the line of sight, on both axes
+//               of the image (across the table and up it), against the
+//               model's silhouette at this pose: a cluster wider than the
+//               silhouette (a jar 40 % wider than the can) is not that model
+//               at any pose; a narrower one may be occluded and is left to
+//               support
+//   score       support x explained (0 when a gate fails)
 //
 // The line-of-sight image is a local pinhole projection about the direction
 // from the viewpoint to the cluster, with bins of about two of the cluster's
@@ -46,8 +55,14 @@ struct SceneFitOptions {
   int max_cluster_points = 600;       // cluster points tested for `explained` (evenly strided)
   double height_tolerance = 0.015;    // metres: size gate, |model top - cluster top| allowed ...
   double height_tolerance_rel = 0.2;  // ... or this fraction of the model's height, the larger
-  double max_sink = 0.015;            // metres: model surface allowed below the table plane
+  double max_sink = 0.008;            // metres: model surface this far below the table is sunk
+  double max_sunk_fraction = 0.01;    // more sunk model surface fails the size gate
   int min_observed = 30;              // model points with a verdict needed for any score
+  // Extent gate: the cluster's extent (1st to 99th percentile) on an image
+  // axis may exceed the model silhouette's by this much (metres, sensor
+  // noise and edge pixels) ...
+  double extent_tolerance = 0.01;
+  double extent_tolerance_rel = 0.1;  // ... plus this fraction of the silhouette's extent
   bool IsValid(std::string* error) const;
 };
 
@@ -55,10 +70,17 @@ struct SceneFit {
   double support = 0;
   double violation = 0;
   double explained = 0;
-  double score = 0;  // support x explained, 0 when !size_ok
-  bool size_ok = true;
+  double score = 0;                       // support x explained, 0 when !size_ok or !extent_ok
+  bool size_ok = true;                    // the height and sink tests of the size gate
+  double sunk = 0;                        // share of the model's surface sunk into the table
   double model_top = 0, cluster_top = 0;  // metres above the table (0 without one)
-  int visible = 0;                        // model points facing the viewpoint and not self-occluded
+  double model_bottom = 0, cluster_bottom = 0;  // metres above the table (0 without one)
+  bool extent_ok = true;
+  // Metres at the cluster's depth, across the line of sight: (across the
+  // table, up the table; without a table two perpendicular image axes).
+  Eigen::Vector2d model_extent = Eigen::Vector2d::Zero();    // the silhouette at this pose
+  Eigen::Vector2d cluster_extent = Eigen::Vector2d::Zero();  // 1st to 99th percentile
+  int visible = 0;   // model points facing the viewpoint and not self-occluded
   int observed = 0;  // of those, with a verdict (confirmed, violated or contradicted)
   double bin = 0;    // metres: line-of-sight image bin at the cluster's depth
 };
@@ -87,13 +109,18 @@ class SceneFitter {
     float u, v, depth;
     bool in_cluster;
   };
+  // Image coordinate of a point on axis k, metres at the cluster's depth.
+  float Across(const Eigen::Vector3f& p, int k) const;
   Eigen::Vector3f viewpoint_, forward_, right_, down_;
+  Eigen::Vector3f axis_[2];  // extent axes: across the table (or right_), then up it (or down_)
   std::optional<Eigen::Hyperplane<float, 3>> table_;
   std::vector<Projected> scene_;  // cloud points near the cluster in the image
   Eigen::Matrix3Xf cluster_;      // (3 x <= max) cluster points, evenly strided
   double spacing_ = 0;            // metres: median nearest-neighbour distance in the cluster
   double depth_ = 0;              // metres: the cluster centroid's depth along forward_
   float cluster_top_ = 0;         // metres above the table (98th percentile)
+  float cluster_bottom_ = 0;      // metres above the table (2nd percentile)
+  Eigen::Vector2d cluster_extent_ = Eigen::Vector2d::Zero();
 };
 
 }  // namespace kg
