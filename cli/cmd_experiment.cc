@@ -1,8 +1,11 @@
 // kgrasp experiment --objects LIST --trials N --seed S --json FILE [--png FILE]
 //   [--bundles DIR] [--push-fraction F] [--no-noise] [--reach cds|line]
+//   [--distractors N]
 // Randomised simulated grasping episodes (object pose, camera noise, optional
 // pushes mid-reach) and their statistics: success rate per object with 95%
 // Wilson intervals, failure causes, detection accuracy, time per stage.
+// With --distractors N (the mixed-scene experiment) N unknown objects stand
+// beside the target; --png then also draws <png>_distractors.png.
 
 #include <cstdio>
 #include <filesystem>
@@ -10,6 +13,7 @@
 #include <iostream>
 #include <memory>
 
+#include "bench/experiment/distractor_figure.h"
 #include "bench/experiment/experiment.h"
 #include "bench/experiment/experiment_figure.h"
 #include "cli/command_registry.h"
@@ -33,6 +37,7 @@ struct Options {
   std::string reach = "cds";
   double push_fraction = 0.0;
   bool no_noise = false;
+  int distractors = 0;
 };
 
 int Run(const Options& opt) {
@@ -42,6 +47,7 @@ int Run(const Options& opt) {
   ex.trials = opt.trials;
   ex.seed = opt.seed;
   ex.push_fraction = opt.push_fraction;
+  ex.distractors = opt.distractors;
   ex.episode.camera.noise.enabled = !opt.no_noise;
   for (const std::string& name : ex.objects) {
     if (library.Find(name) < 0)
@@ -69,6 +75,12 @@ int Run(const Options& opt) {
   if (!opt.png.empty()) {
     WriteExperimentFigure(s, opt.png);
     std::cout << "wrote " << opt.png << "\n";
+    if (s.with_distractors.episodes > 0) {
+      std::filesystem::path mixed(opt.png);
+      mixed.replace_filename(mixed.stem().string() + "_distractors.png");
+      WriteDistractorFigure(s, mixed);
+      std::cout << "wrote " << mixed.string() << "\n";
+    }
   }
   return 0;
 }
@@ -96,6 +108,11 @@ const Registrar kReg("experiment", TopLevelDescription("experiment"), [](CLI::Ap
       ->capture_default_str()
       ->check(CLI::Range(0.0, 1.0));
   app.add_flag("--no-noise", opt->no_noise, "turn the camera's depth noise off");
+  app.add_option("--distractors", opt->distractors,
+                 "unknown objects (kitchenware variants no bundle knows) beside the target in "
+                 "every episode")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
   return [opt] { return Run(*opt); };
 });
 

@@ -4,9 +4,11 @@
 #include <chrono>
 #include <cstdio>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <random>
 #include <sstream>
 
+#include "bench/experiment/distractor_set.h"
 #include "bench/stats/sample_stats.h"
 #include "runtime/arm/kuka_lwr4.h"
 #include "runtime/common/error.h"
@@ -40,10 +42,29 @@ std::string SpreadLine(const std::string& name, const Spread& s, const char* uni
   return buf;
 }
 
+// Seeds the distractor draw from the episode's seed (an own generator, so
+// that the episode's own draws stay those of an experiment without them).
+constexpr unsigned kDistractorSeedMix = 0x5bd1e995u;
+
+// The scene object whose position is nearest (on the table, xy) to X_WO.
+int NearestObject(const Scene& scene, const Pose& X_WO) {
+  int best = -1;
+  double best_d = 0;
+  for (std::size_t i = 0; i < scene.objects.size(); ++i) {
+    const double d = (scene.objects[i].X_WO.translation() - X_WO.translation()).head<2>().norm();
+    if (best < 0 || d < best_d) {
+      best = static_cast<int>(i);
+      best_d = d;
+    }
+  }
+  return best;
+}
+
 }  // namespace
 
 Scene RandomReachableScene(const GraspPipeline& pipeline, const std::vector<std::string>& objects,
-                           const ExperimentOptions& options, unsigned seed) {
+                           const ExperimentOptions& options, unsigned seed,
+                           const std::vector<SceneObject>& distractors) {
   const ModelLibrary& library = pipeline.library();
   const ArmModel arm = KukaLwr4(options.episode.world.gripper.X_GF().inverse());
   const GraspSelector reachability(arm, options.scene.X_WB, options.episode.world.gripper,
@@ -63,13 +84,15 @@ Scene RandomReachableScene(const GraspPipeline& pipeline, const std::vector<std:
     o.symmetry = library[m].symmetry();
     scene_objects.push_back(o);
   }
+  scene_objects.insert(scene_objects.end(), distractors.begin(), distractors.end());
   RandomSceneOptions scene_options = options.scene;
   scene_options.seed = seed;
   std::mt19937 rng(seed);
   try {
     return GenerateRandomScene(scene_objects, scene_options, [&](int i, const Pose& X_WO) {
-      return reachability.Select(*models[i], X_WO, table_W, arm.home, no_obstacles, rng)
-          .selected.has_value();
+      return i >= static_cast<int>(models.size()) ||
+             reachability.Select(*models[i], X_WO, table_W, arm.home, no_obstacles, rng)
+                 .selected.has_value();
     });
   } catch (const ArgumentError&) {
     // Hardly any pose of the reach region has a reachable grasp (a flat
@@ -100,6 +123,7 @@ bool ExperimentOptions::IsValid(std::string* error) const {
   if (trials < 1) return fail("trials must be at least 1");
   if (!(push_fraction >= 0.0 && push_fraction <= 1.0))
     return fail("push_fraction must be in [0, 1]");
+  if (distractors < 0) return fail("distractors must not be negative");
   if (!scene.IsValid(&why)) return fail("scene: " + why);
   if (!episode.IsValid(&why)) return fail("episode: " + why);
   return true;
@@ -112,6 +136,18 @@ std::string ExperimentSummary::Table() const {
   for (const auto& [name, c] : per_object) s << RateLine(name, c);
   s << RateLine("all", total);
   if (pushed.episodes > 0) s << RateLine("pushed", pushed);
+  if (with_distractors.episodes > 0) {
+    s << RateLine("w/ distractors", with_distractors)
+      << "distractors (unknown objects beside the target)  placed     named   grasped\n";
+    for (const auto& [name, c] : per_distractor) {
+      char buf[128];
+      std::snprintf(buf, sizeof(buf), "  %-46s %6d %9d %9d\n", name.c_str(), c.placed, c.named,
+                    c.grasped);
+      s << buf;
+    }
+    s << "  detections of a known object at a distractor: " << distractors_named
+      << "; grasps of a distractor: " << distractor_grasps << "\n";
+  }
   s << "failure causes\n";
   for (const auto& [cause, n] : failure_causes) {
     char buf[96];
@@ -182,7 +218,17 @@ std::string ExperimentSummary::ToJson(const ExperimentOptions& options) const {
                             {"seed", options.seed},
                             {"objects", options.objects},
                             {"push_fraction", options.push_fraction},
-                            {"camera_noise", options.episode.camera.noise.enabled}};
+                            {"camera_noise", options.episode.camera.noise.enabled},
+                            {"distractors_per_episode", options.distractors},
+                            {"distractor_episodes", with_distractors.episodes},
+                            {"distractor_episode_successes", with_distractors.successes},
+                            {"distractors_named", distractors_named},
+                            {"distractor_grasps", distractor_grasps}};
+  nlohmann::json per_distractor_json = nlohmann::json::object();
+  for (const auto& [name, c] : per_distractor) {
+    per_distractor_json[name] = {{"placed", c.placed}, {"named", c.named}, {"grasped", c.grasped}};
+  }
+  summary["per_distractor"] = per_distractor_json;
   nlohmann::json eps = nlohmann::json::array();
   for (const EpisodeRecord& e : episodes) {
     nlohmann::json stages = nlohmann::json::array();
@@ -212,6 +258,9 @@ std::string ExperimentSummary::ToJson(const ExperimentOptions& options) const {
                    {"reach_s", e.reach_s},
                    {"push_deflection_m", e.push_deflection},
                    {"wall_s", e.wall_s},
+                   {"distractors", e.distractors},
+                   {"distractors_named", e.distractors_named},
+                   {"grasped_distractor", e.grasped_distractor},
                    {"stages", stages}});
   }
   return nlohmann::json({{"summary", summary}, {"episodes", eps}}).dump(2);
@@ -225,6 +274,13 @@ ExperimentSummary RunExperiment(GraspPipeline& pipeline, const ExperimentOptions
   for (const std::string& name : options.objects) {
     KG_CHECK_ARG(library.Find(name) >= 0, "object '", name, "' is not in the model library");
   }
+  std::optional<DistractorSet> distractor_set;
+  if (options.distractors > 0) {
+    distractor_set.emplace(library);
+    KG_CHECK_ARG(options.distractors <= distractor_set->size(),
+                 "distractors: ", options.distractors, " asked, ", distractor_set->size(),
+                 " unknown objects available");
+  }
   const auto wall0 = std::chrono::steady_clock::now();
   ExperimentSummary sum;
   for (FailureCause c : AllFailureCauses()) sum.failure_causes[ToString(c)] = 0;
@@ -236,7 +292,14 @@ ExperimentSummary RunExperiment(GraspPipeline& pipeline, const ExperimentOptions
     rec.index = k;
     rec.object = options.objects[k % options.objects.size()];
     rec.seed = static_cast<unsigned>(rng());
-    const Scene scene = RandomReachableScene(pipeline, {rec.object}, options, rec.seed);
+    std::vector<SceneObject> distractors;
+    if (distractor_set) {
+      std::mt19937 draw(rec.seed ^ kDistractorSeedMix);
+      distractors = distractor_set->Draw(options.distractors, draw);
+      for (const SceneObject& d : distractors) rec.distractors.push_back(d.name);
+    }
+    const Scene scene =
+        RandomReachableScene(pipeline, {rec.object}, options, rec.seed, distractors);
     SimEpisodeOptions episode = options.episode;
     rec.pushed = std::uniform_real_distribution<double>(0.0, 1.0)(rng) < options.push_fraction;
     if (rec.pushed) episode.push = options.push;
@@ -265,6 +328,21 @@ ExperimentSummary RunExperiment(GraspPipeline& pipeline, const ExperimentOptions
     rec.hold_s = sim_s(EpisodeState::kHold);
     rec.push_deflection = r.push_deflection;
     rec.wall_s = r.wall_s;
+    if (!distractors.empty()) {
+      for (const ObjectDetection& d : p.perception.detections) {
+        const int i = NearestObject(scene, d.X_WO);
+        if (i < 1) continue;
+        ++rec.distractors_named;
+        ++sum.per_distractor[scene.objects[i].name].named;
+      }
+      rec.grasped_distractor = p.grasp.has_value() && r.true_object >= 1;
+      if (rec.grasped_distractor) ++sum.per_distractor[r.true_name].grasped;
+      for (const std::string& name : rec.distractors) ++sum.per_distractor[name].placed;
+      ++sum.with_distractors.episodes;
+      sum.with_distractors.successes += rec.success;
+      sum.distractors_named += rec.distractors_named;
+      sum.distractor_grasps += rec.grasped_distractor;
+    }
 
     SuccessCount& per = sum.per_object[rec.object];
     ++per.episodes;

@@ -8,7 +8,12 @@
 // Episode k uses the seed mix(seed, k): it places the object (uniform over
 // the reach region, any yaw, where at least one of its grasps is reachable
 // at its true pose; see RandomReachableScene), seeds the camera noise, the
-// push and the pipeline's IK.
+// push and the pipeline's IK. With `distractors` > 0 (the mixed-scene
+// experiment) that many unknown objects (distractor_set.h, drawn with a
+// generator seeded from the episode's seed) stand beside the target,
+// placed after it without the reachability test; the summary counts the
+// detections of a known object at a distractor and the grasps selected on
+// one (the pipeline must make none).
 
 #include <functional>
 #include <map>
@@ -31,6 +36,7 @@ struct ExperimentOptions {
   PushOptions push;            // the push of those episodes
   RandomSceneOptions scene;    // table, arm base at the table top, reach region
   SimEpisodeOptions episode;   // physics at 1 kHz, camera noise on, ground-truth tolerances
+  int distractors = 0;         // unknown objects beside the target per episode (>= 0)
 
   bool IsValid(std::string* error) const;
 };
@@ -55,7 +61,17 @@ struct EpisodeRecord {
   double reach_s = 0, close_s = 0, lift_s = 0, hold_s = 0;  // simulated seconds (0: not reached)
   double push_deflection = 0;                               // m
   double wall_s = 0;
-  std::vector<StageRecord> stages;  // every state the episode went through, in order
+  std::vector<StageRecord> stages;       // every state the episode went through, in order
+  std::vector<std::string> distractors;  // unknown objects beside the target (scene order)
+  int distractors_named = 0;             // detections of a known object nearest a distractor
+  bool grasped_distractor = false;       // the selected grasp's target was a distractor
+};
+
+// What became of one kind of distractor over the experiment.
+struct DistractorCount {
+  int placed = 0;   // times it stood on the table
+  int named = 0;    // detections of a known object nearest it
+  int grasped = 0;  // grasps selected on it
 };
 
 // Order statistics of one measured quantity.
@@ -79,6 +95,10 @@ struct ExperimentSummary {
   int detections = 0;                         // episodes whose pipeline chose a target detection
   int detections_correct = 0;                 // of those, right object and pose within tolerance
   SuccessCount pushed;                        // episodes with a push
+  SuccessCount with_distractors;              // episodes with distractors
+  int distractors_named = 0;                  // detections of a known object at a distractor
+  int distractor_grasps = 0;                  // grasps selected on a distractor: must be 0
+  std::map<std::string, DistractorCount> per_distractor;
   // Per stage: wall milliseconds of perception, simulated seconds of motion.
   Spread capture_ms, segmentation_ms, detection_ms, selection_ms, perception_ms, perception_cpu_ms;
   Spread reach_s, close_s, lift_s, hold_s, episode_wall_s;
@@ -102,8 +122,11 @@ struct ExperimentSummary {
 // objects are placed without that filter (the episode then usually ends in
 // "no reachable grasp", and counts as a failure). Throws kg::ArgumentError
 // for an object missing from the library or one that fits nowhere.
+// `distractors` (geometry loaded) are placed after them, anywhere in the
+// reach region.
 Scene RandomReachableScene(const GraspPipeline& pipeline, const std::vector<std::string>& objects,
-                           const ExperimentOptions& options, unsigned seed);
+                           const ExperimentOptions& options, unsigned seed,
+                           const std::vector<SceneObject>& distractors = {});
 
 // Called after each episode with the count done so far.
 using ExperimentProgress = std::function<void(int done, int total, const EpisodeRecord& last)>;
