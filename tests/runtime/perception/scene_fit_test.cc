@@ -1,5 +1,6 @@
 // Scene fit: a frustum on the simulated table, fitted with its own model at
-// the true pose, shifted, sunk into the table, and with a taller model.
+// the true pose, shifted, sunk into the table, with a taller model and with
+// a narrower one.
 
 #include "runtime/perception/scene_fit.h"
 
@@ -29,6 +30,9 @@ class SceneFitTest : public ::testing::Test {
     tall_ = new PpfModel(
         BuildPpfModel(testing::MakeFrustum(0.03, 0.042, 0.15), Symmetry::kContinuousZ, "tall", o)
             .model);
+    narrow_ = new PpfModel(
+        BuildPpfModel(testing::MakeFrustum(0.021, 0.029, 0.10), Symmetry::kContinuousZ, "narrow", o)
+            .model);
     Scene scene;
     scene.X_WC = DefaultCameraPose(scene.table, scene.X_WB);
     SceneObject object;
@@ -49,6 +53,7 @@ class SceneFitTest : public ::testing::Test {
   static void TearDownTestSuite() {
     delete frustum_;
     delete tall_;
+    delete narrow_;
     delete cloud_;
     delete X_CO_;
     delete cluster_;
@@ -57,7 +62,7 @@ class SceneFitTest : public ::testing::Test {
   static SceneFitter Fitter() {
     return SceneFitter(*cloud_, *cluster_, Eigen::Vector3f::Zero(), *table_, 0.2);
   }
-  static PpfModel *frustum_, *tall_;
+  static PpfModel *frustum_, *tall_, *narrow_;
   static PointCloud* cloud_;
   static Pose* X_CO_;
   static std::vector<int>* cluster_;
@@ -65,6 +70,7 @@ class SceneFitTest : public ::testing::Test {
 };
 PpfModel* SceneFitTest::frustum_ = nullptr;
 PpfModel* SceneFitTest::tall_ = nullptr;
+PpfModel* SceneFitTest::narrow_ = nullptr;
 PointCloud* SceneFitTest::cloud_ = nullptr;
 Pose* SceneFitTest::X_CO_ = nullptr;
 std::vector<int>* SceneFitTest::cluster_ = nullptr;
@@ -79,6 +85,32 @@ TEST_F(SceneFitTest, TheTruePoseExplainsTheCluster) {
   EXPECT_GT(f.score, 0.75);
   EXPECT_NEAR(f.model_top, 0.10, 0.005);
   EXPECT_NEAR(f.cluster_top, 0.10, 0.01);
+  EXPECT_TRUE(f.extent_ok);
+  EXPECT_EQ(f.sunk, 0.0);
+  // The silhouette holds the cluster: 84-96 mm across, the cluster a little less.
+  EXPECT_GT(f.model_extent.x(), 0.08);
+  EXPECT_LE(f.cluster_extent.x(), f.model_extent.x());
+  EXPECT_GT(f.cluster_extent.x(), 0.8 * f.model_extent.x());
+}
+
+TEST_F(SceneFitTest, AModelSunkIntoTheTableFailsTheSizeGate) {
+  const SceneFitter fitter = Fitter();
+  const Eigen::Vector3d n = table_->normal().cast<double>();
+  const SceneFit f = fitter.Verify(*frustum_, Translation(-0.012 * n) * *X_CO_);
+  EXPECT_GT(f.sunk, 0.01);
+  EXPECT_FALSE(f.size_ok);
+  EXPECT_EQ(f.score, 0.0);
+  // Sinking by less than max_sink is depth noise, not a failure.
+  EXPECT_TRUE(fitter.Verify(*frustum_, Translation(-0.004 * n) * *X_CO_).size_ok);
+}
+
+TEST_F(SceneFitTest, AClusterWiderThanTheModelsSilhouetteFailsTheExtentGate) {
+  // 70 % as wide, as tall: the size gate passes, the extent gate does not.
+  const SceneFit f = Fitter().Verify(*narrow_, *X_CO_);
+  EXPECT_TRUE(f.size_ok);
+  EXPECT_FALSE(f.extent_ok);
+  EXPECT_GT(f.cluster_extent.x(), f.model_extent.x() * 1.1 + 0.01);
+  EXPECT_EQ(f.score, 0.0);
 }
 
 TEST_F(SceneFitTest, AShiftedPoseViolatesFreeSpaceAndExplainsLess) {
