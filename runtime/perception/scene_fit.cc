@@ -211,7 +211,9 @@ SceneFit SceneFitter::Verify(const PpfModel& model, const Pose& X_SO,
     out.cluster_bottom = cluster_bottom_;
     out.sunk = tested > 0 ? static_cast<double>(sunk) / tested : 0.0;
     const double allowed = std::max(options.height_tolerance, options.height_tolerance_rel * top);
-    out.size_ok = std::abs(top - cluster_top_) <= allowed && out.sunk <= options.max_sunk_fraction;
+    out.size_ok = std::abs(top - cluster_top_) <= allowed &&
+                  cluster_bottom_ >= bottom - options.height_tolerance &&
+                  out.sunk <= options.max_sunk_fraction;
   }
   if (facing.empty()) return out;
 

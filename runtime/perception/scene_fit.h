@@ -18,10 +18,12 @@
 //   explained   the fraction of the cluster's points within `tolerance` of
 //               the model surface
 //   size gate   with a table: the model's top above the table against the
-//               cluster's, both ways (a model too tall or too short fails),
-//               and no more than a trace of the model sunk into the table (a
-//               rigid object rests on it: a can upside down in a wider jar's
-//               cluster reaches through the table top)
+//               cluster's, both ways (a model too tall or too short fails);
+//               the cluster not reaching below the model's bottom by more
+//               than height_tolerance (a model floating over the cluster's
+//               foot); and no more than a trace of the model sunk into the
+//               table (a rigid object rests on it: a can upside down in a
+//               wider jar's cluster reaches through the table top)
 //   extent gate the cluster's extent across the line of sight, on both axes
 //               of the image (across the table and up it), against the
 //               model's silhouette at this pose: a cluster wider than the

@@ -2,9 +2,9 @@
 // data; skipped when absent): the stereo mug on its table named mug and
 // upright, no other cluster given a shipped object's name; the Kinect milk
 // carton found with a model built from a separate real view of it, within
-// the reference pose's tolerance. Known limitation, not asserted: one more
-// cluster of that scene is called milk (a partial-view model is a nearly
-// flat patch that verification accepts on other flat surfaces).
+// the reference pose's tolerance, and no other cluster called milk (a
+// partial-view model is a nearly flat patch: the other boxes and the bottle
+// of that scene score 0.42-0.52 against it).
 
 #include <gtest/gtest.h>
 
@@ -118,9 +118,10 @@ TEST(RealCloudsTest, KinectMilkCartonFoundWithAModelFromARealView) {
   CloudDetectionOptions o;
   o.source = scene_file.string();
   const CloudDetection r = DetectCloud(models, SegmentCloud(ReadPointCloud(scene_file), o), o);
-  int within = 0;
+  int within = 0, named_milk = 0;
   for (const ClusterDetection& c : r.clusters) {
     if (c.interpretation.object != "milk") continue;
+    ++named_milk;
     double add = 0;
     const Eigen::Matrix3Xf& P = milk.refine_points();
     for (Eigen::Index i = 0; i < P.cols(); ++i) {
@@ -131,6 +132,7 @@ TEST(RealCloudsTest, KinectMilkCartonFoundWithAModelFromARealView) {
     within += add < 0.1 * milk.diameter() ? 1 : 0;
   }
   EXPECT_EQ(within, 1);
+  EXPECT_EQ(named_milk, 1);
 }
 
 }  // namespace
