@@ -38,6 +38,9 @@ struct Options {
   double sampling_step_rel = PpfBuildOptions().sampling_step_rel;
   std::uint32_t seed = PpfBenchOptions().seed;
   int open_set_scenes = PpfBenchOptions().open_set_scenes;
+  double spread_margin = PpfVoteOptions().spread_margin;
+  bool spread_alpha = PpfVoteOptions().spread_alpha;
+  double scene_sampling_rel = DetectorOptions().scene_sampling_rel;
 };
 
 int Run(const Options& opt) {
@@ -56,6 +59,9 @@ int Run(const Options& opt) {
   bo.build.d_th_rel = opt.d_th_rel;
   bo.build.alpha_th = opt.alpha_th_deg * M_PI / 180.0;
   bo.build.sampling_step_rel = opt.sampling_step_rel;
+  bo.detector.vote.spread_margin = opt.spread_margin;
+  bo.detector.vote.spread_alpha = opt.spread_alpha;
+  bo.detector.scene_sampling_rel = opt.scene_sampling_rel;
   if (opt.quick) {
     bo.noise_levels = {0.0, 1.0, 2.0};
     bo.scenes_per_level = std::min(bo.scenes_per_level, 3);
@@ -127,6 +133,16 @@ const Registrar kReg(
                      "symmetric pruning: roll/pitch threshold alpha_th, degrees (default 12)");
       app.add_option("--sampling", opt->sampling_step_rel,
                      "model surflet spacing, x diameter, both modes (default 0.05)");
+      app.add_option("--spread-margin", opt->spread_margin,
+                     "bins: scene pairs this close to a bin edge also look up the neighbouring "
+                     "key (0: off)")
+          ->check(CLI::Range(0.0, 0.5));
+      app.add_option("--scene-sampling", opt->scene_sampling_rel,
+                     "scene voxel step of the perception path (symmetric_upright, open set), x "
+                     "the smallest model diameter (0: only the |S| budget)")
+          ->check(CLI::Range(0.0, 1.0));
+      app.add_option("--spread-alpha", opt->spread_alpha,
+                     "peaks on the accumulator smoothed over alpha (true/false)");
       return [opt] { return Run(*opt); };
     });
 

@@ -7,6 +7,7 @@
 #include <limits>
 #include <map>
 #include <memory>
+#include <optional>
 #include <sstream>
 
 #include "bench/ppf/bench_objects.h"
@@ -19,6 +20,7 @@
 #include "runtime/common/cpu_clock.h"
 #include "runtime/common/error.h"
 #include "runtime/hardware/camera.h"
+#include "runtime/perception/cluster_interpretation.h"
 #include "viz/figure.h"
 
 namespace kg {
@@ -64,6 +66,12 @@ namespace {
 const char* kSymmetric = "symmetric";
 const char* kDrost = "drost";
 const char* kSymmetric2 = "symmetric_2threads";  // sweep only: wall clock, votes on two threads
+// The symmetric model through the perception path of `kgrasp detect` and the
+// pipeline (runtime/perception/cluster_interpretation.h): the detector on the
+// cluster of the cloud, then the upright prior, turned-over check and
+// snapping onto the segmented table; the pose of the best candidate, named or
+// "unknown" (the open-set rates measure that decision).
+const char* kSymmetricUpright = "symmetric_upright";
 const char* kOpenCv = "opencv";
 const char* kPcl = "pcl";
 
@@ -73,6 +81,7 @@ struct ObjectSetup {
   std::shared_ptr<const PpfModel> pruned, full;  // pruned == full for objects without symmetry
   std::unique_ptr<Detector> det_pruned, det_full;
   std::unique_ptr<Detector> det_pruned_2;  // the pruned model, votes on two threads
+  std::unique_ptr<Detector> det_upright;   // the pruned model, no suppression (kSymmetricUpright)
   std::unique_ptr<PoseEstimator> opencv, pcl;
 };
 
@@ -110,6 +119,27 @@ PpfBenchRecord RunOurs(const ObjectSetup& o, const Detector& det, const std::str
   rec.refine_ms = r.timings.refine_ms;
   rec.scene_points = scene.size();
   if (out) *out = std::move(r);
+  return rec;
+}
+
+// kSymmetricUpright on the scene's cluster, timed in process CPU time.
+PpfBenchRecord RunPerception(const ObjectSetup& o, const BenchScene& bs, DetectorWorkspace& ws) {
+  const double t0 = ProcessCpuMs();
+  const DetectionResult r = o.det_upright->Detect(bs.cloud_C, &bs.cluster, ws);
+  std::optional<Eigen::Hyperplane<float, 3>> table;
+  if (bs.status != TableTopStatus::kNoPlane)
+    table = Eigen::Hyperplane<float, 3>(bs.table_normal, bs.table_offset);
+  const ClusterInterpretation ci = InterpretCluster(*o.det_upright, r, bs.cloud_C, bs.cluster,
+                                                    Eigen::Vector3f::Zero(), table, {}, ws);
+  const double t1 = ProcessCpuMs();
+  std::vector<Pose> poses;
+  if (ci.has_candidate) poses.push_back(ci.X_SO);
+  PpfBenchRecord rec = Evaluate(o, kSymmetricUpright, poses, bs.X_CO);
+  rec.total_ms = t1 - t0;
+  rec.vote_ms = r.timings.vote_ms;
+  rec.cluster_ms = r.timings.cluster_ms;
+  rec.refine_ms = t1 - t0 - r.timings.vote_ms - r.timings.cluster_ms;  // with prep and verification
+  rec.scene_points = r.scene.kept_points;
   return rec;
 }
 
@@ -213,6 +243,10 @@ PpfBenchResult RunPpfBenchmark(const PpfBenchOptions& options, const PpfBenchPro
     two.vote.threads = 2;
     o.det_pruned_2 =
         std::make_unique<Detector>(std::vector<std::shared_ptr<const PpfModel>>{o.pruned}, two);
+    DetectorOptions perception = options.detector;
+    perception.suppress_overlaps = false;  // one cluster is one object
+    o.det_upright = std::make_unique<Detector>(
+        std::vector<std::shared_ptr<const PpfModel>>{o.pruned}, perception);
     if (options.baseline_scenes > 0 && options.run_opencv) {
       say(o.object.name + ": training OpenCV surface_matching");
       auto cv = std::make_unique<OpenCvPpfBaseline>(*o.full);
@@ -245,7 +279,7 @@ PpfBenchResult RunPpfBenchmark(const PpfBenchOptions& options, const PpfBenchPro
         const BenchScene bs = MakeBenchScene(o.object, so);
         const bool subset = reference && k < options.baseline_scenes;
         std::vector<PpfBenchRecord> recs;
-        std::vector<std::string> methods = {kSymmetric, kDrost};
+        std::vector<std::string> methods = {kSymmetric, kDrost, kSymmetricUpright};
         if (subset && o.opencv) methods.push_back(kOpenCv);
         if (subset && o.pcl) methods.push_back(kPcl);
         if (bs.cluster.empty()) {
@@ -255,6 +289,7 @@ PpfBenchResult RunPpfBenchmark(const PpfBenchOptions& options, const PpfBenchPro
           DetectionResult example;
           recs.push_back(RunOurs(o, *o.det_pruned, kSymmetric, scene, bs.X_CO, ws, &example));
           recs.push_back(RunOurs(o, *o.det_full, kDrost, scene, bs.X_CO, ws));
+          recs.push_back(RunPerception(o, bs, ws));
           if (subset && o.opencv) {
             say(std::string(msg) + " (OpenCV)");
             recs.push_back(RunBaseline(o, *o.opencv, kOpenCv, scene, bs.X_CO));
@@ -388,7 +423,7 @@ struct Group {
 
 std::vector<std::string> Methods(const PpfBenchResult& r) {
   std::vector<std::string> out;
-  for (const char* m : {kSymmetric, kDrost, kOpenCv, kPcl}) {
+  for (const char* m : {kSymmetric, kDrost, kSymmetricUpright, kOpenCv, kPcl}) {
     if (std::any_of(r.records.begin(), r.records.end(),
                     [&](const PpfBenchRecord& x) { return x.method == m; })) {
       out.push_back(m);
@@ -406,7 +441,9 @@ std::pair<std::int64_t, double> ModelPairs(const PpfBenchResult& r, const std::s
   std::map<std::string, const PpfBuildSummary*> chosen;
   for (const PpfBenchModel& m : r.models) {
     const bool pruned = m.summary.mode == PpfMode::kSymmetric;
-    if (method == kSymmetric && (pruned || !chosen.count(m.object))) chosen[m.object] = &m.summary;
+    if ((method == kSymmetric || method == kSymmetricUpright) &&
+        (pruned || !chosen.count(m.object)))
+      chosen[m.object] = &m.summary;
     if (method == kDrost && m.summary.mode == PpfMode::kDrost) chosen[m.object] = &m.summary;
   }
   std::int64_t stored = 0;
@@ -501,7 +538,8 @@ nlohmann::json PpfBenchJson(const PpfBenchResult& r) {
     j["summary"].push_back(e);
   }
   j["by_noise"] = nlohmann::json::array();
-  for (const std::string& m : {std::string(kSymmetric), std::string(kDrost)}) {
+  for (const std::string& m :
+       {std::string(kSymmetric), std::string(kDrost), std::string(kSymmetricUpright)}) {
     for (double level : o.noise_levels) {
       for (bool symmetric : {true, false}) {
         Group g;
@@ -751,7 +789,7 @@ void SavePpfBenchFigure(const PpfBenchResult& r, const std::string& png_path) {
   time.SetLabels("noise (x Xtion model)", "CPU ms per detection");
   time.SetLogY(true);
   int colour = 0;
-  for (const char* m : {kSymmetric, kDrost}) {
+  for (const char* m : {kSymmetric, kDrost, kSymmetricUpright}) {
     std::vector<double> x, y, t;
     for (const auto& n : j["by_noise"]) {
       if (n["method"] != m || n["objects"] != "symmetric") continue;

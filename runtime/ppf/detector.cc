@@ -192,6 +192,7 @@ void Detector::DetectModel(int m, const SceneSurflets& scene, DetectorWorkspace&
   result->vote.pairs += vs.pairs;
   result->vote.hits += vs.hits;
   result->vote.matches += vs.matches;
+  result->vote.neighbour_lookups += vs.neighbour_lookups;
   const auto t1 = ThreadCpuMs();
   PoseClusteringOptions copt;
   copt.max_translation = options_.cluster_translation_rel * diameter;

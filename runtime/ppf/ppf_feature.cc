@@ -55,7 +55,8 @@ PpfReference MakeReference(const Eigen::Vector3f& p, const Eigen::Vector3f& n) {
 
 namespace ppf_simd {
 
-PairConstants MakePairConstants(const PpfReference& ref, const PpfQuantisation& q) {
+PairConstants MakePairConstants(const PpfReference& ref, const PpfQuantisation& q,
+                                float spread_margin) {
   PairConstants c;
   c.px = ref.p.x(), c.py = ref.p.y(), c.pz = ref.p.z();
   c.nx = ref.n.x(), c.ny = ref.n.y(), c.nz = ref.n.z();
@@ -64,6 +65,7 @@ PairConstants MakePairConstants(const PpfReference& ref, const PpfQuantisation& 
   c.inv_distance_step = 1.0f / q.distance_step;
   c.angle_scale = static_cast<float>(q.num_angle_bins) / 3.14159265358979f;
   c.max_distance_bins = static_cast<float>(q.num_distance_bins);
+  c.spread_margin = spread_margin;
   c.num_distance_bins = q.num_distance_bins;
   c.num_angle_bins = q.num_angle_bins;
   c.last_angle_bin = q.num_angle_bins - 1;
@@ -73,19 +75,26 @@ PairConstants MakePairConstants(const PpfReference& ref, const PpfQuantisation& 
 }  // namespace ppf_simd
 
 PpfPairFeature ComputePairFeature(const PpfReference& ref, const Eigen::Vector3f& p_t,
-                                  const Eigen::Vector3f& n_t, const PpfQuantisation& q) {
-  const ppf_simd::PairConstants c = ppf_simd::MakePairConstants(ref, q);
+                                  const Eigen::Vector3f& n_t, const PpfQuantisation& q,
+                                  float spread_margin) {
+  const ppf_simd::PairConstants c = ppf_simd::MakePairConstants(ref, q, spread_margin);
   PpfPairFeature f;
-  ppf_simd::PairCore(c, p_t.x(), p_t.y(), p_t.z(), n_t.x(), n_t.y(), n_t.z(), &f.key, &f.phi);
+  ppf_simd::PairCoreT<true>(c, p_t.x(), p_t.y(), p_t.z(), n_t.x(), n_t.y(), n_t.z(), &f.key, &f.phi,
+                            &f.neighbour_key);
   return f;
 }
 
 void ComputePairFeatures(const PpfReference& ref, const float* x, const float* y, const float* z,
                          const float* nx, const float* ny, const float* nz, int count,
                          const PpfQuantisation& q, std::uint32_t* keys, std::uint16_t* phis,
-                         PpfSimdLevel simd) {
-  ppf_simd::VoteKernelsFor(simd).pair_features(ppf_simd::MakePairConstants(ref, q), x, y, z, nx, ny,
-                                               nz, count, keys, phis);
+                         PpfSimdLevel simd, std::uint32_t* neighbour_keys, float spread_margin) {
+  const ppf_simd::VoteKernels& kernels = ppf_simd::VoteKernelsFor(simd);
+  const ppf_simd::PairConstants c = ppf_simd::MakePairConstants(ref, q, spread_margin);
+  if (neighbour_keys) {
+    kernels.spread_pair_features(c, x, y, z, nx, ny, nz, count, keys, phis, neighbour_keys);
+  } else {
+    kernels.pair_features(c, x, y, z, nx, ny, nz, count, keys, phis);
+  }
 }
 
 }  // namespace kg

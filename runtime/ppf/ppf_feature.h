@@ -117,21 +117,30 @@ PpfReference MakeReference(const Eigen::Vector3f& p, const Eigen::Vector3f& n);
 
 // Key and quantised planar angle of the pair (ref, (p_t, n_t)). The key is
 // kInvalidPpfKey when |d| is below 1e-9 m or beyond the last distance bin.
+// The neighbouring key (after Vidal et al. 2018, for scene pairs whose noise
+// moved a component across a bin edge): of the four components, the one
+// nearest to an edge of its bin moved across it, when that edge is within
+// `spread_margin` bins (in [0, 0.5]) and a bin lies beyond; otherwise (and
+// always at margin 0) kInvalidPpfKey.
 struct PpfPairFeature {
   std::uint32_t key;
   std::uint16_t phi;
+  std::uint32_t neighbour_key;
 };
 PpfPairFeature ComputePairFeature(const PpfReference& ref, const Eigen::Vector3f& p_t,
-                                  const Eigen::Vector3f& n_t, const PpfQuantisation& q);
+                                  const Eigen::Vector3f& n_t, const PpfQuantisation& q,
+                                  float spread_margin = 0.0f);
 
 // The same for `count` targets stored as structure-of-arrays (x, y, z,
-// nx, ny, nz: each `count` floats). Writes keys[i] and phis[i]. The loop
-// vectorises; `simd` picks the variant (ppf_simd.h), and every variant's
-// results equal ComputePairFeature bit for bit. Throws kg::ArgumentError
-// for a level this CPU does not run.
+// nx, ny, nz: each `count` floats). Writes keys[i] and phis[i], and
+// neighbour_keys[i] unless it is null. The loop vectorises; `simd` picks
+// the variant (ppf_simd.h), and every variant's results equal
+// ComputePairFeature bit for bit. Throws kg::ArgumentError for a level this
+// CPU does not run.
 void ComputePairFeatures(const PpfReference& ref, const float* x, const float* y, const float* z,
                          const float* nx, const float* ny, const float* nz, int count,
                          const PpfQuantisation& q, std::uint32_t* keys, std::uint16_t* phis,
-                         PpfSimdLevel simd = PpfSimdLevel::kAuto);
+                         PpfSimdLevel simd = PpfSimdLevel::kAuto,
+                         std::uint32_t* neighbour_keys = nullptr, float spread_margin = 0.0f);
 
 }  // namespace kg

@@ -22,6 +22,8 @@ bool PpfVoteOptions::IsValid(std::string* error) const {
     why << "peaks_per_reference must be in [1, 16], got " << peaks_per_reference;
   } else if (!(peak_ratio > 0) || peak_ratio > 1) {
     why << "peak_ratio must be in (0, 1], got " << peak_ratio;
+  } else if (!(spread_margin >= 0) || spread_margin > 0.5) {
+    why << "spread_margin must be in [0, 0.5] bins, got " << spread_margin;
   } else if (threads < 1 || threads > 64) {
     why << "threads must be in [1, 64], got " << threads;
   } else if (!IsPpfSimdLevelSupported(simd)) {
@@ -109,6 +111,23 @@ double PeakAlpha(const std::uint32_t* row_cells, int bin, int num_bins) {
   return (bin + 0.5 + offset) * 2.0 * M_PI / num_bins;
 }
 
+// out[row, b] = acc[row, b - 1] + 2 acc[row, b] + acc[row, b + 1], alpha
+// bins circular; returns the largest.
+std::uint32_t SmoothOverAlpha(const std::uint32_t* acc, int rows, int num_alpha,
+                              std::uint32_t* out) {
+  std::uint32_t best = 0;
+  for (int r = 0; r < rows; ++r) {
+    const std::uint32_t* a = acc + static_cast<std::size_t>(r) * num_alpha;
+    std::uint32_t* o = out + static_cast<std::size_t>(r) * num_alpha;
+    for (int b = 0; b < num_alpha; ++b) {
+      const int lo = b == 0 ? num_alpha - 1 : b - 1, hi = b + 1 == num_alpha ? 0 : b + 1;
+      o[b] = a[lo] + 2 * a[b] + a[hi];
+      best = std::max(best, o[b]);
+    }
+  }
+  return best;
+}
+
 // Everything the reference loop reads, shared by the threads.
 struct VoteContext {
   const PpfModel* model;
@@ -135,8 +154,11 @@ void VoteReferences(const VoteContext& c, int begin, int end, PpfVoteScratch& sc
   const int num_alpha = q.num_alpha_bins;
   const std::size_t cells = c.cells;
   if (sc.accumulator.size() < c.banks * cells) sc.accumulator.assign(c.banks * cells, 0);
+  const bool spread = c.options->spread_margin > 0;
   sc.keys.resize(n);
   sc.phis.resize(n);
+  if (spread) sc.neighbour_keys.resize(n);
+  if (c.options->spread_alpha) sc.smoothed.resize(cells);
   sc.hits.resize(kChunk);
   sc.hit_phis.resize(kChunk);
   if (sc.vote_cells.size() < c.buffer) {
@@ -150,7 +172,8 @@ void VoteReferences(const VoteContext& c, int begin, int end, PpfVoteScratch& sc
     const int r = ws.references[k];
     const PpfReference ref = MakeReference(Eigen::Vector3f(ws.x[r], ws.y[r], ws.z[r]),
                                            Eigen::Vector3f(ws.nx[r], ws.ny[r], ws.nz[r]));
-    const ppf_simd::PairConstants pair = ppf_simd::MakePairConstants(ref, q);
+    const ppf_simd::PairConstants pair =
+        ppf_simd::MakePairConstants(ref, q, static_cast<float>(c.options->spread_margin));
     const int cx = g.Coord(ws.x[r], g.lo.x(), 0), cy = g.Coord(ws.y[r], g.lo.y(), 1);
     const int cz = g.Coord(ws.z[r], g.lo.z(), 2);
     const int x0 = std::max(cx - 1, 0), x1 = std::min(cx + 1, g.dims[0] - 1);
@@ -159,51 +182,71 @@ void VoteReferences(const VoteContext& c, int begin, int end, PpfVoteScratch& sc
         const int row_cell = (zz * g.dims[1] + yy) * g.dims[0];
         const int first = ws.cell_start[row_cell + x0], last = ws.cell_start[row_cell + x1 + 1];
         if (first == last) continue;
-        kernels.pair_features(pair, &ws.x[first], &ws.y[first], &ws.z[first], &ws.nx[first],
-                              &ws.ny[first], &ws.nz[first], last - first, &sc.keys[first],
-                              &sc.phis[first]);
+        if (spread) {
+          kernels.spread_pair_features(pair, &ws.x[first], &ws.y[first], &ws.z[first],
+                                       &ws.nx[first], &ws.ny[first], &ws.nz[first], last - first,
+                                       &sc.keys[first], &sc.phis[first], &sc.neighbour_keys[first]);
+        } else {
+          kernels.pair_features(pair, &ws.x[first], &ws.y[first], &ws.z[first], &ws.nx[first],
+                                &ws.ny[first], &ws.nz[first], last - first, &sc.keys[first],
+                                &sc.phis[first]);
+        }
         stats.pairs += last - first;
         // In chunks: look every key up and prefetch its entries, then vote,
         // so that the entry loads (the table exceeds the caches) overlap.
         // Only the hits are kept (written unconditionally, counted
-        // branch-free: most keys of a noisy scene are absent).
-        for (int chunk = first; chunk < last; chunk += kChunk) {
-          const int stop = std::min(last, chunk + kChunk);
-          const int found = kernels.find_hits(c.index, &sc.keys[chunk], &sc.phis[chunk],
-                                              stop - chunk, sc.hits.data(), sc.hit_phis.data());
-          stats.hits += found;
-          stats.matches += kernels.cast_votes(sc.hits.data(), sc.hit_phis.data(), found, c.layout,
-                                              acc, sc.vote_cells.data(), sc.vote_weights.data());
+        // branch-free: most keys of a noisy scene are absent). The
+        // neighbouring keys vote the same way, with the pairs' planar angles.
+        for (const std::vector<std::uint32_t>* keys : {&sc.keys, &sc.neighbour_keys}) {
+          if (keys == &sc.neighbour_keys && !spread) break;
+          for (int chunk = first; chunk < last; chunk += kChunk) {
+            const int stop = std::min(last, chunk + kChunk);
+            const int found = kernels.find_hits(c.index, &(*keys)[chunk], &sc.phis[chunk],
+                                                stop - chunk, sc.hits.data(), sc.hit_phis.data());
+            stats.hits += found;
+            stats.matches += kernels.cast_votes(sc.hits.data(), sc.hit_phis.data(), found, c.layout,
+                                                acc, sc.vote_cells.data(), sc.vote_weights.data());
+          }
+        }
+        if (spread) {
+          for (int i = first; i < last; ++i)
+            stats.neighbour_lookups += sc.neighbour_keys[i] != kInvalidPpfKey ? 1 : 0;
         }
       }
     }
     // Fold the banks, find the peak(s), clear for the next reference. The
-    // peak is the first cell holding the largest count.
-    const std::uint32_t best = kernels.fold_banks(acc, c.banks, cells);
+    // peak is the first cell holding the largest count (of the smoothed
+    // accumulator with spread_alpha).
+    std::uint32_t best = kernels.fold_banks(acc, c.banks, cells);
+    const std::uint32_t* votes = acc;
+    if (c.options->spread_alpha && best > 0) {
+      best = SmoothOverAlpha(acc, model.num_rows(), num_alpha, sc.smoothed.data());
+      votes = sc.smoothed.data();
+    }
     const std::size_t best_cell =
-        best > 0 ? static_cast<std::size_t>(std::find(acc, acc + cells, best) - acc) : 0;
+        best > 0 ? static_cast<std::size_t>(std::find(votes, votes + cells, best) - votes) : 0;
     if (best > 0) {
       sc.peaks.clear();
       sc.peaks.push_back(static_cast<std::uint32_t>(best_cell));
       if (c.options->peaks_per_reference > 1) {
         const double threshold = c.options->peak_ratio * best;
         for (std::size_t cell = 0; cell < cells; ++cell) {
-          if (cell != best_cell && acc[cell] >= threshold)
+          if (cell != best_cell && votes[cell] >= threshold)
             sc.peaks.push_back(static_cast<std::uint32_t>(cell));
         }
         const std::size_t kept =
             std::min<std::size_t>(sc.peaks.size(), c.options->peaks_per_reference);
         std::partial_sort(sc.peaks.begin() + 1, sc.peaks.begin() + kept, sc.peaks.end(),
-                          [&](std::uint32_t a, std::uint32_t b) { return acc[a] > acc[b]; });
+                          [&](std::uint32_t a, std::uint32_t b) { return votes[a] > votes[b]; });
         sc.peaks.resize(kept);
       }
       for (std::uint32_t cell : sc.peaks) {
         const int row = static_cast<int>(cell / num_alpha),
                   bin = static_cast<int>(cell % num_alpha);
         const double alpha =
-            PeakAlpha(acc + static_cast<std::size_t>(row) * num_alpha, bin, num_alpha);
+            PeakAlpha(votes + static_cast<std::size_t>(row) * num_alpha, bin, num_alpha);
         out->push_back(
-            PoseHypothesis{PoseFromVote(model, ref, row, alpha), static_cast<double>(acc[cell])});
+            PoseHypothesis{PoseFromVote(model, ref, row, alpha), static_cast<double>(votes[cell])});
       }
     }
     std::fill(acc, acc + cells, 0u);
@@ -289,6 +332,7 @@ PpfVoteStats VotePoses(const PpfModel& model, const SceneSurflets& scene,
     stats.pairs += s.pairs;
     stats.hits += s.hits;
     stats.matches += s.matches;
+    stats.neighbour_lookups += s.neighbour_lookups;
     if (t > 0)
       out->insert(out->end(), ws.scratch[t].hypotheses.begin(), ws.scratch[t].hypotheses.end());
   }

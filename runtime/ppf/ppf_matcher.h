@@ -32,6 +32,12 @@ struct PpfVoteOptions {
                                             // best this CPU runs, see ppf_simd.h)
   int threads = 1;  // threads sharing the reference points (this one included); the hypotheses
                     // do not depend on it
+  // Robustness to noise (after Vidal et al. 2018 and Hinterstoisser et al.
+  // 2016), both off at their zero values:
+  double spread_margin = 0.0;  // bins, in [0, 0.5]: a scene pair also looks up its neighbouring
+                               // key (ppf_feature.h) when a component lies this close to an edge
+  bool spread_alpha = false;   // peaks on the accumulator smoothed over alpha by (1, 2, 1): a
+                               // vote counts in the neighbouring alpha bins as well
   bool IsValid(std::string* error) const;  // false also for a level this CPU does not run
 };
 
@@ -41,21 +47,25 @@ struct PpfVoteStats {
   int reference_points = 0;  // |Rs|
   std::int64_t pairs = 0;    // scene pairs formed (reference x neighbour-grid candidates)
   std::int64_t hits = 0;     // scene pairs whose key the model holds
-  std::int64_t matches = 0;  // model entries visited (votes cast)
+  std::int64_t matches = 0;  // model entries visited (votes cast), neighbouring keys' included
+  std::int64_t neighbour_lookups = 0;  // scene pairs that also looked up a neighbouring key
 };
 
 // The buffers of one thread's share of the reference points.
 struct PpfVoteScratch {
-  std::vector<std::uint32_t> keys;          // (N) pair keys of the current reference
-  std::vector<std::uint16_t> phis;          // (N) pair planar angles of the current reference
-  std::vector<PpfHashTable::Range> hits;    // (chunk) table entries of the chunk's hits
-  std::vector<std::uint16_t> hit_phis;      // (chunk) their scene planar angles
-  std::vector<std::uint32_t> vote_cells;    // (buffer) accumulator cells of the votes being cast
-  std::vector<std::uint32_t> vote_weights;  // (buffer) their weights
-  std::vector<std::uint32_t> accumulator;   // (banks x rows x alpha bins), zero between references
-  std::vector<std::uint32_t> peaks;         // cells of the current reference's extra peaks
-  std::vector<PoseHypothesis> hypotheses;   // this share's hypotheses (helper threads)
-  PpfVoteStats stats;                       // this share's counts
+  std::vector<std::uint32_t> keys;            // (N) pair keys of the current reference
+  std::vector<std::uint16_t> phis;            // (N) pair planar angles of the current reference
+  std::vector<std::uint32_t> neighbour_keys;  // (N) their neighbouring keys (spread_margin > 0)
+  std::vector<PpfHashTable::Range> hits;      // (chunk) table entries of the chunk's hits
+  std::vector<std::uint16_t> hit_phis;        // (chunk) their scene planar angles
+  std::vector<std::uint32_t> vote_cells;      // (buffer) accumulator cells of the votes being cast
+  std::vector<std::uint32_t> vote_weights;    // (buffer) their weights
+  std::vector<std::uint32_t> accumulator;  // (banks x rows x alpha bins), zero between references
+  std::vector<std::uint32_t> smoothed;     // (rows x alpha bins) the accumulator smoothed over
+                                           // alpha (spread_alpha)
+  std::vector<std::uint32_t> peaks;        // cells of the current reference's extra peaks
+  std::vector<PoseHypothesis> hypotheses;  // this share's hypotheses (helper threads)
+  PpfVoteStats stats;                      // this share's counts
 };
 
 // Reusable buffers of VotePoses (never shrunk).

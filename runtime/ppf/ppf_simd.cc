@@ -38,17 +38,17 @@ const CpuSupport& Cpu() {
 
 // The kernels of each level.
 constexpr ppf_simd::VoteKernels kScalarKernels = {
-    ppf_simd::scalar::PairFeatures, ppf_simd::scalar::FindHits, ppf_simd::scalar::CastVotes,
-    ppf_simd::scalar::FoldBanks};
+    ppf_simd::scalar::PairFeatures, ppf_simd::scalar::SpreadPairFeatures,
+    ppf_simd::scalar::FindHits, ppf_simd::scalar::CastVotes, ppf_simd::scalar::FoldBanks};
 #if defined(KG_PPF_SIMD_AVX2)
-constexpr ppf_simd::VoteKernels kAvx2Kernels = {ppf_simd::avx2::PairFeatures,
-                                                ppf_simd::avx2::FindHits, ppf_simd::avx2::CastVotes,
-                                                ppf_simd::avx2::FoldBanks};
+constexpr ppf_simd::VoteKernels kAvx2Kernels = {
+    ppf_simd::avx2::PairFeatures, ppf_simd::avx2::SpreadPairFeatures, ppf_simd::avx2::FindHits,
+    ppf_simd::avx2::CastVotes, ppf_simd::avx2::FoldBanks};
 #endif
 #if defined(KG_PPF_SIMD_AVX512)
 constexpr ppf_simd::VoteKernels kAvx512Kernels = {
-    ppf_simd::avx2::PairFeatures, ppf_simd::avx2::FindHits, ppf_simd::avx512::CastVotes,
-    ppf_simd::avx2::FoldBanks};
+    ppf_simd::avx2::PairFeatures, ppf_simd::avx2::SpreadPairFeatures, ppf_simd::avx2::FindHits,
+    ppf_simd::avx512::CastVotes, ppf_simd::avx2::FoldBanks};
 #endif
 
 }  // namespace

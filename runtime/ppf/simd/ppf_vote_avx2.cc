@@ -20,6 +20,14 @@ void PairFeatures(PairConstants c, const float* __restrict x, const float* __res
   PairFeaturesLoop(c, x, y, z, nx, ny, nz, count, keys, phis);
 }
 
+void SpreadPairFeatures(PairConstants c, const float* __restrict x, const float* __restrict y,
+                        const float* __restrict z, const float* __restrict nx,
+                        const float* __restrict ny, const float* __restrict nz, int count,
+                        std::uint32_t* __restrict keys, std::uint16_t* __restrict phis,
+                        std::uint32_t* __restrict neighbours) {
+  SpreadPairFeaturesLoop(c, x, y, z, nx, ny, nz, count, keys, phis, neighbours);
+}
+
 int FindHits(PpfHashTable::Index index, const std::uint32_t* keys, const std::uint16_t* phis,
              int count, PpfHashTable::Range* hits, std::uint16_t* hit_phis) {
   return FindHitsLoop<true>(index, keys, phis, count, hits, hit_phis);

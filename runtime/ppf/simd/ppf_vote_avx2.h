@@ -19,6 +19,10 @@ namespace kg::ppf_simd::avx2 {
 void PairFeatures(PairConstants c, const float* x, const float* y, const float* z, const float* nx,
                   const float* ny, const float* nz, int count, std::uint32_t* keys,
                   std::uint16_t* phis);
+// PairFeatures plus the neighbouring keys.
+void SpreadPairFeatures(PairConstants c, const float* x, const float* y, const float* z,
+                        const float* nx, const float* ny, const float* nz, int count,
+                        std::uint32_t* keys, std::uint16_t* phis, std::uint32_t* neighbours);
 // The scalar loop with the popcnt instruction.
 int FindHits(PpfHashTable::Index index, const std::uint32_t* keys, const std::uint16_t* phis,
              int count, PpfHashTable::Range* hits, std::uint16_t* hit_phis);

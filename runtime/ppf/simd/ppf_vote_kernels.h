@@ -38,10 +38,12 @@ struct PairConstants {
   float px, py, pz, nx, ny, nz;        // reference point (metres) and unit normal, cloud frame
   float b1x, b1y, b1z, b2x, b2y, b2z;  // rows 1 and 2 of the reference's R_gS
   float inv_distance_step, angle_scale, max_distance_bins;
+  float spread_margin;  // bins: see SpreadPairFeaturesFn (0: no neighbouring keys)
   int num_distance_bins, num_angle_bins, last_angle_bin;
 };
 // The constants of the pairs of `ref` (defined in ppf_feature.cc).
-PairConstants MakePairConstants(const PpfReference& ref, const PpfQuantisation& q);
+PairConstants MakePairConstants(const PpfReference& ref, const PpfQuantisation& q,
+                                float spread_margin = 0.0f);
 
 // How CastVotes turns an entry into an accumulator cell.
 struct VoteLayout {
@@ -57,6 +59,18 @@ struct VoteLayout {
 using PairFeaturesFn = void(PairConstants c, const float* x, const float* y, const float* z,
                             const float* nx, const float* ny, const float* nz, int count,
                             std::uint32_t* keys, std::uint16_t* phis);
+
+// PairFeaturesFn plus each pair's neighbouring key (after Vidal et al.
+// 2018): of the four components (distance, three angles), the one whose
+// value lies nearest to an edge of its bin is moved across that edge when
+// it lies within c.spread_margin bins of it and a bin exists beyond;
+// neighbours[i] is kInvalidPpfKey when no component is that close (or the
+// pair has no key). A pair whose noise moved one component across an edge
+// then still finds the model pairs of its noiseless key.
+using SpreadPairFeaturesFn = void(PairConstants c, const float* x, const float* y, const float* z,
+                                  const float* nx, const float* ny, const float* nz, int count,
+                                  std::uint32_t* keys, std::uint16_t* phis,
+                                  std::uint32_t* neighbours);
 
 // PpfHashTable::FindHits over the table's lookup arrays.
 using FindHitsFn = int(PpfHashTable::Index index, const std::uint32_t* keys,
@@ -83,6 +97,7 @@ using FoldBanksFn = std::uint32_t(std::uint32_t* acc, int banks, std::size_t cel
 // The kernels of one level.
 struct VoteKernels {
   PairFeaturesFn* pair_features;
+  SpreadPairFeaturesFn* spread_pair_features;
   FindHitsFn* find_hits;
   CastVotesFn* cast_votes;
   FoldBanksFn* fold_banks;

@@ -109,8 +109,9 @@ TEST_P(PpfFeatureAtLevel, BatchEqualsScalarBitForBit) {
     nx[i] = m.x(), ny[i] = m.y(), nz[i] = m.z();
   }
   x[5] = y[5] = z[5] = 0.0f;  // coincides with the first reference
-  std::vector<std::uint32_t> keys(n), scalar_keys(n);
+  std::vector<std::uint32_t> keys(n), scalar_keys(n), neighbours(n), scalar_neighbours(n);
   std::vector<std::uint16_t> phis(n), scalar_phis(n);
+  const float margin = 0.3f;
   for (int trial = 0; trial < 80; ++trial) {
     const Eigen::Vector3f p =
         trial == 0 ? Eigen::Vector3f::Zero() : Eigen::Vector3f(u(rng), u(rng), u(rng));
@@ -123,6 +124,12 @@ TEST_P(PpfFeatureAtLevel, BatchEqualsScalarBitForBit) {
                         count, q, keys.data(), phis.data(), GetParam());
     ComputePairFeatures(ref, &x[begin], &y[begin], &z[begin], &nx[begin], &ny[begin], &nz[begin],
                         count, q, scalar_keys.data(), scalar_phis.data(), PpfSimdLevel::kScalar);
+    ComputePairFeatures(ref, &x[begin], &y[begin], &z[begin], &nx[begin], &ny[begin], &nz[begin],
+                        count, q, scalar_keys.data(), scalar_phis.data(), GetParam(),
+                        neighbours.data(), margin);
+    ComputePairFeatures(ref, &x[begin], &y[begin], &z[begin], &nx[begin], &ny[begin], &nz[begin],
+                        count, q, scalar_keys.data(), scalar_phis.data(), PpfSimdLevel::kScalar,
+                        scalar_neighbours.data(), margin);
     for (int i = 0; i < count; ++i) {
       const int t = begin + i;
       const PpfPairFeature f = ComputePairFeature(ref, Eigen::Vector3f(x[t], y[t], z[t]),
@@ -133,6 +140,11 @@ TEST_P(PpfFeatureAtLevel, BatchEqualsScalarBitForBit) {
       }
       ASSERT_EQ(keys[i], scalar_keys[i]) << i;
       ASSERT_EQ(phis[i], scalar_phis[i]) << i;
+      ASSERT_EQ(neighbours[i], ComputePairFeature(ref, Eigen::Vector3f(x[t], y[t], z[t]),
+                                                  Eigen::Vector3f(nx[t], ny[t], nz[t]), q, margin)
+                                   .neighbour_key)
+          << i;
+      ASSERT_EQ(neighbours[i], scalar_neighbours[i]) << i;
     }
     if (trial == 0) {
       EXPECT_EQ(keys[5], kInvalidPpfKey);
@@ -142,6 +154,60 @@ TEST_P(PpfFeatureAtLevel, BatchEqualsScalarBitForBit) {
 
 INSTANTIATE_TEST_SUITE_P(Levels, PpfFeatureAtLevel, testing::AllPpfSimdLevels(),
                          testing::PpfSimdLevelName);
+
+// The neighbouring key differs from the key in the one component nearest
+// to an edge of its bin, by one bin across that edge, exactly when that
+// edge is within the margin; margin 0 gives none.
+TEST(PpfFeature, NeighbourKeyCrossesTheNearestBinEdgeWithinTheMargin) {
+  const PpfQuantisation q = DefaultQuantisation();
+  std::mt19937 rng(17);
+  std::uniform_real_distribution<float> u(-0.03f, 0.03f);
+  const float margin = 0.25f;
+  int spread = 0, tested = 0;
+  for (int i = 0; i < 3000; ++i) {
+    const Eigen::Vector3f p1(u(rng), u(rng), u(rng)), p2(u(rng), u(rng), u(rng));
+    const Eigen::Vector3f n1 = RandomUnit(rng), n2 = RandomUnit(rng);
+    const PpfReference ref = MakeReference(p1, n1);
+    EXPECT_EQ(ComputePairFeature(ref, p2, n2, q).neighbour_key, kInvalidPpfKey);
+    const PpfPairFeature f = ComputePairFeature(ref, p2, n2, q, margin);
+    ASSERT_NE(f.key, kInvalidPpfKey);
+    // The components' values in bins, and their distance to an edge with a bin beyond.
+    const Eigen::Vector3f d = p2 - p1;
+    const double scale = q.num_angle_bins / M_PI;
+    const double values[4] = {d.norm() / q.distance_step,
+                              std::acos(std::clamp<double>(n1.dot(d.normalized()), -1, 1)) * scale,
+                              std::acos(std::clamp<double>(n2.dot(d.normalized()), -1, 1)) * scale,
+                              std::acos(std::clamp<double>(n1.dot(n2), -1, 1)) * scale};
+    const int last[4] = {q.num_distance_bins - 1, q.num_angle_bins - 1, q.num_angle_bins - 1,
+                         q.num_angle_bins - 1};
+    double nearest = 2.0;
+    int nearest_component = -1, across = 0;
+    bool ambiguous = false;
+    for (int k = 0; k < 4; ++k) {
+      const int bin = std::min(last[k], static_cast<int>(values[k]));
+      const double frac = values[k] - bin;
+      for (const auto& [gap, step] : {std::pair<double, int>{bin > 0 ? frac : 2.0, -1},
+                                      std::pair<double, int>{bin < last[k] ? 1 - frac : 2.0, 1}}) {
+        if (std::abs(gap - nearest) < 1e-3 || std::abs(gap - margin) < 1e-3) ambiguous = true;
+        if (gap < nearest) nearest = gap, nearest_component = k, across = step;
+      }
+    }
+    if (ambiguous) continue;  // within the float rounding of a tie or of the margin
+    ++tested;
+    if (nearest >= margin) {
+      EXPECT_EQ(f.neighbour_key, kInvalidPpfKey) << i;
+      continue;
+    }
+    ++spread;
+    ASSERT_NE(f.neighbour_key, kInvalidPpfKey) << i;
+    const PpfKeyParts a = SplitKey(f.key, q), b = SplitKey(f.neighbour_key, q);
+    const int delta[4] = {b.distance_bin - a.distance_bin, b.angle_nd1 - a.angle_nd1,
+                          b.angle_nd2 - a.angle_nd2, b.angle_nn - a.angle_nn};
+    for (int k = 0; k < 4; ++k) EXPECT_EQ(delta[k], k == nearest_component ? across : 0) << i;
+  }
+  EXPECT_GT(tested, 2800);
+  EXPECT_GT(spread, tested / 2);  // four components, each within 0.25 of an edge half the time
+}
 
 // The feature is invariant under rigid motions, and the planar angles of the
 // moved and the original pair give the rotation about x that aligns them.

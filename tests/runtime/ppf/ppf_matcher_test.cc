@@ -19,22 +19,27 @@ namespace {
 // paired with every other point, each pair's key looked up and every
 // entry's weight added to a fresh accumulator (rows x alpha bins), which is
 // returned; adds the pairs whose key the model holds to *hits and the
-// entries visited to *matches.
+// entries visited to *matches. With a spread margin the neighbouring keys
+// vote too.
 std::vector<std::uint32_t> BruteForceAccumulator(const PpfModel& model, const SceneSurflets& scene,
-                                                 int r, std::int64_t* hits, std::int64_t* matches) {
+                                                 int r, std::int64_t* hits, std::int64_t* matches,
+                                                 float spread_margin = 0.0f) {
   const PpfQuantisation& q = model.quantisation();
   const std::uint32_t alpha_bins = static_cast<std::uint32_t>(q.num_alpha_bins);
   std::vector<std::uint32_t> acc(static_cast<std::size_t>(model.num_rows()) * alpha_bins, 0);
   const PpfReference ref = MakeReference(scene.point(r), scene.normal(r));
   for (int t = 0; t < scene.size(); ++t) {
     if (t == r) continue;
-    const PpfPairFeature f = ComputePairFeature(ref, scene.point(t), scene.normal(t), q);
-    const PpfHashTable::Range hit = model.table().Find(f.key);
-    *hits += hit.empty() ? 0 : 1;
-    *matches += static_cast<std::int64_t>(hit.size());
-    for (const PpfEntry* e = hit.begin; e != hit.end; ++e) {
-      const std::uint32_t diff = static_cast<std::uint16_t>(f.phi - e->phi);
-      acc[e->row * alpha_bins + ((diff * alpha_bins) >> 16)] += e->weight;
+    const PpfPairFeature f =
+        ComputePairFeature(ref, scene.point(t), scene.normal(t), q, spread_margin);
+    for (std::uint32_t key : {f.key, f.neighbour_key}) {
+      const PpfHashTable::Range hit = model.table().Find(key);
+      *hits += hit.empty() ? 0 : 1;
+      *matches += static_cast<std::int64_t>(hit.size());
+      for (const PpfEntry* e = hit.begin; e != hit.end; ++e) {
+        const std::uint32_t diff = static_cast<std::uint16_t>(f.phi - e->phi);
+        acc[e->row * alpha_bins + ((diff * alpha_bins) >> 16)] += e->weight;
+      }
     }
   }
   return acc;
@@ -52,6 +57,20 @@ std::vector<std::uint32_t> BruteForcePeaks(const PpfModel& model, const SceneSur
     peaks.push_back(*std::max_element(acc.begin(), acc.end()));
   }
   return peaks;
+}
+
+// The accumulator smoothed over alpha by (1, 2, 1), circular.
+std::vector<std::uint32_t> SmoothedOverAlpha(const std::vector<std::uint32_t>& acc,
+                                             int alpha_bins) {
+  std::vector<std::uint32_t> out(acc.size());
+  for (std::size_t row = 0; row < acc.size() / alpha_bins; ++row) {
+    for (int b = 0; b < alpha_bins; ++b) {
+      const std::size_t at = row * alpha_bins;
+      out[at + b] = acc[at + (b + alpha_bins - 1) % alpha_bins] + 2 * acc[at + b] +
+                    acc[at + (b + 1) % alpha_bins];
+    }
+  }
+  return out;
 }
 
 // A view of the frustum with noisy normals plus a few far points (other
@@ -119,6 +138,47 @@ TEST_P(PpfMatcherAtLevel, VotesEqualTheBruteForceVoter) {
       EXPECT_EQ(stats.hits, hits);
       EXPECT_EQ(stats.matches, matches);
       EXPECT_GT(matches, 1000);
+      std::vector<std::uint32_t> got;
+      for (const PoseHypothesis& h : hyps) got.push_back(static_cast<std::uint32_t>(h.votes));
+      std::sort(expected.begin(), expected.end());
+      std::sort(got.begin(), got.end());
+      EXPECT_EQ(got, expected);
+    }
+  }
+}
+
+// With neighbouring keys and alpha smoothing, at every level the fast voter
+// casts exactly the brute force's votes (the neighbouring keys' included)
+// and finds the peaks of the smoothed accumulators.
+TEST_P(PpfMatcherAtLevel, SpreadVotesEqualTheBruteForceVoter) {
+  const float margin = 0.3f;
+  for (std::size_t seed = 0; seed < scenes_->size(); ++seed) {
+    const SceneSurflets& scene = (*scenes_)[seed];
+    for (const PpfModel* model : {pruned_, full_}) {
+      SCOPED_TRACE(::testing::Message() << ToString(model->mode()) << " scene " << seed);
+      PpfVoteOptions vo;
+      vo.reference_fraction = 1.0;
+      vo.simd = GetParam();
+      PpfVoteWorkspace ws;
+      std::vector<PoseHypothesis> plain, hyps;
+      const PpfVoteStats unspread = VotePoses(*model, scene, vo, ws, &plain);
+      vo.spread_margin = margin;
+      vo.spread_alpha = true;
+      const PpfVoteStats stats = VotePoses(*model, scene, vo, ws, &hyps);
+      std::int64_t hits = 0, matches = 0;
+      std::vector<std::uint32_t> expected;
+      for (int r = 0; r < scene.size(); ++r) {
+        const std::vector<std::uint32_t> acc =
+            SmoothedOverAlpha(BruteForceAccumulator(*model, scene, r, &hits, &matches, margin),
+                              model->quantisation().num_alpha_bins);
+        const std::uint32_t peak = *std::max_element(acc.begin(), acc.end());
+        if (peak > 0) expected.push_back(peak);
+      }
+      EXPECT_EQ(stats.pairs, unspread.pairs);
+      EXPECT_GT(stats.neighbour_lookups, 0);
+      EXPECT_EQ(stats.hits, hits);
+      EXPECT_EQ(stats.matches, matches);
+      EXPECT_GT(stats.matches, unspread.matches);
       std::vector<std::uint32_t> got;
       for (const PoseHypothesis& h : hyps) got.push_back(static_cast<std::uint32_t>(h.votes));
       std::sort(expected.begin(), expected.end());
