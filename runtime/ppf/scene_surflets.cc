@@ -25,6 +25,8 @@ bool ScenePrepOptions::IsValid(std::string* error) const {
     why << "sampling_step must be >= 0, got " << sampling_step;
   else if (max_points < 1)
     why << "max_points must be >= 1, got " << max_points;
+  else if (min_points < 0 || min_points > max_points)
+    why << "min_points must be in [0, max_points = " << max_points << "], got " << min_points;
   else if (!(normal_radius > 0))
     why << "normal_radius must be positive, got " << normal_radius;
   else if (!(normal_radius_rel >= 0) || !std::isfinite(normal_radius_rel))
@@ -155,7 +157,8 @@ ScenePrepSummary PrepareSceneSurflets(const PointCloud& cloud, const std::vector
 
   // Subsample: voxels of sampling_step, coarser until the budget is met.
   const auto budget = static_cast<std::size_t>(options.max_points);
-  if (options.sampling_step <= 0 && ws.valid.size() <= budget) {
+  const auto floor = static_cast<std::size_t>(options.min_points);
+  if ((options.sampling_step <= 0 || ws.valid.size() <= floor) && ws.valid.size() <= budget) {
     ws.kept = ws.valid;
   } else {
     Eigen::Vector3f lo = cloud.points.col(ws.valid[0]), hi = lo;
@@ -191,6 +194,20 @@ ScenePrepSummary PrepareSceneSurflets(const PointCloud& cloud, const std::vector
       }
       step = best_step;
       CountVoxels(cloud, ws.valid, lo, step, &ws.voxel_keys);
+    } else if (count < floor) {
+      // Too few: a surface's voxel count grows as 1 / step^2; a few
+      // corrections, keeping the last step whose count fits the budget.
+      float fitted = step;
+      for (int iter = 0; iter < 4 && count < floor; ++iter) {
+        const double ratio = static_cast<double>(count) / static_cast<double>(floor);
+        step *= static_cast<float>(std::max(0.5, std::sqrt(ratio) * 0.98));
+        count = CountVoxels(cloud, ws.valid, lo, step, &ws.voxel_keys);
+        if (count <= budget) fitted = step;
+      }
+      if (fitted != step) {
+        step = fitted;
+        CountVoxels(cloud, ws.valid, lo, step, &ws.voxel_keys);
+      }
     }
     Subsample(cloud, ws.valid, lo, step, ws.voxel_keys, &ws.kept);
     summary.voxel_step = step;

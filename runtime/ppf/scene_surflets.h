@@ -2,7 +2,7 @@
 // Scene surflets as float structure-of-arrays (the layout the matcher's
 // batch feature loop reads), and their preparation from a point cloud:
 // voxel subsampling (one point per voxel of a given step, coarser when a
-// size budget demands), then normals by PCA over the full
+// size budget demands, finer when too few points would be left), then normals by PCA over the full
 // resolution neighbourhood (pixel window for organised clouds, k-d tree
 // radius otherwise), oriented towards the sensor.
 
@@ -30,6 +30,9 @@ struct SceneSurflets {
 struct ScenePrepOptions {
   double sampling_step = 0;      // metres: voxel size of the subsampling (0: only the budget below)
   int max_points = 5000;         // |S| budget: a coarser voxel size when the step leaves more
+  int min_points = 2500;         // and a finer one when sampling_step leaves fewer (all points
+                                 // when the input has no more): a small or distant cluster keeps
+                                 // enough evidence for the votes under noise (0: off)
   double normal_radius = 0.016;  // metres: PCA neighbourhood radius, at least (8 mm held to 1x
                                  // Xtion noise only, see README)
   double normal_radius_rel = 3.0;  // and at least this x the sampling step (the larger of
