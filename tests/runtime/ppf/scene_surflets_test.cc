@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <random>
+#include <string>
 
 #include "runtime/common/error.h"
 
@@ -51,6 +52,7 @@ TEST(SceneSurflets, VoxelStepAndBudgetLimitTheSize) {
   ScenePrepWorkspace ws;
   SceneSurflets s;
   o.sampling_step = 0.01;  // 20 x 16 cm plane: about 20 x 16 voxels
+  o.min_points = 0;
   PrepareSceneSurflets(c, nullptr, o, ws, &s);
   EXPECT_GT(s.size(), 250);
   EXPECT_LT(s.size(), 400);
@@ -60,6 +62,37 @@ TEST(SceneSurflets, VoxelStepAndBudgetLimitTheSize) {
   EXPECT_LE(s.size(), 1000);
   EXPECT_GT(s.size(), 800);
   EXPECT_GT(sum.voxel_step, 0.0);
+}
+
+// A step that leaves fewer than min_points is made finer until about that
+// many are kept (never more than the budget); an input of no more than
+// min_points is kept whole.
+TEST(SceneSurflets, MinPointsMakesTheStepFiner) {
+  const PointCloud c = PlaneImage();  // 7919 valid points
+  ScenePrepOptions o;
+  ScenePrepWorkspace ws;
+  SceneSurflets s;
+  o.sampling_step = 0.01;  // about 320 voxels
+  o.min_points = 2000;
+  const ScenePrepSummary finer = PrepareSceneSurflets(c, nullptr, o, ws, &s);
+  EXPECT_GE(s.size(), 1900);
+  EXPECT_LE(s.size(), o.max_points);
+  EXPECT_LT(finer.voxel_step, 0.006);
+  o.min_points = 1500;
+  o.max_points = 1600;  // the floor never breaks the budget
+  PrepareSceneSurflets(c, nullptr, o, ws, &s);
+  EXPECT_LE(s.size(), 1600);
+  EXPECT_GT(s.size(), 1000);
+  o.max_points = 9000;
+  o.min_points = 8000;  // more than the input holds: every point
+  const ScenePrepSummary all = PrepareSceneSurflets(c, nullptr, o, ws, &s);
+  EXPECT_EQ(all.voxel_step, 0.0);
+  EXPECT_EQ(all.input_points, 8000 - 81);
+  EXPECT_GT(s.size(), 7000);
+  o.min_points = 9001;
+  std::string why;
+  EXPECT_FALSE(o.IsValid(&why));
+  EXPECT_NE(why.find("min_points"), std::string::npos) << why;
 }
 
 TEST(SceneSurflets, UnorganisedCloudsUseTheKdTreeAndIndices) {
