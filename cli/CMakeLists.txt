@@ -24,7 +24,7 @@ kg_add_cli(kgrasp-build
 kg_add_cli(kgrasp-learn
   SOURCES helper_main.cc cmd_learn_seds.cc cmd_learn_cds.cc cmd_learn_verify.cc cmd_demos_reach.cc
           cmd_demos_clean.cc cmd_cds_rollout.cc cmd_ds_evaluate.cc cmd_ds_rollout.cc
-  DEPS kg::seds kg::cds kg::demos_io kg::dynamics kg::bundle kg::common)
+  DEPS kg::seds kg::lpvds kg::cds kg::demos_io kg::dynamics kg::bundle kg::common)
 kg_add_cli(kgrasp-sim
   SOURCES helper_main.cc cmd_sim_scene.cc cmd_sim_grasp.cc cmd_run.cc
   DEPS kg::bench_experiment kg::bench_sim kg::sim_episode kg::sim_physics kg::sim_camera kg::sim_scene

@@ -1,7 +1,7 @@
 // kgrasp learn seds: clean a demonstration CSV, learn a stable dynamical
-// system (SEDS) from it, verify it, and write it as a model bundle with a PNG
-// of its streamlines. A model failing verification is not written (exit 1)
-// unless --allow-unverified, which writes it marked unverified.
+// system (SEDS, or LPV-DS with --method lpv) from it, verify it, and write it as a model bundle
+// with a PNG of its streamlines. A model failing verification is not written (exit 1) unless
+// --allow-unverified, which writes it marked unverified.
 
 #include <sys/resource.h>
 
@@ -16,6 +16,7 @@
 #include "learn/demos_io/demo_clean.h"
 #include "learn/demos_io/demo_csv.h"
 #include "learn/demos_io/demo_frames.h"
+#include "learn/lpvds/lpvds_learner.h"
 #include "learn/seds/ds_projection_plot.h"
 #include "learn/seds/seds_learner.h"
 #include "learn/seds/seds_plot.h"
@@ -37,6 +38,10 @@ struct Options {
   int k = 0;
   std::string k_range = "1:8";
   std::string objective = "mse";
+  std::string method = "seds";
+  std::string clustering = "direction,velocity";
+  std::string cv_score = "velocity";
+  std::string lyapunov = "learned";
   std::string target;
   std::string subsample = "arc";
   std::string resample = "none";
@@ -68,8 +73,65 @@ double PeakMemoryMb() {
   return static_cast<double>(u.ru_maxrss) / 1024.0;
 }
 
+// A learned model with its learner's report (summary and cross-validation).
+struct LearnedDs {
+  SedsModel model;
+  int num_components = 0;
+  int points_per_demo = 0;
+  std::string report;
+};
+
+LearnedDs LearnSedsDs(const Options& opt, const DemoSet& set, const Eigen::VectorXd& target) {
+  const SedsResult r = LearnSeds(set.demos, target, opt.seds);
+  std::ostringstream out;
+  out << r.summary.BriefReport() << "\n";
+  if (!r.summary.cv_k.empty()) {
+    out << "cross-validation (held-out velocity RMSE):";
+    for (size_t i = 0; i < r.summary.cv_k.size(); ++i) {
+      out << " K=" << r.summary.cv_k[i] << " " << r.summary.cv_rmse[i];
+    }
+    out << "\n";
+  }
+  return {r.model, r.summary.num_components, r.summary.points_per_demo, out.str()};
+}
+
+LearnedDs LearnLpv(const Options& opt, const DemoSet& set, const Eigen::VectorXd& target) {
+  LpvDsOptions lo;
+  lo.seds = opt.seds;
+  lo.clusterings.clear();
+  std::stringstream list(opt.clustering);
+  for (std::string cell; std::getline(list, cell, ',');) {
+    lo.clusterings.push_back(ParseLpvDsClustering(cell));
+  }
+  lo.cv_score = ParseLpvDsCvScore(opt.cv_score);
+  lo.learn_lyapunov = opt.lyapunov == "learned";
+  std::string error;
+  if (!lo.IsValid(&error)) throw ArgumentError(error);
+  const LpvDsResult r = LearnLpvDs(set.demos, target, lo);
+  std::ostringstream out;
+  out.precision(4);
+  out << r.summary.BriefReport() << "\n";
+  if (!r.summary.cv_k.empty()) {
+    out << "cross-validation (K, clustering: held-out velocity RMSE"
+        << (r.summary.cv_dtw.empty() ? "" : ", DTW") << "):\n";
+    for (size_t i = 0; i < r.summary.cv_k.size(); ++i) {
+      out << "  K=" << r.summary.cv_k[i] << " " << ToString(r.summary.cv_clustering[i]) << "  "
+          << r.summary.cv_rmse[i];
+      if (!r.summary.cv_dtw.empty()) out << "  " << r.summary.cv_dtw[i];
+      out << "\n";
+    }
+  }
+  return {r.model, r.summary.num_components, r.summary.points_per_demo, out.str()};
+}
+
 int Run(Options opt) {
   SedsOptions& so = opt.seds;
+  if (opt.method != "seds" && opt.method != "lpv") {
+    throw ArgumentError("--method: expected seds or lpv, got '" + opt.method + "'");
+  }
+  if (opt.lyapunov != "learned" && opt.lyapunov != "identity") {
+    throw ArgumentError("--lyapunov: expected learned or identity, got '" + opt.lyapunov + "'");
+  }
   so.num_components = opt.k;
   if (opt.k == 0 && std::sscanf(opt.k_range.c_str(), "%d:%d", &so.k_min, &so.k_max) != 2) {
     throw ArgumentError("--k-range: expected KMIN:KMAX, got '" + opt.k_range + "'");
@@ -114,18 +176,10 @@ int Run(Options opt) {
   }
   ProgressLine progress;
   so.progress = [&](const std::string& stage) { progress.Update("learn seds: " + stage); };
-  SedsResult res = LearnSeds(set.demos, target, so);
+  LearnedDs res = opt.method == "lpv" ? LearnLpv(opt, set, target) : LearnSedsDs(opt, set, target);
   progress.Finish();
   const VerificationReport report = VerifyStability(res.model, opt.verification);
-
-  std::cout << res.summary.BriefReport() << "\n";
-  if (!res.summary.cv_k.empty()) {
-    std::cout << "cross-validation (held-out velocity RMSE):";
-    for (size_t i = 0; i < res.summary.cv_k.size(); ++i) {
-      std::printf(" K=%d %.4g", res.summary.cv_k[i], res.summary.cv_rmse[i]);
-    }
-    std::cout << "\n";
-  }
+  std::cout << res.report;
   std::printf("peak memory %.1f MB\n", PeakMemoryMb());
   std::cout << "stability margin " << res.model.margin << " 1/s; verification:\n" << report.Text();
   if (!report.passed() && !opt.allow_unverified) {
@@ -139,13 +193,14 @@ int Run(Options opt) {
   meta.seed = static_cast<std::int64_t>(so.seed);
   meta.source_hash = HashFile(opt.demos);
   meta.build_params = nlohmann::json{{"command", "learn seds"},
+                                     {"method", opt.method},
                                      {"demos", opt.demos},
-                                     {"K", res.summary.num_components},
+                                     {"K", res.num_components},
                                      {"k_range", opt.k == 0 ? opt.k_range : ""},
                                      {"objective", opt.objective},
                                      {"optimize_gating", so.optimize_gating},
                                      {"relative_margin", so.relative_margin},
-                                     {"points_per_demo", res.summary.points_per_demo},
+                                     {"points_per_demo", res.points_per_demo},
                                      {"subsample", opt.subsample},
                                      {"cleaned", !opt.no_clean},
                                      {"verified", res.model.verified},
@@ -155,12 +210,12 @@ int Run(Options opt) {
   h5::Group g = writer.CreateSection(kSedsSection);
   WriteSedsModel(g, res.model);
   writer.Commit();
-  std::cout << "wrote " << opt.out << " (section /seds"
+  std::cout << "wrote " << opt.out << " (section /seds, kind " << res.model.kind
             << (res.model.verified ? "" : ", UNVERIFIED") << ")\n";
   const std::string png =
       opt.png.empty() ? std::filesystem::path(opt.out).replace_extension(".png").string() : opt.png;
-  const std::string title =
-      meta.name + ": SEDS (K = " + std::to_string(res.summary.num_components) + ")";
+  const std::string title = meta.name + (opt.method == "lpv" ? ": LPV-DS (K = " : ": SEDS (K = ") +
+                            std::to_string(res.num_components) + ")";
   auto ds = std::make_shared<const SedsDs>(res.model, false);
   if (set.dim() >= 3) {
     // Three projections with streamlines on the slices through the demos.
@@ -200,6 +255,20 @@ const Registrar kReg(
       app.add_option("--cv-folds", s.cv_folds, "cross-validation folds of whole demos")
           ->capture_default_str();
       app.add_option("--objective", opt->objective, "mse or likelihood")->capture_default_str();
+      app.add_option("--method", opt->method,
+                     "seds (Khansari-Zadeh & Billard 2011) or lpv (LPV-DS: learned Lyapunov "
+                     "matrix, direction-aware GMM; Figueroa & Billard 2018)")
+          ->capture_default_str();
+      app.add_option("--clustering", opt->clustering,
+                     "lpv: candidate GMM features (position, direction, velocity), chosen by "
+                     "cross-validation (one value: fixed)")
+          ->capture_default_str();
+      app.add_option("--cv-score", opt->cv_score,
+                     "lpv: cross-validation score, velocity (held-out RMSE) or rollout (held-out "
+                     "RMSE and rollout DTW)")
+          ->capture_default_str();
+      app.add_option("--lyapunov", opt->lyapunov, "lpv: learned (P from the demos) or identity")
+          ->capture_default_str();
       app.add_option("--target", opt->target,
                      "attractor x,y,... in the file's frame (default: each demo's last sample)");
       app.add_flag("--optimize-gating", s.optimize_gating,

@@ -98,7 +98,25 @@ LasaShapeResult RunShape(const std::filesystem::path& file, const LasaBenchmarkO
   const std::vector<Demo> test = EverySecond(SelectDemos(set.demos, {4, 5, 6}));
   const Eigen::VectorXd target = Eigen::VectorXd::Zero(2);
   const auto t0 = Clock::now();
-  SedsResult learned = LearnSeds(train, target, options.seds);
+  SedsResult learned;
+  if (options.lpv) {
+    LpvDsOptions lo = options.lpvds;
+    lo.seds = options.seds;
+    const LpvDsResult lpv = LearnLpvDs(train, target, lo);
+    learned.model = lpv.model;
+    SedsSummary& s = learned.summary;
+    s.num_components = lpv.summary.num_components;
+    s.train_points = lpv.summary.train_points;
+    s.initial_cost = lpv.summary.initial_cost;
+    s.final_cost = lpv.summary.final_cost;
+    s.evaluations = lpv.summary.evaluations;
+    s.termination = lpv.summary.termination;
+    s.cv_seconds = lpv.summary.cv_seconds;
+    s.total_seconds = lpv.summary.total_seconds;
+    s.cpu_seconds = lpv.summary.cpu_seconds;
+  } else {
+    learned = LearnSeds(train, target, options.seds);
+  }
   r.train_seconds = std::chrono::duration<double>(Clock::now() - t0).count();
   r.summary = learned.summary;
   r.num_components = learned.summary.num_components;
@@ -351,6 +369,7 @@ nlohmann::json LasaBenchJson(const LasaBenchmarkResult& res) {
   j["summary"]["all_shapes"] = SummaryJson(res.all, res.total_seconds);
   j["summary"]["threads"] = res.options.threads;
   j["summary"]["objective"] = ToString(res.options.seds.objective);
+  j["summary"]["method"] = res.options.lpv ? "lpv" : "seds";
   j["shapes"] = shapes;
   return j;
 }
@@ -362,8 +381,11 @@ std::vector<std::string> LasaBenchReport(const LasaBenchmarkResult& res) {
           ? std::to_string(seds.num_components)
           : "by cross-validation " + std::to_string(seds.k_min) + ":" + std::to_string(seds.k_max);
   std::string text =
-      Format("LASA benchmark: SEDS-%s, K %s, train demos 0-3, test 4-6, every 2nd sample\n",
-             ToString(seds.objective), k.c_str());
+      res.options.lpv
+          ? Format("LASA benchmark: LPV-DS, K %s, train demos 0-3, test 4-6, every 2nd sample\n",
+                   k.c_str())
+          : Format("LASA benchmark: SEDS-%s, K %s, train demos 0-3, test 4-6, every 2nd sample\n",
+                   ToString(seds.objective), k.c_str());
   text += Format("%-17s %3s %8s %8s %7s %7s %9s %9s %7s %6s %5s | %6s %8s %7s\n", "shape", "K",
                  "rmse_tr", "rmse_te", "edot_tr", "edot_te", "dtw_tr", "dtw_te", "train_s", "verif",
                  "conv", "ref_K", "ref_rmse", "ref_edot");

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "learn/demos_io/demo_set.h"
+#include "learn/lpvds/lpvds_learner.h"
 #include "learn/seds/seds_learner.h"
 #include "runtime/dynamics/stability_verification.h"
 #include "viz/figure.h"
@@ -29,8 +30,12 @@ SedsOptions LasaBenchSedsOptions();
 struct LasaBenchmarkOptions {
   std::filesystem::path data_dir;             // folder with the 30 <Shape>.csv files
   SedsOptions seds = LasaBenchSedsOptions();  // learner settings
-  std::vector<std::string> shapes;            // shape names to run; empty: every *.csv but anchors
-  int threads = 2;                            // shapes trained concurrently (>= 1)
+  // true: learn LPV-DS instead of SEDS, with `seds` as lpvds.seds (K, points,
+  // L-BFGS limits) and lpvds's own choices (clustering, Lyapunov matrix).
+  bool lpv = false;
+  LpvDsOptions lpvds;
+  std::vector<std::string> shapes;     // shape names to run; empty: every *.csv but anchors
+  int threads = 2;                     // shapes trained concurrently (>= 1)
   double convergence_tolerance = 0.1;  // dataset units: a demo-start rollout must end this close
   double rollout_max_time = 100.0;     // s, limit of the convergence rollouts (dt 0.01 s)
   VerificationOptions verification;    // checks (a)-(d) per model

@@ -233,10 +233,25 @@ SedsResult FitSeds(const std::vector<Demo>& demos, const Eigen::VectorXd& target
   layout.objective = options.objective;
   layout.optimize_gating = options.optimize_gating;
   SedsObjectiveFunction objective(Xn, Vn, layout, eps, init);
+  const StableDsOptimisation fit = OptimiseStableDs(objective, layout, init, options);
+  s.initial_cost = fit.initial_cost;
+  s.final_cost = fit.final_cost;
+  s.evaluations = fit.evaluations;
+  s.termination = fit.termination;
+  s.optimisation_seconds = Seconds(t1, Clock::now());
+  result.model = StableDsModel(fit.parameters, layout, eps, sx, sv, target, {}, demos);
+  result.model.objective = ToString(options.objective);
+  return result;
+}
+
+}  // namespace
+
+StableDsOptimisation OptimiseStableDs(SedsObjectiveFunction& objective, const SedsLayout& layout,
+                                      const SedsParameters& init, const SedsOptions& options) {
+  StableDsOptimisation out;
   std::vector<double> theta(objective.num_parameters());
   PackSedsParameters(init, layout, theta.data());
-  s.initial_cost = objective.Evaluate(theta.data(), nullptr);
-
+  out.initial_cost = objective.Evaluate(theta.data(), nullptr);
   nlopt::opt opt(nlopt::LD_LBFGS, static_cast<unsigned>(theta.size()));
   NloptData data;
   data.objective = &objective;
@@ -248,21 +263,28 @@ SedsResult FitSeds(const std::vector<Demo>& demos, const Eigen::VectorXd& target
   if (options.max_seconds > 0) opt.set_maxtime(options.max_seconds);
   double fval = 0;
   try {
-    s.termination = FromNlopt(opt.optimize(theta, fval));
+    out.termination = FromNlopt(opt.optimize(theta, fval));
   } catch (const nlopt::roundoff_limited&) {
-    s.termination = SedsTermination::kRoundoffLimited;
+    out.termination = SedsTermination::kRoundoffLimited;
   } catch (const std::runtime_error&) {
-    s.termination = SedsTermination::kFailure;
+    out.termination = SedsTermination::kFailure;
   }
   if (!data.best_theta.empty()) theta = data.best_theta;
-  s.final_cost = std::isfinite(data.best) ? data.best : s.initial_cost;
-  s.evaluations = data.evaluations;
-  const auto t2 = Clock::now();
-  s.optimisation_seconds = Seconds(t1, t2);
+  out.final_cost = std::isfinite(data.best) ? data.best : out.initial_cost;
+  out.evaluations = data.evaluations;
+  out.parameters = UnpackSedsParameters(theta.data(), layout, init);
+  return out;
+}
 
-  // Back to data units: mu = sx mu', S = sx^2 S', A = (sv / sx) A'.
-  const SedsParameters p = UnpackSedsParameters(theta.data(), layout, init);
-  SedsModel& m = result.model;
+SedsModel StableDsModel(const SedsParameters& p, const SedsLayout& layout, double eps, double sx,
+                        double sv, const Eigen::VectorXd& target, const Eigen::MatrixXd& lyapunov,
+                        const std::vector<Demo>& demos) {
+  const int D = layout.dim;
+  const int K = layout.num_components;
+  KG_CHECK_ARG(!demos.empty(), "no demonstrations");
+  const Eigen::MatrixXd Pinv =
+      lyapunov.size() == 0 ? Eigen::MatrixXd::Identity(D, D) : Eigen::MatrixXd(lyapunov.inverse());
+  SedsModel m;
   const Eigen::VectorXd logits = p.logits.array() - p.logits.maxCoeff();
   m.gating.priors = logits.array().exp();
   m.gating.priors /= m.gating.priors.sum();
@@ -270,31 +292,30 @@ SedsResult FitSeds(const std::vector<Demo>& demos, const Eigen::VectorXd& target
   const double rate = sv / sx;
   for (int k = 0; k < K; ++k) {
     m.gating.covariances.push_back(sx * sx * p.L[k] * p.L[k].transpose());
-    m.A.push_back(rate * StableMatrix(p.B[k], p.C[k], eps));
+    m.A.push_back(rate * Pinv * StableMatrix(p.B[k], p.C[k], eps));
   }
   m.target = target;
   m.margin = eps * rate;
-  m.objective = ToString(options.objective);
-  Eigen::MatrixXd all = demos.front().x;
-  m.data_min = m.data_max = all.col(0);
+  if (lyapunov.size() != 0) {
+    m.kind = "lpvds";
+    m.lyapunov = 0.5 * (lyapunov + lyapunov.transpose());
+  }
+  m.data_min = m.data_max = demos.front().x.col(0);
   m.demo_starts.resize(D, static_cast<int>(demos.size()));
   for (size_t i = 0; i < demos.size(); ++i) {
     m.data_min = m.data_min.cwiseMin(demos[i].x.rowwise().minCoeff());
     m.data_max = m.data_max.cwiseMax(demos[i].x.rowwise().maxCoeff());
     m.demo_starts.col(static_cast<int>(i)) = demos[i].x.col(0);
   }
-  return result;
+  return m;
 }
 
-// Mean over the demos of their velocity RMSE under `model`.
 double HeldOutRmse(const SedsModel& model, const std::vector<Demo>& demos) {
   const SedsDs ds(model);
   double sum = 0;
   for (const Demo& d : demos) sum += VelocityRmse(ds, d.x, d.xdot);
   return sum / static_cast<double>(demos.size());
 }
-
-}  // namespace
 
 SedsResult LearnSeds(const std::vector<Demo>& demos, const Eigen::VectorXd& target,
                      const SedsOptions& options) {

@@ -16,6 +16,7 @@
 
 #include "learn/demos_io/demo_set.h"
 #include "learn/demos_io/demo_subsample.h"
+#include "learn/seds/seds_objective.h"
 #include "learn/seds/seds_parameters.h"
 #include "runtime/dynamics/seds_model.h"
 
@@ -102,5 +103,31 @@ SedsResult LearnSeds(const std::vector<Demo>& demos, const Eigen::VectorXd& targ
 SedsParameters InitialSedsParameters(const Eigen::MatrixXd& X, const Eigen::MatrixXd& Xdot,
                                      const GaussianMixture& joint, double eps,
                                      SedsObjective objective);
+
+// The optimisation stage SEDS and LPV-DS share: NLopt L-BFGS over the stable
+// parametrisation from `init`, with options' evaluation, time and tolerance
+// limits (options.progress is called every 50 evaluations). The best point
+// seen is kept whatever the optimiser's ending.
+struct StableDsOptimisation {
+  SedsParameters parameters;  // the best point (fixed gating parts copied from init)
+  double initial_cost = 0;
+  double final_cost = 0;
+  int evaluations = 0;
+  SedsTermination termination = SedsTermination::kFailure;
+};
+StableDsOptimisation OptimiseStableDs(SedsObjectiveFunction& objective, const SedsLayout& layout,
+                                      const SedsParameters& init, const SedsOptions& options);
+
+// The model in data units from parameters fitted on normalised data
+// (positions / sx, velocities / sv, target at the origin): mu = sx mu' + x*,
+// S = sx^2 S', A_k = (sv / sx) P^-1 S_k with S_k the stable matrix of
+// (B_k, C_k), margin eps sv / sx. lyapunov: P, or empty for P = I (SEDS).
+// demos (data units) give the data box and the demo starts.
+SedsModel StableDsModel(const SedsParameters& p, const SedsLayout& layout, double eps, double sx,
+                        double sv, const Eigen::VectorXd& target, const Eigen::MatrixXd& lyapunov,
+                        const std::vector<Demo>& demos);
+
+// Mean over the demos of their velocity RMSE under `model`.
+double HeldOutRmse(const SedsModel& model, const std::vector<Demo>& demos);
 
 }  // namespace kg

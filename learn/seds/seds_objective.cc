@@ -23,8 +23,9 @@ class KernelD final : public SedsObjectiveFunction::Kernel {
   using Mat = Eigen::Matrix<double, D, D>;
 
   KernelD(const Eigen::MatrixXd& X, const Eigen::MatrixXd& Xdot, const SedsLayout& layout,
-          double eps, const SedsParameters& gating)
-      : K_(layout.num_components),
+          double eps, const SedsParameters& gating, const Eigen::MatrixXd& lyapunov)
+      : Q_(lyapunov.size() == 0 ? Mat(Mat::Identity()) : Mat(lyapunov.inverse())),
+        K_(layout.num_components),
         eps_(eps),
         lik_(layout.objective == SedsObjective::kLikelihood),
         free_gating_(layout.optimize_gating),
@@ -186,7 +187,7 @@ class KernelD final : public SedsObjectiveFunction::Kernel {
           S(j, i) = -*in++;
         }
       }
-      c.A = -(c.B * c.B.transpose()) - eps_ * Mat::Identity() + S;
+      c.A = Q_ * (-(c.B * c.B.transpose()) - eps_ * Mat::Identity() + S);
       if (lik_) {
         c.M = LowerLogDiag(in);
         c.Minv = c.M.template triangularView<Eigen::Lower>().solve(Mat::Identity());
@@ -210,7 +211,8 @@ class KernelD final : public SedsObjectiveFunction::Kernel {
         }
       }
     }
-    const Mat dA = lik_ ? Mat(s * (c.Minv.transpose() * a.G)) : Mat(s * a.G);
+    // dJ/dA_k, then through A_k = P^-1 S_k to dJ/dS_k.
+    const Mat dA = Q_.transpose() * (lik_ ? Mat(s * (c.Minv.transpose() * a.G)) : Mat(s * a.G));
     const Mat dB = -(dA + dA.transpose()) * c.B;
     for (int i = 0; i < D; ++i) {
       for (int j = 0; j < D; ++j) *out++ = dB(i, j);
@@ -228,6 +230,7 @@ class KernelD final : public SedsObjectiveFunction::Kernel {
     }
   }
 
+  Mat Q_;  // P^-1
   int K_;
   double eps_;
   bool lik_;
@@ -245,15 +248,17 @@ template <int D>
 std::unique_ptr<SedsObjectiveFunction::Kernel> Make(const Eigen::MatrixXd& X,
                                                     const Eigen::MatrixXd& Xdot,
                                                     const SedsLayout& layout, double eps,
-                                                    const SedsParameters& gating) {
-  return std::make_unique<KernelD<D>>(X, Xdot, layout, eps, gating);
+                                                    const SedsParameters& gating,
+                                                    const Eigen::MatrixXd& lyapunov) {
+  return std::make_unique<KernelD<D>>(X, Xdot, layout, eps, gating, lyapunov);
 }
 
 }  // namespace
 
 SedsObjectiveFunction::SedsObjectiveFunction(const Eigen::MatrixXd& X, const Eigen::MatrixXd& Xdot,
                                              const SedsLayout& layout, double eps,
-                                             const SedsParameters& gating)
+                                             const SedsParameters& gating,
+                                             const Eigen::MatrixXd& lyapunov)
     : layout_(layout) {
   const int D = layout.dim;
   const int K = layout.num_components;
@@ -267,24 +272,30 @@ SedsObjectiveFunction::SedsObjectiveFunction(const Eigen::MatrixXd& X, const Eig
   KG_CHECK_ARG(layout.optimize_gating || (gating.means.rows() == D && gating.means.cols() == K &&
                                           static_cast<int>(gating.L.size()) == K),
                "a fixed gating needs K means and Cholesky factors");
+  if (lyapunov.size() != 0) {
+    KG_CHECK_ARG(lyapunov.rows() == D && lyapunov.cols() == D && lyapunov.allFinite(),
+                 "lyapunov must be a finite ", D, " x ", D, " matrix");
+    KG_CHECK_ARG(Eigen::LLT<Eigen::MatrixXd>(lyapunov).info() == Eigen::Success,
+                 "lyapunov must be symmetric positive definite");
+  }
   switch (D) {
     case 1:
-      kernel_ = Make<1>(X, Xdot, layout, eps, gating);
+      kernel_ = Make<1>(X, Xdot, layout, eps, gating, lyapunov);
       break;
     case 2:
-      kernel_ = Make<2>(X, Xdot, layout, eps, gating);
+      kernel_ = Make<2>(X, Xdot, layout, eps, gating, lyapunov);
       break;
     case 3:
-      kernel_ = Make<3>(X, Xdot, layout, eps, gating);
+      kernel_ = Make<3>(X, Xdot, layout, eps, gating, lyapunov);
       break;
     case 4:
-      kernel_ = Make<4>(X, Xdot, layout, eps, gating);
+      kernel_ = Make<4>(X, Xdot, layout, eps, gating, lyapunov);
       break;
     case 5:
-      kernel_ = Make<5>(X, Xdot, layout, eps, gating);
+      kernel_ = Make<5>(X, Xdot, layout, eps, gating, lyapunov);
       break;
     default:
-      kernel_ = Make<6>(X, Xdot, layout, eps, gating);
+      kernel_ = Make<6>(X, Xdot, layout, eps, gating, lyapunov);
       break;
   }
 }

@@ -16,6 +16,22 @@ double MaxEigenvalueOfSymmetricPart(const Eigen::MatrixXd& A) {
       .maxCoeff();
 }
 
+double MaxLyapunovEigenvalue(const Eigen::MatrixXd& A, const Eigen::MatrixXd& P) {
+  KG_CHECK_ARG(A.rows() == A.cols() && A.rows() > 0, "A must be square, got ", A.rows(), " x ",
+               A.cols());
+  KG_CHECK_ARG(P.rows() == A.rows() && P.cols() == A.rows(), "P must be ", A.rows(), " x ",
+               A.rows(), ", got ", P.rows(), " x ", P.cols());
+  const Eigen::MatrixXd S = A.transpose() * P + P * A;
+  return Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(0.5 * (S + S.transpose()),
+                                                        Eigen::EigenvaluesOnly)
+      .eigenvalues()
+      .maxCoeff();
+}
+
+Eigen::MatrixXd SedsModel::LyapunovMatrix() const {
+  return lyapunov.size() == 0 ? Eigen::MatrixXd::Identity(dim(), dim()) : lyapunov;
+}
+
 bool IsValid(const SedsModel& m, std::string* error) {
   auto fail = [&](const std::string& why) {
     if (error) *error = why;
@@ -46,16 +62,35 @@ bool IsValid(const SedsModel& m, std::string* error) {
   if (m.demo_starts.rows() != D || !m.demo_starts.allFinite()) {
     return fail(internal::Concat("demo_starts must be finite with ", D, " rows"));
   }
+  if (m.kind != "seds" && m.kind != "lpvds") {
+    return fail("kind must be \"seds\" or \"lpvds\", got \"" + m.kind + "\"");
+  }
+  if (m.lyapunov.size() != 0) {
+    const Eigen::MatrixXd& P = m.lyapunov;
+    if (P.rows() != D || P.cols() != D || !P.allFinite()) {
+      return fail(internal::Concat("P must be a finite ", D, " x ", D, " matrix"));
+    }
+    if ((P - P.transpose()).cwiseAbs().maxCoeff() > 1e-12 * P.cwiseAbs().maxCoeff()) {
+      return fail("P must be symmetric");
+    }
+    const double lmin = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(P, Eigen::EigenvaluesOnly)
+                            .eigenvalues()
+                            .minCoeff();
+    if (!(lmin > 0))
+      return fail(internal::Concat("P must be positive definite, eigenvalue ", lmin));
+    if (m.kind == "seds" && !P.isIdentity(0)) return fail("a SEDS model has P = I");
+  }
   return true;
 }
 
 bool PassesEigenvalueCheck(const SedsModel& m, std::string* error) {
+  const Eigen::MatrixXd P = m.LyapunovMatrix();
   for (int k = 0; k < m.num_components(); ++k) {
-    const double lambda = MaxEigenvalueOfSymmetricPart(m.A[k]);
+    const double lambda = MaxLyapunovEigenvalue(m.A[k], P);
     if (!(lambda < -m.margin)) {
       if (error) {
-        *error = internal::Concat("component ", k, ": largest eigenvalue of A + A^T is ", lambda,
-                                  ", not below -margin = ", -m.margin);
+        *error = internal::Concat("component ", k, ": largest eigenvalue of A^T P + P A is ",
+                                  lambda, ", not below -margin = ", -m.margin);
       }
       return false;
     }
@@ -69,7 +104,8 @@ void WriteSedsModel(h5::Group& group, const SedsModel& m) {
   KG_CHECK_ARG(PassesEigenvalueCheck(m, &error), "SEDS model is not certified stable: ", error);
   const int D = m.dim();
   const int K = m.num_components();
-  group.SetAttr("kind", "seds");
+  group.SetAttr("kind", m.kind);
+  if (m.kind == "lpvds") group.SetAttr("lpvds_version", static_cast<std::int64_t>(kLpvDsVersion));
   group.SetAttr("dim", static_cast<std::int64_t>(D));
   group.SetAttr("num_components", static_cast<std::int64_t>(K));
   group.SetAttr("margin", m.margin);
@@ -86,13 +122,25 @@ void WriteSedsModel(h5::Group& group, const SedsModel& m) {
   group.WriteVector<double>("data_min", vec(m.data_min));
   group.WriteVector<double>("data_max", vec(m.data_max));
   group.WriteMatrix<double>("demo_starts", m.demo_starts.transpose());
+  if (m.kind == "lpvds") group.WriteMatrix<double>("P", m.LyapunovMatrix());
 }
 
 SedsModel ReadSedsModel(const h5::Group& group, bool require_certified) {
-  if (!group.HasAttr("kind") || group.GetString("kind") != "seds") {
-    throw InputError(group.Where() + ": not a SEDS model group (attribute kind != \"seds\")");
+  const std::string kind = group.HasAttr("kind") ? group.GetString("kind") : "";
+  if (kind != "seds" && kind != "lpvds") {
+    throw InputError(group.Where() +
+                     ": not a SEDS or LPV-DS model group (attribute kind is neither \"seds\" "
+                     "nor \"lpvds\")");
+  }
+  if (kind == "lpvds" &&
+      (!group.HasAttr("lpvds_version") || group.GetInt("lpvds_version") != kLpvDsVersion)) {
+    throw InputError(group.Where() + ": LPV-DS group of an unknown layout (@lpvds_version " +
+                     (group.HasAttr("lpvds_version") ? std::to_string(group.GetInt("lpvds_version"))
+                                                     : std::string("missing")) +
+                     ", this reader knows " + std::to_string(kLpvDsVersion) + ")");
   }
   SedsModel m;
+  m.kind = kind;
   m.gating = ReadGaussianMixture(group);
   const int D = m.dim();
   const int K = m.num_components();
@@ -112,11 +160,11 @@ SedsModel ReadSedsModel(const h5::Group& group, bool require_certified) {
   m.data_min = vec("data_min");
   m.data_max = vec("data_max");
   m.demo_starts = group.ReadMatrix<double>("demo_starts", -1, D).transpose();
+  if (kind == "lpvds") m.lyapunov = group.ReadMatrix<double>("P", D, D);
   std::string error;
   if (!IsValid(m, &error)) throw InputError(group.Where() + ": " + error);
   if (require_certified && !PassesEigenvalueCheck(m, &error)) {
-    throw InputError(group.Where() +
-                     ": refusing a SEDS model that fails the stability check: " + error);
+    throw InputError(group.Where() + ": refusing a model that fails the stability check: " + error);
   }
   if (require_certified && !m.verified) {
     throw InputError(group.Where() +

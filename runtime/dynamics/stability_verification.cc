@@ -72,16 +72,19 @@ VerificationReport VerifyStability(const SedsModel& model, const VerificationOpt
   const int D = model.dim();
   const int K = model.num_components();
   const Eigen::VectorXd& target = model.target;
+  const Eigen::MatrixXd P = model.LyapunovMatrix();
+  const bool identity = P.isIdentity(0);
   VerificationReport report;
 
   // (a) eigenvalues of the symmetric parts.
   {
     VerificationCheck c =
-        MakeCheck("a", "every A_k + A_k^T has its largest eigenvalue below -margin");
+        MakeCheck("a", identity ? "every A_k + A_k^T has its largest eigenvalue below -margin"
+                                : "every A_k^T P + P A_k has its largest eigenvalue below -margin");
     int worst_k = 0;
     report.max_eigenvalue = -std::numeric_limits<double>::infinity();
     for (int k = 0; k < K; ++k) {
-      const double lambda = MaxEigenvalueOfSymmetricPart(model.A[k]);
+      const double lambda = MaxLyapunovEigenvalue(model.A[k], P);
       if (lambda > report.max_eigenvalue) {
         report.max_eigenvalue = lambda;
         worst_k = k;
@@ -126,11 +129,12 @@ VerificationReport VerifyStability(const SedsModel& model, const VerificationOpt
     Eigen::VectorXd x(D), f(D);
     auto check = [&](const Eigen::VectorXd& p) {
       const Eigen::VectorXd e = p - target;
-      const double e2 = e.squaredNorm();
+      const Eigen::VectorXd Pe = P * e;
+      const double e2 = e.dot(Pe);
       if (!(e2 > 0)) return;
       ds.Velocity(p.data(), f.data());
-      const double vdot = 2.0 * e.dot(f);
-      worst = std::max(worst, e.dot(f) / e2);
+      const double vdot = 2.0 * Pe.dot(f);
+      worst = std::max(worst, Pe.dot(f) / e2);
       if (!(vdot < 0)) ++violations;
       ++points;
     };
@@ -160,12 +164,15 @@ VerificationReport VerifyStability(const SedsModel& model, const VerificationOpt
     }
     report.worst_lyapunov = worst;
     report.lyapunov_points = points;
-    VerificationCheck c = MakeCheck("c", "2 (x-x*)^T f(x) < 0 on a grid and random points out to " +
-                                             Fmt(options.range_factor) + "x the data range");
+    const std::string Pname = identity ? "" : " P";
+    VerificationCheck c =
+        MakeCheck("c", "2 (x-x*)^T" + Pname + " f(x) < 0 on a grid and random points out to " +
+                           Fmt(options.range_factor) + "x the data range");
     c.passed = violations == 0 && points > 0;
     c.detail = std::to_string(points) + " points (" + std::to_string(per_axis) + "^" +
                std::to_string(D) + " grid), " + std::to_string(violations) +
-               " violations, max (x-x*)^T f / |x-x*|^2 = " + Fmt(worst) + " 1/s";
+               " violations, max (x-x*)^T" + Pname + " f / (x-x*)^T" + Pname +
+               " (x-x*) = " + Fmt(worst) + " 1/s";
     report.checks.push_back(c);
   }
 

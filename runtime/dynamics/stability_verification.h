@@ -1,15 +1,17 @@
 #pragma once
-// Verifies that a learned SEDS model is globally asymptotically stable at its
-// target, with four checks:
-//   (a) every A_k + A_k^T has its largest eigenvalue below -margin;
+// Verifies that a learned SEDS or LPV-DS model is globally asymptotically
+// stable at its target, with four checks (P = I for SEDS, the model's
+// Lyapunov matrix for LPV-DS):
+//   (a) every A_k^T P + P A_k has its largest eigenvalue below -margin;
 //   (b) f(x*) = 0;
-//   (c) the Lyapunov derivative 2 (x - x*)^T f(x) < 0 on a dense grid and on
+//   (c) the Lyapunov derivative 2 (x - x*)^T P f(x) < 0 on a dense grid and on
 //       random points of a box `range_factor` times the data range, and on
 //       random points close to x* (where the sign is decided by tiny values);
 //   (d) rollouts from the demo starts and from random starts in the data box
 //       converge to x*.
-// (a) alone implies global asymptotic stability (V = |x - x*|^2 gives
-// Vdot <= -2 margin |x - x*|^2); (b)-(d) test the evaluated model as shipped.
+// (a) alone implies global asymptotic stability (V = (x - x*)^T P (x - x*)
+// gives Vdot <= -margin |x - x*|^2); (b)-(d) test the evaluated model as
+// shipped.
 // A CDS model is verified part by part (its master and its slave SEDS) and as
 // the coupled system: (e) closed-loop CDS rollouts from every demo start and
 // from random starts in a box around them reach the grasp point within
@@ -47,10 +49,10 @@ struct VerificationCheck {
 
 struct VerificationReport {
   std::vector<VerificationCheck> checks;  // (a), (b), (c), (d) in this order
-  double max_eigenvalue = 0;              // 1/s, max over k of eigmax(A_k + A_k^T)
-  double worst_lyapunov = 0;              // 1/s, max over checked x of (x-x*)^T f(x) / |x-x*|^2
-  int lyapunov_points = 0;                // points checked in (c)
-  int rollouts = 0;                       // rollouts run in (d)
+  double max_eigenvalue = 0;              // 1/s, max over k of eigmax(A_k^T P + P A_k)
+  double worst_lyapunov = 0;  // 1/s, max over checked x of (x-x*)^T P f(x) / (x-x*)^T P (x-x*)
+  int lyapunov_points = 0;    // points checked in (c)
+  int rollouts = 0;           // rollouts run in (d)
   int rollouts_converged = 0;
   double max_final_distance = 0;  // model units, worst rollout end point
 
