@@ -20,13 +20,14 @@ struct Case {
   int components;
   SedsObjective objective;
   bool optimize_gating;
+  bool lyapunov = false;  // a random P (LPV-DS: A_k = P^-1 S_k) instead of P = I
 };
 
 std::string CaseName(const ::testing::TestParamInfo<Case>& info) {
   const Case& c = info.param;
   return "D" + std::to_string(c.dim) + "K" + std::to_string(c.components) +
          (c.objective == SedsObjective::kMse ? "Mse" : "Likelihood") +
-         (c.optimize_gating ? "FreeGating" : "FixedGating");
+         (c.optimize_gating ? "FreeGating" : "FixedGating") + (c.lyapunov ? "WithP" : "");
 }
 
 class SedsGradientTest : public ::testing::TestWithParam<Case> {};
@@ -55,7 +56,12 @@ TEST_P(SedsGradientTest, AnalyticGradientMatchesFiniteDifferences) {
     gating.L.push_back(Eigen::MatrixXd(
         (R * R.transpose() + 0.5 * Eigen::MatrixXd::Identity(c.dim, c.dim)).llt().matrixL()));
   }
-  SedsObjectiveFunction f(X, V, layout, 0.01, gating);
+  Eigen::MatrixXd P;
+  if (c.lyapunov) {
+    const Eigen::MatrixXd R = Eigen::MatrixXd::Random(c.dim, c.dim);
+    P = R * R.transpose() + 0.2 * Eigen::MatrixXd::Identity(c.dim, c.dim);
+  }
+  SedsObjectiveFunction f(X, V, layout, 0.01, gating, P);
   std::vector<double> theta(f.num_parameters());
   for (double& t : theta) t = 0.5 * normal(rng);
   std::vector<double> grad(theta.size());
@@ -76,20 +82,19 @@ TEST_P(SedsGradientTest, AnalyticGradientMatchesFiniteDifferences) {
   EXPECT_LT(worst, 1e-6);
 }
 
-INSTANTIATE_TEST_SUITE_P(DimsAndObjectives, SedsGradientTest,
-                         ::testing::Values(Case{1, 2, SedsObjective::kMse, true},
-                                           Case{2, 3, SedsObjective::kMse, true},
-                                           Case{3, 3, SedsObjective::kMse, true},
-                                           Case{6, 2, SedsObjective::kMse, true},
-                                           Case{2, 3, SedsObjective::kMse, false},
-                                           Case{4, 2, SedsObjective::kMse, false},
-                                           Case{1, 2, SedsObjective::kLikelihood, true},
-                                           Case{2, 3, SedsObjective::kLikelihood, true},
-                                           Case{3, 3, SedsObjective::kLikelihood, true},
-                                           Case{5, 2, SedsObjective::kLikelihood, true},
-                                           Case{2, 3, SedsObjective::kLikelihood, false},
-                                           Case{3, 2, SedsObjective::kLikelihood, false}),
-                         CaseName);
+INSTANTIATE_TEST_SUITE_P(
+    DimsAndObjectives, SedsGradientTest,
+    ::testing::Values(
+        Case{1, 2, SedsObjective::kMse, true}, Case{2, 3, SedsObjective::kMse, true},
+        Case{3, 3, SedsObjective::kMse, true}, Case{6, 2, SedsObjective::kMse, true},
+        Case{2, 3, SedsObjective::kMse, false}, Case{4, 2, SedsObjective::kMse, false},
+        Case{1, 2, SedsObjective::kLikelihood, true}, Case{2, 3, SedsObjective::kLikelihood, true},
+        Case{3, 3, SedsObjective::kLikelihood, true}, Case{5, 2, SedsObjective::kLikelihood, true},
+        Case{2, 3, SedsObjective::kLikelihood, false},
+        Case{3, 2, SedsObjective::kLikelihood, false}, Case{2, 3, SedsObjective::kMse, false, true},
+        Case{3, 2, SedsObjective::kMse, true, true},
+        Case{3, 2, SedsObjective::kLikelihood, false, true}),
+    CaseName);
 
 TEST(SedsParametersTest, EveryParameterVectorIsStable) {
   std::mt19937_64 rng(3);
