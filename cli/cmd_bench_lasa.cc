@@ -50,9 +50,6 @@ int Run(const Options& opt) {
     ParseKRange(opt.k_range, &bo.seds.k_min, &bo.seds.k_max);
     bo.seds.num_components = 0;
   }
-  if (opt.method != "seds" && opt.method != "lpv") {
-    throw ArgumentError("--method: expected seds or lpv, got '" + opt.method + "'");
-  }
   bo.lpv = opt.method == "lpv";
   if (opt.objective == "likelihood") {
     bo.seds.objective = SedsObjective::kLikelihood;
@@ -93,7 +90,9 @@ const Registrar kReg(
       app.add_option("--k-range", opt->k_range,
                      "choose K by cross-validation over the training demos in KMIN:KMAX");
       app.add_option("--objective", opt->objective, "mse or likelihood")->capture_default_str();
-      app.add_option("--method", opt->method, "seds or lpv (LPV-DS)")->capture_default_str();
+      app.add_option("--method", opt->method, "seds or lpv (LPV-DS)")
+          ->check(CLI::IsMember({"seds", "lpv"}))
+          ->capture_default_str();
       app.add_option("--threads", opt->threads, "shapes trained in parallel")
           ->capture_default_str();
       app.add_option("--shapes", opt->shapes, "only these shapes (names without .csv)");

@@ -86,7 +86,7 @@ int Run(const Options& opt) {
     auto ds = std::make_shared<SedsDs>(ReadSedsModel(reader.Section(kSedsSection), false), false);
     verified = ds->model().verified;
     dim = ds->dim();
-    kind = "seds";
+    kind = ds->model().kind;
     field = [ds](const Eigen::VectorXd& x) { return ds->Velocity(x); };
   } else if (reader.HasSection(kCdsSection)) {
     const CdsModel model = ReadCdsModel(reader.Section(kCdsSection), false);

@@ -36,6 +36,7 @@ struct Options {
   std::string png;
   std::string frame = "grasp";
   std::string poses;
+  std::string method = "seds";
   double approach_length = 0.05;
   double max_angle = 30;
   bool no_clean = false;
@@ -47,6 +48,7 @@ struct Options {
 int Run(Options opt) {
   std::string error;
   if (!opt.verification.IsValid(&error)) throw ArgumentError(error);
+  opt.cds.lpv = opt.method == "lpv";
   DemoCsvOptions csv;
   csv.target_frame = TargetFrame::kNone;
   DemoSet set = ReadDemoCsv(opt.demos, csv);
@@ -81,8 +83,9 @@ int Run(Options opt) {
   CdsResult res = LearnCds(set.demos, opt.cds);
   progress.Finish();
   const CdsVerificationReport verification = VerifyCds(res.model, opt.verification);
-  std::printf("learned in %.3f s: master %s\n  slave %s\n", res.summary.seconds,
-              res.summary.master.BriefReport().c_str(), res.summary.slave.BriefReport().c_str());
+  std::printf("learned in %.3f s: master (%s) %s\n  slave (%s) %s\n", res.summary.seconds,
+              res.model.master.kind.c_str(), res.summary.master.BriefReport().c_str(),
+              res.model.slave.kind.c_str(), res.summary.slave.BriefReport().c_str());
   std::printf("inference: K = %d, log-likelihood %.1f, |E[xi_A | 0]| = %.2e m\n",
               res.summary.inference_components, res.summary.inference_log_likelihood,
               res.summary.constraint_residual);
@@ -101,6 +104,7 @@ int Run(Options opt) {
   meta.seed = static_cast<std::int64_t>(opt.cds.master.seed);
   meta.source_hash = HashFile(opt.demos);
   meta.build_params = nlohmann::json{{"command", "learn cds"},
+                                     {"method", opt.method},
                                      {"demos", opt.demos},
                                      {"K_master", opt.cds.master.num_components},
                                      {"K_slave", opt.cds.slave.num_components},
@@ -154,6 +158,9 @@ const Registrar kReg(
       app.add_option("--png", opt->png, "picture (default: the model path .png)");
       app.add_option("--alpha", opt->cds.alpha, "slave speed factor")->capture_default_str();
       app.add_option("--beta", opt->cds.beta, "coupling gain")->capture_default_str();
+      app.add_option("--method", opt->method, "master and slave by seds or lpv (LPV-DS)")
+          ->check(CLI::IsMember({"seds", "lpv"}))
+          ->capture_default_str();
       app.add_option("--k-master", opt->cds.master.num_components, "Gaussians of the master")
           ->capture_default_str();
       app.add_option("--k-slave", opt->cds.slave.num_components, "Gaussians of the slave")

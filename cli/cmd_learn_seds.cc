@@ -126,12 +126,7 @@ LearnedDs LearnLpv(const Options& opt, const DemoSet& set, const Eigen::VectorXd
 
 int Run(Options opt) {
   SedsOptions& so = opt.seds;
-  if (opt.method != "seds" && opt.method != "lpv") {
-    throw ArgumentError("--method: expected seds or lpv, got '" + opt.method + "'");
-  }
-  if (opt.lyapunov != "learned" && opt.lyapunov != "identity") {
-    throw ArgumentError("--lyapunov: expected learned or identity, got '" + opt.lyapunov + "'");
-  }
+
   so.num_components = opt.k;
   if (opt.k == 0 && std::sscanf(opt.k_range.c_str(), "%d:%d", &so.k_min, &so.k_max) != 2) {
     throw ArgumentError("--k-range: expected KMIN:KMAX, got '" + opt.k_range + "'");
@@ -258,16 +253,30 @@ const Registrar kReg(
       app.add_option("--method", opt->method,
                      "seds (Khansari-Zadeh & Billard 2011) or lpv (LPV-DS: learned Lyapunov "
                      "matrix, direction-aware GMM; Figueroa & Billard 2018)")
+          ->check(CLI::IsMember({"seds", "lpv"}))
           ->capture_default_str();
       app.add_option("--clustering", opt->clustering,
                      "lpv: candidate GMM features (position, direction, velocity), chosen by "
                      "cross-validation (one value: fixed)")
+          ->check(CLI::Validator(
+              [](std::string& text) {
+                std::stringstream list(text);
+                for (std::string cell; std::getline(list, cell, ',');) {
+                  if (cell != "position" && cell != "direction" && cell != "velocity") {
+                    return "'" + cell + "' is not position, direction or velocity";
+                  }
+                }
+                return std::string();
+              },
+              "LIST"))
           ->capture_default_str();
       app.add_option("--cv-score", opt->cv_score,
                      "lpv: cross-validation score, velocity (held-out RMSE) or rollout (held-out "
                      "RMSE and rollout DTW)")
+          ->check(CLI::IsMember({"velocity", "rollout"}))
           ->capture_default_str();
       app.add_option("--lyapunov", opt->lyapunov, "lpv: learned (P from the demos) or identity")
+          ->check(CLI::IsMember({"learned", "identity"}))
           ->capture_default_str();
       app.add_option("--target", opt->target,
                      "attractor x,y,... in the file's frame (default: each demo's last sample)");

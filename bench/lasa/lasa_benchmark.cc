@@ -104,16 +104,7 @@ LasaShapeResult RunShape(const std::filesystem::path& file, const LasaBenchmarkO
     lo.seds = options.seds;
     const LpvDsResult lpv = LearnLpvDs(train, target, lo);
     learned.model = lpv.model;
-    SedsSummary& s = learned.summary;
-    s.num_components = lpv.summary.num_components;
-    s.train_points = lpv.summary.train_points;
-    s.initial_cost = lpv.summary.initial_cost;
-    s.final_cost = lpv.summary.final_cost;
-    s.evaluations = lpv.summary.evaluations;
-    s.termination = lpv.summary.termination;
-    s.cv_seconds = lpv.summary.cv_seconds;
-    s.total_seconds = lpv.summary.total_seconds;
-    s.cpu_seconds = lpv.summary.cpu_seconds;
+    learned.summary = lpv.summary.AsSedsSummary();
   } else {
     learned = LearnSeds(train, target, options.seds);
   }

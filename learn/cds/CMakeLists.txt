@@ -3,4 +3,4 @@
 # by constrained EM; the synthetic reach-demo generator; pictures.
 kg_add_library(NAME cds
   SOURCES reach_demo_generator.cc cds_learner.cc cds_plot.cc
-  PUBLIC_DEPS kg::seds kg::gmm kg::demos_io kg::dynamics kg::viz Eigen3::Eigen)
+  PUBLIC_DEPS kg::seds kg::lpvds kg::gmm kg::demos_io kg::dynamics kg::viz Eigen3::Eigen)

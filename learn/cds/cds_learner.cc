@@ -23,6 +23,10 @@ bool CdsOptions::IsValid(std::string* error) const {
     if (error) *error = "slave: " + why;
     return false;
   }
+  if (lpv && !lpvds.IsValid(&why)) {
+    if (error) *error = "lpvds: " + why;
+    return false;
+  }
   if (!inference.IsValid(&why)) {
     if (error) *error = "inference: " + why;
     return false;
@@ -80,8 +84,15 @@ CdsResult LearnCds(const std::vector<Demo>& demos, const CdsOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   const CdsSplit split = SplitReachDemos(demos);
   CdsResult r;
-  SedsResult master = LearnSeds(split.tangent, Eigen::VectorXd::Zero(2), options.master);
-  SedsResult slave = LearnSeds(split.approach, Eigen::VectorXd::Zero(1), options.slave);
+  auto learn = [&](const std::vector<Demo>& demos, int dim, const SedsOptions& so) {
+    if (!options.lpv) return LearnSeds(demos, Eigen::VectorXd::Zero(dim), so);
+    LpvDsOptions lo = options.lpvds;
+    lo.seds = so;
+    const LpvDsResult lpv = LearnLpvDs(demos, Eigen::VectorXd::Zero(dim), lo);
+    return SedsResult{lpv.model, lpv.summary.AsSedsSummary()};
+  };
+  SedsResult master = learn(split.tangent, 2, options.master);
+  SedsResult slave = learn(split.approach, 1, options.slave);
   EmOptions em = options.inference;
   em.constrain = [](GaussianMixture& g, const Eigen::VectorXd&) { ConstrainInference(g); };
   EmResult inference = FitGmmEm(split.inference, em);

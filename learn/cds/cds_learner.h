@@ -3,7 +3,8 @@
 // the grasp frame G (grasp point at the origin, approach axis z_G, the
 // gripper coming from negative z_G):
 //   1. split every demo into xi_T = (x, y) and xi_A = z;
-//   2. fit the master P(xi_T, xidot_T) and the slave P(xi_A, xidot_A) by SEDS;
+//   2. fit the master P(xi_T, xidot_T) and the slave P(xi_A, xidot_A) by SEDS
+//      (or LPV-DS);
 //   3. fit the inference mixture P(|xi_T|, xi_A) by EM whose M-step is
 //      followed by the least-norm shift of the xi_A means that makes
 //      E[xi_A | |xi_T| = 0] = 0 (the shift of component k is proportional to
@@ -14,6 +15,7 @@
 
 #include "learn/demos_io/demo_set.h"
 #include "learn/gmm/gmm_em.h"
+#include "learn/lpvds/lpvds_learner.h"
 #include "learn/seds/seds_learner.h"
 #include "runtime/dynamics/cds_model.h"
 
@@ -25,6 +27,10 @@ struct CdsOptions {
   EmOptions inference;  // EM of (|xi_T|, xi_A); num_components = K of the inference
   double alpha = 1.0;   // stored slave speed factor (> 0)
   double beta = 1.0;    // stored coupling gain (> 0)
+  // true: master and slave are LPV-DS (lpvds_learner.h), each with its
+  // SedsOptions above as lpvds.seds and lpvds's other choices.
+  bool lpv = false;
+  LpvDsOptions lpvds;
 
   CdsOptions();
   bool IsValid(std::string* error) const;

@@ -14,7 +14,6 @@
 #include "runtime/common/cpu_clock.h"
 #include "runtime/common/error.h"
 #include "runtime/dynamics/ds_rollout.h"
-#include "runtime/dynamics/gaussian_gating.h"
 #include "runtime/dynamics/seds_ds.h"
 
 namespace kg {
@@ -88,6 +87,24 @@ std::string LpvDsSummary::BriefReport() const {
   return out.str();
 }
 
+SedsSummary LpvDsSummary::AsSedsSummary() const {
+  SedsSummary s;
+  s.num_components = num_components;
+  s.cv_folds = cv_folds;
+  s.train_points = train_points;
+  s.train_demos = train_demos;
+  s.points_per_demo = points_per_demo;
+  s.subsample_mode = subsample_mode;
+  s.initial_cost = initial_cost;
+  s.final_cost = final_cost;
+  s.evaluations = evaluations;
+  s.termination = termination;
+  s.cv_seconds = cv_seconds;
+  s.total_seconds = total_seconds;
+  s.cpu_seconds = cpu_seconds;
+  return s;
+}
+
 namespace {
 
 using Clock = std::chrono::steady_clock;
@@ -151,16 +168,23 @@ Fit FitWithLyapunov(const std::vector<Demo>& demos, const Eigen::VectorXd& targe
   const EmResult em_fit = FitGmmEm(features, em);
   const GaussianMixture gating = Marginal(em_fit.gmm, D);
 
-  // Start: per component, the posterior-weighted least squares xdot ~ A x
-  // through the target, moved into the stable set of P (its P A's symmetric
-  // part pushed below -eps).
+  // Start: per component, the least squares xdot ~ A x through the target
+  // weighted by the clustering's posteriors (as SEDS's start is by the joint
+  // mixture's), moved into the stable set of P (the symmetric part of P A
+  // pushed below -eps).
   const double eps = so.relative_margin;
-  const GaussianGating gate(gating);
   Eigen::MatrixXd H(K, N);
-  std::vector<double> h(K);
+  for (int k = 0; k < K; ++k) {
+    const Eigen::LLT<Eigen::MatrixXd> llt(em_fit.gmm.covariances[k]);
+    const Eigen::MatrixXd L = llt.matrixL();
+    const Eigen::MatrixXd E =
+        L.triangularView<Eigen::Lower>().solve(features.colwise() - em_fit.gmm.means.col(k));
+    H.row(k) = (std::log(em_fit.gmm.priors(k)) - L.diagonal().array().log().sum()) -
+               0.5 * E.colwise().squaredNorm().array();
+  }
   for (int n = 0; n < N; ++n) {
-    gate.Weights(data.X.col(n).data(), h.data());
-    for (int k = 0; k < K; ++k) H(k, n) = h[k];
+    H.col(n) = (H.col(n).array() - H.col(n).maxCoeff()).exp();
+    H.col(n) /= H.col(n).sum();
   }
   SedsParameters init;
   init.logits = gating.priors.array().log();

@@ -92,6 +92,9 @@ struct LpvDsSummary {
   double cpu_seconds = 0;
 
   std::string BriefReport() const;
+  // The figures a SEDS summary also holds (K, points, costs, evaluations,
+  // termination, times), for the callers that report either learner.
+  SedsSummary AsSedsSummary() const;
 };
 
 struct LpvDsResult {

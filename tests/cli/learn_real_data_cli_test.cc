@@ -223,5 +223,58 @@ TEST(LearnRealDataCliTest, CdsFromBaseFrameRecordingsNeedsFrameEnd) {
   EXPECT_NE(verify.out.find("coupled verification"), std::string::npos) << verify.out;
 }
 
+TEST(LearnRealDataCliTest, AnLpvDsModelIsLearnedVerifiedEvaluatedAndRolledOut) {
+  const auto dir = testing::FreshTempDir("learn_real_lpv");
+  WriteReachDemos(dir / "train.csv", 5, true);
+  WriteReachDemos(dir / "test.csv", 3, true);
+  const auto model = dir / "m.h5";
+  const CliResult learn = RunCli("learn seds --demos " + (dir / "train.csv").string() +
+                                     " --method lpv --k-range 1:3 -o " + model.string(),
+                                 dir);
+  ASSERT_EQ(learn.exit_code, 0) << learn.out << learn.err;
+  EXPECT_NE(learn.out.find("LPV-DS: K = "), std::string::npos) << learn.out;
+  EXPECT_NE(learn.out.find("kind lpvds"), std::string::npos) << learn.out;
+  const CliResult verify = RunCli("learn verify " + model.string(), dir);
+  EXPECT_EQ(verify.exit_code, 0) << verify.out << verify.err;
+  const auto json = dir / "eval.json";
+  const CliResult ev = RunCli(
+      "ds evaluate " + model.string() + " --demos " + (dir / "test.csv").string() + " --train " +
+          (dir / "train.csv").string() + " --max-time 120 --json " + json.string(),
+      dir);
+  ASSERT_EQ(ev.exit_code, 0) << ev.out << ev.err;
+  const nlohmann::json j = nlohmann::json::parse(Slurp(json));
+  EXPECT_EQ(j["kind"], "lpvds");
+  EXPECT_EQ(j["converged_fraction"].get<double>(), 1.0);
+  const CliResult roll = RunCli(
+      "ds rollout " + model.string() + " --from -0.3,-0.4,0.3 --png " + (dir / "r.png").string(),
+      dir);
+  EXPECT_EQ(roll.exit_code, 0) << roll.out << roll.err;
+  EXPECT_NE(roll.out.find("converged after"), std::string::npos) << roll.out;
+
+  const auto bad = dir / "bad.h5";
+  for (const char* flags : {"--method dmp", "--method lpv --clustering kmeans",
+                            "--method lpv --cv-score dtw", "--method lpv --lyapunov none"}) {
+    const CliResult r = RunCli(
+        "learn seds --demos " + (dir / "train.csv").string() + " " + flags + " -o " + bad.string(),
+        dir);
+    EXPECT_EQ(r.exit_code, 2) << flags << "\n" << r.err;
+    EXPECT_FALSE(std::filesystem::exists(bad)) << flags;
+  }
+}
+
+TEST(LearnRealDataCliTest, ACdsWithLpvDsMasterAndSlaveIsVerifiedAsACoupledSystem) {
+  const auto dir = testing::FreshTempDir("learn_real_cds_lpv");
+  WriteReachDemos(dir / "base.csv", 5, false);
+  const auto model = dir / "cds.h5";
+  const CliResult r = RunCli("learn cds --demos " + (dir / "base.csv").string() +
+                                 " --frame end --method lpv --max-time 60 -o " + model.string(),
+                             dir);
+  ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
+  EXPECT_NE(r.out.find("master (lpvds)"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("(e) PASS"), std::string::npos) << r.out;
+  const CliResult verify = RunCli("learn verify " + model.string() + " --max-time 60", dir);
+  EXPECT_EQ(verify.exit_code, 0) << verify.out << verify.err;
+}
+
 }  // namespace
 }  // namespace kg
