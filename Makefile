@@ -3,13 +3,14 @@
 #               objects' bundles, run the grasping pipeline, print a summary
 #   make test   install, build, run the whole test suite through ctest
 #   make bench  install, build, run every benchmark (figures to out/bench/)
+#   make check-sanitize  build with ASan + UBSan (clang) and run the whole test suite
 #   make fuzz   build the libFuzzer targets (clang) and run each for FUZZ_SECONDS
 BUILD ?= build
 JOBS ?= $(shell nproc)
 KGRASP := $(BUILD)/kgrasp
 OUT ?= out
 
-.PHONY: all deps configure build test demo bench fuzz clean
+.PHONY: all deps configure build test check-sanitize demo bench fuzz clean
 FUZZ_SECONDS ?= 60
 
 all: build
@@ -34,8 +35,11 @@ demo: build
 bench: build
 	./scripts/bench.sh $(KGRASP) $(OUT)/bench
 
-fuzz: build
+check-sanitize: deps
+	./scripts/check_sanitize.sh
+
+fuzz: deps
 	./scripts/fuzz.sh $(FUZZ_SECONDS) $(OUT)/fuzz
 
 clean:
-	rm -rf $(BUILD) $(OUT)
+	rm -rf $(BUILD) build-fuzz $(OUT)

@@ -31,7 +31,7 @@ kg_add_cli(kgrasp-sim
        kg::pipeline kg::arm kg::grasp kg::bundle kg::cloud_io kg::common nlohmann_json::nlohmann_json)
 kg_add_cli(kgrasp-bench
   SOURCES helper_main.cc cmd_experiment.cc cmd_bench_ppf.cc cmd_bench_lasa.cc cmd_bench_cds.cc
-          cmd_bench_graspdb.cc cmd_bench_sim.cc cmd_bench_bundles.cc cmd_bench_openset.cc
+          cmd_bench_graspdb.cc cmd_bench_sim.cc cmd_bench_bundles.cc cmd_bench_kill.cc cmd_bench_openset.cc
   DEPS kg::bench_experiment kg::bench_ppf kg::bench_lasa kg::bench_cds kg::bench_graspdb kg::bench_sim
        kg::bench_corruption
        kg::pipeline kg::arm kg::common)

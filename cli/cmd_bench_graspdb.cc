@@ -24,6 +24,9 @@ struct Options {
 
 int Run(const Options& opt) {
   if (!opt.bench.IsValid(nullptr)) throw ArgumentError("--repeats must be >= 1");
+  for (const std::string& out : {opt.json, opt.png}) {
+    if (!out.empty()) CheckOutputFolder(out);
+  }
   ProgressLine progress;
   const GraspDbBenchResult result =
       RunGraspDbBenchmark(opt.bench, [&](const std::string& object, int run, int repeats) {

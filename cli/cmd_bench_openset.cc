@@ -31,6 +31,8 @@ int Run(const Options& opt) {
   const std::filesystem::path png = opt.png.empty()
                                         ? std::filesystem::path(opt.json).replace_extension(".png")
                                         : std::filesystem::path(opt.png);
+  CheckOutputFolder(opt.json);
+  CheckOutputFolder(png);
   ProgressLine progress;
   std::vector<BenchObject> known;
   std::vector<std::shared_ptr<const PpfModel>> models;

@@ -20,6 +20,9 @@ struct Options {
 };
 
 int Run(const Options& opt) {
+  for (const std::string& out : {opt.json, opt.png}) {
+    if (!out.empty()) CheckOutputFolder(out);
+  }
   const SimBenchResult result = RunSimBenchmark(
       opt.bench, [](const std::string& part) { std::cerr << "[bench sim] " << part << "\n"; });
   if (result.grasp_trial_warnings > 0)

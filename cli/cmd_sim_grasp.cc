@@ -162,9 +162,7 @@ const Registrar kReg(
     "whether the object came up",
     [](CLI::App& app) -> RunFn {
       auto opt = std::make_shared<Options>();
-      app.add_option("--scene", opt->scene, "scene file (JSON)")
-          ->required()
-          ->check(CLI::ExistingFile);
+      app.add_option("--scene", opt->scene, "scene file (JSON)")->required();
       app.add_option("--object", opt->object,
                      "name of the scene object to grasp (the first of that name)")
           ->required();

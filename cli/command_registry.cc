@@ -65,7 +65,7 @@ int RunRegisteredCommands(int argc, char** argv, const std::vector<Command>& pla
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     const int code = app.exit(e);
-    return code == 0 ? 0 : 2;
+    return code == 0 ? kExitSuccess : kExitUsage;
   }
   for (const auto& [sub, run] : runs) {
     if (sub->parsed()) {
@@ -73,18 +73,18 @@ int RunRegisteredCommands(int argc, char** argv, const std::vector<Command>& pla
         return run();
       } catch (const kg::InputError& e) {
         std::cerr << "kgrasp: error: " << e.what() << "\n";
-        return 1;
+        return kExitError;
       } catch (const kg::ArgumentError& e) {
-        std::cerr << "kgrasp: error: " << e.what() << "\n";
-        return 1;
+        std::cerr << "kgrasp: usage error: " << e.what() << "\n";
+        return kExitUsage;
       } catch (const std::exception& e) {
         std::cerr << "kgrasp: internal error: " << e.what() << "\n";
-        return 3;
+        return kExitError;
       }
     }
   }
   std::cerr << app.help();
-  return 2;
+  return kExitUsage;
 }
 
 }  // namespace kg::cli

@@ -39,9 +39,17 @@ struct Registrar {
   Registrar(std::string path, std::string description, SetupFn setup);
 };
 
+// The exit codes of every kgrasp command (README, "Exit codes").
+inline constexpr int kExitSuccess = 0;  // done, and the command's own checks passed
+inline constexpr int kExitError = 1;    // bad input, a failed check, or the work failed
+inline constexpr int kExitUsage = 2;    // the command line: unknown flag, bad or missing value
+
 // Parses argv against the registered commands and runs the chosen one.
 // `placeholders` are top-level names handled by other executables: they are
-// listed in --help but never run here. Returns the process exit code.
+// listed in --help but never run here. Returns the process exit code: a
+// kg::ArgumentError that reaches it (a flag value outside what the command or
+// its library accepts) is a usage error, a kg::InputError or any other
+// exception an error.
 int RunRegisteredCommands(int argc, char** argv, const std::vector<Command>& placeholders = {});
 
 }  // namespace kg::cli

@@ -1,7 +1,8 @@
 // Seed corpora for the fuzzers, written by the project's own writers: a small
 // cloud in every PCD and PLY encoding (organised and not, with and without
 // normals), a scene file, demonstration CSVs cut from the shipped reach demos,
-// and a small sealed bundle.
+// a small sealed bundle, a cube as OBJ, PLY and STL, a depth PNG and its
+// intrinsics.
 //
 //   make_seeds <source dir> <seeds dir>   -> <seeds dir>/<fuzzer>/<seed files>
 
@@ -13,11 +14,14 @@
 #include <string>
 
 #include "learn/demos_io/demo_csv.h"
+#include "models/mesh_export.h"
 #include "runtime/bundle/bundle_sections.h"
 #include "runtime/bundle/bundle_writer.h"
+#include "runtime/cloud_io/depth_image.h"
 #include "runtime/cloud_io/pcd_format.h"
 #include "runtime/cloud_io/ply_format.h"
 #include "runtime/common/atomic_file.h"
+#include "runtime/common/file_bytes.h"
 #include "runtime/geometry/pose.h"
 #include "sim/scene/scene_io.h"
 
@@ -98,6 +102,44 @@ int main(int argc, char** argv) {
   kg::BundleWriter w(seeds / "bundle_fuzzer" / "seed.h5", meta);
   w.CreateSection(kg::kGraspSection).WriteVector<double>("score", {0.9, 0.5});
   w.Commit();
+  // Meshes: the first byte picks the extension (mesh_fuzzer.cc).
+  kg::TriangleMesh cube;  // a closed 6 cm cube, outward faces
+  cube.vertices.resize(3, 8);
+  for (int i = 0; i < 8; ++i)
+    cube.vertices.col(i) << 0.06 * (i & 1), 0.06 * ((i >> 1) & 1), 0.06 * ((i >> 2) & 1);
+  cube.faces.resize(3, 12);
+  cube.faces << 0, 0, 4, 4, 0, 0, 2, 2, 0, 0, 1, 1,  //
+      2, 3, 5, 7, 1, 5, 6, 7, 4, 6, 3, 7,            //
+      3, 1, 7, 6, 5, 4, 7, 3, 6, 2, 7, 5;
+  const fs::path tmp = seeds / "mesh.tmp";
+  fs::create_directories(tmp);
+  const struct {
+    char selector;
+    const char* file;
+    kg::MeshFileFormat format;
+  } kMeshes[] = {{0, "m.obj", kg::MeshFileFormat::kObj},
+                 {1, "m.ply", kg::MeshFileFormat::kPlyAscii},
+                 {1, "b.ply", kg::MeshFileFormat::kPlyBinary},
+                 {2, "m.stl", kg::MeshFileFormat::kStl}};
+  for (const auto& m : kMeshes) {
+    kg::WriteMeshFile(tmp / m.file, cube, m.format);
+    Write(seeds / "mesh_fuzzer", std::string("seed_") + m.file,
+          std::string(1, m.selector) + kg::ReadFileBytes(tmp / m.file));
+  }
+  fs::remove_all(tmp);
+
+  kg::DepthImage depth;
+  depth.width = 8;
+  depth.height = 6;
+  for (int i = 0; i < depth.width * depth.height; ++i)
+    depth.depth.push_back(static_cast<std::uint16_t>(i % 5 == 0 ? 0 : 700 + 3 * i));
+  fs::create_directories(seeds / "depth_png_fuzzer");
+  kg::WriteDepthPng(seeds / "depth_png_fuzzer" / "depth.png", depth);
+  Write(seeds / "intrinsics_fuzzer", "k.json",
+        R"({"fx": 570.3, "fy": 570.3, "cx": 319.5, "cy": 239.5, "width": 640, "height": 480,)"
+        R"( "depth_scale": 0.001})"
+        "\n");
+
   std::printf("seeds written to %s\n", seeds.c_str());
   return 0;
 }

@@ -13,6 +13,7 @@ kg_add_library(NAME models
     kitchenware.cc
     kitchenware_variants.cc
     mesh_import.cc
+    mesh_size_check.cc
     mesh_export.cc
     object_frame.cc
     mesh_preparation.cc

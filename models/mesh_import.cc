@@ -9,11 +9,11 @@
 #include <assimp/Importer.hpp>
 #include <cctype>
 #include <cmath>
-#include <cstring>
 #include <fstream>
 #include <map>
 #include <sstream>
 
+#include "models/mesh_size_check.h"
 #include "runtime/common/error.h"
 
 namespace kg {
@@ -57,29 +57,6 @@ void CollectNode(const aiScene& scene, const aiNode& node, const aiMatrix4x4& pa
   }
   for (unsigned k = 0; k < node.mNumChildren; ++k)
     CollectNode(scene, *node.mChildren[k], X, scale, out);
-}
-
-// A binary STL is 84 bytes plus 50 per triangle; an ASCII one starts with
-// "solid". Catches truncated binary files with a precise message.
-void CheckBinaryStlSize(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  char head[84] = {};
-  in.read(head, sizeof(head));
-  const std::streamsize got = in.gcount();
-  if (got >= 5 && std::string(head, 5) == "solid") return;
-  const std::uintmax_t size = std::filesystem::file_size(path);
-  if (got < 84) {
-    throw InputError(path.string() + ": binary STL is " + std::to_string(size) +
-                     " bytes, shorter than its 84-byte header");
-  }
-  std::uint32_t n = 0;
-  std::memcpy(&n, head + 80, 4);
-  const std::uintmax_t expected = 84 + 50 * static_cast<std::uintmax_t>(n);
-  if (size < expected) {
-    throw InputError(path.string() + ": binary STL is truncated: its header promises " +
-                     std::to_string(n) + " triangles (" + std::to_string(expected) +
-                     " bytes), the file has " + std::to_string(size) + " bytes");
-  }
 }
 
 }  // namespace
@@ -149,6 +126,7 @@ ImportedMesh ImportMesh(const std::filesystem::path& path, const MeshImportOptio
   if (std::filesystem::file_size(path, ec) == 0) throw InputError(name + ": the file is empty");
 
   if (ext == ".stl") CheckBinaryStlSize(path);
+  if (ext == ".ply") CheckPlyDeclaredSize(path);
 
   Assimp::Importer importer;
   // Positions only, so that JoinIdenticalVertices merges every repeated corner

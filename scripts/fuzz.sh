@@ -11,15 +11,12 @@ cd "$(dirname "$0")/.."
 seconds="${1:-60}"
 out="${2:-out/fuzz}"
 build="${KG_FUZZ_BUILD:-build-fuzz}"
-jobs="$(nproc)"
 
-if [ ! -f "$build/build.ninja" ]; then
-  CC=clang CXX=clang++ cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DKG_FUZZ=ON
-fi
-cmake --build "$build" --target fuzzers -j "$jobs"
+scripts/sanitizer_tree.sh "$build" fuzzers
 "$build/fuzz/make_seeds" . "$out/seeds"
 
-targets=(pcd_fuzzer ply_fuzzer demo_csv_fuzzer scene_fuzzer bundle_fuzzer)
+targets=(pcd_fuzzer ply_fuzzer demo_csv_fuzzer scene_fuzzer bundle_fuzzer mesh_fuzzer depth_png_fuzzer
+  intrinsics_fuzzer)
 failed=0
 json="["
 printf '%-18s %12s %8s %8s %s\n' target executions cov features result

@@ -9,7 +9,7 @@ packages=(
   libboost-dev libboost-filesystem-dev libhdf5-dev libassimp-dev
   libcli11-dev nlohmann-json3-dev libgtest-dev libgmock-dev libbenchmark-dev
   libmujoco-dev libembree-dev liborocos-kdl-dev libcairo2-dev libpng-dev
-  libopencv-contrib-dev libcgal-dev clang-format
+  libopencv-contrib-dev libcgal-dev clang-format clang libclang-rt-14-dev
 )
 
 missing=()

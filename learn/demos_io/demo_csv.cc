@@ -9,6 +9,7 @@
 
 #include "learn/demos_io/differentiate.h"
 #include "runtime/common/atomic_file.h"
+#include "runtime/common/bounded_line.h"
 #include "runtime/common/error.h"
 
 namespace kg {
@@ -67,7 +68,7 @@ DemoSet ReadDemoCsv(const std::filesystem::path& file, const DemoCsvOptions& opt
   std::string line;
   int line_no = 0;
   std::vector<std::string> header;
-  while (std::getline(in, line)) {
+  while (GetBoundedLine(in, &line, name, line_no + 1)) {
     ++line_no;
     if (!line.empty() && line.back() == '\r') line.pop_back();
     if (line.find_first_not_of(" \t") == std::string::npos) continue;
@@ -145,7 +146,7 @@ DemoSet ReadDemoCsv(const std::filesystem::path& file, const DemoCsvOptions& opt
     }
     return value;
   };
-  while (std::getline(in, line)) {
+  while (GetBoundedLine(in, &line, name, line_no + 1)) {
     ++line_no;
     if (!line.empty() && line.back() == '\r') line.pop_back();
     if (line.find_first_not_of(" \t") == std::string::npos) continue;

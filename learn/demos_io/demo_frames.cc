@@ -7,6 +7,7 @@
 #include <map>
 #include <sstream>
 
+#include "runtime/common/bounded_line.h"
 #include "runtime/common/error.h"
 
 namespace kg {
@@ -89,7 +90,7 @@ void ToGraspFrameFromPoses(DemoSet* set, const std::filesystem::path& poses) {
   std::string line;
   int number = 0;
   std::map<int, Eigen::Isometry3d> pose;
-  while (std::getline(in, line)) {
+  while (GetBoundedLine(in, &line, poses.string(), number + 1)) {
     ++number;
     if (number == 1) {
       if (line.rfind("demo,x,y,z,qw,qx,qy,qz", 0) != 0) {

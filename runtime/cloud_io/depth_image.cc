@@ -17,6 +17,10 @@
 namespace kg {
 namespace {
 
+// 2^26 pixels (8192 x 8192, 128 MiB of samples): beyond any depth sensor, and
+// a bound on what a small file can make the reader allocate.
+constexpr std::uint64_t kMaxDepthPixels = std::uint64_t{1} << 26;
+
 [[noreturn]] void Fail(const std::filesystem::path& path, const std::string& what) {
   throw InputError(path.string() + ": " + what);
 }
@@ -71,9 +75,10 @@ bool DecodePng(std::FILE* f, DepthImage* image, PngErrors* errors, std::string* 
     delete rows;
     return true;
   }
-  if (width > 100000 || height > 100000) {
+  if (width > 100000 || height > 100000 || std::uint64_t{width} * height > kMaxDepthPixels) {
     *format_error = "image of " + std::to_string(width) + " x " + std::to_string(height) +
-                    " pixels is larger than any depth sensor's";
+                    " pixels is larger than any depth sensor's (at most " +
+                    std::to_string(kMaxDepthPixels) + " pixels)";
     png_destroy_read_struct(&png, &info, nullptr);
     delete rows;
     return true;

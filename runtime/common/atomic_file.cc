@@ -71,6 +71,12 @@ void WriteStreamAtomically(const std::filesystem::path& path,
   });
 }
 
+void CheckOutputFolder(const std::filesystem::path& path) {
+  const std::filesystem::path dir = path.has_parent_path() ? path.parent_path() : ".";
+  if (!std::filesystem::is_directory(dir))
+    throw InputError(path.string() + ": output folder '" + dir.string() + "' does not exist");
+}
+
 void WriteFileAtomically(const std::filesystem::path& path, const std::string& text) {
   WriteStreamAtomically(path, [&](std::ostream& out) { out << text; });
 }

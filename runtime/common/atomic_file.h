@@ -28,6 +28,11 @@ void WriteStreamAtomically(const std::filesystem::path& path,
 // process is gone. Every writer here calls it before it starts.
 void RemoveStaleTemporaries(const std::filesystem::path& path);
 
+// Throws kg::InputError naming `path` when the folder it would be written in
+// does not exist. Commands call it for their outputs before long work, so that
+// a mistyped output path fails at once rather than after the work.
+void CheckOutputFolder(const std::filesystem::path& path);
+
 // Writes `text` to `path`.
 void WriteFileAtomically(const std::filesystem::path& path, const std::string& text);
 

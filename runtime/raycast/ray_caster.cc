@@ -3,6 +3,7 @@
 #include <embree3/rtcore.h>
 
 #include <algorithm>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -17,8 +18,8 @@ constexpr int kPacket = 8;
 void CheckDevice(RTCDevice device, const char* what) {
   const RTCError err = rtcGetDeviceError(device);
   if (err != RTC_ERROR_NONE) {
-    throw ArgumentError(std::string("RayCaster: Embree error ") + std::to_string(err) + " in " +
-                        what);
+    throw std::runtime_error(std::string("RayCaster: Embree error ") + std::to_string(err) +
+                             " in " + what);
   }
 }
 
@@ -41,7 +42,7 @@ struct RayCaster::Impl {
 
   Impl() {
     device = rtcNewDevice(nullptr);
-    if (device == nullptr) throw ArgumentError("RayCaster: cannot create an Embree device");
+    if (device == nullptr) throw std::runtime_error("RayCaster: cannot create an Embree device");
     top = rtcNewScene(device);
     rtcSetSceneBuildQuality(top, RTC_BUILD_QUALITY_LOW);
     rtcSetSceneFlags(top, RTC_SCENE_FLAG_DYNAMIC);

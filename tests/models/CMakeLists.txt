@@ -1,5 +1,6 @@
 kg_add_test(kitchenware_test.cc DEPS kg::models)
 kg_add_test(convex_pieces_test.cc DEPS kg::models)
 kg_add_test(mesh_import_test.cc DEPS kg::models)
+kg_add_test(mesh_size_check_test.cc DEPS kg::models)
 kg_add_test(mesh_repair_test.cc DEPS kg::models kg::mesh_repair)
 kg_add_test(mesh_preparation_test.cc DEPS kg::models)

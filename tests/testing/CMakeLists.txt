@@ -14,3 +14,7 @@ target_include_directories(kg_test_allocation_counter PUBLIC ${PROJECT_SOURCE_DI
 add_library(kg_ppf_test_shapes STATIC ppf_test_shapes.cc)
 target_include_directories(kg_ppf_test_shapes PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(kg_ppf_test_shapes PUBLIC kg::geometry)
+
+add_library(kg_test_cli STATIC cli_run.cc)
+target_include_directories(kg_test_cli PUBLIC ${PROJECT_SOURCE_DIR})
+target_compile_definitions(kg_test_cli PRIVATE KG_CLI="$<TARGET_FILE:kgrasp>")

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
 #include <fstream>
 #include <functional>
 #include <iterator>
@@ -111,6 +112,38 @@ TEST(DepthImageTest, RejectsFilesThatAreNotDepthImages) {
   EXPECT_NE(ErrorOf([&] { ReadDepthPng(dir / "cut.png"); }).find("cut.png: corrupt PNG"),
             std::string::npos);
   EXPECT_THROW(WriteDepthPng(dir / "x.png", DepthImage{2, 2, {1, 2, 3}}), ArgumentError);
+}
+
+// The PNG CRC-32 (polynomial 0xEDB88320) of bytes [begin, end).
+std::uint32_t PngCrc(const std::string& bytes, std::size_t begin, std::size_t end) {
+  std::uint32_t c = 0xFFFFFFFFu;
+  for (std::size_t i = begin; i < end; ++i) {
+    c ^= static_cast<unsigned char>(bytes[i]);
+    for (int k = 0; k < 8; ++k) c = (c >> 1) ^ (0xEDB88320u & (0u - (c & 1u)));
+  }
+  return c ^ 0xFFFFFFFFu;
+}
+
+void PutBigEndian(std::string* bytes, std::size_t at, std::uint32_t v) {
+  for (int k = 0; k < 4; ++k) (*bytes)[at + k] = static_cast<char>(v >> (24 - 8 * k));
+}
+
+// A small PNG whose header claims 50000 x 50000 pixels (5 GB of samples) is
+// refused before anything is allocated for it.
+TEST(DepthImageTest, RefusesAHeaderClaimingAHugeImage) {
+  const fs::path dir = testing::FreshTempDir("depth_huge");
+  WriteDepthPng(dir / "d.png", Ramp(8, 8));
+  std::ifstream in(dir / "d.png", std::ios::binary);
+  std::string bytes((std::istreambuf_iterator<char>(in)), {});
+  ASSERT_EQ(bytes.substr(12, 4), "IHDR");
+  PutBigEndian(&bytes, 16, 50000);  // width
+  PutBigEndian(&bytes, 20, 50000);  // height
+  PutBigEndian(&bytes, 29, PngCrc(bytes, 12, 29));
+  std::ofstream(dir / "huge.png", std::ios::binary) << bytes;
+  const std::string e = ErrorOf([&] { ReadDepthPng(dir / "huge.png"); });
+  EXPECT_NE(e.find("huge.png"), std::string::npos) << e;
+  EXPECT_NE(e.find("50000 x 50000 pixels is larger than any depth sensor's"), std::string::npos)
+      << e;
 }
 
 }  // namespace
