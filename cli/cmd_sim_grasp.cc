@@ -73,7 +73,7 @@ nlohmann::json ResultJson(int k, const Grasp& g, const GraspTrialResult& r) {
 }
 
 int Run(const Options& opt) {
-  if (opt.all == (opt.grasp >= 0)) throw InputError("give exactly one of --grasp K and --all");
+  if (opt.all == (opt.grasp >= 0)) throw ArgumentError("give exactly one of --grasp K and --all");
   Scene scene = ReadSceneFile(opt.scene);
   LoadSceneGeometry(scene, opt.bundles);
   int object = -1;

@@ -45,7 +45,7 @@ std::vector<std::string> SplitNames(const std::string& list) {
   std::vector<std::string> names;
   std::stringstream in(list);
   for (std::string name; std::getline(in, name, ',');) {
-    if (name.empty()) throw InputError("--random: empty object name in '" + list + "'");
+    if (name.empty()) throw ArgumentError("--random: empty object name in '" + list + "'");
     names.push_back(name);
   }
   return names;
@@ -73,19 +73,19 @@ Scene MakeScene(const Options& opt) {
   try {
     return GenerateRandomScene(objects, random);
   } catch (const ArgumentError& e) {
-    throw InputError(std::string("--random: ") + e.what());
+    throw ArgumentError(std::string("--random: ") + e.what());
   }
 }
 
 int Run(const Options& opt) {
   if (opt.scene.empty() == opt.random.empty()) {
-    throw InputError("give exactly one of --scene FILE and --random NAMES");
+    throw ArgumentError("give exactly one of --scene FILE and --random NAMES");
   }
   const std::optional<LengthUnit> unit = ParseLengthUnit(opt.units);
-  if (!unit) throw InputError("--units: expected 'm' or 'mm', got '" + opt.units + "'");
-  if (opt.frames < 1) throw InputError("--frames: expected >= 1");
-  if (!(opt.noise_scale >= 0)) throw InputError("--noise-scale: expected >= 0");
-  if (opt.threads < 0) throw InputError("--threads: expected >= 0");
+  if (!unit) throw ArgumentError("--units: expected 'm' or 'mm', got '" + opt.units + "'");
+  if (opt.frames < 1) throw ArgumentError("--frames: expected >= 1");
+  if (!(opt.noise_scale >= 0)) throw ArgumentError("--noise-scale: expected >= 0");
+  if (opt.threads < 0) throw ArgumentError("--threads: expected >= 0");
 
   const Scene scene = MakeScene(opt);
   SimCameraOptions camera_options;

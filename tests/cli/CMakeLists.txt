@@ -7,7 +7,8 @@ kg_add_test(detect_cli_test.cc DEPS kg::learn_ppf kg::bundle kg::cloud_io kg::si
             nlohmann_json::nlohmann_json)
 kg_add_test(write_crash_cli_test.cc DEPS kg::common)
 kg_add_test(exit_codes_cli_test.cc DEPS kg_test_cli)
+kg_add_test(resource_limits_cli_test.cc)
 foreach(_t sim_scene_cli_test learn_cli_test learn_real_data_cli_test models_cli_test detect_cli_test
-        write_crash_cli_test exit_codes_cli_test)
+        write_crash_cli_test exit_codes_cli_test resource_limits_cli_test)
   add_dependencies(${_t} kgrasp)
 endforeach()

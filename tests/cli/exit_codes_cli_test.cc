@@ -96,7 +96,7 @@ std::map<std::string, InputCase> InputCases(const fs::path& dir) {
       {"mesh info", {"mesh info " + obj, obj}},
       {"models", {"models --objects mug -o " + file + "/sub", file + "/sub"}},
       {"run", {"run --random --bundles " + none, none}},
-      {"sim grasp", {"sim grasp --scene " + none + "/s.json --object mug", none + "/s.json"}},
+      {"sim grasp", {"sim grasp --scene " + none + "/s.json --object mug --all", none + "/s.json"}},
       {"sim scene", {"sim scene --scene " + none + "/s.json", none + "/s.json"}},
   };
 }
@@ -120,9 +120,10 @@ TEST_F(ExitCodesCli, EveryCommandHasAnInputErrorCase) {
   for (const auto& [c, unused] : cases) EXPECT_TRUE(commands_->count(c)) << c << " is gone";
 }
 
+// An unknown option on an otherwise complete command line.
 TEST_F(ExitCodesCli, AnUnknownOptionIsAUsageError) {
-  for (const std::string& c : *commands_) {
-    const CliResult r = RunCli(c + " --no-such-option", *dir_);
+  for (const auto& [c, input] : InputCases(*dir_)) {
+    const CliResult r = RunCli(input.args + " --no-such-option", *dir_);
     EXPECT_EQ(r.exit_code, 2) << c << ": " << r.err;
     EXPECT_NE(r.err.find("--no-such-option"), std::string::npos) << c << ": " << r.err;
   }
@@ -140,7 +141,7 @@ TEST_F(ExitCodesCli, AMissingInputOrOutputFolderIsAnErrorNamingTheFile) {
 
 TEST_F(ExitCodesCli, AValueTheCommandDoesNotAcceptIsAUsageError) {
   const std::string out = (*dir_ / "x.h5").string();
-  for (const std::string& args : {
+  for (const std::string& args : std::vector<std::string>{
            "bundle build --object mug --mesh m.obj -o " + out,  // exclusive flags
            "bundle build --object no_such_object -o " + out,    // library's name check
            "detect --bundles . --cloud c.pcd --viewpoint 1,2",  // malformed value
@@ -149,7 +150,10 @@ TEST_F(ExitCodesCli, AValueTheCommandDoesNotAcceptIsAUsageError) {
        }) {
     const CliResult r = RunCli(args, *dir_);
     EXPECT_EQ(r.exit_code, 2) << "kgrasp " << args << ": " << r.err;
-    EXPECT_NE(r.err.find("usage error"), std::string::npos) << "kgrasp " << args << ": " << r.err;
+    // kgrasp's own checks say "usage error", CLI11's point to --help.
+    EXPECT_TRUE(r.err.find("usage error") != std::string::npos ||
+                r.err.find("Run with --help") != std::string::npos)
+        << "kgrasp " << args << ": " << r.err;
     EXPECT_FALSE(fs::exists(out));
   }
 }
