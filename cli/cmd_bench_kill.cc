@@ -1,5 +1,6 @@
 // kgrasp bench kill: `kgrasp bundle build --force` over an existing bundle,
-// killed at random moments and run under random file-size limits
+// killed at random moments and while it writes, and run under random
+// file-size limits
 // (bench/corruption/bundle_kill.h). Exits 1, writing no JSON, unless the
 // bundle under the output name was intact after every trial.
 
@@ -67,7 +68,11 @@ const Registrar kReg(
           ->capture_default_str();
       app.add_option("--demos", opt->bench.demos, "demonstrations folder of the build")
           ->capture_default_str();
-      app.add_option("--kills", opt->bench.kills, "SIGKILL trials")
+      app.add_option("--kills", opt->bench.kills, "SIGKILL trials at a random moment")
+          ->capture_default_str()
+          ->check(CLI::NonNegativeNumber);
+      app.add_option("--write-kills", opt->bench.write_kills,
+                     "SIGKILL trials while the bundle is written")
           ->capture_default_str()
           ->check(CLI::NonNegativeNumber);
       app.add_option("--limits", opt->bench.limits, "file-size limit trials")

@@ -5,9 +5,11 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <csignal>
 #include <cstdio>
+#include <optional>
 #include <random>
 #include <thread>
 
@@ -69,33 +71,46 @@ int Wait(pid_t pid) {
   return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
 }
 
-// Sends SIGKILL at `at` seconds after the start unless the child exited
-// first. Returns true when it had exited (`*code` set).
-bool KillAt(const Child& c, double at, int* code) {
-  const Clock::time_point deadline =
-      c.start + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(at));
-  for (;;) {
-    int status = 0;
-    const pid_t r = ::waitpid(c.pid, &status, WNOHANG);
-    if (r == c.pid) {
-      *code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-      return true;
-    }
-    if (Clock::now() >= deadline) break;
-    std::this_thread::sleep_for(std::chrono::milliseconds(2));
-  }
-  ::kill(c.pid, SIGKILL);
-  *code = Wait(c.pid);
-  return false;
-}
-
-int Temporaries(const fs::path& out) {
-  const std::string prefix = out.filename().string() + ".tmp.";
+// The "<out>.tmp.<pid>..." files beside `out`: every writer's (pid < 0) or
+// those of process `pid`.
+int Temporaries(const fs::path& out, pid_t pid = -1) {
+  const std::string prefix =
+      out.filename().string() + ".tmp." + (pid < 0 ? std::string() : std::to_string(pid) + ".");
   int n = 0;
   for (const auto& e : fs::directory_iterator(out.parent_path())) {
     if (e.path().filename().string().rfind(prefix, 0) == 0) ++n;
   }
   return n;
+}
+
+// Sends SIGKILL `at` seconds after the start or, when `out` is given, `at`
+// seconds after the child's temporary of `out` appeared (the write has
+// begun), unless the child exited first.
+// Returns true when it had exited (`*code` set). `*killed_at` is the moment
+// of the signal, seconds after the start.
+bool KillAt(const Child& c, double at, const fs::path& out, int* code, double* killed_at) {
+  std::optional<Clock::time_point> deadline;
+  if (out.empty())
+    deadline =
+        c.start + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(at));
+  for (;;) {
+    int status = 0;
+    if (::waitpid(c.pid, &status, WNOHANG) == c.pid) {
+      *code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+      *killed_at = Seconds(Clock::now() - c.start);
+      return true;
+    }
+    if (!deadline && Temporaries(out, c.pid) > 0) {
+      deadline = Clock::now() +
+                 std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(at));
+    }
+    if (deadline && Clock::now() >= *deadline) break;
+    std::this_thread::sleep_for(std::chrono::microseconds(deadline ? 20 : 200));
+  }
+  ::kill(c.pid, SIGKILL);
+  *killed_at = Seconds(Clock::now() - c.start);
+  *code = Wait(c.pid);
+  return false;
 }
 
 // What is under the output name now, against the bundle before the trial.
@@ -114,6 +129,33 @@ KillOutcome Judge(const fs::path& out, const std::string& before, std::string* d
     return KillOutcome::kDamaged;
   }
 }
+
+const char* ToString(KillKind k) {
+  switch (k) {
+    case KillKind::kRandomMoment:
+      return "sigkill_random";
+    case KillKind::kDuringWrite:
+      return "sigkill_write";
+    case KillKind::kFileSizeLimit:
+      return "fsize_limit";
+  }
+  return "?";
+}
+
+const char* Describe(KillKind k) {
+  switch (k) {
+    case KillKind::kRandomMoment:
+      return "SIGKILL, random moment";
+    case KillKind::kDuringWrite:
+      return "SIGKILL, during write";
+    case KillKind::kFileSizeLimit:
+      return "file-size limit";
+  }
+  return "?";
+}
+
+constexpr KillKind kKinds[] = {KillKind::kRandomMoment, KillKind::kDuringWrite,
+                               KillKind::kFileSizeLimit};
 
 const char* ToString(KillOutcome o) {
   switch (o) {
@@ -137,7 +179,8 @@ bool BundleKillOptions::IsValid(std::string* error) const {
   if (kgrasp.empty()) return fail("the kgrasp executable is not given");
   if (object.empty()) return fail("the object is not given");
   if (work.empty()) return fail("the work folder is not given");
-  if (kills < 0 || limits < 0 || kills + limits == 0) return fail("need kills + limits >= 1");
+  if (kills < 0 || write_kills < 0 || limits < 0 || kills + write_kills + limits == 0)
+    return fail("need kills, write kills and limits >= 0, one of them >= 1");
   return true;
 }
 
@@ -175,31 +218,41 @@ BundleKillResult RunBundleKill(const BundleKillOptions& options, const KillProgr
   result.bundle_bytes = static_cast<std::int64_t>(fs::file_size(out));
 
   std::mt19937 rng(options.seed);
-  std::uniform_real_distribution<double> moment(0.0, 1.05 * result.build_s);
+  // The kill moments are drawn over the shortest build seen so far: the
+  // machine's speed varies, and a moment past the end kills nothing.
+  double shortest_build_s = result.build_s;
+  std::uniform_real_distribution<double> write_delay(0.0, 0.002);
   std::uniform_int_distribution<std::int64_t> limit(1, result.bundle_bytes - 1);
-  const int total = options.kills + options.limits;
-  for (int i = 0; i < total; ++i) {
+  std::vector<KillKind> kinds(static_cast<size_t>(options.kills), KillKind::kRandomMoment);
+  kinds.insert(kinds.end(), static_cast<size_t>(options.write_kills), KillKind::kDuringWrite);
+  kinds.insert(kinds.end(), static_cast<size_t>(options.limits), KillKind::kFileSizeLimit);
+  for (size_t i = 0; i < kinds.size(); ++i) {
     KillTrial t;
-    t.fsize_limit = i >= options.kills;
+    t.kind = kinds[i];
     const std::string before = ReadFileBytes(out);
-    if (t.fsize_limit) {
+    if (t.kind == KillKind::kFileSizeLimit) {
       t.limit_bytes = limit(rng);
       const Child c = StartBuild(options, out, log, t.limit_bytes);
       t.exit_code = Wait(c.pid);
       t.finished = true;
     } else {
-      t.kill_at_s = moment(rng);
+      const bool at_write = t.kind == KillKind::kDuringWrite;
       const Child c = StartBuild(options, out, log, 0);
-      t.finished = KillAt(c, t.kill_at_s, &t.exit_code);
+      const double at = at_write ? write_delay(rng)
+                                 : std::uniform_real_distribution<double>(0, shortest_build_s)(rng);
+      t.finished = KillAt(c, at, at_write ? out : fs::path(), &t.exit_code, &t.kill_at_s);
+      if (t.finished && t.exit_code == 0)
+        shortest_build_s = std::min(shortest_build_s, t.kill_at_s);
     }
     t.outcome = Judge(out, before, &t.detail);
-    if (t.fsize_limit && t.exit_code != 1 && t.outcome != KillOutcome::kDamaged) {
+    if (t.kind == KillKind::kFileSizeLimit && t.exit_code != 1 &&
+        t.outcome != KillOutcome::kDamaged) {
       t.outcome = KillOutcome::kDamaged;
       t.detail = "the limited build exited " + std::to_string(t.exit_code) + ", expected 1";
     }
     t.temporaries = Temporaries(out);
     result.trials.push_back(t);
-    if (progress) progress(i + 1, total);
+    if (progress) progress(static_cast<int>(i) + 1, static_cast<int>(kinds.size()));
   }
   const Child last = StartBuild(options, out, log, 0);
   if (Wait(last.pid) != 0) throw InputError(log.string() + ": the final build failed");
@@ -208,30 +261,43 @@ BundleKillResult RunBundleKill(const BundleKillOptions& options, const KillProgr
   return result;
 }
 
+namespace {
+
+struct KindCounts {
+  int trials = 0, old_intact = 0, new_valid = 0, damaged = 0, finished_first = 0,
+      left_temporaries = 0;
+};
+
+KindCounts CountKind(const BundleKillResult& r, KillKind kind) {
+  KindCounts c;
+  for (const KillTrial& t : r.trials) {
+    if (t.kind != kind) continue;
+    ++c.trials;
+    c.old_intact += t.outcome == KillOutcome::kOldIntact ? 1 : 0;
+    c.new_valid += t.outcome == KillOutcome::kNewValid ? 1 : 0;
+    c.damaged += t.outcome == KillOutcome::kDamaged ? 1 : 0;
+    c.finished_first += kind != KillKind::kFileSizeLimit && t.finished ? 1 : 0;
+    c.left_temporaries += t.temporaries > 0 ? 1 : 0;
+  }
+  return c;
+}
+
+}  // namespace
+
 std::vector<std::string> BundleKillReport(const BundleKillResult& r) {
-  auto count = [&](bool limit, auto pred) {
-    int n = 0;
-    for (const KillTrial& t : r.trials) n += t.fsize_limit == limit && pred(t) ? 1 : 0;
-    return n;
-  };
   std::vector<std::string> lines;
   char buf[256];
   std::snprintf(buf, sizeof(buf), "bundle %s: %lld bytes, an uninterrupted build takes %.1f s",
                 r.options.object.c_str(), static_cast<long long>(r.bundle_bytes), r.build_s);
   lines.emplace_back(buf);
-  for (bool limit : {false, true}) {
-    const int n = count(limit, [](const KillTrial&) { return true; });
-    if (n == 0) continue;
-    std::snprintf(
-        buf, sizeof(buf),
-        "%-16s %3d trials: %3d old bundle intact, %3d new bundle complete, %d damaged; "
-        "%d finished first, %d left temporaries",
-        limit ? "file-size limit" : "SIGKILL", n,
-        count(limit, [](const KillTrial& t) { return t.outcome == KillOutcome::kOldIntact; }),
-        count(limit, [](const KillTrial& t) { return t.outcome == KillOutcome::kNewValid; }),
-        count(limit, [](const KillTrial& t) { return t.outcome == KillOutcome::kDamaged; }),
-        count(limit, [](const KillTrial& t) { return !t.fsize_limit && t.finished; }),
-        count(limit, [](const KillTrial& t) { return t.temporaries > 0; }));
+  for (KillKind kind : kKinds) {
+    const KindCounts c = CountKind(r, kind);
+    if (c.trials == 0) continue;
+    std::snprintf(buf, sizeof(buf),
+                  "%-23s %3d trials: %3d old bundle intact, %3d new bundle complete, %d damaged; "
+                  "%d finished first, %d left temporaries",
+                  Describe(kind), c.trials, c.old_intact, c.new_valid, c.damaged, c.finished_first,
+                  c.left_temporaries);
     lines.emplace_back(buf);
   }
   for (const KillTrial& t : r.trials) {
@@ -246,18 +312,30 @@ std::vector<std::string> BundleKillReport(const BundleKillResult& r) {
 nlohmann::json BundleKillJson(const BundleKillResult& r) {
   nlohmann::json trials = nlohmann::json::array();
   for (const KillTrial& t : r.trials) {
-    nlohmann::json j = {{"kind", t.fsize_limit ? "fsize_limit" : "sigkill"},
+    nlohmann::json j = {{"kind", ToString(t.kind)},
                         {"finished", t.finished},
                         {"exit_code", t.exit_code},
                         {"outcome", ToString(t.outcome)},
                         {"temporaries", t.temporaries}};
-    if (t.fsize_limit) {
+    if (t.kind == KillKind::kFileSizeLimit) {
       j["limit_bytes"] = t.limit_bytes;
     } else {
       j["kill_at_s"] = t.kill_at_s;
     }
     if (!t.detail.empty()) j["detail"] = t.detail;
     trials.push_back(j);
+  }
+  nlohmann::json by_kind = nlohmann::json::array();
+  for (KillKind kind : kKinds) {
+    const KindCounts c = CountKind(r, kind);
+    if (c.trials == 0) continue;
+    by_kind.push_back({{"kind", ToString(kind)},
+                       {"trials", c.trials},
+                       {"old_intact", c.old_intact},
+                       {"new_valid", c.new_valid},
+                       {"damaged", c.damaged},
+                       {"finished_first", c.finished_first},
+                       {"left_temporaries", c.left_temporaries}});
   }
   return {{"summary",
            {{"object", r.options.object},
@@ -270,30 +348,33 @@ nlohmann::json BundleKillJson(const BundleKillResult& r) {
             {"temporaries_after_final_write", r.temporaries_after_final_write},
             {"clean", r.Clean()},
             {"wall_s", r.wall_s}}},
+          {"by_kind", by_kind},
           {"trials", trials}};
 }
 
 std::string BundleKillFigurePng(const BundleKillResult& r) {
-  viz::Figure fig(1100, 420, 1, 2);
+  viz::Figure fig(1500, 420, 1, 3);
   fig.SetTitle("kgrasp bundle build interrupted: " + r.options.object + " (" +
                std::to_string(r.Count(KillOutcome::kDamaged)) + " damaged of " +
                std::to_string(r.trials.size()) + ")");
   const KillOutcome outcomes[] = {KillOutcome::kOldIntact, KillOutcome::kNewValid,
                                   KillOutcome::kDamaged};
-  for (int p = 0; p < 2; ++p) {
+  for (int p = 0; p < 3; ++p) {
+    const KillKind kind = kKinds[p];
     viz::Panel& panel = fig.panel(0, p);
-    const bool limit = p == 1;
-    panel.SetTitle(limit ? "file-size limit (ulimit -f)" : "SIGKILL at a random moment");
-    panel.SetLabels(limit ? "limit (fraction of the bundle's size)"
-                          : "kill moment (fraction of an uninterrupted build)",
+    panel.SetTitle(Describe(kind));
+    panel.SetLabels(kind == KillKind::kFileSizeLimit
+                        ? "limit (fraction of the bundle's size)"
+                        : "kill moment (fraction of an uninterrupted build)",
                     "trial");
     for (int k = 0; k < 3; ++k) {
       std::vector<double> x, y;
       for (size_t i = 0; i < r.trials.size(); ++i) {
         const KillTrial& t = r.trials[i];
-        if (t.fsize_limit != limit || t.outcome != outcomes[k]) continue;
-        x.push_back(limit ? static_cast<double>(t.limit_bytes) / r.bundle_bytes
-                          : t.kill_at_s / r.build_s);
+        if (t.kind != kind || t.outcome != outcomes[k]) continue;
+        x.push_back(kind == KillKind::kFileSizeLimit
+                        ? static_cast<double>(t.limit_bytes) / static_cast<double>(r.bundle_bytes)
+                        : t.kill_at_s / r.build_s);
         y.push_back(static_cast<double>(i));
       }
       if (!x.empty()) panel.Scatter(x, y, viz::Palette(k == 2 ? 3 : k), 4.0, ToString(outcomes[k]));

@@ -1,6 +1,7 @@
 #pragma once
 // `kgrasp bench kill`: `kgrasp bundle build --force` over an existing bundle,
-// stopped at random moments by SIGKILL, and run under random file-size limits
+// stopped by SIGKILL at random moments and while it writes (once its
+// temporary file has appeared), and run under random file-size limits
 // (RLIMIT_FSIZE, `ulimit -f`). After every trial the file under the output
 // name must be the previous bundle, byte for byte, or a complete new one that
 // loads: never a partial file. Temporaries a killed writer leaves beside it
@@ -27,11 +28,18 @@ struct BundleKillOptions {
   std::string object = "mug";             // a shipped object (`bundle build --object`)
   std::filesystem::path demos = "demos";  // --demos of the build
   std::filesystem::path work;             // folder for the bundle (created; must be empty)
-  int kills = 50;                         // SIGKILL trials (>= 0)
+  int kills = 50;                         // SIGKILL at a random moment (>= 0)
+  int write_kills = 20;                   // SIGKILL while the bundle is written (>= 0)
   int limits = 10;                        // file-size limit trials (>= 0)
   std::uint32_t seed = 1;                 // of the kill moments and limits
 
   bool IsValid(std::string* error) const;
+};
+
+enum class KillKind {
+  kRandomMoment,   // SIGKILL uniform in [0, 1.05] x the uninterrupted build time
+  kDuringWrite,    // SIGKILL 0-2 ms after the temporary file appeared
+  kFileSizeLimit,  // RLIMIT_FSIZE uniform in [1, bundle size - 1] bytes
 };
 
 enum class KillOutcome {
@@ -41,8 +49,8 @@ enum class KillOutcome {
 };
 
 struct KillTrial {
-  bool fsize_limit = false;      // a file-size limit trial (else SIGKILL)
-  double kill_at_s = 0;          // SIGKILL: seconds after the start
+  KillKind kind = KillKind::kRandomMoment;
+  double kill_at_s = 0;          // SIGKILL: seconds after the start (exit, when it finished)
   std::int64_t limit_bytes = 0;  // limit trial: RLIMIT_FSIZE
   bool finished = false;         // the build exited before the kill
   int exit_code = 0;             // of a build that exited (limit trials: 1 expected)
@@ -72,7 +80,9 @@ BundleKillResult RunBundleKill(const BundleKillOptions& options,
 
 std::vector<std::string> BundleKillReport(const BundleKillResult& result);
 
-// {"summary": {...}, "trials": [{kind, kill_at_s|limit_bytes, finished, outcome, temporaries}]}
+// {"summary": {...}, "by_kind": [{kind, trials, old_intact, new_valid, damaged,
+//  finished_first, left_temporaries}], "trials": [{kind, kill_at_s|limit_bytes,
+//  finished, exit_code, outcome, temporaries}]}
 nlohmann::json BundleKillJson(const BundleKillResult& result);
 
 // Kill moment (or limit) against outcome, one dot per trial, as a PNG's bytes.
