@@ -126,7 +126,7 @@ ImportedMesh ImportMesh(const std::filesystem::path& path, const MeshImportOptio
   if (std::filesystem::file_size(path, ec) == 0) throw InputError(name + ": the file is empty");
 
   if (ext == ".stl") CheckBinaryStlSize(path);
-  if (ext == ".ply") CheckPlyDeclaredSize(path);
+  if (ext == ".ply") CheckPlyHeader(path);
 
   Assimp::Importer importer;
   // Positions only, so that JoinIdenticalVertices merges every repeated corner
@@ -139,10 +139,15 @@ ImportedMesh ImportMesh(const std::filesystem::path& path, const MeshImportOptio
   const aiScene* scene = nullptr;
   std::int64_t corners_read = 0;
   try {
-    scene = importer.ReadFile(name, aiProcess_RemoveComponent | aiProcess_Triangulate);
+    // Validation before any other step: on a malformed file Assimp's loader
+    // can give faces without indices, and its triangulation's asserts then
+    // abort the process (found by mesh_fuzzer).
+    scene = importer.ReadFile(name, 0);
     if (scene != nullptr && scene->mNumMeshes == 0)
       throw InputError(name + ": the file holds no triangles");
     if (scene != nullptr) scene = importer.ApplyPostProcessing(aiProcess_ValidateDataStructure);
+    if (scene != nullptr)
+      scene = importer.ApplyPostProcessing(aiProcess_RemoveComponent | aiProcess_Triangulate);
     if (scene != nullptr) {
       for (unsigned k = 0; k < scene->mNumMeshes; ++k)
         corners_read += scene->mMeshes[k]->mNumVertices;

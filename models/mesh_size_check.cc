@@ -56,53 +56,81 @@ void CheckBinaryStlSize(const std::filesystem::path& path) {
   }
 }
 
-void CheckPlyDeclaredSize(const std::filesystem::path& path) {
+void CheckPlyHeader(const std::filesystem::path& path) {
   const std::string name = path.string();
   std::ifstream in(path, std::ios::binary);
   std::string header(kMaxPlyHeaderBytes, '\0');
   in.read(header.data(), static_cast<std::streamsize>(header.size()));
   header.resize(static_cast<std::size_t>(in.gcount()));
   if (header.rfind("ply", 0) != 0) return;  // not PLY: the parser says so
-  const std::size_t end = header.find("end_header");
+  // "end_header" on a line of its own, followed by a line end.
+  std::size_t end = header.find("\nend_header");
+  while (end != std::string::npos) {
+    const std::size_t after = end + 11;
+    if (after < header.size() && (header[after] == '\n' || header.compare(after, 2, "\r\n") == 0))
+      break;
+    end = header.find("\nend_header", after);
+  }
   if (end == std::string::npos) {
-    throw InputError(name + ": no end_header in the first " + std::to_string(kMaxPlyHeaderBytes) +
+    throw InputError(name + ": no end_header line in the first " +
+                     std::to_string(kMaxPlyHeaderBytes) +
                      " bytes of the PLY file (truncated, or not a PLY header)");
   }
-  const std::size_t data_start = header.find('\n', end);
-  if (data_start == std::string::npos) return;
+  const std::size_t data_start = header.find('\n', end + 1) + 1;
   bool ascii = false;
   std::vector<PlyElement> elements;
   std::istringstream lines(header.substr(0, end));
+  int line_no = 0;
+  auto fail = [&](const std::string& what) {
+    throw InputError(name + ": PLY header line " + std::to_string(line_no) + ": " + what);
+  };
   for (std::string line; std::getline(lines, line);) {
+    ++line_no;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
     std::istringstream words(line);
     std::string keyword;
     words >> keyword;
-    if (keyword == "format") {
-      std::string format;
-      words >> format;
+    if (line_no == 1 || keyword.empty() || keyword == "comment" || keyword == "obj_info") {
+      continue;
+    } else if (keyword == "format") {
+      std::string format, version;
+      words >> format >> version;
+      if (format != "ascii" && format != "binary_little_endian" && format != "binary_big_endian")
+        fail("unknown format '" + format + "'");
       ascii = format == "ascii";
     } else if (keyword == "element") {
       PlyElement e;
       std::string count;
       words >> e.name >> count;
-      if (count.empty() || count.find_first_not_of("0123456789") != std::string::npos) return;
+      if (e.name.empty() || count.empty() ||
+          count.find_first_not_of("0123456789") != std::string::npos)
+        fail("expected 'element NAME COUNT', got '" + line + "'");
       errno = 0;
       e.count = std::strtoumax(count.c_str(), nullptr, 10);
-      if (errno == ERANGE) {
-        throw InputError(name + ": the PLY header declares " + count + " " + e.name +
-                         " elements, more than any file holds");
-      }
+      if (errno == ERANGE) fail(count + " " + e.name + " elements, more than any file holds");
       elements.push_back(e);
-    } else if (keyword == "property" && !elements.empty()) {
+    } else if (keyword == "property") {
+      if (elements.empty()) fail("a property before any element");
       std::string type;
       words >> type;
-      if (type == "list") words >> type;  // the count's type: a list takes at least that
-      const std::uintmax_t bytes = PlyTypeBytes(type);
-      if (bytes == 0) return;
-      elements.back().min_bytes += ascii ? 2 : bytes;
+      if (type == "list") {
+        std::string count_type, item_type;
+        words >> count_type >> item_type;
+        const std::uintmax_t count_bytes = PlyTypeBytes(count_type);
+        if (count_bytes == 0 || count_type.find("float") != std::string::npos ||
+            count_type == "double" || PlyTypeBytes(item_type) == 0)
+          fail("expected 'property list COUNT_TYPE ITEM_TYPE NAME', got '" + line + "'");
+        elements.back().min_bytes += ascii ? 2 : count_bytes;  // a list takes at least its count
+      } else {
+        const std::uintmax_t bytes = PlyTypeBytes(type);
+        if (bytes == 0) fail("unknown property type '" + type + "'");
+        elements.back().min_bytes += ascii ? 2 : bytes;
+      }
+    } else {
+      fail("unknown keyword '" + keyword + "'");
     }
   }
-  const std::uintmax_t available = std::filesystem::file_size(path) - (data_start + 1);
+  const std::uintmax_t available = std::filesystem::file_size(path) - data_start;
   std::uintmax_t needed = 0;
   for (const PlyElement& e : elements) {
     std::uintmax_t bytes = 0;

@@ -1,8 +1,9 @@
 #pragma once
-// Checks of the sizes a mesh file declares against the file's own size, run
-// before the parser allocates anything: a PLY header that declares 10^9
-// faces in a 1 kB file, or a binary STL whose triangle count runs past its
-// end, is refused with a message instead of an attempt to allocate for it.
+// Checks of a mesh file's header, run before the parser sees it: a PLY
+// header that declares 10^9 faces in a 1 kB file, or a binary STL whose
+// triangle count runs past its end, is refused with a message instead of an
+// attempt to allocate for it, and a PLY header the parser would abort on is
+// refused too.
 
 #include <filesystem>
 
@@ -13,11 +14,12 @@ namespace kg {
 // ("solid ...") is not checked.
 void CheckBinaryStlSize(const std::filesystem::path& path);
 
-// Throws kg::InputError naming `path` when the elements its PLY header
-// declares need more bytes than follow the header (at least 2 bytes per ASCII
-// property, the type's size per binary one), or when the header has no
-// end_header within 64 KiB. A header this check cannot read is left to the
-// parser.
-void CheckPlyDeclaredSize(const std::filesystem::path& path);
+// Reads the PLY header of `path` and throws kg::InputError naming the file
+// and the line when a keyword, format or property type is not PLY's (Assimp
+// aborts the process on some of these), when it has no end_header within
+// 64 KiB, or when the elements it declares need more bytes than follow the
+// header (at least 2 bytes per ASCII property, the type's size per binary
+// one). A file that does not start with "ply" is left to the parser.
+void CheckPlyHeader(const std::filesystem::path& path);
 
 }  // namespace kg

@@ -302,9 +302,11 @@ RepairedMesh RepairMesh(const TriangleMesh& mesh, const std::string& label,
       static_cast<std::int64_t>(PMP::keep_large_connected_components(m, min_faces));
   m.collect_garbage();
 
-  // 6. Outward, when closed.
+  // 6. Outward, when closed. Nothing may be left (a file of slivers): an
+  // empty mesh has no border, but is not a closed surface (and CGAL's
+  // orientation crashes on it; found by mesh_fuzzer).
   TriangleMesh closed;
-  bool is_closed = CGAL::is_closed(m) && !options.force_wrap;
+  bool is_closed = m.number_of_faces() > 0 && CGAL::is_closed(m) && !options.force_wrap;
   if (is_closed) {
     const bool was_outward = PMP::is_outward_oriented(m);
     PMP::orient_to_bound_a_volume(m);

@@ -164,6 +164,31 @@ TEST(MeshImport, BadFilesGiveClearErrors) {
   EXPECT_THROW(ImportMesh(dir), InputError);  // a folder
 }
 
+// Found by mesh_fuzzer: a cube whose face list is text of another header.
+// Assimp's loader makes faces of 0-2 indices out of most of it, and its
+// triangulation then aborted the process on an assert. Now its validation
+// runs first and refuses the empty faces.
+TEST(MeshImport, AFaceListOfGarbageIsAnErrorNotAnAbort) {
+  const fs::path dir = testing::FreshTempDir("mesh_garbage");
+  std::string ply =
+      "ply\nformat ascii 1.0\nelement vertex 8\nproperty float x\nproperty float y\n"
+      "property float z\nelement face 12\nproperty list uchar int vertex_indices\nend_header\n";
+  for (int i = 0; i < 8; ++i) {
+    ply += std::to_string(0.06 * (i & 1)) + " " + std::to_string(0.06 * ((i >> 1) & 1)) + " " +
+           std::to_string(0.06 * ((i >> 2) & 1)) + "\n";
+  }
+  ply +=
+      "t ascii 1.0\nelement ve0.ex 8\nproperty float x\nproperty float y\n"
+      "property float z\nelement\n3 1 7 5\n";
+  WriteBytes(dir / "garbage.ply", ply);
+  try {
+    ImportMesh(dir / "garbage.ply");
+    ADD_FAILURE() << "expected kg::InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("mNumIndices is 0"), std::string::npos) << e.what();
+  }
+}
+
 TEST(MeshExport, ObjGroupsAndFormatsByExtension) {
   const KitchenObject cup = MakeKitchenObject("tapered_cup");
   const fs::path dir = testing::FreshTempDir("mesh_groups");

@@ -156,6 +156,22 @@ TEST(MeshRepair, WrapsWhatCannotBeClosedOrRefusesWhenTold) {
   }
 }
 
+// Found by mesh_fuzzer: a lone triangle, closed by hole filling into two
+// back-to-back faces that the sliver step then removes. The empty mesh has
+// no border; CGAL's orientation crashed on it. It is wrapped instead.
+TEST(MeshRepair, AMeshThatRepairEmptiesIsWrappedNotOriented) {
+  TriangleMesh triangle;
+  triangle.vertices.resize(3, 3);
+  triangle.vertices << 0, 0.06, 0, 0, 0, 0.06, 0, 0, 0;
+  AddFace(&triangle, 0, 1, 2);
+  MeshRepairOptions options;
+  options.wrap_alpha_rel = 0.05;
+  options.wrap_offset_rel = 0.005;
+  const RepairedMesh r = RepairMesh(triangle, "triangle", options);
+  EXPECT_TRUE(r.report.wrapped);
+  EXPECT_TRUE(r.report.after.watertight());
+}
+
 TEST(MeshRepair, RejectsBadOptions) {
   MeshRepairOptions o;
   o.wrap_offset_rel = o.wrap_alpha_rel;

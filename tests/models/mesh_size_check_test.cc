@@ -24,7 +24,7 @@ fs::path Write(const std::string& file, const std::string& bytes) {
 
 std::string Message(const fs::path& p) {
   try {
-    CheckPlyDeclaredSize(p);
+    CheckPlyHeader(p);
   } catch (const InputError& e) {
     return e.what();
   }
@@ -66,10 +66,51 @@ TEST(MeshSizeCheck, ABinaryCountTimesItsSizeIsChecked) {
   EXPECT_EQ(Message(Write("full.ply", body)), "");
 }
 
+// Found by mesh_fuzzer: Assimp aborts the process on an unknown property
+// type ("floWt"); the header check refuses it first.
+TEST(MeshSizeCheck, AnUnknownPropertyTypeIsRefusedBeforeAssimpSeesIt) {
+  std::string ply = AsciiPly("3", "1");
+  ply.replace(ply.find("property float z"), 16, "property floWt z");
+  const fs::path p = Write("type.ply", ply);
+  EXPECT_NE(Message(p).find("PLY header line 6: unknown property type 'floWt'"), std::string::npos)
+      << Message(p);
+  EXPECT_THROW(ImportMesh(p, {}), InputError);
+}
+
+TEST(MeshSizeCheck, MalformedHeaderLinesAreRefused) {
+  const std::string ok = AsciiPly("3", "1");
+  auto with = [&](const std::string& from, const std::string& to) {
+    std::string s = ok;
+    s.replace(s.find(from), from.size(), to);
+    return Message(Write("bad.ply", s));
+  };
+  EXPECT_NE(with("format ascii", "format gzip").find("unknown format 'gzip'"), std::string::npos);
+  EXPECT_NE(with("element vertex 3", "element vertex three").find("expected 'element NAME COUNT'"),
+            std::string::npos);
+  EXPECT_NE(with("list uchar int", "list float int").find("expected 'property list"),
+            std::string::npos);
+  EXPECT_NE(with("element face", "elephant face").find("unknown keyword 'elephant'"),
+            std::string::npos);
+  EXPECT_EQ(with("format ascii 1.0", "format ascii 1.0\ncomment made by hand"), "");
+}
+
 TEST(MeshSizeCheck, AHeaderWithoutEndIsRefused) {
   const std::string m =
       Message(Write("open.ply", "ply\nformat ascii 1.0\n" + std::string(70000, 'c')));
   EXPECT_NE(m.find("no end_header"), std::string::npos) << m;
+}
+
+// Found by mesh_fuzzer: "end_header" inside another word, with no line end
+// after it, made Assimp's PLY parser loop for ever. It must stand on a line
+// of its own.
+TEST(MeshSizeCheck, EndHeaderMustBeALineOfItsOwn) {
+  for (const std::string& text :
+       {std::string("ply\nformat ascii 1.0\neend_headerle\x01ply]formatme ant vsci"),
+        std::string("ply\nformat ascii 1.0\nend_header")}) {
+    const std::string m = Message(Write("end.ply", text));
+    EXPECT_NE(m.find("no end_header line"), std::string::npos) << m;
+  }
+  EXPECT_EQ(Message(Write("crlf.ply", "ply\r\nformat ascii 1.0\r\nend_header\r\n")), "");
 }
 
 TEST(MeshSizeCheck, ATruncatedBinaryStlIsRefused) {
