@@ -73,7 +73,7 @@ nlohmann::json ResultJson(int k, const Grasp& g, const GraspTrialResult& r) {
 }
 
 int Run(const Options& opt) {
-  if (opt.all == (opt.grasp >= 0)) throw InputError("give exactly one of --grasp K and --all");
+  if (opt.all == (opt.grasp >= 0)) throw ArgumentError("give exactly one of --grasp K and --all");
   Scene scene = ReadSceneFile(opt.scene);
   LoadSceneGeometry(scene, opt.bundles);
   int object = -1;
@@ -162,9 +162,7 @@ const Registrar kReg(
     "whether the object came up",
     [](CLI::App& app) -> RunFn {
       auto opt = std::make_shared<Options>();
-      app.add_option("--scene", opt->scene, "scene file (JSON)")
-          ->required()
-          ->check(CLI::ExistingFile);
+      app.add_option("--scene", opt->scene, "scene file (JSON)")->required();
       app.add_option("--object", opt->object,
                      "name of the scene object to grasp (the first of that name)")
           ->required();
