@@ -85,12 +85,15 @@ nlohmann::json CollisionFit(const BundleReader& reader) {
   if (!reader.HasSection(kCollisionSection)) return nullptr;
   const h5::Group g = reader.Section(kCollisionSection);
   if (!g.HasAttr("pieces_phantom_max_m")) return nullptr;
-  return {{"pieces", g.GetInt("pieces_count")},
-          {"method", g.GetString("pieces_method")},
-          {"coverage_max_m", g.GetDouble("pieces_coverage_max_m")},
-          {"phantom_max_m", g.GetDouble("pieces_phantom_max_m")},
-          {"split_tolerance_m", g.GetDouble("pieces_split_tolerance_m")},
-          {"surface_closed", g.GetInt("pieces_surface_closed") != 0}};
+  nlohmann::json j = {{"pieces", g.GetInt("pieces_count")},
+                      {"method", g.GetString("pieces_method")},
+                      {"coverage_max_m", g.GetDouble("pieces_coverage_max_m")},
+                      {"phantom_max_m", g.GetDouble("pieces_phantom_max_m")},
+                      {"split_tolerance_m", g.GetDouble("pieces_split_tolerance_m")},
+                      {"surface_closed", g.GetInt("pieces_surface_closed") != 0}};
+  if (g.HasAttr("pieces_phantom_bound_m"))
+    j["phantom_bound_m"] = g.GetDouble("pieces_phantom_bound_m");
+  return j;
 }
 
 int Run(const Options& opt) {
@@ -137,6 +140,10 @@ int Run(const Options& opt) {
               << " mm of a piece, every piece point within "
               << 1000 * fit["phantom_max_m"].get<double>() << " mm of the "
               << (fit["surface_closed"].get<bool>() ? "object" : "surface");
+    if (fit.contains("phantom_bound_m")) {
+      std::cout << " (no point of a piece's faces beyond "
+                << 1000 * fit["phantom_bound_m"].get<double>() << " mm)";
+    }
     const double tol = fit["split_tolerance_m"].get<double>();
     if (tol > 0) std::cout << " (split to " << 1000 * tol << " mm)";
     std::cout << "\n";

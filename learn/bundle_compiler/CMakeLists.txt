@@ -6,7 +6,7 @@
 # bundles from a point cloud.
 find_package(CGAL 5 REQUIRED)
 kg_add_library(NAME bundle_compiler
-  SOURCES surface_queries.cc piece_fit.cc shell_convex_pieces.cc pieces_figure.cc
+  SOURCES parallel_for.cc face_grid.cc surface_queries.cc piece_fit.cc shell_convex_pieces.cc pieces_figure.cc
           yaw_robust_grasps.cc bundle_compiler.cc cloud_bundle_compiler.cc
   PUBLIC_DEPS kg::learn_ppf kg::cloud_io kg::graspdb kg::cds kg::models kg::bundle kg::geometry
   PRIVATE_DEPS kg::viz kg::grasp_hypotheses kg::grasp kg::demos_io kg::dynamics kg::common

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <chrono>
+#include <functional>
+#include <future>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -21,11 +23,6 @@ namespace kg {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-// Attempts of the collision decomposition, the split tolerance grown by
-// kToleranceRelaxation after each that needs more than max_pieces.
-constexpr int kToleranceSteps = 3;
-constexpr double kToleranceRelaxation = 1.25;
 
 double Seconds(Clock::time_point a, Clock::time_point b) {
   return std::chrono::duration<double>(b - a).count();
@@ -152,6 +149,41 @@ bool UpToDate(const std::filesystem::path& path, const std::string& name, const 
   }
 }
 
+// The collision geometry of the object: a mesh file's convex pieces from the
+// shell decomposition (where fine relief, a scanned plate's foot ring or a
+// can's rim, needs more pieces than allowed at the tolerance, the max_pieces
+// that reach least beyond it, and the summary and the bundle say so), a
+// shipped object's own; and their two-way fit.
+struct CollisionBuild {
+  CollisionGeometry geometry;
+  PieceFit fit;
+  double split_tolerance = 0.0;  // metres the pieces were split to (0: shipped pieces)
+  bool within_tolerance = true;  // every piece within it (by the decomposition's own check)
+  int split_groups = 0, final_splits = 0, evaluations = 0;
+  double seconds = 0.0;
+};
+
+CollisionBuild BuildCollision(const LoadedSource& loaded, const BundleCompilerOptions& options) {
+  const auto t = Clock::now();
+  CollisionBuild out;
+  out.geometry = CollisionGeometry{loaded.mesh, loaded.convex_pieces};
+  if (out.geometry.convex_pieces.empty()) {
+    ShellPiecesOptions shell = options.collision;
+    shell.seed = options.seed;
+    shell.fit_to_max_pieces = true;
+    ShellPiecesResult r = ShellConvexPieces(loaded.mesh, loaded.name, shell);
+    out.geometry.convex_pieces = std::move(r.pieces);
+    out.within_tolerance = r.within_tolerance;
+    out.split_groups = r.split_groups;
+    out.final_splits = r.final_splits;
+    out.evaluations = r.hull_evaluations;
+    out.split_tolerance = shell.split_tolerance;
+  }
+  out.fit = MeasurePieceFit(loaded.mesh, out.geometry.convex_pieces, options.collision_fit);
+  out.seconds = Seconds(t, Clock::now());
+  return out;
+}
+
 }  // namespace
 
 BundleSource BundleSource::Kitchenware(const std::string& object,
@@ -260,7 +292,17 @@ std::string BundleBuildSummary::BriefReport() const {
     << cds.constraint_residual << " m, stable, " << cds_s << " s\n"
     << "  pieces  " << convex_pieces << ", surface within " << 1000 * collision_fit.coverage_max
     << " mm of a piece, pieces within " << 1000 * collision_fit.phantom_max << " mm of the object, "
-    << collision_s << " s\n"
+    << collision_s << " s";
+  if (collision_evaluations > 0) {
+    s << " (" << collision_evaluations << " hulls; " << collision_split_groups
+      << " groups merged to " << convex_pieces - collision_final_splits << ", then "
+      << convex_pieces << " after the final check"
+      << (collision_within_tolerance ? ""
+                                     : "; the most pieces allowed cannot follow the surface "
+                                       "to the split tolerance")
+      << ")";
+  }
+  s << "\n"
     << "  time    " << total_s << " s (ppf " << ppf_s << ", grasps " << grasps_s << ", cds "
     << cds_s << ", collision " << collision_s << ")";
   return s.str();
@@ -297,6 +339,11 @@ BundleBuildSummary CompileBundle(const BundleSource& source, const BundleCompile
     sum.total_s = Seconds(t0, Clock::now());
     return sum;
   }
+
+  // The collision pieces take longest: built on their own thread(s) while
+  // the PPF model, the grasps and the dynamics are built here.
+  std::future<CollisionBuild> collision =
+      std::async(std::launch::async, BuildCollision, std::cref(loaded), std::cref(options));
 
   report("ppf", 0.0);
   auto t = Clock::now();
@@ -359,31 +406,17 @@ BundleBuildSummary CompileBundle(const BundleSource& source, const BundleCompile
   sum.cds_s = Seconds(t, Clock::now());
 
   report("collision", 0.0);
-  t = Clock::now();
-  CollisionGeometry collision{loaded.mesh, loaded.convex_pieces};
-  const bool decomposed = collision.convex_pieces.empty();
-  double split_tolerance = 0.0;  // metres the pieces were split to (0: shipped pieces)
-  if (decomposed) {
-    // Fine relief (a scanned plate's foot ring, a can's beads) can need more
-    // pieces than allowed at the tolerance: then the tolerance is relaxed in
-    // steps, and the summary and the bundle say so.
-    ShellPiecesOptions shell = options.collision;
-    shell.seed = options.seed;
-    for (int step = 0;; ++step) {
-      try {
-        collision.convex_pieces = ShellConvexPieces(loaded.mesh, loaded.name, shell).pieces;
-        break;
-      } catch (const InputError&) {
-        if (step + 1 >= kToleranceSteps) throw;
-        shell.split_tolerance *= kToleranceRelaxation;
-      }
-    }
-    split_tolerance = shell.split_tolerance;
-    sum.collision_tolerance_relaxed = split_tolerance > options.collision.split_tolerance;
-  }
-  sum.convex_pieces = static_cast<int>(collision.convex_pieces.size());
-  sum.collision_fit = MeasurePieceFit(loaded.mesh, collision.convex_pieces, options.collision_fit);
-  sum.collision_s = Seconds(t, Clock::now());
+  const CollisionBuild built = collision.get();
+  sum.convex_pieces = static_cast<int>(built.geometry.convex_pieces.size());
+  sum.collision_fit = built.fit;
+  sum.collision_s = built.seconds;
+  sum.collision_within_tolerance = built.within_tolerance;
+  sum.collision_split_groups = built.split_groups;
+  sum.collision_final_splits = built.final_splits;
+  sum.collision_evaluations = built.evaluations;
+  const bool decomposed = built.split_tolerance > 0;
+  const double split_tolerance = built.split_tolerance;
+  const CollisionGeometry& collision_geometry = built.geometry;
 
   report("write", 0.0);
   BundleMeta meta;
@@ -405,12 +438,15 @@ BundleBuildSummary CompileBundle(const BundleSource& source, const BundleCompile
     h5::Group cds_group = writer.CreateSection(kCdsSection);
     WriteCdsModel(cds_group, cds.model);
     h5::Group collision_group = writer.CreateSection(kCollisionSection);
-    WriteCollisionGeometry(collision_group, collision);
+    WriteCollisionGeometry(collision_group, collision_geometry);
     collision_group.SetAttr("pieces_method", decomposed ? "shell" : "shipped");
     collision_group.SetAttr("pieces_count", static_cast<std::int64_t>(sum.convex_pieces));
     collision_group.SetAttr("pieces_coverage_max_m", sum.collision_fit.coverage_max);
     collision_group.SetAttr("pieces_phantom_max_m", sum.collision_fit.phantom_max);
+    collision_group.SetAttr("pieces_phantom_bound_m", sum.collision_fit.phantom_bound);
     collision_group.SetAttr("pieces_split_tolerance_m", split_tolerance);
+    collision_group.SetAttr("pieces_within_tolerance",
+                            static_cast<std::int64_t>(sum.collision_within_tolerance));
     collision_group.SetAttr("pieces_surface_closed",
                             static_cast<std::int64_t>(sum.collision_fit.closed));
   }

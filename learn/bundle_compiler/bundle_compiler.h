@@ -77,12 +77,16 @@ struct BundleBuildSummary {
   int convex_pieces = 0;
   std::string preparation;  // a mesh file's unit, repair and frame (MeshPreparationReport)
   PieceFit collision_fit;   // filled when built: coverage and phantom distances of the pieces
-  bool collision_tolerance_relaxed = false;  // max_pieces needed a looser split tolerance
-  PpfBuildSummary ppf;                       // filled when built
-  GraspDatabaseSummary grasps;               // filled when built
-  int grasps_stored = 0;  // grasps in the bundle (after the yaw-robustness filter)
-  int demos = 0;          // demonstrations used
-  CdsSummary cds;         // filled when built
+  bool collision_within_tolerance = true;  // false: max_pieces could not follow the surface to
+                                           // the split tolerance (the fit says how far)
+  int collision_split_groups = 0;          // the decomposition's groups before merging neighbours
+  int collision_final_splits = 0;          // pieces split again after its final check
+  int collision_evaluations = 0;           // hulls it built and checked
+  PpfBuildSummary ppf;                     // filled when built
+  GraspDatabaseSummary grasps;             // filled when built
+  int grasps_stored = 0;                   // grasps in the bundle (after the yaw-robustness filter)
+  int demos = 0;                           // demonstrations used
+  CdsSummary cds;                          // filled when built
   double ppf_s = 0, grasps_s = 0, cds_s = 0, collision_s = 0, total_s = 0;  // wall-clock seconds
 
   // A few lines: what was built, counts and times (or that the bundle was up to date).

@@ -18,10 +18,14 @@
 namespace kg {
 
 struct PieceFitOptions {
-  int surface_samples = 20000;  // object surface points for the coverage distance
-  int points_per_piece = 400;   // per piece: its vertices plus this many on its faces and
-                                // this many in its volume, for the phantom distance
-  std::uint32_t seed = 7;       // of the std::mt19937 drawing them
+  int surface_samples = 20000;    // object surface points for the coverage distance
+  int points_per_piece = 400;     // per piece: its vertices plus this many on its faces and
+                                  // this many in its volume, for the phantom distance
+  double face_spacing = 0.001;    // metres: and each face on grids of this spacing and of
+  double fine_spacing = 0.00025;  // this one where the first leaves more than 1.5 mm possible
+                                  // (face_grid.h: the distance outside is 1-Lipschitz)
+  std::uint32_t seed = 7;         // of the std::mt19937 drawing them (one stream per piece)
+  int threads = 0;                // 0: the machine's cores; the figures do not depend on it
   bool IsValid(std::string* error) const;
 };
 
@@ -32,6 +36,8 @@ struct PieceFit {
   double coverage_p99 = 0.0;     // metres, its 99th percentile
   double phantom_max = 0.0;      // metres, largest distance of a piece point outside the
                                  // object to the object's surface
+  double phantom_bound = 0.0;    // metres, no point of the pieces' faces is farther outside
+                                 // (the grids' bound); at least phantom_max
   int phantom_worst_piece = -1;  // index of the piece holding phantom_max (-1: none outside)
   int surface_samples = 0;
   int piece_points = 0;  // phantom points tested, all pieces

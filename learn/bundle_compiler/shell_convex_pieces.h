@@ -29,7 +29,7 @@ namespace kg {
 
 struct ShellPiecesOptions {
   int max_pieces = 128;                  // more needed: kg::InputError
-  double split_tolerance = 0.0018;       // metres, a piece's largest reach outside the object
+  double split_tolerance = 0.0019;       // metres, a piece's largest reach outside the object
   double sample_spacing = 0.002;         // metres, surface samples about this far apart
   int max_samples = 60000;               // cap of the samples (the spacing grows beyond it)
   double sheet_half_thickness = 0.0005;  // metres, slab about an open surface
@@ -37,6 +37,9 @@ struct ShellPiecesOptions {
   double depth_per_width = 0.25;         // and x the diagonal of the group's samples
   int unsplit_above = 4000;              // groups of more samples are split without a hull
   std::uint32_t seed = 1;                // of the std::mt19937 drawing the samples
+  int threads = 0;                       // 0: the machine's cores; the pieces do not depend on it
+  bool fit_to_max_pieces = false;        // when more are needed: merge the neighbours that reach
+                                         // least until max_pieces are left (no error)
 
   bool IsValid(std::string* error) const;
 };
@@ -46,12 +49,15 @@ struct ShellPiecesResult {
   bool closed = false;               // the surface bounds a solid (inward segments used)
   int samples = 0;                   // surface samples
   double worst_reach = 0.0;          // metres, largest estimated reach outside the object
+  bool within_tolerance = true;      // worst_reach <= split_tolerance
   int hull_evaluations = 0;          // groups whose hull was built and checked
+  int split_groups = 0;              // groups after the first splitting, before the merge
+  int final_splits = 0;              // groups split again after the final, finer check
 };
 
-// Throws kg::ArgumentError for invalid options or a mesh without area, and
-// kg::InputError naming `name` when max_pieces do not bring every piece
-// within split_tolerance of the object.
+// Throws kg::ArgumentError for invalid options or a mesh without area, and,
+// unless fit_to_max_pieces, kg::InputError naming `name` when max_pieces do
+// not bring every piece within split_tolerance of the object.
 ShellPiecesResult ShellConvexPieces(const TriangleMesh& mesh, const std::string& name,
                                     const ShellPiecesOptions& options = {});
 

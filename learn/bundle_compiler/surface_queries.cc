@@ -6,6 +6,7 @@
 #include <CGAL/Simple_cartesian.h>
 
 #include <array>
+#include <cmath>
 #include <limits>
 #include <vector>
 
@@ -48,6 +49,11 @@ double SurfaceQueries::Distance(const Eigen::Vector3d& p) const {
   return std::sqrt(impl_->tree.squared_distance(ToCgal(p)));
 }
 
+Eigen::Vector3d SurfaceQueries::ClosestPoint(const Eigen::Vector3d& p) const {
+  const K::Point_3 q = impl_->tree.closest_point(ToCgal(p));
+  return {q.x(), q.y(), q.z()};
+}
+
 bool SurfaceQueries::IsInside(const Eigen::Vector3d& p) const {
   // Directions off every axis and diagonal, so that rays from grid-like
   // points rarely graze an edge of an axis-aligned or revolved mesh.
@@ -78,6 +84,20 @@ SurfaceQueries::Crossing SurfaceQueries::FirstCrossing(const Eigen::Vector3d& p,
     out.t += (Eigen::Vector3d(q->x(), q->y(), q->z()) - start).norm();
   out.exiting = hit->second->supporting_plane().orthogonal_vector() * dir > 0;
   return out;
+}
+
+double SurfaceQueries::OutsideDistance(const Eigen::Vector3d& p) const {
+  const K::Point_3 q = ToCgal(p);
+  const auto [nearest, face] = impl_->tree.closest_point_and_primitive(q);
+  const K::Vector_3 away = q - nearest;
+  const double d2 = away.squared_length();
+  if (d2 == 0.0) return 0.0;
+  const K::Vector_3 normal = face->supporting_plane().orthogonal_vector();
+  const double along = away * normal;
+  // Within 2.6 deg of the normal: the nearest point is inside the face.
+  constexpr double kCos2 = 0.999 * 0.999;
+  if (along * along >= kCos2 * d2 * normal.squared_length()) return along > 0 ? std::sqrt(d2) : 0.0;
+  return IsInside(p) ? 0.0 : std::sqrt(d2);
 }
 
 }  // namespace kg

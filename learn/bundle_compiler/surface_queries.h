@@ -23,6 +23,8 @@ class SurfaceQueries {
 
   // Distance from `p` to the nearest point of the surface, metres.
   double Distance(const Eigen::Vector3d& p) const;
+  // The nearest point of the surface to `p`.
+  Eigen::Vector3d ClosestPoint(const Eigen::Vector3d& p) const;
   // Inside a closed surface: the majority of three rays in fixed,
   // non-axis directions cross it an odd number of times. Meaningless for an
   // open surface.
@@ -34,6 +36,14 @@ class SurfaceQueries {
     bool exiting = false;  // the face crossed faces along the ray (leaving a solid)
   };
   Crossing FirstCrossing(const Eigen::Vector3d& p, const Eigen::Vector3d& d, double t_near) const;
+  // Distance from `p` to the surface when `p` lies outside the solid the
+  // (closed, outward-oriented) surface bounds, 0 inside. The side comes from
+  // the nearest face when the nearest point lies inside that face (p - q
+  // along its normal); at an edge or a vertex, where a face's normal cannot
+  // tell, from IsInside. Equals `IsInside(p) ? 0 : Distance(p)` up to the
+  // parity test's own errors, at the cost of one nearest-point query for
+  // most points.
+  double OutsideDistance(const Eigen::Vector3d& p) const;
 
  private:
   struct Impl;
