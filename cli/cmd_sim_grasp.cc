@@ -1,9 +1,11 @@
-// kgrasp sim grasp --scene FILE --object NAME --grasp K: executes grasp K of
+// kgrasp sim grasp [--scene FILE] --object NAME --grasp K: executes grasp K of
 // the object's grasp set kinematically in the MuJoCo world of the scene (IK
 // to the pre-grasp, approach, close, lift by the LiftRule: 10 cm, more when
 // the object could swing down about the fingers) and reports whether the
 // object came up with the gripper. --all runs every grasp of the set (each
 // in a fresh world, sim/physics/grasp_trial.h) and counts the successes.
+// Without --scene the object stands alone on the table, --ahead metres
+// (0.65) in front of the arm (sim/scene/object_ahead_scene.h).
 
 #include <algorithm>
 #include <filesystem>
@@ -21,6 +23,7 @@
 #include "runtime/common/error.h"
 #include "runtime/grasp/grasp_set_io.h"
 #include "sim/physics/grasp_trial.h"
+#include "sim/scene/object_ahead_scene.h"
 #include "sim/scene/scene_geometry.h"
 #include "sim/scene/scene_io.h"
 
@@ -29,6 +32,7 @@ namespace {
 
 struct Options {
   std::string scene;
+  double ahead = 0.65;
   std::string object;
   std::string bundles = "out/bundles";
   std::string grasps;  // bundle holding /grasps; default <bundles>/<object>.h5
@@ -74,7 +78,8 @@ nlohmann::json ResultJson(int k, const Grasp& g, const GraspTrialResult& r) {
 
 int Run(const Options& opt) {
   if (opt.all == (opt.grasp >= 0)) throw InputError("give exactly one of --grasp K and --all");
-  Scene scene = ReadSceneFile(opt.scene);
+  Scene scene =
+      opt.scene.empty() ? ObjectAheadScene(opt.object, opt.ahead) : ReadSceneFile(opt.scene);
   LoadSceneGeometry(scene, opt.bundles);
   int object = -1;
   for (int i = 0; i < static_cast<int>(scene.objects.size()) && object < 0; ++i) {
@@ -137,19 +142,21 @@ int Run(const Options& opt) {
     nlohmann::json results = nlohmann::json::array();
     for (int i = 0; i < tried; ++i)
       results.push_back(ResultJson(first + i, set[first + i], trials.results[i]));
-    nlohmann::json j = {{"scene", opt.scene},
-                        {"object", opt.object},
-                        {"grasp_file", grasp_file.string()},
-                        {"grasps_in_set", set.size()},
-                        {"tried", tried},
-                        {"lifted", lifted},
-                        {"tilted", tilted},
-                        {"not_lifted", not_lifted},
-                        {"unreachable", unreachable},
-                        {"min_lift_m", opt.lift},
-                        {"grip_force_n", opt.force},
-                        {"seed", opt.seed},
-                        {"results", results}};
+    nlohmann::json j = {
+        {"scene", opt.scene.empty() ? nlohmann::json(nullptr) : nlohmann::json(opt.scene)},
+        {"ahead_m", opt.scene.empty() ? nlohmann::json(opt.ahead) : nlohmann::json(nullptr)},
+        {"object", opt.object},
+        {"grasp_file", grasp_file.string()},
+        {"grasps_in_set", set.size()},
+        {"tried", tried},
+        {"lifted", lifted},
+        {"tilted", tilted},
+        {"not_lifted", not_lifted},
+        {"unreachable", unreachable},
+        {"min_lift_m", opt.lift},
+        {"grip_force_n", opt.force},
+        {"seed", opt.seed},
+        {"results", results}};
     WriteFileAtomically(opt.json, j.dump(2) + "\n");
   }
   return 0;
@@ -162,9 +169,15 @@ const Registrar kReg(
     "whether the object came up",
     [](CLI::App& app) -> RunFn {
       auto opt = std::make_shared<Options>();
-      app.add_option("--scene", opt->scene, "scene file (JSON)")
-          ->required()
+      app.add_option("--scene", opt->scene,
+                     "scene file (JSON); default: the object alone on the table, --ahead metres "
+                     "in front of the arm")
           ->check(CLI::ExistingFile);
+      app.add_option("--ahead", opt->ahead,
+                     "without --scene: metres from the arm base to the object, towards the "
+                     "table's centre")
+          ->capture_default_str()
+          ->check(CLI::Range(0.2, 1.0));
       app.add_option("--object", opt->object,
                      "name of the scene object to grasp (the first of that name)")
           ->required();
