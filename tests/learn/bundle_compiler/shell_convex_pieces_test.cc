@@ -104,6 +104,21 @@ TEST(ShellConvexPiecesTest, TooFewPiecesIsALoudError) {
   }
 }
 
+// Asked to fit the budget, the same decomposition merges down to it and says
+// that the pieces reach beyond the tolerance, by how much, and the measure
+// agrees that they do.
+TEST(ShellConvexPiecesTest, FittingTooFewPiecesMergesDownAndSaysSo) {
+  const KitchenObject mug = MakeKitchenObject("mug");
+  ShellPiecesOptions opt;
+  opt.max_pieces = 8;
+  opt.fit_to_max_pieces = true;
+  const ShellPiecesResult r = ShellConvexPieces(mug.mesh, "mug", opt);
+  EXPECT_LE(r.pieces.size(), 8u);
+  EXPECT_FALSE(r.within_tolerance);
+  EXPECT_GT(r.worst_reach, opt.split_tolerance);
+  EXPECT_GT(MeasurePieceFit(mug.mesh, r.pieces).phantom_max, opt.split_tolerance);
+}
+
 TEST(ShellConvexPiecesTest, RejectsBadOptions) {
   const KitchenObject mug = MakeKitchenObject("mug");
   ShellPiecesOptions opt;

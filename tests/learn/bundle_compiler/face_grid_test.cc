@@ -1,0 +1,68 @@
+#include "learn/bundle_compiler/face_grid.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "runtime/common/error.h"
+
+namespace kg {
+namespace {
+
+TriangleMesh OneTriangle(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                         const Eigen::Vector3d& c) {
+  TriangleMesh m;
+  m.vertices.resize(3, 3);
+  m.vertices << a, b, c;
+  m.faces = Eigen::Matrix3Xi(3, 1);
+  m.faces.col(0) = Eigen::Vector3i(0, 1, 2);
+  return m;
+}
+
+// Every point of the triangle lies within spacing / sqrt(2) of a grid point
+// (against many random points of it), long slivers included.
+TEST(FaceGrid, EveryPointOfTheFaceIsNearAGridPoint) {
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  const double spacing = 0.001;
+  for (const TriangleMesh& t : {OneTriangle({0, 0, 0}, {0.01, 0, 0}, {0.003, 0.007, 0.002}),
+                                OneTriangle({0, 0, 0}, {0.03, 0, 0}, {0.015, 0.0002, 0})}) {
+    std::vector<Eigen::Vector3d> grid;
+    VisitTriangleGrid(t.corner(0, 0), t.corner(0, 1), t.corner(0, 2), spacing,
+                      [&](const Eigen::Vector3d& p) { grid.push_back(p); });
+    for (int i = 0; i < 2000; ++i) {
+      double r1 = u(rng), r2 = u(rng);
+      if (r1 + r2 > 1) r1 = 1 - r1, r2 = 1 - r2;
+      const Eigen::Vector3d p = t.corner(0, 0) + r1 * (t.corner(0, 1) - t.corner(0, 0)) +
+                                r2 * (t.corner(0, 2) - t.corner(0, 0));
+      double nearest = INFINITY;
+      for (const Eigen::Vector3d& g : grid) nearest = std::min(nearest, (g - p).norm());
+      EXPECT_LE(nearest, spacing / std::sqrt(2.0) + 1e-12);
+    }
+  }
+}
+
+// The bound holds for a 1-Lipschitz function whose peak falls between grid
+// points, and the fine grid is used only where the coarse one comes near the
+// threshold.
+TEST(FaceGrid, TheBoundHoldsAndTheFineGridIsUsedOnlyNearTheThreshold) {
+  const TriangleMesh t = OneTriangle({0, 0, 0}, {0.02, 0, 0}, {0, 0.02, 0});
+  const Eigen::Vector3d peak(0.00537, 0.00411, 0);
+  auto fn = [&](const Eigen::Vector3d& p) { return std::max(0.0, 0.003 - (p - peak).norm()); };
+  const FaceMax coarse = LipschitzFaceMax(t, fn, 0.002, 0.002, 1.0, INFINITY);
+  EXPECT_LE(0.003, coarse.bound);
+  EXPECT_LE(coarse.found, 0.003);
+  const FaceMax fine = LipschitzFaceMax(t, fn, 0.002, 0.0002, 0.0, INFINITY);
+  EXPECT_LE(0.003, fine.bound);
+  EXPECT_LT(fine.bound, coarse.bound);
+  EXPECT_NEAR(fine.found, 0.003, 0.0002 / std::sqrt(2.0));
+  EXPECT_GT(fine.points, coarse.points);
+  EXPECT_NEAR((fine.argmax - peak).norm(), 0.0, 0.0002);
+  const FaceMax not_refined = LipschitzFaceMax(t, fn, 0.002, 0.0002, 1.0, INFINITY);
+  EXPECT_EQ(not_refined.points, coarse.points);
+  EXPECT_THROW(LipschitzFaceMax(t, fn, 0.001, 0.002, 0, 1), ArgumentError);
+}
+
+}  // namespace
+}  // namespace kg
