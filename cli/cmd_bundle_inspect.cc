@@ -11,6 +11,7 @@
 #include "runtime/bundle/bundle_sections.h"
 #include "runtime/bundle/mesh_section.h"
 #include "runtime/common/error.h"
+#include "runtime/grasp/grasp_set_io.h"
 
 namespace kg::cli {
 namespace {
@@ -19,6 +20,7 @@ struct Options {
   std::string file;
   bool json = false;
   std::string png;  // picture of the collision pieces, or empty
+  int grasps = 5;   // best grasps drawn in it
 };
 
 const char* DTypeText(h5::DType t) {
@@ -102,8 +104,18 @@ int Run(const Options& opt) {
   if (!opt.png.empty()) {
     if (!reader.HasSection(kCollisionSection))
       throw InputError(opt.file + ": no /collision section to draw (rebuild the bundle)");
-    DrawPiecesFigure(ReadCollisionGeometry(reader.Section(kCollisionSection)),
-                     m.name + ": convex collision pieces", opt.png);
+    std::vector<Grasp> best;
+    if (reader.HasSection(kGraspSection)) {
+      const GraspSet set = ReadGraspSet(reader.Section(kGraspSection));
+      for (size_t k = 0; k < set.size() && k < static_cast<size_t>(opt.grasps); ++k)
+        best.push_back(set[k]);
+    }
+    const CollisionGeometry geometry = ReadCollisionGeometry(reader.Section(kCollisionSection));
+    DrawPiecesFigure(geometry, best,
+                     m.name + ": repaired mesh (grey), " +
+                         std::to_string(geometry.convex_pieces.size()) + " convex pieces, best " +
+                         std::to_string(best.size()) + " grasps",
+                     opt.png);
   }
   nlohmann::json sections = nlohmann::json::object();
   for (const auto& s : reader.Sections()) sections[s] = Describe(reader.Section(s));
@@ -168,7 +180,11 @@ const Registrar kReg("bundle inspect",
                        app.add_flag("--json", opt->json, "print JSON instead of text");
                        app.add_option("--png", opt->png,
                                       "also draw the convex collision pieces over the object "
-                                      "(three views) into this PNG");
+                                      "(three views) into this PNG, with the best grasps");
+                       app.add_option("--grasps", opt->grasps,
+                                      "with --png: how many of the best grasps to draw")
+                           ->capture_default_str()
+                           ->check(CLI::NonNegativeNumber);
                        return [opt] { return Run(*opt); };
                      });
 

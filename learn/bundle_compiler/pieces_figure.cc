@@ -38,8 +38,8 @@ std::vector<Point2> Hull2(std::vector<Point2> p) {
 
 }  // namespace
 
-void DrawPiecesFigure(const CollisionGeometry& geometry, const std::string& title,
-                      const std::filesystem::path& png) {
+void DrawPiecesFigure(const CollisionGeometry& geometry, const std::vector<Grasp>& grasps,
+                      const std::string& title, const std::filesystem::path& png) {
   struct View {
     int u, v;
     const char* name;
@@ -79,6 +79,19 @@ void DrawPiecesFigure(const CollisionGeometry& geometry, const std::string& titl
       viz::Color stroke = fill;
       fill.a = 0.25;
       panel.Polygon(hx, hy, fill, stroke, 0.6);
+    }
+    const viz::Color red{0.85, 0.1, 0.1, 1};
+    for (size_t k = 0; k < grasps.size(); ++k) {
+      const Grasp& g = grasps[k];
+      const Eigen::Vector3d p = g.X_OG.translation(), x = g.X_OG.linear().col(0),
+                            z = g.X_OG.linear().col(2);
+      const Eigen::Vector3d a = 1000 * (p - 0.5 * g.opening * x),
+                            b = 1000 * (p + 0.5 * g.opening * x);
+      const Eigen::Vector3d from = 1000 * (p - 0.03 * z), centre = 1000 * p;
+      panel.Line({a(view.u), b(view.u)}, {a(view.v), b(view.v)}, viz::kBlack, 1.2);
+      panel.Scatter({a(view.u), b(view.u)}, {a(view.v), b(view.v)}, viz::kBlack, 2.5,
+                    k == 0 && c == 0 ? "best grasps: pads, approach" : "");
+      panel.Line({from(view.u), centre(view.u)}, {from(view.v), centre(view.v)}, red, 1.5);
     }
   }
   WriteFileAtomically(png, fig.EncodePng());
