@@ -11,6 +11,7 @@
 #include "runtime/bundle/bundle_sections.h"
 #include "runtime/bundle/mesh_section.h"
 #include "runtime/common/error.h"
+#include "runtime/grasp/grasp_set_io.h"
 
 namespace kg::cli {
 namespace {
@@ -19,6 +20,7 @@ struct Options {
   std::string file;
   bool json = false;
   std::string png;  // picture of the collision pieces, or empty
+  int grasps = 5;   // best grasps drawn in it
 };
 
 const char* DTypeText(h5::DType t) {
@@ -85,12 +87,15 @@ nlohmann::json CollisionFit(const BundleReader& reader) {
   if (!reader.HasSection(kCollisionSection)) return nullptr;
   const h5::Group g = reader.Section(kCollisionSection);
   if (!g.HasAttr("pieces_phantom_max_m")) return nullptr;
-  return {{"pieces", g.GetInt("pieces_count")},
-          {"method", g.GetString("pieces_method")},
-          {"coverage_max_m", g.GetDouble("pieces_coverage_max_m")},
-          {"phantom_max_m", g.GetDouble("pieces_phantom_max_m")},
-          {"split_tolerance_m", g.GetDouble("pieces_split_tolerance_m")},
-          {"surface_closed", g.GetInt("pieces_surface_closed") != 0}};
+  nlohmann::json j = {{"pieces", g.GetInt("pieces_count")},
+                      {"method", g.GetString("pieces_method")},
+                      {"coverage_max_m", g.GetDouble("pieces_coverage_max_m")},
+                      {"phantom_max_m", g.GetDouble("pieces_phantom_max_m")},
+                      {"split_tolerance_m", g.GetDouble("pieces_split_tolerance_m")},
+                      {"surface_closed", g.GetInt("pieces_surface_closed") != 0}};
+  if (g.HasAttr("pieces_phantom_bound_m"))
+    j["phantom_bound_m"] = g.GetDouble("pieces_phantom_bound_m");
+  return j;
 }
 
 int Run(const Options& opt) {
@@ -99,8 +104,18 @@ int Run(const Options& opt) {
   if (!opt.png.empty()) {
     if (!reader.HasSection(kCollisionSection))
       throw InputError(opt.file + ": no /collision section to draw (rebuild the bundle)");
-    DrawPiecesFigure(ReadCollisionGeometry(reader.Section(kCollisionSection)),
-                     m.name + ": convex collision pieces", opt.png);
+    std::vector<Grasp> best;
+    if (reader.HasSection(kGraspSection)) {
+      const GraspSet set = ReadGraspSet(reader.Section(kGraspSection));
+      for (size_t k = 0; k < set.size() && k < static_cast<size_t>(opt.grasps); ++k)
+        best.push_back(set[k]);
+    }
+    const CollisionGeometry geometry = ReadCollisionGeometry(reader.Section(kCollisionSection));
+    DrawPiecesFigure(geometry, best,
+                     m.name + ": repaired mesh (grey), " +
+                         std::to_string(geometry.convex_pieces.size()) + " convex pieces, best " +
+                         std::to_string(best.size()) + " grasps",
+                     opt.png);
   }
   nlohmann::json sections = nlohmann::json::object();
   for (const auto& s : reader.Sections()) sections[s] = Describe(reader.Section(s));
@@ -137,6 +152,10 @@ int Run(const Options& opt) {
               << " mm of a piece, every piece point within "
               << 1000 * fit["phantom_max_m"].get<double>() << " mm of the "
               << (fit["surface_closed"].get<bool>() ? "object" : "surface");
+    if (fit.contains("phantom_bound_m")) {
+      std::cout << " (no point of a piece's faces beyond "
+                << 1000 * fit["phantom_bound_m"].get<double>() << " mm)";
+    }
     const double tol = fit["split_tolerance_m"].get<double>();
     if (tol > 0) std::cout << " (split to " << 1000 * tol << " mm)";
     std::cout << "\n";
@@ -161,7 +180,11 @@ const Registrar kReg("bundle inspect",
                        app.add_flag("--json", opt->json, "print JSON instead of text");
                        app.add_option("--png", opt->png,
                                       "also draw the convex collision pieces over the object "
-                                      "(three views) into this PNG");
+                                      "(three views) into this PNG, with the best grasps");
+                       app.add_option("--grasps", opt->grasps,
+                                      "with --png: how many of the best grasps to draw")
+                           ->capture_default_str()
+                           ->check(CLI::NonNegativeNumber);
                        return [opt] { return Run(*opt); };
                      });
 
