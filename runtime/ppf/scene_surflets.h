@@ -30,9 +30,11 @@ struct SceneSurflets {
 struct ScenePrepOptions {
   double sampling_step = 0;      // metres: voxel size of the subsampling (0: only the budget below)
   int max_points = 5000;         // |S| budget: a coarser voxel size when the step leaves more
-  int min_points = 2500;         // and a finer one when sampling_step leaves fewer (all points
+  int min_points = 0;            // and a finer one when sampling_step leaves fewer (all points
                                  // when the input has no more): a small or distant cluster keeps
-                                 // enough evidence for the votes under noise (0: off)
+                                 // more evidence for the votes under noise (0: off; off by
+                                 // default: 2500 raised wrong models' scores on real clouds
+                                 // above the verification threshold calibrated without it)
   double normal_radius = 0.016;  // metres: PCA neighbourhood radius, at least (8 mm held to 1x
                                  // Xtion noise only, see README)
   double normal_radius_rel = 3.0;  // and at least this x the sampling step (the larger of
