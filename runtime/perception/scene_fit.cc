@@ -227,7 +227,7 @@ SceneFit SceneFitter::Verify(const PpfModel& model, const Pose& X_SO,
                                static_cast<int>((v1 - v0) / s) + 3);
   };
   while (static_cast<long long>(cells(step).first) * cells(step).second > kMaxImageBins) step *= 2;
-  const auto [nu, nv] = cells(step);
+  const int nu = cells(step).first, nv = cells(step).second;
   u0 -= step, v0 -= step;
   const auto bin_of = [&](float u, float v) -> int {
     const int i = static_cast<int>((u - u0) / step), j = static_cast<int>((v - v0) / step);
