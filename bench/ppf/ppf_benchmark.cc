@@ -392,8 +392,9 @@ PpfBenchResult RunPpfBenchmark(const PpfBenchOptions& options, const PpfBenchPro
                                                                                       &all_pruned},
           {kDrost, &all_full}}) {
       result.open_set.emplace_back(
-          method, RunOpenSet(*models, objects, os,
-                             [&](const std::string& s) { say(std::string(method) + " " + s); }));
+          method, RunOpenSet(*models, objects, os, [&, name = method](const std::string& s) {
+            say(std::string(name) + " " + s);
+          }));
     }
   }
   if (opencv_pairs > 0) result.baseline_pairs.emplace_back(kOpenCv, opencv_pairs);
