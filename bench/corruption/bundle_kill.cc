@@ -63,12 +63,17 @@ Child StartBuild(const BundleKillOptions& o, const fs::path& out, const fs::path
   return c;
 }
 
-// Waits for the child; returns its exit code, or 128 + signal.
+// A waitpid status as a shell gives it: the exit code, or 128 + the signal.
+int ExitCode(int status) {
+  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+}
+
+// Waits for the child; returns its ExitCode.
 int Wait(pid_t pid) {
   int status = 0;
   while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
   }
-  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  return ExitCode(status);
 }
 
 // The "<out>.tmp.<pid>..." files beside `out`: every writer's (pid < 0) or
@@ -96,7 +101,7 @@ bool KillAt(const Child& c, double at, const fs::path& out, int* code, double* k
   for (;;) {
     int status = 0;
     if (::waitpid(c.pid, &status, WNOHANG) == c.pid) {
-      *code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+      *code = ExitCode(status);
       *killed_at = Seconds(Clock::now() - c.start);
       return true;
     }

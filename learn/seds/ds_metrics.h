@@ -16,9 +16,18 @@ double VelocityRmse(const SedsDs& ds, const Eigen::MatrixXd& X, const Eigen::Mat
 // points where both vectors are non-zero (the direction is undefined at rest).
 double EdotError(const SedsDs& ds, const Eigen::MatrixXd& X, const Eigen::MatrixXd& Xdot);
 
-// Dynamic time warping distance: the smallest sum of Euclidean distances over
-// monotone alignments of the columns of a (D x Na) and b (D x Nb), steps
-// (1,0), (0,1), (1,1) (MATLAB's dtw).
+// The optimal dynamic time warping alignment of the columns of a (D x Na)
+// and b (D x Nb), steps (1,0), (0,1), (1,1) (MATLAB's dtw): its cost, the
+// smallest sum of Euclidean distances, and its number of aligned pairs
+// (between cost-equal predecessors the diagonal one, then the one from a's
+// previous column, is kept).
+struct DtwAlignment {
+  double cost = 0;
+  int pairs = 0;
+};
+DtwAlignment AlignDtw(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b);
+
+// Dynamic time warping distance: AlignDtw(a, b).cost.
 double DtwDistance(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b);
 
 }  // namespace kg

@@ -4,10 +4,8 @@
 // and viewpoints under the table.
 
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
 #include <cmath>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -20,6 +18,7 @@
 #include "runtime/ppf/ppf_model_io.h"
 #include "sim/camera/sim_camera.h"
 #include "sim/scene/camera_placement.h"
+#include "tests/testing/cli_run.h"
 #include "tests/testing/ppf_test_shapes.h"
 #include "tests/testing/test_paths.h"
 
@@ -28,31 +27,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct RunResult {
-  int exit_code = -1;
-  std::string out, err;
-};
-
-RunResult RunCli(const std::string& args, const fs::path& dir) {
-  const fs::path out = dir / "stdout.txt", err = dir / "stderr.txt";
-  const std::string cmd =
-      std::string(KG_CLI) + " " + args + " > " + out.string() + " 2> " + err.string();
-  const int status = std::system(cmd.c_str());
-  RunResult r;
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  const auto slurp = [](const fs::path& p) {
-    std::string s;
-    if (FILE* f = std::fopen(p.c_str(), "r")) {
-      char buf[4096];
-      for (std::size_t n; (n = std::fread(buf, 1, sizeof(buf), f)) > 0;) s.append(buf, n);
-      std::fclose(f);
-    }
-    return s;
-  };
-  r.out = slurp(out);
-  r.err = slurp(err);
-  return r;
-}
+using testing::CliResult;
+using testing::RunCli;
 
 void WriteBundle(const fs::path& path, const std::string& name, const TriangleMesh& mesh,
                  Symmetry symmetry) {
@@ -94,7 +70,7 @@ TEST_F(DetectCli, DetectsAnObjectInACloudWithoutTable) {
   CloudWriteOptions w;
   w.unit = LengthUnit::kMillimetres;
   WritePointCloud(dir_ / "prism_mm.ply", cloud, w);
-  const RunResult r = RunCli("detect --bundles " + (dir_ / "bundles").string() + " --cloud " +
+  const CliResult r = RunCli("detect --bundles " + (dir_ / "bundles").string() + " --cloud " +
                                  (dir_ / "prism_mm.ply").string() + " --json",
                              dir_);
   ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
@@ -111,7 +87,7 @@ TEST_F(DetectCli, DetectsAnObjectInACloudWithoutTable) {
 }
 
 TEST_F(DetectCli, BadInputGivesAClearErrorAndNonZeroExit) {
-  RunResult r = RunCli("detect --bundles " + (dir_ / "bundles").string() + " --cloud " +
+  CliResult r = RunCli("detect --bundles " + (dir_ / "bundles").string() + " --cloud " +
                            (dir_ / "missing.pcd").string(),
                        dir_);
   EXPECT_NE(r.exit_code, 0);
@@ -162,7 +138,7 @@ TEST_F(DetectCli, ReadsADepthImageAndReportsJson) {
        {" --depth " + (dir_ / "d.png").string() + " --intrinsics " + (dir_ / "k.json").string(),
         " --cloud " + (dir_ / "s.pcd").string()}) {
     SCOPED_TRACE(input);
-    const RunResult r = RunCli("detect" + bundles + input + " --json", dir_);
+    const CliResult r = RunCli("detect" + bundles + input + " --json", dir_);
     ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
     const nlohmann::json j = nlohmann::json::parse(r.out);
     EXPECT_EQ(j["table"]["status"], "ok");
@@ -186,7 +162,7 @@ TEST_F(DetectCli, ReadsADepthImageAndReportsJson) {
       EXPECT_GT(j["timing_ms"][key].get<double>(), 0.0) << key;
   }
   // The viewpoint mirrored through the table: no table is plausible.
-  const RunResult flipped = RunCli(
+  const CliResult flipped = RunCli(
       "detect" + bundles + " --cloud " + (dir_ / "s.pcd").string() + " --viewpoint 0,0,3", dir_);
   EXPECT_EQ(flipped.exit_code, 1) << flipped.out;
   EXPECT_NE(flipped.err.find("s.pcd: no table is plausible from the viewpoint"), std::string::npos)
@@ -201,7 +177,7 @@ TEST_F(DetectCli, ACloudWithoutAValidPointIsAnError) {
   nan.points.setConstant(3, 10, std::nanf(""));
   nan.width = 10;
   WritePointCloud(dir_ / "nan.pcd", nan);
-  const RunResult r = RunCli(
+  const CliResult r = RunCli(
       "detect --bundles " + (dir_ / "bundles").string() + " --cloud " + (dir_ / "nan.pcd").string(),
       dir_);
   EXPECT_EQ(r.exit_code, 1);
@@ -212,7 +188,7 @@ TEST_F(DetectCli, ACloudWithoutAValidPointIsAnError) {
 // Exit codes of the front end, for the lean executable and for a command it
 // hands to a helper: 0 success, 2 usage error.
 TEST_F(DetectCli, UsageErrorsExitTwoInTheLeanExecutableAndInTheHelpers) {
-  RunResult r = RunCli("--version", dir_);
+  CliResult r = RunCli("--version", dir_);
   EXPECT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("kgrasp"), std::string::npos) << r.out;
   r = RunCli("detect --no-such-flag", dir_);

@@ -9,37 +9,18 @@
 #include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
-#include <cstdlib>
 #include <fstream>
 #include <nlohmann/json.hpp>
-#include <sstream>
 
+#include "runtime/common/file_bytes.h"
+#include "tests/testing/cli_run.h"
 #include "tests/testing/test_paths.h"
 
 namespace kg {
 namespace {
 
-struct CliResult {
-  int exit_code;
-  std::string out;
-  std::string err;
-};
-
-std::string Slurp(const std::filesystem::path& p) {
-  std::ifstream in(p);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-CliResult RunCli(const std::string& args, const std::filesystem::path& dir) {
-  const auto out = dir / "stdout.txt";
-  const auto err = dir / "stderr.txt";
-  const std::string cmd =
-      std::string(KG_CLI) + " " + args + " > " + out.string() + " 2> " + err.string();
-  const int status = std::system(cmd.c_str());
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, Slurp(out), Slurp(err)};
-}
+using testing::CliResult;
+using testing::RunCli;
 
 // Reach-like 3-D recordings in a base frame: `count` demos from scattered
 // starts to scattered end points, moving last straight down (-z) onto the
@@ -170,7 +151,7 @@ TEST(LearnRealDataCliTest, LearnsEvaluatesAndRollsOutAModelOfRecordings) {
           (dir / "train.csv").string() + " --max-time 120 --json " + json.string(),
       dir);
   ASSERT_EQ(ev.exit_code, 0) << ev.out << ev.err;
-  const nlohmann::json j = nlohmann::json::parse(Slurp(json));
+  const nlohmann::json j = nlohmann::json::parse(ReadFileBytes(json));
   for (const char* key : {"vrmse_mm_s", "baseline_vrmse_mm_s", "dtw_mm", "final_distance_mm",
                           "duration_ratio", "converged_fraction"}) {
     ASSERT_TRUE(j.contains(key)) << key;
@@ -242,7 +223,7 @@ TEST(LearnRealDataCliTest, AnLpvDsModelIsLearnedVerifiedEvaluatedAndRolledOut) {
           (dir / "train.csv").string() + " --max-time 120 --json " + json.string(),
       dir);
   ASSERT_EQ(ev.exit_code, 0) << ev.out << ev.err;
-  const nlohmann::json j = nlohmann::json::parse(Slurp(json));
+  const nlohmann::json j = nlohmann::json::parse(ReadFileBytes(json));
   EXPECT_EQ(j["kind"], "lpvds");
   EXPECT_EQ(j["converged_fraction"].get<double>(), 1.0);
   const CliResult roll = RunCli(

@@ -4,7 +4,6 @@
 
 #include <gtest/gtest.h>
 
-#include <cstdio>
 #include <fstream>
 #include <nlohmann/json.hpp>
 
@@ -14,6 +13,7 @@
 #include "runtime/bundle/bundle_reader.h"
 #include "runtime/bundle/bundle_sections.h"
 #include "runtime/bundle/mesh_section.h"
+#include "tests/testing/cli_run.h"
 #include "tests/testing/test_paths.h"
 
 namespace kg {
@@ -21,22 +21,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct RunResult {
-  int exit_code = -1;
-  std::string output;  // stdout and stderr
-};
-
-RunResult RunCli(const std::string& args) {
-  RunResult r;
-  const std::string cmd = std::string(KG_CLI) + " " + args + " 2>&1";
-  FILE* pipe = popen(cmd.c_str(), "r");
-  if (pipe == nullptr) return r;
-  char buf[4096];
-  for (size_t n; (n = fread(buf, 1, sizeof(buf), pipe)) > 0;) r.output.append(buf, n);
-  const int status = pclose(pipe);
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
+using testing::CliResult;
+using testing::RunCliMerged;
 
 class ModelsCli : public ::testing::Test {
  protected:
@@ -47,10 +33,11 @@ class ModelsCli : public ::testing::Test {
 
 TEST_F(ModelsCli, BundlesRoundTripBitExact) {
   const fs::path dir = testing::FreshTempDir("models_cli");
-  const RunResult run = RunCli("models -o " + (dir / "meshes").string() +
-                               " --objects mug,wine_glass --bundles " + (dir / "bundles").string());
-  ASSERT_EQ(run.exit_code, 0) << run.output;
-  EXPECT_NE(run.output.find("wine_glass"), std::string::npos) << run.output;
+  const CliResult run =
+      RunCliMerged("models -o " + (dir / "meshes").string() +
+                   " --objects mug,wine_glass --bundles " + (dir / "bundles").string());
+  ASSERT_EQ(run.exit_code, 0) << run.out;
+  EXPECT_NE(run.out.find("wine_glass"), std::string::npos) << run.out;
   for (const std::string name : {"mug", "wine_glass"}) {
     const KitchenObject obj = MakeKitchenObject(name);
     const BundleReader reader(dir / "bundles" / (name + ".h5"));
@@ -78,11 +65,11 @@ TEST_F(ModelsCli, BundlesRoundTripBitExact) {
 
 TEST_F(ModelsCli, UnknownObjectFailsWithoutWriting) {
   const fs::path dir = testing::FreshTempDir("models_cli_bad");
-  const RunResult run = RunCli("models -o " + (dir / "out").string() + " --objects mug,teapot");
+  const CliResult run =
+      RunCliMerged("models -o " + (dir / "out").string() + " --objects mug,teapot");
   EXPECT_NE(run.exit_code, 0);
-  EXPECT_NE(run.output.find("teapot"), std::string::npos) << run.output;
-  EXPECT_NE(run.output.find("wine_glass"), std::string::npos)
-      << run.output;  // lists the valid names
+  EXPECT_NE(run.out.find("teapot"), std::string::npos) << run.out;
+  EXPECT_NE(run.out.find("wine_glass"), std::string::npos) << run.out;  // lists the valid names
   EXPECT_FALSE(fs::exists(dir / "out"));
 }
 
@@ -90,9 +77,10 @@ TEST_F(ModelsCli, MeshInfoReportsAGoodFile) {
   const fs::path dir = testing::FreshTempDir("mesh_info_good");
   WriteMeshFile(dir / "bowl_mm.stl", Scaled(MakeKitchenObject("bowl").mesh, 1000.0),
                 MeshFileFormat::kStl);
-  const RunResult mm = RunCli("mesh info " + (dir / "bowl_mm.stl").string() + " --units mm --json");
-  ASSERT_EQ(mm.exit_code, 0) << mm.output;
-  const nlohmann::json j = nlohmann::json::parse(mm.output);
+  const CliResult mm =
+      RunCliMerged("mesh info " + (dir / "bowl_mm.stl").string() + " --units mm --json");
+  ASSERT_EQ(mm.exit_code, 0) << mm.out;
+  const nlohmann::json j = nlohmann::json::parse(mm.out);
   EXPECT_TRUE(j["repair"]["after"]["closed"].get<bool>());
   EXPECT_EQ(j["repair"]["after"]["triangles"].get<std::int64_t>(),
             MakeKitchenObject("bowl").mesh.num_faces());
@@ -102,13 +90,13 @@ TEST_F(ModelsCli, MeshInfoReportsAGoodFile) {
   EXPECT_EQ(j["units"], "mm");
   EXPECT_FALSE(j["units_guessed"].get<bool>());
   // Without --units: guessed from the size, and said so.
-  const RunResult guess = RunCli("mesh info " + (dir / "bowl_mm.stl").string());
-  EXPECT_EQ(guess.exit_code, 0) << guess.output;
-  EXPECT_NE(guess.output.find("guessed mm"), std::string::npos) << guess.output;
+  const CliResult guess = RunCliMerged("mesh info " + (dir / "bowl_mm.stl").string());
+  EXPECT_EQ(guess.exit_code, 0) << guess.out;
+  EXPECT_NE(guess.out.find("guessed mm"), std::string::npos) << guess.out;
   // Told the wrong unit: an error naming the unit that fits.
-  const RunResult m = RunCli("mesh info " + (dir / "bowl_mm.stl").string() + " --units m");
-  EXPECT_EQ(m.exit_code, 1) << m.output;
-  EXPECT_NE(m.output.find("--units mm"), std::string::npos) << m.output;
+  const CliResult m = RunCliMerged("mesh info " + (dir / "bowl_mm.stl").string() + " --units m");
+  EXPECT_EQ(m.exit_code, 1) << m.out;
+  EXPECT_NE(m.out.find("--units mm"), std::string::npos) << m.out;
 }
 
 // The three commands that read a user's mesh judge it alike: an open can that
@@ -130,12 +118,12 @@ TEST_F(ModelsCli, MeshInfoGraspdbAndBundleBuildShareTheClosednessRule) {
   for (const std::string& command :
        {"mesh info " + file, "graspdb build --mesh " + file + " -o " + (dir / "g.h5").string(),
         "bundle build --mesh " + file + " -o " + (dir / "b.h5").string()}) {
-    const RunResult r = RunCli(command + " --no-wrap");
-    EXPECT_EQ(r.exit_code, 1) << command << "\n" << r.output;
-    EXPECT_NE(r.output.find(file + ": the mesh is not closed after repair"), std::string::npos)
+    const CliResult r = RunCliMerged(command + " --no-wrap");
+    EXPECT_EQ(r.exit_code, 1) << command << "\n" << r.out;
+    EXPECT_NE(r.out.find(file + ": the mesh is not closed after repair"), std::string::npos)
         << command << "\n"
-        << r.output;
-    EXPECT_NE(r.output.find("--no-wrap"), std::string::npos) << r.output;
+        << r.out;
+    EXPECT_NE(r.out.find("--no-wrap"), std::string::npos) << r.out;
   }
   EXPECT_FALSE(fs::exists(dir / "g.h5"));
   EXPECT_FALSE(fs::exists(dir / "b.h5"));
@@ -152,13 +140,14 @@ TEST_F(ModelsCli, MeshInfoFailsOnCorruptEmptyAndMissingFiles) {
                                                                {dir / "empty.ply", "empty"},
                                                                {dir / "missing.obj", "not found"}};
   for (const auto& [file, what] : cases) {
-    const RunResult r = RunCli("mesh info " + file.string());
-    EXPECT_EQ(r.exit_code, 1) << r.output;
-    EXPECT_NE(r.output.find("error"), std::string::npos) << r.output;
-    EXPECT_NE(r.output.find(file.string()), std::string::npos) << r.output;
-    EXPECT_NE(r.output.find(what), std::string::npos) << r.output;
+    const CliResult r = RunCliMerged("mesh info " + file.string());
+    EXPECT_EQ(r.exit_code, 1) << r.out;
+    EXPECT_NE(r.out.find("error"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find(file.string()), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find(what), std::string::npos) << r.out;
   }
-  EXPECT_NE(RunCli("mesh info " + (dir / "corrupt.stl").string() + " --units inch").exit_code, 0);
+  EXPECT_NE(RunCliMerged("mesh info " + (dir / "corrupt.stl").string() + " --units inch").exit_code,
+            0);
 }
 
 }  // namespace

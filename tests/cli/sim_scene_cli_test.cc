@@ -3,35 +3,21 @@
 
 #include <gtest/gtest.h>
 
-#include <array>
-#include <cstdio>
 #include <fstream>
-#include <memory>
 
 #include "runtime/bundle/bundle_sections.h"
 #include "runtime/bundle/bundle_writer.h"
 #include "runtime/bundle/mesh_section.h"
 #include "runtime/cloud_io/point_cloud_file.h"
 #include "sim/scene/table_mesh.h"
+#include "tests/testing/cli_run.h"
 #include "tests/testing/test_paths.h"
 
 namespace kg {
 namespace {
 
-struct RunResult {
-  int exit_code = -1;
-  std::string output;  // stdout and stderr
-};
-
-RunResult RunCli(const std::string& args) {
-  RunResult r;
-  const std::string command = std::string(KG_CLI) + " " + args + " 2>&1";
-  std::unique_ptr<FILE, int (*)(FILE*)> pipe(popen(command.c_str(), "r"), pclose);
-  std::array<char, 512> buffer;
-  while (fgets(buffer.data(), buffer.size(), pipe.get()) != nullptr) r.output += buffer.data();
-  r.exit_code = WEXITSTATUS(pclose(pipe.release()));
-  return r;
-}
+using testing::CliResult;
+using testing::RunCliMerged;
 
 // A 10 cm box bundle named `name` in `dir`.
 void WriteBoxBundle(const std::filesystem::path& dir, const std::string& name) {
@@ -65,11 +51,11 @@ class SimSceneCliTest : public ::testing::Test {
 };
 
 TEST_F(SimSceneCliTest, WritesPictureAndOrganisedCloud) {
-  const RunResult r =
-      RunCli("sim scene --scene " + Path("scene.json") + " --bundles " + dir_.string() + " --png " +
-             Path("view.png") + " --pcd " + Path("view.pcd"));
-  ASSERT_EQ(r.exit_code, 0) << r.output;
-  EXPECT_NE(r.output.find("object 1   box"), std::string::npos) << r.output;
+  const CliResult r =
+      RunCliMerged("sim scene --scene " + Path("scene.json") + " --bundles " + dir_.string() +
+                   " --png " + Path("view.png") + " --pcd " + Path("view.pcd"));
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  EXPECT_NE(r.out.find("object 1   box"), std::string::npos) << r.out;
   EXPECT_GT(std::filesystem::file_size(dir_ / "view.png"), 10000u);
   const PointCloud cloud = ReadPointCloud(dir_ / "view.pcd");
   EXPECT_EQ(cloud.width, 640);
@@ -78,14 +64,15 @@ TEST_F(SimSceneCliTest, WritesPictureAndOrganisedCloud) {
 }
 
 TEST_F(SimSceneCliTest, RandomSceneRoundTrip) {
-  const RunResult r =
-      RunCli("sim scene --random box,box,box --seed 4 --no-noise --bundles " + dir_.string() +
-             " --save-scene " + Path("r.json") + " --pcd " + Path("r.ply") + " --units mm");
-  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const CliResult r =
+      RunCliMerged("sim scene --random box,box,box --seed 4 --no-noise --bundles " + dir_.string() +
+                   " --save-scene " + Path("r.json") + " --pcd " + Path("r.ply") + " --units mm");
+  ASSERT_EQ(r.exit_code, 0) << r.out;
   // Rendering the saved scene again without noise gives the same cloud.
-  const RunResult again = RunCli("sim scene --scene " + Path("r.json") + " --no-noise --bundles " +
-                                 dir_.string() + " --pcd " + Path("again.ply") + " --units mm");
-  ASSERT_EQ(again.exit_code, 0) << again.output;
+  const CliResult again =
+      RunCliMerged("sim scene --scene " + Path("r.json") + " --no-noise --bundles " +
+                   dir_.string() + " --pcd " + Path("again.ply") + " --units mm");
+  ASSERT_EQ(again.exit_code, 0) << again.out;
   const PointCloud a = ReadPointCloud(dir_ / "r.ply", LengthUnit::kMillimetres);
   const PointCloud b = ReadPointCloud(dir_ / "again.ply", LengthUnit::kMillimetres);
   ASSERT_EQ(a.size(), b.size());
@@ -100,19 +87,18 @@ TEST_F(SimSceneCliTest, RandomSceneRoundTrip) {
 
 TEST_F(SimSceneCliTest, BadInputFailsClearlyWithoutOutput) {
   std::ofstream(dir_ / "typo.json") << R"({"objects": [{"name": "box", "postion": [0.5, 0]}]})";
-  RunResult r = RunCli("sim scene --scene " + Path("typo.json") + " --bundles " + dir_.string() +
-                       " --png " + Path("a.png"));
+  CliResult r = RunCliMerged("sim scene --scene " + Path("typo.json") + " --bundles " +
+                             dir_.string() + " --png " + Path("a.png"));
   EXPECT_NE(r.exit_code, 0);
-  EXPECT_NE(r.output.find("typo.json: objects[0].postion: unknown field"), std::string::npos)
-      << r.output;
+  EXPECT_NE(r.out.find("typo.json: objects[0].postion: unknown field"), std::string::npos) << r.out;
   std::ofstream(dir_ / "mug.json") << R"({"objects": [{"name": "mug", "position": [0.5, 0]}]})";
-  r = RunCli("sim scene --scene " + Path("mug.json") + " --bundles " + dir_.string() + " --png " +
-             Path("a.png"));
+  r = RunCliMerged("sim scene --scene " + Path("mug.json") + " --bundles " + dir_.string() +
+                   " --png " + Path("a.png"));
   EXPECT_NE(r.exit_code, 0);
-  EXPECT_NE(r.output.find("mug.h5: no bundle for object 'mug'"), std::string::npos) << r.output;
-  r = RunCli("sim scene --random box --bundles " + dir_.string() + " --pcd " + Path("a.xyz"));
+  EXPECT_NE(r.out.find("mug.h5: no bundle for object 'mug'"), std::string::npos) << r.out;
+  r = RunCliMerged("sim scene --random box --bundles " + dir_.string() + " --pcd " + Path("a.xyz"));
   EXPECT_NE(r.exit_code, 0);
-  EXPECT_NE(r.output.find("unknown point cloud extension"), std::string::npos) << r.output;
+  EXPECT_NE(r.out.find("unknown point cloud extension"), std::string::npos) << r.out;
   EXPECT_FALSE(std::filesystem::exists(dir_ / "a.png"));
   EXPECT_FALSE(std::filesystem::exists(dir_ / "a.xyz"));
 }

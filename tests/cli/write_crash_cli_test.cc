@@ -10,23 +10,17 @@
 
 #include <chrono>
 #include <filesystem>
-#include <fstream>
-#include <iterator>
 #include <string>
 #include <thread>
 #include <vector>
 
+#include "runtime/common/file_bytes.h"
 #include "tests/testing/test_paths.h"
 
 namespace kg {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string ReadBytes(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
 
 // Starts kgrasp with `args`, its output to `log`, under a file-size limit of
 // `fsize_limit` bytes (0: none).
@@ -71,15 +65,15 @@ TEST(WriteCrashCli, ABundleSurvivesAKilledOrLimitedRebuild) {
       "soda_can", "--demos", (testing::SourceDir() / "demos").string(),
       "--force",  "-o",      bundle.string()};
   const auto t0 = std::chrono::steady_clock::now();
-  ASSERT_EQ(Wait(Start(build, log, 0)), 0) << ReadBytes(log);
+  ASSERT_EQ(Wait(Start(build, log, 0)), 0) << ReadFileBytes(log);
   const auto build_time = std::chrono::steady_clock::now() - t0;
-  const std::string good = ReadBytes(bundle);
+  const std::string good = ReadFileBytes(bundle);
   ASSERT_GT(good.size(), 100000u);
 
   // The file-size limit: the write fails with EFBIG, reported, cleaned up.
-  EXPECT_EQ(Wait(Start(build, log, 64 * 1024)), 1) << ReadBytes(log);
-  EXPECT_NE(ReadBytes(log).find(bundle.string()), std::string::npos) << ReadBytes(log);
-  EXPECT_TRUE(ReadBytes(bundle) == good);
+  EXPECT_EQ(Wait(Start(build, log, 64 * 1024)), 1) << ReadFileBytes(log);
+  EXPECT_NE(ReadFileBytes(log).find(bundle.string()), std::string::npos) << ReadFileBytes(log);
+  EXPECT_TRUE(ReadFileBytes(bundle) == good);
   EXPECT_TRUE(Temporaries(dir).empty());
 
   // SIGKILL while it builds and writes: the old bundle stays; the temporary
@@ -88,8 +82,8 @@ TEST(WriteCrashCli, ABundleSurvivesAKilledOrLimitedRebuild) {
   std::this_thread::sleep_for(build_time * 3 / 4);
   ::kill(pid, SIGKILL);
   EXPECT_EQ(Wait(pid), 128 + SIGKILL) << "finished before the kill";
-  EXPECT_TRUE(ReadBytes(bundle) == good);
-  ASSERT_EQ(Wait(Start(build, log, 0)), 0) << ReadBytes(log);
+  EXPECT_TRUE(ReadFileBytes(bundle) == good);
+  ASSERT_EQ(Wait(Start(build, log, 0)), 0) << ReadFileBytes(log);
   EXPECT_TRUE(Temporaries(dir).empty());
 }
 

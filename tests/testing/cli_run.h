@@ -17,4 +17,8 @@ struct CliResult {
 // stderr captured in files under `dir`.
 CliResult RunCli(const std::string& args, const std::filesystem::path& dir);
 
+// Runs `kgrasp ARGS` with its stderr merged into stdout: `out` holds both, in
+// the order they were written, and `err` is empty.
+CliResult RunCliMerged(const std::string& args);
+
 }  // namespace kg::testing

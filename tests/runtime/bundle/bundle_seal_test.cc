@@ -4,7 +4,6 @@
 
 #include <filesystem>
 #include <fstream>
-#include <iterator>
 #include <string>
 
 #include "runtime/bundle/bundle_reader.h"
@@ -12,17 +11,13 @@
 #include "runtime/bundle/bundle_writer.h"
 #include "runtime/bundle/h5.h"
 #include "runtime/common/error.h"
+#include "runtime/common/file_bytes.h"
 #include "tests/testing/test_paths.h"
 
 namespace kg {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string ReadBytes(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
 
 void WriteBytes(const fs::path& p, const std::string& bytes) {
   std::ofstream(p, std::ios::binary | std::ios::trunc) << bytes;
@@ -51,7 +46,7 @@ class BundleSealTest : public ::testing::Test {
     g.WriteMatrix<double>("poses", Eigen::MatrixXd::Random(8, 7));
     g.SetAttr("count", std::int64_t{8});
     w.Commit();
-    bytes_ = ReadBytes(bundle_);
+    bytes_ = ReadFileBytes(bundle_);
   }
   fs::path dir_, bundle_;
   std::string bytes_;
