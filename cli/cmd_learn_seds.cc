@@ -40,7 +40,8 @@ struct Options {
   std::string objective = "mse";
   std::string method = "seds";
   std::string clustering = "direction,velocity";
-  std::string cv_score = "velocity";
+  std::string cv_score = "floor";
+  bool fixed_gating = false;
   std::string lyapunov = "learned";
   std::string target;
   std::string subsample = "arc";
@@ -79,6 +80,7 @@ struct LearnedDs {
   int num_components = 0;
   int points_per_demo = 0;
   std::string report;
+  bool optimize_gating = false;
 };
 
 LearnedDs LearnSedsDs(const Options& opt, const DemoSet& set, const Eigen::VectorXd& target) {
@@ -86,13 +88,19 @@ LearnedDs LearnSedsDs(const Options& opt, const DemoSet& set, const Eigen::Vecto
   std::ostringstream out;
   out << r.summary.BriefReport() << "\n";
   if (!r.summary.cv_k.empty()) {
-    out << "cross-validation (held-out velocity RMSE):";
+    out << "cross-validation (K, gating: held-out velocity RMSE"
+        << (r.summary.cv_dtw.empty() ? "" : ", DTW") << "):\n";
     for (size_t i = 0; i < r.summary.cv_k.size(); ++i) {
-      out << " K=" << r.summary.cv_k[i] << " " << r.summary.cv_rmse[i];
+      out << "  K=" << r.summary.cv_k[i] << " "
+          << (r.summary.cv_optimize_gating[i] ? "optimised" : "fixed") << "  "
+          << r.summary.cv_rmse[i];
+      if (!r.summary.cv_dtw.empty()) out << "  " << r.summary.cv_dtw[i];
+      out << "\n";
     }
-    out << "\n";
+    if (r.summary.cv_floor > 0) out << "  kernel-regression floor " << r.summary.cv_floor << "\n";
   }
-  return {r.model, r.summary.num_components, r.summary.points_per_demo, out.str()};
+  return {r.model, r.summary.num_components, r.summary.points_per_demo, out.str(),
+          r.summary.optimize_gating};
 }
 
 LearnedDs LearnLpv(const Options& opt, const DemoSet& set, const Eigen::VectorXd& target) {
@@ -103,7 +111,6 @@ LearnedDs LearnLpv(const Options& opt, const DemoSet& set, const Eigen::VectorXd
   for (std::string cell; std::getline(list, cell, ',');) {
     lo.clusterings.push_back(ParseLpvDsClustering(cell));
   }
-  lo.cv_score = ParseLpvDsCvScore(opt.cv_score);
   lo.learn_lyapunov = opt.lyapunov == "learned";
   std::string error;
   if (!lo.IsValid(&error)) throw ArgumentError(error);
@@ -120,8 +127,9 @@ LearnedDs LearnLpv(const Options& opt, const DemoSet& set, const Eigen::VectorXd
       if (!r.summary.cv_dtw.empty()) out << "  " << r.summary.cv_dtw[i];
       out << "\n";
     }
+    if (r.summary.cv_floor > 0) out << "  kernel-regression floor " << r.summary.cv_floor << "\n";
   }
-  return {r.model, r.summary.num_components, r.summary.points_per_demo, out.str()};
+  return {r.model, r.summary.num_components, r.summary.points_per_demo, out.str(), false};
 }
 
 int Run(Options opt) {
@@ -137,6 +145,11 @@ int Run(Options opt) {
     throw ArgumentError("--objective: expected mse or likelihood, got '" + opt.objective + "'");
   }
   so.subsample.mode = ParseSubsampleMode(opt.subsample);
+  so.cv.score = ParseDsCvScore(opt.cv_score);
+  if (so.optimize_gating && opt.fixed_gating) {
+    throw ArgumentError("--optimize-gating and --fixed-gating exclude each other");
+  }
+  so.cv_gating = opt.k == 0 && !so.optimize_gating && !opt.fixed_gating;
   opt.clean.resample = ParseResampleMode(opt.resample);
   std::string error;
   if (!so.IsValid(&error)) throw ArgumentError(error);
@@ -193,7 +206,8 @@ int Run(Options opt) {
                                      {"K", res.num_components},
                                      {"k_range", opt.k == 0 ? opt.k_range : ""},
                                      {"objective", opt.objective},
-                                     {"optimize_gating", so.optimize_gating},
+                                     {"optimize_gating", res.optimize_gating},
+                                     {"cv_score", opt.k == 0 ? opt.cv_score : ""},
                                      {"relative_margin", so.relative_margin},
                                      {"points_per_demo", res.points_per_demo},
                                      {"subsample", opt.subsample},
@@ -271,9 +285,13 @@ const Registrar kReg(
               "LIST"))
           ->capture_default_str();
       app.add_option("--cv-score", opt->cv_score,
-                     "lpv: cross-validation score, velocity (held-out RMSE) or rollout (held-out "
-                     "RMSE and rollout DTW)")
-          ->check(CLI::IsMember({"velocity", "rollout"}))
+                     "cross-validation score: velocity (held-out RMSE), rollout (held-out RMSE and "
+                     "rollout DTW) or floor (lowest held-out DTW among the candidates within "
+                     "--floor-tolerance of the held-out kernel-regression floor)")
+          ->check(CLI::IsMember({"velocity", "rollout", "floor"}))
+          ->capture_default_str();
+      app.add_option("--floor-tolerance", s.cv.floor_tolerance,
+                     "--cv-score floor: held-out velocity RMSE allowed above the floor (fraction)")
           ->capture_default_str();
       app.add_option("--lyapunov", opt->lyapunov, "lpv: learned (P from the demos) or identity")
           ->check(CLI::IsMember({"learned", "identity"}))
@@ -281,7 +299,13 @@ const Registrar kReg(
       app.add_option("--target", opt->target,
                      "attractor x,y,... in the file's frame (default: each demo's last sample)");
       app.add_flag("--optimize-gating", s.optimize_gating,
-                   "also optimise the gating means and covariances (original SEDS)");
+                   "also optimise the gating means and covariances (original SEDS; default with "
+                   "K by cross-validation: chosen by it, otherwise fixed)");
+      app.add_flag("--fixed-gating", opt->fixed_gating,
+                   "keep the gating at its EM estimate (default with -K)");
+      app.add_option("--speed-weighting", s.speed_weighting,
+                     "MSE weight (1 + s^2) / (|xdot|^2 / rms^2 + s^2) of a point (0: all 1)")
+          ->capture_default_str();
       app.add_option("--margin", s.relative_margin, "stability margin, x the data's rate scale")
           ->capture_default_str();
       app.add_option("--seed", s.seed, "seed of the EM initialisation")->capture_default_str();

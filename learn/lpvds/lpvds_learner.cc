@@ -8,25 +8,13 @@
 #include <sstream>
 
 #include "learn/gmm/gmm_em.h"
-#include "learn/seds/ds_evaluation.h"
+#include "learn/seds/ds_cross_validation.h"
 #include "learn/seds/seds_objective.h"
 #include "learn/seds/seds_parameters.h"
 #include "runtime/common/cpu_clock.h"
 #include "runtime/common/error.h"
-#include "runtime/dynamics/ds_rollout.h"
-#include "runtime/dynamics/seds_ds.h"
 
 namespace kg {
-
-const char* ToString(LpvDsCvScore score) {
-  return score == LpvDsCvScore::kVelocity ? "velocity" : "rollout";
-}
-
-LpvDsCvScore ParseLpvDsCvScore(const std::string& text) {
-  if (text == "velocity") return LpvDsCvScore::kVelocity;
-  if (text == "rollout") return LpvDsCvScore::kRollout;
-  throw ArgumentError("cross-validation score: expected velocity or rollout, got '" + text + "'");
-}
 
 const char* ToString(LpvDsClustering clustering) {
   switch (clustering) {
@@ -54,8 +42,6 @@ bool LpvDsOptions::IsValid(std::string* error) const {
     why = "clusterings must hold at least one candidate";
   } else if (!lyapunov.IsValid(&why)) {
     why = "lyapunov: " + why;
-  } else if (!(rollout_dt > 0) || !(rollout_max_time >= rollout_dt)) {
-    why = "need rollout_dt > 0 and rollout_max_time >= rollout_dt";
   }
   if (error) *error = why;
   return why.empty();
@@ -206,7 +192,8 @@ Fit FitWithLyapunov(const std::vector<Demo>& demos, const Eigen::VectorXd& targe
   layout.num_components = K;
   layout.objective = SedsObjective::kMse;
   layout.optimize_gating = false;
-  SedsObjectiveFunction objective(data.X, data.V, layout, eps, init, P);
+  SedsObjectiveFunction objective(data.X, data.V, layout, eps, init, P,
+                                  SpeedWeights(data.V, so.speed_weighting));
   Fit fit;
   fit.optimisation = OptimiseStableDs(objective, layout, init, so);
   fit.model =
@@ -223,23 +210,6 @@ LyapunovResult FitLyapunov(const Normalised& data, const LpvDsOptions& options) 
   const int D = static_cast<int>(data.X.rows());
   r.P = Eigen::MatrixXd::Identity(D, D);
   return r;
-}
-
-// Mean over held-out demos of the DTW distance of the rollout from each start.
-double HeldOutDtw(const SedsModel& model, const std::vector<Demo>& held,
-                  const LpvDsOptions& options) {
-  const SedsDs ds(model);
-  RolloutOptions ro;
-  ro.dt = options.rollout_dt;
-  ro.max_time = options.rollout_max_time;
-  ro.tolerance = 1e-3 * std::max((model.data_max - model.data_min).maxCoeff(), 1e-12);
-  ro.record_every = 5;
-  double sum = 0;
-  for (const Demo& d : held) {
-    const Rollout r = RolloutDs(ds, d.x.col(0), ro);
-    sum += MeanDtwDistance(r.positions, d.x);
-  }
-  return sum / static_cast<double>(held.size());
 }
 
 }  // namespace
@@ -272,12 +242,14 @@ LpvDsResult LearnLpvDs(const std::vector<Demo>& demos, const Eigen::VectorXd& ta
     const int folds = std::min(so.cv_folds, M);
     s.cv_folds = folds;
     const size_t C = ks.size() * options.clusterings.size();
-    std::vector<double> rmse(C, 0.0), dtw(C, 0.0);
+    std::vector<DsCvFigures> figures(C);
     for (int f = 0; f < folds; ++f) {
       std::vector<Demo> fit, held;
       for (int m = 0; m < M; ++m) (m % folds == f ? held : fit).push_back(train[m]);
       const Normalised data = Normalise(fit, target);
       const LyapunovResult lyapunov = FitLyapunov(data, options);
+      const double floor =
+          so.cv.NeedsFloor() ? HeldOutFloorRmse(fit, held, so.cv) * held.size() : 0;
       size_t c = 0;
       for (int k : ks) {
         for (LpvDsClustering w : options.clusterings) {
@@ -287,40 +259,37 @@ LpvDsResult LearnLpvDs(const std::vector<Demo>& demos, const Eigen::VectorXd& ta
           }
           LpvDsOptions o = options;
           o.seds.progress = nullptr;
+          DsCvFigures& fig = figures[c];
+          fig.floor += floor;
           try {
             const Fit r = FitWithLyapunov(fit, target, data, lyapunov, k, w, o);
-            rmse[c] += HeldOutRmse(r.model, held) * held.size();
-            if (options.cv_score == LpvDsCvScore::kRollout)
-              dtw[c] += HeldOutDtw(r.model, held, options) * held.size();
+            fig.rmse += HeldOutRmse(r.model, held) * held.size();
+            if (so.cv.NeedsRollouts()) fig.dtw += HeldOutDtw(r.model, held, so.cv) * held.size();
           } catch (const ArgumentError&) {
-            rmse[c] = dtw[c] = std::numeric_limits<double>::infinity();  // too little data
+            fig.rmse = fig.dtw = std::numeric_limits<double>::infinity();  // too little data
           }
           ++c;
         }
       }
     }
-    const double best_rmse = *std::min_element(rmse.begin(), rmse.end()) / M;
-    KG_CHECK_ARG(std::isfinite(best_rmse), "too little data for every K in [", ks.front(), ", ",
-                 ks.back(), "]");
-    const double best_dtw = *std::min_element(dtw.begin(), dtw.end()) / M;
     size_t c = 0;
     for (int k : ks) {
       for (LpvDsClustering w : options.clusterings) {
+        DsCvFigures& fig = figures[c++];
+        fig.rmse /= M;
+        fig.dtw /= M;
+        fig.floor /= M;
         s.cv_k.push_back(k);
         s.cv_clustering.push_back(w);
-        s.cv_rmse.push_back(rmse[c] / M);
-        if (options.cv_score == LpvDsCvScore::kRollout) {
-          s.cv_dtw.push_back(dtw[c] / M);
-          s.cv_score.push_back(rmse[c] / M / best_rmse + dtw[c] / M / best_dtw);
-        } else {
-          s.cv_score.push_back(rmse[c] / M);
-        }
-        ++c;
+        s.cv_rmse.push_back(fig.rmse);
+        if (so.cv.NeedsRollouts()) s.cv_dtw.push_back(fig.dtw);
       }
     }
-    const double best = *std::min_element(s.cv_score.begin(), s.cv_score.end());
-    size_t pick = 0;
-    while (!(s.cv_score[pick] <= 1.01 * best)) ++pick;
+    s.cv_floor = figures.front().floor;
+    bool finite = false;
+    for (double r : s.cv_rmse) finite = finite || std::isfinite(r);
+    KG_CHECK_ARG(finite, "too little data for every K in [", ks.front(), ", ", ks.back(), "]");
+    const size_t pick = PickCvCandidate(figures, so.cv, &s.cv_score);
     chosen_k = s.cv_k[pick];
     chosen_c = s.cv_clustering[pick];
   }

@@ -16,9 +16,9 @@
 //      stays at its EM estimate, the priors are fitted with the A_k.
 // K and the clustering features are chosen together by cross-validation over
 // whole training demos: the smallest K (then the first features in the
-// candidate list) whose held-out score is within 1 % of the lowest. The score is the held-out
-// velocity RMSE or the held-out rollouts' mean DTW distance to the held-out demos (see
-// LpvDsCvScore).
+// candidate list) whose held-out score is within 1 % of the lowest, by the score of
+// seds.cv (ds_cross_validation.h: held-out velocity RMSE, with the rollouts'
+// DTW, or the DTW among the candidates near the kernel-regression floor).
 
 #include <Eigen/Core>
 #include <string>
@@ -42,29 +42,17 @@ enum class LpvDsClustering {
 const char* ToString(LpvDsClustering clustering);
 LpvDsClustering ParseLpvDsClustering(const std::string& text);
 
-// What the cross-validation ranks (K, clustering) pairs by.
-enum class LpvDsCvScore {
-  kVelocity,  // mean held-out velocity RMSE (units / s)
-  kRollout,   // mean over held-out demos of the DTW distance of the rollout from its start,
-              // plus the same for the velocity RMSE, each relative to its best (a sum of ratios)
-};
-// "velocity" or "rollout". Parse throws kg::ArgumentError.
-const char* ToString(LpvDsCvScore score);
-LpvDsCvScore ParseLpvDsCvScore(const std::string& text);
-
 struct LpvDsOptions {
-  // K (num_components, 0: cross-validation over k_min..k_max, cv_folds),
-  // margin, subsampling, L-BFGS limits, EM settings, seed and progress, as for
-  // SEDS. The objective is always the MSE; optimize_gating is ignored.
+  // K (num_components, 0: cross-validation over k_min..k_max, cv_folds, cv),
+  // margin, speed weighting, subsampling, L-BFGS limits, EM settings, seed and
+  // progress, as for SEDS. The objective is always the MSE; optimize_gating is
+  // ignored.
   SedsOptions seds;
   // Candidate clustering features; one value skips that part of the search.
   std::vector<LpvDsClustering> clusterings = {LpvDsClustering::kDirection,
                                               LpvDsClustering::kVelocity};
   bool learn_lyapunov = true;  // false: P = I (a SEDS-like LPV-DS)
   LyapunovOptions lyapunov;
-  LpvDsCvScore cv_score = LpvDsCvScore::kVelocity;
-  double rollout_dt = 0.01;        // s, Euler step of the cross-validation rollouts
-  double rollout_max_time = 30.0;  // s
 
   bool IsValid(std::string* error) const;
 };
@@ -74,9 +62,10 @@ struct LpvDsSummary {
   LpvDsClustering clustering = LpvDsClustering::kDirection;
   std::vector<int> cv_k;  // (K, clustering) pairs tried, empty when both were given
   std::vector<LpvDsClustering> cv_clustering;
-  std::vector<double> cv_score;  // their score (LpvDsCvScore)
+  std::vector<double> cv_score;  // their score (seds.cv.score)
   std::vector<double> cv_rmse;   // their mean held-out velocity RMSE (units / s)
-  std::vector<double> cv_dtw;    // their mean held-out DTW distance (units; kRollout only)
+  std::vector<double> cv_dtw;    // their mean held-out DTW distance (units; scores that need it)
+  double cv_floor = 0;           // mean held-out kernel-regression RMSE (score kFloor)
   int cv_folds = 0;
   LyapunovResult lyapunov;  // the final fit's P
   int train_points = 0;

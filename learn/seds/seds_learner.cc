@@ -46,6 +46,12 @@ bool SedsOptions::IsValid(std::string* error) const {
     why = "need 1 <= k_min <= k_max";
   } else if (num_components == 0 && cv_folds < 2)
     why = "cv_folds must be >= 2";
+  else if (!cv.IsValid(&why))
+    why = "cv: " + why;
+  else if (!(speed_weighting >= 0))
+    why = "speed_weighting must be >= 0";
+  else if (speed_weighting > 0 && objective != SedsObjective::kMse)
+    why = "speed_weighting is for the MSE objective";
   else if (!(relative_margin > 0))
     why = "relative_margin must be > 0";
   else if (subsample.points_per_demo != 0 && subsample.points_per_demo < 2)
@@ -69,10 +75,11 @@ bool SedsOptions::IsValid(std::string* error) const {
 std::string SedsSummary::BriefReport() const {
   std::ostringstream out;
   out.precision(4);
-  out << "SEDS: K = " << num_components;
+  out << "SEDS: K = " << num_components << ", " << (optimize_gating ? "optimised" : "fixed")
+      << " gating";
   if (!cv_k.empty()) {
     out << " (by " << cv_folds << "-fold cross-validation over demos in K = " << cv_k.front()
-        << ".." << cv_k.back() << ")";
+        << ".." << cv_k.back() << ", score " << ToString(cv_score) << ")";
   }
   out << ", " << train_points << " training points (" << train_demos << " demos, up to "
       << points_per_demo << " each by "
@@ -232,7 +239,8 @@ SedsResult FitSeds(const std::vector<Demo>& demos, const Eigen::VectorXd& target
   layout.num_components = K;
   layout.objective = options.objective;
   layout.optimize_gating = options.optimize_gating;
-  SedsObjectiveFunction objective(Xn, Vn, layout, eps, init);
+  SedsObjectiveFunction objective(Xn, Vn, layout, eps, init, {},
+                                  SpeedWeights(Vn, options.speed_weighting));
   const StableDsOptimisation fit = OptimiseStableDs(objective, layout, init, options);
   s.initial_cost = fit.initial_cost;
   s.final_cost = fit.final_cost;
@@ -310,6 +318,14 @@ SedsModel StableDsModel(const SedsParameters& p, const SedsLayout& layout, doubl
   return m;
 }
 
+Eigen::VectorXd SpeedWeights(const Eigen::MatrixXd& Xdot, double speed_weighting) {
+  if (speed_weighting == 0 || Xdot.cols() == 0) return {};
+  const double s2 = speed_weighting * speed_weighting;
+  const double ms = Xdot.squaredNorm() / Xdot.cols();
+  KG_CHECK_ARG(ms > 0, "the velocities are all zero");
+  return (1 + s2) / (Xdot.colwise().squaredNorm().transpose().array() / ms + s2);
+}
+
 double HeldOutRmse(const SedsModel& model, const std::vector<Demo>& demos) {
   const SedsDs ds(model);
   double sum = 0;
@@ -330,7 +346,9 @@ SedsResult LearnSeds(const std::vector<Demo>& demos, const Eigen::VectorXd& targ
   const std::vector<Demo> train = SubsampleDemos(demos, options.subsample);
   SedsOptions final_options = options;
   std::vector<int> cv_k;
-  std::vector<double> cv_rmse;
+  std::vector<bool> cv_gating;
+  std::vector<double> cv_rmse, cv_dtw;
+  double cv_floor = 0;
   int folds = 0;
   if (options.num_components == 0) {
     const int M = static_cast<int>(train.size());
@@ -338,40 +356,65 @@ SedsResult LearnSeds(const std::vector<Demo>& demos, const Eigen::VectorXd& targ
                  " (give K)");
     folds = std::min(options.cv_folds, M);
     for (int k = options.k_min; k <= options.k_max; ++k) {
-      SedsOptions o = options;
-      o.num_components = k;
-      o.progress = nullptr;
-      double sum = 0;
-      for (int f = 0; f < folds; ++f) {
+      for (bool free_gating : {false, true}) {
+        if (!options.cv_gating && free_gating != options.optimize_gating) continue;
+        cv_k.push_back(k);
+        cv_gating.push_back(free_gating);
+      }
+    }
+    std::vector<DsCvFigures> figures(cv_k.size());
+    for (int f = 0; f < folds; ++f) {
+      std::vector<Demo> fit, held;
+      for (int m = 0; m < M; ++m) (m % folds == f ? held : fit).push_back(train[m]);
+      const double floor =
+          options.cv.NeedsFloor() ? HeldOutFloorRmse(fit, held, options.cv) * held.size() : 0;
+      for (size_t c = 0; c < cv_k.size(); ++c) {
         if (options.progress) {
-          options.progress("cross-validation K = " + std::to_string(k) + ", fold " +
+          options.progress("cross-validation K = " + std::to_string(cv_k[c]) + ", fold " +
                            std::to_string(f + 1) + "/" + std::to_string(folds));
         }
-        std::vector<Demo> fit, held;
-        for (int m = 0; m < M; ++m) (m % folds == f ? held : fit).push_back(train[m]);
+        SedsOptions o = options;
+        o.num_components = cv_k[c];
+        o.optimize_gating = cv_gating[c];
+        o.progress = nullptr;
+        DsCvFigures& fig = figures[c];
+        fig.floor += floor;
         try {
-          sum += HeldOutRmse(FitSeds(fit, target, o).model, held) * held.size();
+          const SedsModel model = FitSeds(fit, target, o).model;
+          fig.rmse += HeldOutRmse(model, held) * held.size();
+          if (options.cv.NeedsRollouts())
+            fig.dtw += HeldOutDtw(model, held, options.cv) * held.size();
         } catch (const ArgumentError&) {
-          sum = std::numeric_limits<double>::infinity();  // too little data for this K
+          fig.rmse = fig.dtw = std::numeric_limits<double>::infinity();  // too little data for K
         }
       }
-      cv_k.push_back(k);
-      cv_rmse.push_back(sum / M);
     }
-    const double best = *std::min_element(cv_rmse.begin(), cv_rmse.end());
-    KG_CHECK_ARG(std::isfinite(best), "too little data for every K in [", options.k_min, ", ",
-                 options.k_max, "]");
-    // The smallest K within 1 % of the lowest held-out error: a larger K must
-    // earn its parameters.
-    size_t chosen = 0;
-    while (!(cv_rmse[chosen] <= 1.01 * best)) ++chosen;
-    final_options.num_components = cv_k[chosen];
+    for (DsCvFigures& fig : figures) {
+      fig.rmse /= M;
+      fig.dtw /= M;
+      fig.floor /= M;
+      cv_rmse.push_back(fig.rmse);
+      if (options.cv.NeedsRollouts()) cv_dtw.push_back(fig.dtw);
+    }
+    cv_floor = figures.front().floor;
+    bool finite = false;
+    for (double r : cv_rmse) finite = finite || std::isfinite(r);
+    KG_CHECK_ARG(finite, "too little data for every K in [", options.k_min, ", ", options.k_max,
+                 "]");
+    const size_t pick = PickCvCandidate(figures, options.cv, nullptr);
+    final_options.num_components = cv_k[pick];
+    final_options.optimize_gating = cv_gating[pick];
   }
   const auto t1 = Clock::now();
   SedsResult result = FitSeds(train, target, final_options);
   SedsSummary& s = result.summary;
   s.cv_k = std::move(cv_k);
+  s.cv_optimize_gating = std::move(cv_gating);
+  s.optimize_gating = final_options.optimize_gating;
   s.cv_rmse = std::move(cv_rmse);
+  s.cv_dtw = std::move(cv_dtw);
+  s.cv_floor = cv_floor;
+  s.cv_score = options.cv.score;
   s.cv_folds = folds;
   s.cv_seconds = folds > 0 ? Seconds(t0, t1) : 0;
   s.train_demos = static_cast<int>(train.size());

@@ -16,6 +16,7 @@
 
 #include "learn/demos_io/demo_set.h"
 #include "learn/demos_io/demo_subsample.h"
+#include "learn/seds/ds_cross_validation.h"
 #include "learn/seds/seds_objective.h"
 #include "learn/seds/seds_parameters.h"
 #include "runtime/dynamics/seds_model.h"
@@ -37,14 +38,25 @@ bool Converged(SedsTermination termination);
 
 struct SedsOptions {
   SedsObjective objective = SedsObjective::kMse;
+  // MSE weight of a training point of speed |xdot|: 1 (0, every point alike)
+  // or, for speed_weighting = s > 0, (1 + s^2) / (|xdot|^2 / rms^2 + s^2), rms
+  // the RMS speed: the error relative to the point's speed, so the slow parts
+  // of a motion (its start, its end) count as much for the direction of the
+  // flow as the fast middle.
+  double speed_weighting = 0;
   int num_components = 0;  // K >= 1, or 0 to choose K by cross-validation in [k_min, k_max]
   // false: the gating means and covariances stay at their EM estimate and
   // L-BFGS fits the priors and the A_k (measured to generalise better on the
   // LASA test demos); true: every parameter, as in the original SEDS.
   bool optimize_gating = false;
+  // With K by cross-validation: also choose between the fixed and the
+  // optimised gating (each K tried both ways, fixed first; optimize_gating is
+  // then ignored).
+  bool cv_gating = false;
   int k_min = 1;
   int k_max = 8;
   int cv_folds = 5;                  // folds of whole demos (at most the number of demos, >= 2)
+  DsCvOptions cv;                    // what the cross-validation ranks the candidates by
   double relative_margin = 0.01;     // eps of the parametrisation, x the data's rate scale
                                      // (RMS speed / RMS distance to x*); margin = eps in 1/s
   SubsampleOptions subsample;        // training points taken from every demo
@@ -64,8 +76,14 @@ struct SedsOptions {
 
 struct SedsSummary {
   int num_components = 0;
-  std::vector<int> cv_k;        // K values tried by cross-validation (empty when K was given)
-  std::vector<double> cv_rmse;  // their mean held-out velocity RMSE (data units / s)
+  bool optimize_gating =
+      false;              // the final fit's gating (chosen by cross-validation with cv_gating)
+  std::vector<int> cv_k;  // K values tried by cross-validation (empty when K was given)
+  std::vector<bool> cv_optimize_gating;  // their gating (all alike unless cv_gating)
+  std::vector<double> cv_rmse;           // their mean held-out velocity RMSE (data units / s)
+  std::vector<double> cv_dtw;  // their mean held-out rollout DTW (data units; scores that need it)
+  double cv_floor = 0;         // mean held-out kernel-regression RMSE (score kFloor)
+  DsCvScore cv_score = DsCvScore::kVelocity;
   int cv_folds = 0;
   int train_points = 0;
   int train_demos = 0;
@@ -126,6 +144,10 @@ StableDsOptimisation OptimiseStableDs(SedsObjectiveFunction& objective, const Se
 SedsModel StableDsModel(const SedsParameters& p, const SedsLayout& layout, double eps, double sx,
                         double sv, const Eigen::VectorXd& target, const Eigen::MatrixXd& lyapunov,
                         const std::vector<Demo>& demos);
+
+// (N) the MSE weights of options.speed_weighting for velocities Xdot (D x N),
+// empty when it is 0.
+Eigen::VectorXd SpeedWeights(const Eigen::MatrixXd& Xdot, double speed_weighting);
 
 // Mean over the demos of their velocity RMSE under `model`.
 double HeldOutRmse(const SedsModel& model, const std::vector<Demo>& demos);

@@ -23,8 +23,10 @@ class KernelD final : public SedsObjectiveFunction::Kernel {
   using Mat = Eigen::Matrix<double, D, D>;
 
   KernelD(const Eigen::MatrixXd& X, const Eigen::MatrixXd& Xdot, const SedsLayout& layout,
-          double eps, const SedsParameters& gating, const Eigen::MatrixXd& lyapunov)
-      : Q_(lyapunov.size() == 0 ? Mat(Mat::Identity()) : Mat(lyapunov.inverse())),
+          double eps, const SedsParameters& gating, const Eigen::MatrixXd& lyapunov,
+          const Eigen::VectorXd& weights)
+      : w_(weights.size() == 0 ? Eigen::VectorXd::Ones(X.cols()) : weights),
+        Q_(lyapunov.size() == 0 ? Mat(Mat::Identity()) : Mat(lyapunov.inverse())),
         K_(layout.num_components),
         eps_(eps),
         lik_(layout.objective == SedsObjective::kLikelihood),
@@ -101,11 +103,12 @@ class KernelD final : public SedsObjectiveFunction::Kernel {
         Vec f = Vec::Zero();
         for (int k = 0; k < K_; ++k) f.noalias() += l_[k] * y_[k];
         const Vec r = f - v;
-        J += 0.5 * r.squaredNorm();
+        J += 0.5 * w_(n) * r.squaredNorm();
         if (!want_grad) continue;
-        const double rf = r.dot(f);
+        const Vec rw = w_(n) * r;  // dJ/df at this point, up to 1/N
+        const double rf = rw.dot(f);
         for (int k = 0; k < K_; ++k) {
-          Accumulate(k, l_[k] * (r.dot(y_[k]) - rf), (l_[k] * r) * x.transpose());
+          Accumulate(k, l_[k] * (rw.dot(y_[k]) - rf), (l_[k] * rw) * x.transpose());
         }
       }
     }
@@ -230,7 +233,8 @@ class KernelD final : public SedsObjectiveFunction::Kernel {
     }
   }
 
-  Mat Q_;  // P^-1
+  Eigen::VectorXd w_;  // (N) MSE weight of each point
+  Mat Q_;              // P^-1
   int K_;
   double eps_;
   bool lik_;
@@ -245,12 +249,10 @@ class KernelD final : public SedsObjectiveFunction::Kernel {
 };
 
 template <int D>
-std::unique_ptr<SedsObjectiveFunction::Kernel> Make(const Eigen::MatrixXd& X,
-                                                    const Eigen::MatrixXd& Xdot,
-                                                    const SedsLayout& layout, double eps,
-                                                    const SedsParameters& gating,
-                                                    const Eigen::MatrixXd& lyapunov) {
-  return std::make_unique<KernelD<D>>(X, Xdot, layout, eps, gating, lyapunov);
+std::unique_ptr<SedsObjectiveFunction::Kernel> Make(
+    const Eigen::MatrixXd& X, const Eigen::MatrixXd& Xdot, const SedsLayout& layout, double eps,
+    const SedsParameters& gating, const Eigen::MatrixXd& lyapunov, const Eigen::VectorXd& weights) {
+  return std::make_unique<KernelD<D>>(X, Xdot, layout, eps, gating, lyapunov, weights);
 }
 
 }  // namespace
@@ -258,7 +260,8 @@ std::unique_ptr<SedsObjectiveFunction::Kernel> Make(const Eigen::MatrixXd& X,
 SedsObjectiveFunction::SedsObjectiveFunction(const Eigen::MatrixXd& X, const Eigen::MatrixXd& Xdot,
                                              const SedsLayout& layout, double eps,
                                              const SedsParameters& gating,
-                                             const Eigen::MatrixXd& lyapunov)
+                                             const Eigen::MatrixXd& lyapunov,
+                                             const Eigen::VectorXd& weights)
     : layout_(layout) {
   const int D = layout.dim;
   const int K = layout.num_components;
@@ -278,24 +281,29 @@ SedsObjectiveFunction::SedsObjectiveFunction(const Eigen::MatrixXd& X, const Eig
     KG_CHECK_ARG(Eigen::LLT<Eigen::MatrixXd>(lyapunov).info() == Eigen::Success,
                  "lyapunov must be symmetric positive definite");
   }
+  KG_CHECK_ARG(weights.size() == 0 || (weights.size() == X.cols() && weights.allFinite() &&
+                                       (weights.array() >= 0).all()),
+               "weights must be empty or N finite values >= 0");
+  KG_CHECK_ARG(weights.size() == 0 || layout.objective == SedsObjective::kMse,
+               "point weights are for the MSE objective");
   switch (D) {
     case 1:
-      kernel_ = Make<1>(X, Xdot, layout, eps, gating, lyapunov);
+      kernel_ = Make<1>(X, Xdot, layout, eps, gating, lyapunov, weights);
       break;
     case 2:
-      kernel_ = Make<2>(X, Xdot, layout, eps, gating, lyapunov);
+      kernel_ = Make<2>(X, Xdot, layout, eps, gating, lyapunov, weights);
       break;
     case 3:
-      kernel_ = Make<3>(X, Xdot, layout, eps, gating, lyapunov);
+      kernel_ = Make<3>(X, Xdot, layout, eps, gating, lyapunov, weights);
       break;
     case 4:
-      kernel_ = Make<4>(X, Xdot, layout, eps, gating, lyapunov);
+      kernel_ = Make<4>(X, Xdot, layout, eps, gating, lyapunov, weights);
       break;
     case 5:
-      kernel_ = Make<5>(X, Xdot, layout, eps, gating, lyapunov);
+      kernel_ = Make<5>(X, Xdot, layout, eps, gating, lyapunov, weights);
       break;
     default:
-      kernel_ = Make<6>(X, Xdot, layout, eps, gating, lyapunov);
+      kernel_ = Make<6>(X, Xdot, layout, eps, gating, lyapunov, weights);
       break;
   }
 }

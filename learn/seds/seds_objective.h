@@ -1,7 +1,7 @@
 #pragma once
 // A SEDS objective and its analytic gradient over the unconstrained
 // parametrisation of seds_parameters.h, on data in the target frame (x* = 0).
-//   MSE:         J = 1/N sum_n 1/2 |f(x_n) - xdot_n|^2,
+//   MSE:         J = 1/N sum_n 1/2 w_n |f(x_n) - xdot_n|^2 (w_n = 1 unless given),
 //                f(x) = sum_k h_k(x) A_k x, h_k the gating posteriors,
 //                A_k = P^-1 S_k with S_k the stable matrix of the
 //                parametrisation and P a fixed Lyapunov matrix (I for SEDS,
@@ -27,9 +27,10 @@ class SedsObjectiveFunction {
   // eps > 0: the stability margin of the parametrisation. When
   // layout.optimize_gating is false, `gating` supplies the fixed means and L.
   // lyapunov: (D x D) symmetric positive definite P, or empty for P = I.
+  // weights: (N) w_n >= 0 of the MSE objective, or empty for w_n = 1.
   SedsObjectiveFunction(const Eigen::MatrixXd& X, const Eigen::MatrixXd& Xdot,
                         const SedsLayout& layout, double eps, const SedsParameters& gating = {},
-                        const Eigen::MatrixXd& lyapunov = {});
+                        const Eigen::MatrixXd& lyapunov = {}, const Eigen::VectorXd& weights = {});
   ~SedsObjectiveFunction();
   SedsObjectiveFunction(const SedsObjectiveFunction&) = delete;
   SedsObjectiveFunction& operator=(const SedsObjectiveFunction&) = delete;

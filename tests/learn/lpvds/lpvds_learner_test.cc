@@ -100,9 +100,13 @@ TEST(LpvDsLearnerTest, ChoosesKAndClusteringByCrossValidationAndReportsThem) {
   EXPECT_GE(r.summary.num_components, 1);
   EXPECT_LE(r.summary.num_components, 3);
   EXPECT_NE(r.summary.BriefReport().find("LPV-DS: K = "), std::string::npos);
-  o.cv_score = LpvDsCvScore::kRollout;
+  o.seds.cv.score = DsCvScore::kRollout;
   const LpvDsResult rr = LearnLpvDs(NonNormalDemos(4, 3), Eigen::Vector2d::Zero(), o);
   EXPECT_EQ(rr.summary.cv_dtw.size(), 6u);
+  o.seds.cv.score = DsCvScore::kFloor;
+  const LpvDsResult rf = LearnLpvDs(NonNormalDemos(4, 3), Eigen::Vector2d::Zero(), o);
+  EXPECT_EQ(rf.summary.cv_dtw.size(), 6u);
+  EXPECT_GT(rf.summary.cv_floor, 0);
 }
 
 TEST(LpvDsLearnerTest, LearnsAVerifiedModelOfALasaShape) {
@@ -144,7 +148,7 @@ TEST(LpvDsLearnerTest, RejectsBadOptionsAndTooLittleData) {
   EXPECT_THROW(LearnLpvDs(demos, Eigen::Vector3d::Zero(), o), ArgumentError);
   EXPECT_THROW(LearnLpvDs({}, Eigen::Vector2d::Zero(), o), ArgumentError);
   EXPECT_THROW(ParseLpvDsClustering("kmeans"), ArgumentError);
-  EXPECT_THROW(ParseLpvDsCvScore("dtw"), ArgumentError);
+  EXPECT_THROW(ParseDsCvScore("dtw"), ArgumentError);
 }
 
 }  // namespace

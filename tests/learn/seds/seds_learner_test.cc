@@ -127,6 +127,66 @@ TEST(SedsLearnerTest, ChoosesKByCrossValidationAndReportsIt) {
   for (int j = 1; j < k; ++j) EXPECT_GT(r.summary.cv_rmse[j - 1], 1.01 * best);
 }
 
+TEST(SedsLearnerTest, FloorScoreChoosesByHeldOutRolloutsNearTheKernelRegressionFloor) {
+  SedsOptions o;
+  o.num_components = 0;
+  o.k_min = 1;
+  o.k_max = 3;
+  o.cv.score = DsCvScore::kFloor;
+  const SedsResult r = LearnSeds(CurvedDemos(2, 4, 7), Eigen::VectorXd::Zero(2), o);
+  ASSERT_EQ(r.summary.cv_dtw.size(), 3u);
+  EXPECT_GT(r.summary.cv_floor, 0);
+  const int k = r.model.num_components();
+  std::vector<DsCvFigures> figures;
+  for (size_t i = 0; i < 3; ++i)
+    figures.push_back({r.summary.cv_rmse[i], r.summary.cv_dtw[i], r.summary.cv_floor});
+  EXPECT_EQ(static_cast<int>(PickCvCandidate(figures, o.cv, nullptr)) + 1, k);
+  EXPECT_NE(r.summary.BriefReport().find("score floor"), std::string::npos);
+}
+
+TEST(SedsLearnerTest, SpeedWeightsAreOneAtTheRmsSpeedAndLargerWhenSlower) {
+  Eigen::MatrixXd V(2, 3);
+  V << 1, 0, 0.1, 1, 2, 0;
+  const double rms = std::sqrt(V.squaredNorm() / 3);
+  EXPECT_EQ(SpeedWeights(V, 0).size(), 0);
+  const Eigen::VectorXd w = SpeedWeights(V, 0.5);
+  ASSERT_EQ(w.size(), 3);
+  for (int n = 0; n < 3; ++n) {
+    const double u = V.col(n).squaredNorm() / (rms * rms);
+    EXPECT_NEAR(w(n), 1.25 / (u + 0.25), 1e-12);
+  }
+  EXPECT_GT(w(2), w(0));
+  SedsOptions o;
+  o.num_components = 2;
+  o.speed_weighting = 0.5;
+  const SedsResult r = LearnSeds(CurvedDemos(2, 3, 3), Eigen::VectorXd::Zero(2), o);
+  EXPECT_TRUE(std::isfinite(r.summary.final_cost));
+  EXPECT_LT(r.summary.final_cost, r.summary.initial_cost);
+  o.speed_weighting = -1;
+  EXPECT_THROW(LearnSeds(CurvedDemos(2, 3, 3), Eigen::VectorXd::Zero(2), o), ArgumentError);
+  o.speed_weighting = 0.5;
+  o.objective = SedsObjective::kLikelihood;
+  EXPECT_THROW(LearnSeds(CurvedDemos(2, 3, 3), Eigen::VectorXd::Zero(2), o), ArgumentError);
+}
+
+TEST(DsCrossValidationTest, PicksBySpeedRolloutOrFloor) {
+  // (rmse, dtw, floor): 0 is the most accurate in velocity, 2 follows the
+  // demos best but too far above the floor, 1 is the best within it.
+  const std::vector<DsCvFigures> f = {{1.0, 9.0, 1.0}, {1.04, 5.0, 1.0}, {1.2, 3.0, 1.0}};
+  DsCvOptions o;
+  EXPECT_EQ(PickCvCandidate(f, o, nullptr), 0u);
+  o.score = DsCvScore::kFloor;
+  std::vector<double> scores;
+  EXPECT_EQ(PickCvCandidate(f, o, &scores), 1u);
+  EXPECT_TRUE(std::isinf(scores[2]));
+  o.floor_tolerance = 0.01;  // none close enough: the velocity choice
+  EXPECT_EQ(PickCvCandidate(f, o, nullptr), 0u);
+  o.score = DsCvScore::kRollout;  // 10, 1.04 + 5/3, 1.2 + 1
+  EXPECT_EQ(PickCvCandidate(f, o, nullptr), 2u);
+  EXPECT_THROW(ParseDsCvScore("dtw"), ArgumentError);
+  EXPECT_EQ(ParseDsCvScore(ToString(DsCvScore::kFloor)), DsCvScore::kFloor);
+}
+
 TEST(SedsLearnerTest, CrossValidationDoesNotRunToTheTopOfItsRange) {
   // Demos of one linear system: every K fits them, so the smallest wins.
   std::vector<Demo> demos;

@@ -21,13 +21,15 @@ struct Case {
   SedsObjective objective;
   bool optimize_gating;
   bool lyapunov = false;  // a random P (LPV-DS: A_k = P^-1 S_k) instead of P = I
+  bool weighted = false;  // random MSE point weights instead of 1
 };
 
 std::string CaseName(const ::testing::TestParamInfo<Case>& info) {
   const Case& c = info.param;
   return "D" + std::to_string(c.dim) + "K" + std::to_string(c.components) +
          (c.objective == SedsObjective::kMse ? "Mse" : "Likelihood") +
-         (c.optimize_gating ? "FreeGating" : "FixedGating") + (c.lyapunov ? "WithP" : "");
+         (c.optimize_gating ? "FreeGating" : "FixedGating") + (c.lyapunov ? "WithP" : "") +
+         (c.weighted ? "Weighted" : "");
 }
 
 class SedsGradientTest : public ::testing::TestWithParam<Case> {};
@@ -61,7 +63,9 @@ TEST_P(SedsGradientTest, AnalyticGradientMatchesFiniteDifferences) {
     const Eigen::MatrixXd R = Eigen::MatrixXd::Random(c.dim, c.dim);
     P = R * R.transpose() + 0.2 * Eigen::MatrixXd::Identity(c.dim, c.dim);
   }
-  SedsObjectiveFunction f(X, V, layout, 0.01, gating, P);
+  Eigen::VectorXd weights;
+  if (c.weighted) weights = Eigen::VectorXd::Random(N).array().abs() * 3;
+  SedsObjectiveFunction f(X, V, layout, 0.01, gating, P, weights);
   std::vector<double> theta(f.num_parameters());
   for (double& t : theta) t = 0.5 * normal(rng);
   std::vector<double> grad(theta.size());
@@ -93,7 +97,9 @@ INSTANTIATE_TEST_SUITE_P(
         Case{2, 3, SedsObjective::kLikelihood, false},
         Case{3, 2, SedsObjective::kLikelihood, false}, Case{2, 3, SedsObjective::kMse, false, true},
         Case{3, 2, SedsObjective::kMse, true, true},
-        Case{3, 2, SedsObjective::kLikelihood, false, true}),
+        Case{3, 2, SedsObjective::kLikelihood, false, true},
+        Case{3, 3, SedsObjective::kMse, false, false, true},
+        Case{2, 2, SedsObjective::kMse, true, true, true}),
     CaseName);
 
 TEST(SedsParametersTest, EveryParameterVectorIsStable) {
