@@ -145,6 +145,10 @@ TEST(LearnRealDataCliTest, LearnsEvaluatesAndRollsOutAModelOfRecordings) {
       dir);
   ASSERT_EQ(learn.exit_code, 0) << learn.out << learn.err;
   EXPECT_NE(learn.out.find("cross-validation"), std::string::npos) << learn.out;
+  // By default K and the gating are chosen together, by the floor score.
+  EXPECT_NE(learn.out.find("score floor"), std::string::npos) << learn.out;
+  EXPECT_NE(learn.out.find("K=3 optimised"), std::string::npos) << learn.out;
+  EXPECT_NE(learn.out.find("kernel-regression floor"), std::string::npos) << learn.out;
   const auto json = dir / "eval.json";
   const CliResult ev = RunCli(
       "ds evaluate " + model.string() + " --demos " + (dir / "test.csv").string() + " --train " +
@@ -233,8 +237,10 @@ TEST(LearnRealDataCliTest, AnLpvDsModelIsLearnedVerifiedEvaluatedAndRolledOut) {
   EXPECT_NE(roll.out.find("converged after"), std::string::npos) << roll.out;
 
   const auto bad = dir / "bad.h5";
-  for (const char* flags : {"--method dmp", "--method lpv --clustering kmeans",
-                            "--method lpv --cv-score dtw", "--method lpv --lyapunov none"}) {
+  for (const char* flags :
+       {"--method dmp", "--method lpv --clustering kmeans", "--method lpv --cv-score dtw",
+        "--method lpv --lyapunov none", "--optimize-gating --fixed-gating", "--speed-weighting -1",
+        "--floor-tolerance -0.1"}) {
     const CliResult r = RunCli(
         "learn seds --demos " + (dir / "train.csv").string() + " " + flags + " -o " + bad.string(),
         dir);
