@@ -1,9 +1,8 @@
 #pragma once
 // Learns a SEDS model from demonstrations: per-demo subsampling, EM on the
 // joint (x, xdot) data (K given, or chosen by cross-validation on held-out
-// demos: the smallest K whose held-out velocity RMSE is within 1 % of the
-// lowest), a stable initial guess
-// projected from it, then
+// demos with the score of ds_cross_validation.h, optionally together with the
+// gating: fixed or optimised), a stable initial guess projected from it, then
 // NLopt L-BFGS with analytic gradients over a parametrisation whose every
 // point satisfies A_k + A_k^T <= -2 margin I. The result is globally
 // asymptotically stable at x* by construction, whatever the optimiser does.
