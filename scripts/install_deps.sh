@@ -10,6 +10,14 @@ packages=(
   libcli11-dev nlohmann-json3-dev libgtest-dev libgmock-dev libbenchmark-dev
   libmujoco-dev libembree-dev liborocos-kdl-dev libcairo2-dev libpng-dev
   libopencv-contrib-dev libcgal-dev clang-format clang libclang-rt-14-dev
+  # ROS 1 (ros/): roscpp, rosbag, tf2, actionlib, the message packages, the
+  # message generators, roscore/roslaunch and rostest.
+  libroscpp-dev librosbag-dev libtf2-ros-dev libactionlib-dev
+  libstd-msgs-dev libgeometry-msgs-dev libsensor-msgs-dev libtrajectory-msgs-dev
+  libvisualization-msgs-dev libactionlib-msgs-dev libpcl-msgs-dev libtf2-msgs-dev
+  ros-std-msgs ros-geometry-msgs ros-sensor-msgs ros-trajectory-msgs ros-visualization-msgs
+  ros-actionlib-msgs ros-message-generation python3-genmsg python3-gencpp catkin
+  python3-rosmaster python3-roslaunch python3-rostest python3-rosbag python3-rostopic
 )
 
 missing=()

@@ -328,6 +328,18 @@ std::string ExperimentSummary::ToJson(const ExperimentOptions& options) const {
   return nlohmann::json({{"summary", summary}, {"episodes", eps}}).dump(2);
 }
 
+ExperimentEpisode DrawExperimentEpisode(const ExperimentOptions& options, int k) {
+  KG_CHECK_ARG(!options.objects.empty(), "no objects");
+  KG_CHECK_ARG(k >= 0, "episode index must not be negative, got ", k);
+  std::seed_seq seq{options.seed, static_cast<unsigned>(k)};
+  ExperimentEpisode e;
+  e.rng.seed(seq);
+  e.object = options.objects[k % options.objects.size()];
+  e.seed = static_cast<unsigned>(e.rng());
+  e.pushed = std::uniform_real_distribution<double>(0.0, 1.0)(e.rng) < options.push_fraction;
+  return e;
+}
+
 ExperimentSummary RunExperiment(GraspPipeline& pipeline, const ExperimentOptions& options,
                                 const ExperimentProgress& progress) {
   std::string why;
@@ -348,12 +360,13 @@ ExperimentSummary RunExperiment(GraspPipeline& pipeline, const ExperimentOptions
   for (FailureCause c : AllFailureCauses()) sum.failure_causes[ToString(c)] = 0;
   std::vector<double> capture, seg, det, sel, perc, perc_cpu, reach, close, lift, hold, wall;
   for (int k = 0; k < options.trials; ++k) {
-    std::seed_seq seq{options.seed, static_cast<unsigned>(k)};
-    std::mt19937 rng(seq);
+    ExperimentEpisode setup = DrawExperimentEpisode(options, k);
+    std::mt19937& rng = setup.rng;
     EpisodeRecord rec;
     rec.index = k;
-    rec.object = options.objects[k % options.objects.size()];
-    rec.seed = static_cast<unsigned>(rng());
+    rec.object = setup.object;
+    rec.seed = setup.seed;
+    rec.pushed = setup.pushed;
     std::vector<SceneObject> distractors;
     if (distractor_set) {
       std::mt19937 draw(rec.seed ^ kDistractorSeedMix);
@@ -363,7 +376,6 @@ ExperimentSummary RunExperiment(GraspPipeline& pipeline, const ExperimentOptions
     const Scene scene =
         RandomReachableScene(pipeline, {rec.object}, options, rec.seed, distractors);
     SimEpisodeOptions episode = options.episode;
-    rec.pushed = std::uniform_real_distribution<double>(0.0, 1.0)(rng) < options.push_fraction;
     if (rec.pushed) episode.push = options.push;
     if (!options.faults.empty()) {
       // The faults' own stream: the episode's other draws are those of a fault-free run.

@@ -19,6 +19,7 @@
 #include <cstdint>
 #include <functional>
 #include <map>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -140,6 +141,20 @@ struct ExperimentSummary {
   // failure_causes, detection_accuracy, median_perception_ms, stages, ...}, "episodes": [...]}.
   std::string ToJson(const ExperimentOptions& options) const;
 };
+
+// The draws that set episode k of the experiment up: its object
+// (objects[k % size]), its seed (the scene's placement and camera noise) and
+// whether it is pushed, from a generator seeded by (options.seed, k); the
+// generator then feeds the episode (push direction, the pipeline's IK).
+// A run of the episodes elsewhere (over ROS) draws them the same way.
+struct ExperimentEpisode {
+  std::string object;
+  unsigned seed = 0;
+  bool pushed = false;
+  std::mt19937 rng;  // continues into the episode
+};
+// Throws kg::ArgumentError for an empty object list or a negative k.
+ExperimentEpisode DrawExperimentEpisode(const ExperimentOptions& options, int k);
 
 // A random scene of `objects` (names in the pipeline's library) on the
 // experiment's table, placed where at least one grasp of each object is
