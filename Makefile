@@ -5,12 +5,14 @@
 #   make bench  install, build, run every benchmark (figures to out/bench/)
 #   make check-sanitize  build with ASan + UBSan (clang) and run the whole test suite
 #   make fuzz   build the libFuzzer targets (clang) and run each for FUZZ_SECONDS
+#   make ros-demo  install, build, run 20 episodes over ROS (roscore of its own) and the
+#               same episodes in-process, print both
 BUILD ?= build
 JOBS ?= $(shell nproc)
 KGRASP := $(BUILD)/kgrasp
 OUT ?= out
 
-.PHONY: all deps configure build test check-sanitize demo bench fuzz clean
+.PHONY: all deps configure build test check-sanitize demo bench fuzz ros-demo clean
 FUZZ_SECONDS ?= 60
 
 all: build
@@ -37,6 +39,9 @@ bench: build
 
 check-sanitize: deps
 	./scripts/check_sanitize.sh
+
+ros-demo: build
+	./scripts/ros_demo.sh $(KGRASP) $(OUT)
 
 fuzz: deps
 	./scripts/fuzz.sh $(FUZZ_SECONDS) $(OUT)/fuzz

@@ -9,11 +9,11 @@
 #include <sstream>
 
 #include "ros/conversions/pose_conversion.h"
+#include "ros/conversions/topics.h"
 #include "ros/hardware/lockstep_clock.h"
 #include "ros/hardware/ros_arm.h"
 #include "ros/hardware/ros_camera.h"
 #include "ros/hardware/ros_gripper.h"
-#include "ros/hardware/topics.h"
 #include "runtime/arm/kuka_lwr4.h"
 #include "runtime/common/error.h"
 #include "runtime/pipeline/reach_generator.h"

@@ -9,7 +9,7 @@
 #include "ros/conversions/cloud_conversion.h"
 #include "ros/conversions/joint_state_conversion.h"
 #include "ros/conversions/pose_conversion.h"
-#include "ros/hardware/topics.h"
+#include "ros/conversions/topics.h"
 #include "ros/hardware/wait.h"
 #include "runtime/common/error.h"
 

@@ -5,7 +5,7 @@
 #include "ros/conversions/cloud_conversion.h"
 #include "ros/conversions/detection_conversion.h"
 #include "ros/conversions/detection_markers.h"
-#include "ros/hardware/topics.h"
+#include "ros/conversions/topics.h"
 #include "runtime/common/error.h"
 #include "runtime/perception/ppf_model_folder.h"
 

@@ -10,7 +10,7 @@
 #include "ros/conversions/cloud_conversion.h"
 #include "ros/conversions/joint_state_conversion.h"
 #include "ros/conversions/pose_conversion.h"
-#include "ros/hardware/topics.h"
+#include "ros/conversions/topics.h"
 #include "runtime/arm/kuka_lwr4.h"
 #include "runtime/common/error.h"
 #include "runtime/pipeline/reach_generator.h"

@@ -6,7 +6,9 @@
 //      target that library's CMake target links, directly or through others
 //      (build/kg_targets.txt, written by kg_write_target_manifest);
 //   4. that no runtime library links, even indirectly, an optimiser, a
-//      renderer, a simulator, a mesh importer or PCL's VTK-based io.
+//      renderer, a simulator, a mesh importer or PCL's VTK-based io;
+//   5. that no file outside ros/ (and its tests, tests/ros) includes a ROS
+//      header: the core builds and tests without ROS.
 // A forbidden #include or link fails one of these tests, naming the file and
 // line or the chain of targets.
 
@@ -37,7 +39,9 @@ const std::map<std::string, std::set<std::string>> kAllowed = {
     {"sim", {"sim", "runtime"}},
     {"bench", {"bench", "runtime", "sim", "learn", "grasp_db", "models", "viz"}},
     {"cli", {"cli", "runtime", "sim", "bench", "learn", "grasp_db", "models", "viz"}},
-    {"tests", {"tests", "cli", "runtime", "sim", "bench", "learn", "grasp_db", "models", "viz"}},
+    {"ros", {"ros", "runtime", "sim", "bench"}},
+    {"tests",
+     {"tests", "cli", "ros", "runtime", "sim", "bench", "learn", "grasp_db", "models", "viz"}},
 };
 
 // Libraries no runtime target may link, directly or through another target.
@@ -214,6 +218,31 @@ TEST(LayeringTest, EveryIncludedHeaderIsALinkedTarget) {
     }
   }
   EXPECT_GT(checked, 400);
+}
+
+TEST(LayeringTest, OnlyRosIncludesRos) {
+  const fs::path root = KG_SOURCE_DIR;
+  const std::regex ros_re(
+      R"(^\s*#\s*include\s*<(ros|rosbag|tf2|tf2_ros|actionlib|actionlib_msgs|std_msgs|)"
+      R"(geometry_msgs|sensor_msgs|trajectory_msgs|visualization_msgs|kgrasp_msgs)/)");
+  int files = 0;
+  for (const auto& [top, allowed] : kAllowed) {
+    if (top == "ros" || !fs::is_directory(root / top)) continue;
+    for (const auto& entry : fs::recursive_directory_iterator(root / top)) {
+      const std::string ext = entry.path().extension().string();
+      if (!entry.is_regular_file() || (ext != ".h" && ext != ".cc")) continue;
+      const std::string rel = fs::relative(entry.path(), root).string();
+      if (rel.rfind("tests/ros/", 0) == 0) continue;
+      ++files;
+      std::ifstream in(entry.path());
+      std::string text;
+      for (int line = 1; std::getline(in, text); ++line) {
+        EXPECT_FALSE(std::regex_search(text, ros_re))
+            << rel << ":" << line << ": only ros/ may include ROS: " << text;
+      }
+    }
+  }
+  EXPECT_GT(files, 500);
 }
 
 TEST(LayeringTest, RuntimeLibrariesLinkNoHeavyLibrary) {
