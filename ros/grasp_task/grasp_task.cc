@@ -141,6 +141,7 @@ kgrasp_msgs::EpisodeResult ToEpisodeMessage(const TaskEpisode& e) {
   if (r.target >= 0) m.object = r.perception.detections[r.target].object;
   m.perception_ms = r.perception_ms;
   m.cloud_to_command_ms = e.link.cloud_to_command_ms;
+  m.ros_added_ms = e.link.ros_added_ms;
   for (const StageRecord& s : r.stages) m.stages.push_back(ToStageMessage(s));
   return m;
 }

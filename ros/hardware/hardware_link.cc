@@ -56,6 +56,7 @@ void HardwareLink::BeginEpisode() {
   pending_stages_.clear();
   cloud_.reset();
   cloud_receipt_s_ = -1.0;
+  frame_ms_ = calls_ms_ = 0.0;
   const std::uint64_t j = joint_states_, g = gripper_states_;
   SpinUntil(
       queue_, [&] { return joint_states_ > j && gripper_states_ > g; }, options_.timeout,
@@ -84,6 +85,7 @@ void HardwareLink::OnGripperState(const kgrasp_msgs::GripperState::ConstPtr& msg
 void HardwareLink::OnCloud(const ros::MessageEvent<const sensor_msgs::PointCloud2>& event) {
   cloud_ = event.getConstMessage();
   cloud_receipt_s_ = event.getReceiptTime().toSec();
+  callback_s_ = ros::WallTime::now().toSec();
   ++timings_.frames;
 }
 
@@ -98,6 +100,7 @@ void HardwareLink::OnCameraInfo(const sensor_msgs::CameraInfo::ConstPtr& msg) {
 }
 
 void HardwareLink::CommandArm(const JointVector& q) {
+  const double t0 = ros::WallTime::now().toSec();
   trajectory_msgs::JointTrajectory cmd;
   const auto& names = ArmJointNames();
   cmd.joint_names.assign(names.begin(), names.end());
@@ -107,16 +110,23 @@ void HardwareLink::CommandArm(const JointVector& q) {
   command_pub_.publish(cmd);
   ++arm_commands_;
   if (timings_.cloud_to_command_ms < 0 && cloud_receipt_s_ >= 0) {
-    timings_.cloud_to_command_ms = 1000.0 * (ros::WallTime::now().toSec() - cloud_receipt_s_);
+    const double t1 = ros::WallTime::now().toSec();
+    timings_.cloud_to_command_ms = 1000.0 * (t1 - cloud_receipt_s_);
+    timings_.ros_added_ms = frame_ms_ + calls_ms_ + 1000.0 * (t1 - t0);
+    timings_.dispatch_ms = dispatch_ms_;
+    timings_.conversion_ms = conversion_ms_;
   }
 }
 
 void HardwareLink::SendGripperGoal(double width, double force) {
+  const auto t0 = std::chrono::steady_clock::now();
   kgrasp_msgs::GripperCommandGoal goal;
   goal.width = width;
   goal.force = force;
   gripper_client_->sendGoal(goal);
   ++gripper_goals_;
+  calls_ms_ +=
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 }
 
 void HardwareLink::Capture(PointCloud& cloud) {
@@ -129,7 +139,7 @@ void HardwareLink::Capture(PointCloud& cloud) {
       "a point cloud on " + nh_.resolveName(kCloudTopic));
   const auto t0 = std::chrono::steady_clock::now();
   FromRosCloud(*cloud_, nh_.resolveName(kCloudTopic), cloud);
-  timings_.conversion_ms =
+  conversion_ms_ =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   const std::string& frame = cloud_->header.frame_id;
   try {
@@ -139,6 +149,9 @@ void HardwareLink::Capture(PointCloud& cloud) {
     throw InputError(nh_.resolveName(kCloudTopic) + ": no transform from " + frame + " to " +
                      kWorldFrame + ": " + e.what());
   }
+  frame_ms_ = 1000.0 * (ros::WallTime::now().toSec() - cloud_receipt_s_);
+  dispatch_ms_ = 1000.0 * (callback_s_ - cloud_receipt_s_);
+  calls_ms_ = 0.0;
 }
 
 void HardwareLink::Step(double dt) {

@@ -45,8 +45,14 @@ struct LinkTimings {
   double cloud_to_command_ms = -1;  // the arrival (receipt by the transport) of the last cloud
                                     // before the episode's first arm command, to that command
                                     // (< 0: no command)
-  double conversion_ms = 0;         // PointCloud2 -> kg::PointCloud of that cloud
-  int frames = 0;                   // clouds received in the episode
+  // Of it, the time ROS adds: from the receipt to the frame handed to the
+  // core (callback dispatch, deserialisation, conversion, tf), plus the
+  // gripper goals and the arm command sent until then (the rest is the
+  // core's: perception, selection, the reach's start).
+  double ros_added_ms = -1;
+  double dispatch_ms = 0;    // of it, the receipt to the callback (deserialisation, scheduling)
+  double conversion_ms = 0;  // PointCloud2 -> kg::PointCloud of that cloud
+  int frames = 0;            // clouds received in the episode
 };
 
 class HardwareLink {
@@ -112,6 +118,11 @@ class HardwareLink {
   Pose X_WC_ = Pose::Identity();
   sensor_msgs::PointCloud2::ConstPtr cloud_;  // the last cloud, until Capture takes it
   double cloud_receipt_s_ = -1.0;  // system time the transport received the last cloud (< 0: none)
+  double callback_s_ = -1.0;       // system time the last cloud's callback ran
+  double dispatch_ms_ = 0.0;       // the last cloud's receipt to its callback
+  double conversion_ms_ = 0.0;     // the last cloud's conversion
+  double frame_ms_ = 0.0;          // the last cloud's receipt to its frame handed to the core
+  double calls_ms_ = 0.0;          // sending goals and commands since that frame
   std::uint64_t arm_commands_ = 0, gripper_goals_ = 0;
   std::vector<kgrasp_msgs::StageTiming> pending_stages_;
   LinkTimings timings_;

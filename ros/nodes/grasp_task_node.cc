@@ -9,11 +9,13 @@
 #include <ros/ros.h>
 
 #include <algorithm>
+#include <cstddef>
 #include <cstdio>
 #include <exception>
 #include <vector>
 
 #include "ros/grasp_task/grasp_task.h"
+#include "runtime/common/huge_page_heap.h"
 
 namespace {
 
@@ -26,6 +28,12 @@ double Quantile(std::vector<double> v, double q) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // Every camera frame is a 4.9 MB message (the transport's buffer, the
+  // deserialised message, the converted cloud): on this VM each first touch
+  // of a 4 KiB page costs about 20 us, 25-70 ms a frame when the allocator
+  // hands fresh mappings out. The heap is grown once on huge pages and freed
+  // blocks are reused (it never shrinks: the node's working set is bounded).
+  kg::ReserveHugePageHeap(std::size_t{256} << 20);
   ros::init(argc, argv, "grasp_task");
   ros::NodeHandle nh, params("~");
   kg::ros_bridge::GraspTaskOptions options;
@@ -44,20 +52,21 @@ int main(int argc, char** argv) {
       successes += e.success;
       if (e.link.cloud_to_command_ms >= 0) {
         latency.push_back(e.link.cloud_to_command_ms);
-        added.push_back(e.link.cloud_to_command_ms - e.pipeline.perception_ms);
+        added.push_back(e.link.ros_added_ms);
         conversion.push_back(e.link.conversion_ms);
       }
       std::printf(
           "episode %3d %-10s %-7s %-22s cloud->command %6.1f ms (core perception %5.1f, "
-          "conversion %4.1f)  %s\n",
+          "ROS added %5.2f: dispatch %5.2f, conversion %4.2f)  %s\n",
           k, e.object.c_str(), e.success ? "SUCCESS" : "FAILURE", e.cause.c_str(),
-          e.link.cloud_to_command_ms, e.pipeline.perception_ms, e.link.conversion_ms,
-          e.detail.c_str());
+          e.link.cloud_to_command_ms, e.pipeline.perception_ms, e.link.ros_added_ms,
+          e.link.dispatch_ms, e.link.conversion_ms, e.detail.c_str());
       std::fflush(stdout);
     }
     std::printf(
         "over ROS: %d/%d succeeded (%.1f %%); cloud arrival -> first arm command median %.1f ms, "
-        "p95 %.1f ms; of it not the core's perception (ROS added) median %.2f ms, p95 %.2f ms; "
+        "p95 %.1f ms; of it ROS added (receipt to frame, goals and command sent) median %.2f ms, "
+        "p95 %.2f ms; "
         "cloud conversion median %.2f ms\n",
         successes, episodes, 100.0 * successes / std::max(1, episodes), Quantile(latency, 0.5),
         Quantile(latency, 0.95), Quantile(added, 0.5), Quantile(added, 0.95),

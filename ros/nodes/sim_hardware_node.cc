@@ -6,11 +6,19 @@
 
 #include <ros/ros.h>
 
+#include <cstddef>
 #include <exception>
 
 #include "ros/sim_hardware/sim_hardware.h"
+#include "runtime/common/huge_page_heap.h"
 
 int main(int argc, char** argv) {
+  // Every camera frame is a 4.9 MB message (the transport's buffer, the
+  // deserialised message, the converted cloud): on this VM each first touch
+  // of a 4 KiB page costs about 20 us, 25-70 ms a frame when the allocator
+  // hands fresh mappings out. The heap is grown once on huge pages and freed
+  // blocks are reused (it never shrinks: the node's working set is bounded).
+  kg::ReserveHugePageHeap(std::size_t{256} << 20);
   ros::init(argc, argv, "sim_hardware");
   ros::NodeHandle nh, params("~");
   kg::ros_bridge::SimHardwareOptions options;

@@ -8,6 +8,7 @@
 #include <kgrasp_msgs/DetectionArray.h>
 #include <kgrasp_msgs/EpisodeResult.h>
 #include <kgrasp_msgs/ResetEpisode.h>
+#include <ros/callback_queue.h>
 #include <ros/ros.h>
 #include <sensor_msgs/JointState.h>
 #include <sensor_msgs/PointCloud2.h>
@@ -15,6 +16,7 @@
 
 #include <chrono>
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <thread>
 
