@@ -2,7 +2,7 @@
      simulated Xtion, LWR 4 and WSG 50, in lock step), perception (detections
      and markers of every frame) and grasp_task (the episodes; the launch ends
      when it does). The episodes are those of
-     `kgrasp experiment --objects $(arg objects) --seed $(arg seed)`. -->
+     kgrasp experiment on the same objects and seed. -->
 <launch>
   <arg name="bundles" />
   <arg name="objects" default="[mug, wine_glass]" />
