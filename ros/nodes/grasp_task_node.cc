@@ -71,6 +71,9 @@ int main(int argc, char** argv) {
         successes, episodes, 100.0 * successes / std::max(1, episodes), Quantile(latency, 0.5),
         Quantile(latency, 0.95), Quantile(added, 0.5), Quantile(added, 0.95),
         Quantile(conversion, 0.5));
+    // The publisher's queue goes out on roscpp's threads: give the last
+    // result time to leave before the process ends.
+    ros::WallDuration(0.5).sleep();
     return successes == episodes ? 0 : 4;
   } catch (const std::exception& e) {
     ROS_FATAL("grasp_task: %s", e.what());

@@ -134,10 +134,12 @@ TEST_F(RosNodesTest, FullEpisodeOverRosSucceeds) {
       ros_bridge::kEpisodeResultTopic, 1,
       [&](const kgrasp_msgs::EpisodeResult::ConstPtr& m) { result = m; });
   auto task = StartNode("grasp_task", {"_episodes:=1"});
-  const int status = task->Wait(240);
+  // The result arrives while grasp_task runs (it exits after the episode).
+  ASSERT_TRUE(SpinUntil([&] { return result != nullptr; }, 240))
+      << task->LogText() << sim->LogText();
+  const int status = task->Wait(30);
   ASSERT_NE(status, -2) << "grasp_task still running:\n" << task->LogText() << sim->LogText();
   EXPECT_EQ(status, 0) << task->LogText() << sim->LogText();
-  ASSERT_TRUE(SpinUntil([&] { return result != nullptr; }, 10)) << task->LogText();
   EXPECT_TRUE(result->success) << result->cause << ": " << result->detail;
   EXPECT_EQ(result->object, "mug");
   EXPECT_GT(result->cloud_to_command_ms, 0.0);
