@@ -119,6 +119,7 @@ std::string MeshPreparationOptions::ToJson() const {
                 {"symmetry_tolerance_rel", frame.symmetry_tolerance_rel},
                 {"symmetry_tolerance_min", frame.symmetry_tolerance_min},
                 {"symmetry_max_outliers", frame.symmetry_max_outliers},
+                {"symmetry_decision_factor", frame.symmetry_decision_factor},
                 {"ambiguous_depth_rel", frame.ambiguous_depth_rel},
                 {"seed", frame.seed}};
   return j.dump();
@@ -169,6 +170,8 @@ std::string MeshPreparationReport::ToJson() const {
                 {"symmetry_given", f.symmetry_given},
                 {"symmetry_outliers", f.symmetry_outliers},
                 {"symmetry_tolerance_m", f.symmetry_tolerance},
+                {"symmetry_outliers_wide", f.symmetry_outliers_wide},
+                {"symmetry_tolerance_wide_m", f.symmetry_tolerance_wide},
                 {"up_given", f.up_given},
                 {"up_ambiguous", f.up_ambiguous},
                 {"depth_top_m", f.depth_top},

@@ -91,23 +91,32 @@ AxisFit FitAxis(const Surflets& s, const Axis& start, double diagonal) {
   return fit;
 }
 
-// Points in a hash grid of `cell` metres: is there one within `cell` of q?
+// Points in a hash grid of `cell` metres: the distance from q to the nearest
+// one, when it lies within `cell`.
 class PointGrid {
  public:
   PointGrid(const Eigen::Matrix3Xd& points, double cell) : points_(points), cell_(cell) {
     for (Eigen::Index i = 0; i < points.cols(); ++i) cells_[Key(Cell(points.col(i)))].push_back(i);
   }
-  bool HasNeighbour(const Eigen::Vector3d& q) const {
+  // Infinity when no point lies within the cell size.
+  double NearestWithinCell(const Eigen::Vector3d& q) const {
     const Eigen::Array3i c = Cell(q);
+    double best = cell_ * cell_;
+    bool any = false;
     for (int dx = -1; dx <= 1; ++dx)
       for (int dy = -1; dy <= 1; ++dy)
         for (int dz = -1; dz <= 1; ++dz) {
           const auto it = cells_.find(Key(c + Eigen::Array3i(dx, dy, dz)));
           if (it == cells_.end()) continue;
-          for (Eigen::Index i : it->second)
-            if ((points_.col(i) - q).squaredNorm() <= cell_ * cell_) return true;
+          for (Eigen::Index i : it->second) {
+            const double d2 = (points_.col(i) - q).squaredNorm();
+            if (d2 <= best) {
+              best = d2;
+              any = true;
+            }
+          }
         }
-    return false;
+    return any ? std::sqrt(best) : std::numeric_limits<double>::infinity();
   }
 
  private:
@@ -124,19 +133,29 @@ class PointGrid {
   std::unordered_map<std::int64_t, std::vector<Eigen::Index>> cells_;
 };
 
-// Fraction of `queries` turned about `axis` by 7 angles that land farther
-// than the grid's cell from the surface.
-double SymmetryOutliers(const Eigen::Matrix3Xd& queries, const PointGrid& grid, const Axis& axis) {
-  std::int64_t off = 0, total = 0;
+// Fractions of `queries` turned about `axis` by 7 angles that land farther
+// than `tolerance` and than the grid's cell (the wide tolerance) from the
+// surface.
+struct TurnedMisses {
+  double beyond_tolerance = 0;
+  double beyond_wide = 0;
+};
+
+TurnedMisses SymmetryOutliers(const Eigen::Matrix3Xd& queries, const PointGrid& grid,
+                              const Axis& axis, double tolerance) {
+  std::int64_t off = 0, far = 0, total = 0;
   for (int k = 1; k <= 7; ++k) {
     const Eigen::Matrix3d R = AxisAngle(axis.a, 2.0 * M_PI * k / 8.0 + 0.1);
     for (Eigen::Index i = 0; i < queries.cols(); ++i) {
       const Eigen::Vector3d q = axis.c + R * (queries.col(i) - axis.c);
-      off += grid.HasNeighbour(q) ? 0 : 1;
+      const double d = grid.NearestWithinCell(q);
+      off += d > tolerance ? 1 : 0;
+      far += std::isinf(d) ? 1 : 0;
       ++total;
     }
   }
-  return static_cast<double>(off) / static_cast<double>(total);
+  return {static_cast<double>(off) / static_cast<double>(total),
+          static_cast<double>(far) / static_cast<double>(total)};
 }
 
 // Heights along `axis` of the lowest and highest vertex, and how deep the
@@ -191,6 +210,8 @@ bool ObjectFrameOptions::IsValid(std::string* error) const {
   if (!(symmetry_tolerance_min >= 0.0)) return fail("symmetry_tolerance_min must be >= 0");
   if (!(symmetry_max_outliers > 0.0 && symmetry_max_outliers < 1.0))
     return fail("symmetry_max_outliers must be in (0, 1)");
+  if (!(symmetry_decision_factor >= 1.0 && symmetry_decision_factor <= 10.0))
+    return fail("symmetry_decision_factor must be in [1, 10]");
   if (!(ambiguous_depth_rel >= 0.0 && ambiguous_depth_rel < 1.0))
     return fail("ambiguous_depth_rel must be in [0, 1)");
   return true;
@@ -202,8 +223,9 @@ std::string ObjectFrameResult::BriefReport() const {
   s << "axis (" << axis_F.x() << " " << axis_F.y() << " " << axis_F.z() << ") in the file, fit "
     << 1e3 * fit_residual << " mm RMS over " << 100 * fit_inliers << "% of the surface\n"
     << "  symmetry " << ToString(symmetry) << (symmetry_given ? " (given)" : " (detected)") << ": "
-    << 100 * symmetry_outliers << "% of the surface turned about the axis misses it by more than "
-    << 1e3 * symmetry_tolerance << " mm\n"
+    << 100 * symmetry_outliers_wide << "% of the surface turned about the axis misses it by more "
+    << "than " << 1e3 * symmetry_tolerance_wide << " mm (" << 100 * symmetry_outliers
+    << "% by more than " << 1e3 * symmetry_tolerance << " mm)\n"
     << "  up       "
     << (up_given       ? "given"
         : up_ambiguous ? "ambiguous (both ends closed: the "
@@ -243,11 +265,13 @@ ObjectFrameResult FindObjectFrame(const TriangleMesh& mesh, const ObjectFrameOpt
   const double spacing = std::sqrt(SurfaceArea(mesh) / static_cast<double>(dense.size()));
   const double tol = std::max(
       {options.symmetry_tolerance_rel * diagonal, options.symmetry_tolerance_min, 1.5 * spacing});
-  const PointGrid grid(dense.points, tol);
+  const double wide = options.symmetry_decision_factor * tol;
+  const PointGrid grid(dense.points, wide);
 
   ObjectFrameResult out;
   out.symmetry_tolerance = tol;
   double best = std::numeric_limits<double>::infinity();
+  TurnedMisses best_misses;
   AxisFit chosen;
   for (const Eigen::Vector3d& a0 : candidates) {
     AxisFit f = FitAxis(fit, Axis{centroid, a0}, diagonal);
@@ -255,16 +279,19 @@ ObjectFrameResult FindObjectFrame(const TriangleMesh& mesh, const ObjectFrameOpt
       // The object has no axis near the given up direction: use it as it is.
       f.axis = Axis{centroid, *options.up_F};
     }
-    const double outliers = SymmetryOutliers(fit.points, grid, f.axis);
-    if (outliers < best) {
-      best = outliers;
+    const TurnedMisses misses = SymmetryOutliers(fit.points, grid, f.axis, tol);
+    if (misses.beyond_tolerance < best) {
+      best = misses.beyond_tolerance;
+      best_misses = misses;
       chosen = f;
     }
   }
   out.fit_residual = chosen.residual;
   out.fit_inliers = chosen.inliers;
-  out.symmetry_outliers = best;
-  out.symmetric = best < options.symmetry_max_outliers;
+  out.symmetry_outliers = best_misses.beyond_tolerance;
+  out.symmetry_outliers_wide = best_misses.beyond_wide;
+  out.symmetry_tolerance_wide = wide;
+  out.symmetric = best_misses.beyond_wide < options.symmetry_max_outliers;
   out.symmetry_given = options.symmetry.has_value();
   out.symmetry =
       options.symmetry.value_or(out.symmetric ? Symmetry::kContinuousZ : Symmetry::kNone);

@@ -11,9 +11,14 @@
 //    and the point c, Tukey weights; a handle or a scan's noise is
 //    down-weighted, not fitted).
 // 3. Rotational symmetry about the fitted axis: the surface turned by 7
-//    angles about it must land on itself; the fraction of turned samples
-//    farther than the tolerance from the surface decides (the symmetric
-//    candidate with the smallest fraction wins).
+//    angles about it must land on itself. The candidate whose turned samples
+//    miss the surface by more than the tolerance least often wins; the
+//    fraction that misses by more than symmetry_decision_factor x the
+//    tolerance decides. A scan's noise, a slightly oval rim or a small axis
+//    error move the turned surface by about the tolerance (2.9 % of the YCB
+//    cup's turned samples miss by more than 2.5 mm), a handle or a spout by
+//    centimetres: the wide count keeps the two apart by a margin, where one
+//    threshold near the noise would flip between two scans of one cup.
 // 4. Which end is up: the opening of a cup, bowl, glass or plate faces up: the
 //    end whose surface near the axis lies deeper inside the object's extent.
 //    When both ends are closed (a can) the file's own direction is kept and
@@ -38,7 +43,9 @@ struct ObjectFrameOptions {
   double symmetry_tolerance_rel =
       0.015;  // x diagonal: a turned sample this close lands on the surface
   double symmetry_tolerance_min = 0.0025;  // metres: never tighter (a scan's noise and roundness)
-  double symmetry_max_outliers = 0.03;     // symmetric when fewer turned samples miss the surface
+  double symmetry_max_outliers = 0.03;     // symmetric when fewer turned samples miss the
+                                           // surface by more than the wide tolerance:
+  double symmetry_decision_factor = 2.0;   // x the tolerance
   double ambiguous_depth_rel = 0.05;       // x height: ends whose depths differ less are alike
   std::uint32_t seed = 1;                  // surface sampling
   bool IsValid(std::string* error) const;
@@ -51,9 +58,11 @@ struct ObjectFrameResult {
   double axis_offset = 0;         // metres: distance of the axis from the file origin
   double fit_residual = 0;        // metres: RMS of the fit's residual over its inliers
   double fit_inliers = 0;         // fraction of the surflets the fit kept
-  double symmetry_outliers = 0;   // fraction of turned samples off the surface (about the axis)
+  double symmetry_outliers = 0;   // fraction of turned samples farther than the tolerance
   double symmetry_tolerance = 0;  // metres
-  bool symmetric = false;         // detected (symmetry_outliers < symmetry_max_outliers)
+  double symmetry_outliers_wide = 0;    // fraction farther than the wide tolerance (decides)
+  double symmetry_tolerance_wide = 0;   // metres, symmetry_decision_factor x the tolerance
+  bool symmetric = false;               // detected (symmetry_outliers_wide < symmetry_max_outliers)
   Symmetry symmetry = Symmetry::kNone;  // the one to use: given, or detected
   bool symmetry_given = false;
   bool up_given = false;

@@ -7,6 +7,8 @@
 
 #include <gtest/gtest.h>
 
+#include <random>
+
 #include "models/kitchenware.h"
 #include "models/mesh_export.h"
 #include "runtime/common/error.h"
@@ -62,6 +64,49 @@ TEST(ObjectFrame, AMugIsNotSymmetricButKeepsItsBodyAxis) {
   const Pose X = p.report.frame.X_OF * X_FO;
   EXPECT_GT(X.linear().col(2).z(), std::cos(2.0 * M_PI / 180.0)) << X.matrix();
   EXPECT_LT(X.translation().norm(), 2e-3) << X.translation().transpose();
+}
+
+// The object as a scanner gives it: its rim squeezed oval by `ovality` (x
+// wider and y narrower by that fraction) and every vertex moved by Gaussian
+// noise of `noise` metres, seeded.
+TriangleMesh Scanned(const TriangleMesh& mesh, double ovality, double noise, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> gauss(0.0, noise);
+  TriangleMesh out = mesh;
+  for (Eigen::Index v = 0; v < out.num_vertices(); ++v) {
+    out.vertices(0, v) *= 1.0 + ovality;
+    out.vertices(1, v) *= 1.0 - ovality;
+    for (int k = 0; k < 3; ++k) out.vertices(k, v) += gauss(rng);
+  }
+  return out;
+}
+
+// Scans of one cup differ by their noise and by how oval the cup was
+// squeezed: the decision must hold across them with a margin, not flip
+// at a threshold the noise reaches (the YCB cup: 2.9 % of its turned
+// surface misses it by more than the 2.5 mm tolerance; squeezed 4 % oval,
+// this cup misses by more than 2.5 mm in 3.9-4.8 % of its turned samples
+// and by more than 5 mm in none), and a handle must still make a mug
+// asymmetric by a margin (5.2 % beyond 5 mm).
+TEST(ObjectFrame, TheSymmetryDecisionHoldsAcrossScansOfACup) {
+  const KitchenObject cup = MakeKitchenObject("tapered_cup");
+  ObjectFrameOptions o;
+  for (double ovality : {0.0, 0.02, 0.04}) {
+    for (unsigned seed : {1u, 2u, 3u}) {
+      const ObjectFrameResult f = FindObjectFrame(Scanned(cup.mesh, ovality, 0.0004, seed), o);
+      EXPECT_TRUE(f.symmetric) << "ovality " << ovality << ", seed " << seed << "\n"
+                               << f.BriefReport();
+      EXPECT_LT(f.symmetry_outliers_wide, 0.5 * o.symmetry_max_outliers)
+          << "ovality " << ovality << ", seed " << seed << "\n"
+          << f.BriefReport();
+    }
+  }
+  const KitchenObject mug = MakeKitchenObject("mug");
+  for (unsigned seed : {1u, 2u}) {
+    const ObjectFrameResult f = FindObjectFrame(Scanned(mug.mesh, 0.01, 0.0004, seed), o);
+    EXPECT_FALSE(f.symmetric) << f.BriefReport();
+    EXPECT_GT(f.symmetry_outliers_wide, 1.3 * o.symmetry_max_outliers) << f.BriefReport();
+  }
 }
 
 TEST(ObjectFrame, AGivenUpAxisAndSymmetryAreKept) {
