@@ -37,8 +37,18 @@ FaceMax LipschitzFaceMax(const TriangleMesh& mesh,
     const Eigen::Vector3d a = mesh.corner(f, 0), b = mesh.corner(f, 1), c = mesh.corner(f, 2);
     double face = 0.0;
     Eigen::Vector3d face_argmax = a;
+    bool anchored = false;  // (last_p, last_v): the last point evaluated on this face
+    Eigen::Vector3d last_p = a;
+    double last_v = 0.0;
     auto eval = [&](const Eigen::Vector3d& p) {
+      if (anchored && last_v + (p - last_p).norm() <= face) {
+        ++out.skipped;
+        return;
+      }
       const double v = fn(p);
+      last_p = p;
+      last_v = v;
+      anchored = true;
       if (v > face) {
         face = v;
         face_argmax = p;

@@ -101,6 +101,9 @@ PieceFit MeasurePieceFit(const TriangleMesh& object, const std::vector<TriangleM
   auto outside = [&](const Eigen::Vector3d& p) {
     return fit.closed ? surface.OutsideDistance(p) : surface.Distance(p);
   };
+  auto signed_outside = [&](const Eigen::Vector3d& p) {
+    return fit.closed ? surface.SignedDistance(p) : surface.Distance(p);
+  };
   constexpr double kRefineAbove = 0.0015;  // metres
   ParallelFor(static_cast<int>(pieces.size()), threads, [&](int k) {
     const TriangleMesh& piece = pieces[k];
@@ -118,8 +121,8 @@ PieceFit MeasurePieceFit(const TriangleMesh& object, const std::vector<TriangleM
     }
     for (const Eigen::Vector3d& p : points) worst[k] = std::max(worst[k], outside(p));
     const FaceMax faces =
-        LipschitzFaceMax(piece, outside, options.face_spacing, options.fine_spacing, kRefineAbove,
-                         std::numeric_limits<double>::infinity());
+        LipschitzFaceMax(piece, signed_outside, options.face_spacing, options.fine_spacing,
+                         kRefineAbove, std::numeric_limits<double>::infinity());
     worst[k] = std::max(worst[k], faces.found);
     bound[k] = std::max(worst[k], faces.bound);
     tested[k] = static_cast<int>(points.size()) + faces.points;

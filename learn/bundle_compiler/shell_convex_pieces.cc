@@ -326,6 +326,10 @@ class Decomposer {
   double Outside(const Eigen::Vector3d& p) const {
     return closed_ ? surface_.OutsideDistance(p) : surface_.Distance(p);
   }
+  // Outside, signed: minus the depth inside a closed object.
+  double Signed(const Eigen::Vector3d& p) const {
+    return closed_ ? surface_.SignedDistance(p) : surface_.Distance(p);
+  }
 
   // The largest distance outside the object of the grid points on the
   // piece's faces (within kFinalFine / sqrt(2) of the faces' largest where
@@ -338,7 +342,7 @@ class Decomposer {
   Reached BoundedReach(const TriangleMesh& piece, std::uint64_t seed) const {
     const double tol = options_.split_tolerance;
     const FaceMax faces = LipschitzFaceMax(
-        piece, [&](const Eigen::Vector3d& p) { return Outside(p); }, kFinalCoarse, kFinalFine, tol,
+        piece, [&](const Eigen::Vector3d& p) { return Signed(p); }, kFinalCoarse, kFinalFine, tol,
         2 * tol);
     Reached out{faces.found, faces.argmax};
     std::mt19937 rng(static_cast<std::uint32_t>(seed ^ (seed >> 32)));

@@ -5,6 +5,7 @@
 #include <CGAL/AABB_triangle_primitive.h>
 #include <CGAL/Simple_cartesian.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <limits>
@@ -87,6 +88,10 @@ SurfaceQueries::Crossing SurfaceQueries::FirstCrossing(const Eigen::Vector3d& p,
 }
 
 double SurfaceQueries::OutsideDistance(const Eigen::Vector3d& p) const {
+  return std::max(0.0, SignedDistance(p));
+}
+
+double SurfaceQueries::SignedDistance(const Eigen::Vector3d& p) const {
   const K::Point_3 q = ToCgal(p);
   const auto [nearest, face] = impl_->tree.closest_point_and_primitive(q);
   const K::Vector_3 away = q - nearest;
@@ -94,10 +99,11 @@ double SurfaceQueries::OutsideDistance(const Eigen::Vector3d& p) const {
   if (d2 == 0.0) return 0.0;
   const K::Vector_3 normal = face->supporting_plane().orthogonal_vector();
   const double along = away * normal;
+  const double d = std::sqrt(d2);
   // Within 2.6 deg of the normal: the nearest point is inside the face.
   constexpr double kCos2 = 0.999 * 0.999;
-  if (along * along >= kCos2 * d2 * normal.squared_length()) return along > 0 ? std::sqrt(d2) : 0.0;
-  return IsInside(p) ? 0.0 : std::sqrt(d2);
+  if (along * along >= kCos2 * d2 * normal.squared_length()) return along > 0 ? d : -d;
+  return IsInside(p) ? -d : d;
 }
 
 }  // namespace kg

@@ -44,6 +44,10 @@ class SurfaceQueries {
   // parity test's own errors, at the cost of one nearest-point query for
   // most points.
   double OutsideDistance(const Eigen::Vector3d& p) const;
+  // The same query signed: OutsideDistance(p) outside, minus the distance to
+  // the surface inside (1-Lipschitz, so a point deep inside bounds its
+  // neighbours: face_grid.h skips them).
+  double SignedDistance(const Eigen::Vector3d& p) const;
 
  private:
   struct Impl;

@@ -64,5 +64,31 @@ TEST(FaceGrid, TheBoundHoldsAndTheFineGridIsUsedOnlyNearTheThreshold) {
   EXPECT_THROW(LipschitzFaceMax(t, fn, 0.001, 0.002, 0, 1), ArgumentError);
 }
 
+// Skipping the grid points that the last value evaluated bounds finds the
+// same largest value as evaluating every point (brute force over both
+// grids), for a signed distance (negative inside) whose peak lies between
+// grid points, and evaluates far fewer points.
+TEST(FaceGrid, SkippingBoundedPointsFindsWhatEveryPointFinds) {
+  const TriangleMesh t = OneTriangle({0, 0, 0}, {0.03, 0, 0}, {0.004, 0.025, 0.003});
+  const Eigen::Vector3d peak(0.00737, 0.00611, 0.0021);
+  // 1-Lipschitz, signed: positive within 2.5 mm of the peak, negative beyond.
+  auto fn = [&](const Eigen::Vector3d& p) { return 0.0025 - (p - peak).norm(); };
+  for (const double refine_above : {0.0, 1.0}) {
+    const FaceMax fast = LipschitzFaceMax(t, fn, 0.0008, 0.00025, refine_above, INFINITY);
+    double brute = 0.0;
+    int every = 0;
+    auto visit = [&](const Eigen::Vector3d& p) {
+      brute = std::max(brute, fn(p));
+      ++every;
+    };
+    VisitTriangleGrid(t.corner(0, 0), t.corner(0, 1), t.corner(0, 2), 0.0008, visit);
+    if (refine_above == 0.0)
+      VisitTriangleGrid(t.corner(0, 0), t.corner(0, 1), t.corner(0, 2), 0.00025, visit);
+    EXPECT_DOUBLE_EQ(fast.found, brute) << "refine_above " << refine_above;
+    EXPECT_EQ(fast.points + fast.skipped, every);
+    EXPECT_LT(fast.points, every / 2) << "refine_above " << refine_above;
+  }
+}
+
 }  // namespace
 }  // namespace kg
