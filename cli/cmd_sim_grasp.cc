@@ -59,6 +59,7 @@ nlohmann::json ResultJson(int k, const Grasp& g, const GraspTrialResult& r) {
           {"outcome", ToString(r.outcome)},
           {"lifted", r.lifted()},
           {"reason", r.reason},
+          {"yaw_deg", r.yaw * 180.0 / M_PI},
           {"lift_height_m", r.lift_height},
           {"object_rise_m", r.object_rise},
           {"pinch_slip_m", r.pinch_slip},

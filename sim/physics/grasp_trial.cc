@@ -113,6 +113,7 @@ bool GraspTrialOptions::IsValid(std::string* error) const {
     return fail("waypoint_spacing and max_joint_jump must be positive");
   if (!positive(lifted_fraction) || lifted_fraction > 1.0)
     return fail("lifted_fraction must be in (0, 1]");
+  if (yaw_samples < 1) return fail("yaw_samples must be at least 1");
   if (!ik.IsValid(&why)) return fail("ik: " + why);
   return true;
 }
@@ -164,29 +165,52 @@ GraspTrialResult RunGraspTrial(SimWorld& world, int object, const Grasp& grasp,
   SimGripper& gripper = world.gripper();
   world.StepFor(opt.settle_time);
 
-  // Plan everything before moving: pre-grasp, approach, lift.
+  // Plan everything before moving: pre-grasp, approach, lift. The yaw of a
+  // grasp of an object symmetric about z_O is free (detection cannot tell
+  // it): the stored one first, then turned by increasing angles, until one
+  // is reachable.
   const Pose X_BW = arm.base_pose().inverse();
   const Pose X_WO = world.ObjectPose(object);
-  const Pose X_WG = X_WO * grasp.X_OG;
-  const double standoff = std::max(grasp.standoff, opt.min_standoff);
-  const Pose X_WP = X_WG * Translation(Eigen::Vector3d(0.0, 0.0, -standoff));
   const Scene& scene = world.scene();
-  result.lift_height =
-      LiftHeight(opt.lift, SwingRadius(scene.objects[object].geometry, grasp.X_OG.translation()),
-                 X_WG.translation().z() - scene.table.height);
-  const Pose X_WL = Translation(Eigen::Vector3d(0.0, 0.0, result.lift_height)) * X_WG;
+  const int yaws = scene.objects[object].symmetry == Symmetry::kContinuousZ ? opt.yaw_samples : 1;
   const IkSolver ik(arm.kinematics(), opt.ik);
   IkOptions tracking = opt.ik;
   tracking.max_restarts = 0;
   const IkSolver tracker(arm.kinematics(), tracking);
-  const IkResult pre = ik.Solve(X_BW * X_WP, arm.positions(), rng);
-  if (!pre.success())
-    return finish(GraspOutcome::kUnreachable, std::string("pre-grasp: ") + ToString(pre.status));
+  const double standoff = std::max(grasp.standoff, opt.min_standoff);
+  Pose X_WG, X_WL;
+  IkResult pre;
   std::vector<JointVector> approach, lift;
-  if (!PlanLine(tracker, X_BW * X_WP, X_BW * X_WG, pre.q, opt, rng, approach, why))
-    return finish(GraspOutcome::kUnreachable, "approach: " + why);
-  if (!PlanLine(tracker, X_BW * X_WG, X_BW * X_WL, approach.back(), opt, rng, lift, why))
-    return finish(GraspOutcome::kUnreachable, "lift: " + why);
+  std::string unreachable;
+  for (int k = 0; k < yaws; ++k) {
+    // 0, +1, -1, +2, -2, ... steps of a full turn / yaws.
+    const int step = (k + 1) / 2 * (k % 2 == 1 ? 1 : -1);
+    result.yaw = 2.0 * M_PI * step / yaws;
+    const Pose X_OG =
+        MakePose(AxisAngle(Eigen::Vector3d::UnitZ(), result.yaw), Eigen::Vector3d::Zero()) *
+        grasp.X_OG;
+    X_WG = X_WO * X_OG;
+    const Pose X_WP = X_WG * Translation(Eigen::Vector3d(0.0, 0.0, -standoff));
+    result.lift_height =
+        LiftHeight(opt.lift, SwingRadius(scene.objects[object].geometry, X_OG.translation()),
+                   X_WG.translation().z() - scene.table.height);
+    X_WL = Translation(Eigen::Vector3d(0.0, 0.0, result.lift_height)) * X_WG;
+    pre = ik.Solve(X_BW * X_WP, arm.positions(), rng);
+    if (!pre.success()) {
+      unreachable = std::string("pre-grasp: ") + ToString(pre.status);
+    } else if (!PlanLine(tracker, X_BW * X_WP, X_BW * X_WG, pre.q, opt, rng, approach, why)) {
+      unreachable = "approach: " + why;
+    } else if (!PlanLine(tracker, X_BW * X_WG, X_BW * X_WL, approach.back(), opt, rng, lift, why)) {
+      unreachable = "lift: " + why;
+    } else {
+      unreachable.clear();
+      break;
+    }
+  }
+  if (!unreachable.empty()) {
+    if (yaws > 1) unreachable += " (at each of " + std::to_string(yaws) + " yaws)";
+    return finish(GraspOutcome::kUnreachable, unreachable);
+  }
 
   // Execute.
   Monitor monitor;

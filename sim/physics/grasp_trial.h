@@ -2,7 +2,8 @@
 // Kinematic execution of one grasp in the simulated world: IK to the
 // pre-grasp pose, a straight approach along z_G, close the fingers at a force
 // limit, lift straight up; then check that the object came up with the
-// gripper. The arm follows joint-space waypoints computed by IK (no
+// gripper (an object symmetric about z at the first reachable yaw of the
+// grasp about its axis). The arm follows joint-space waypoints computed by IK (no
 // reaching dynamics); MuJoCo does the contacts, friction and lifting.
 
 #include <cstdint>
@@ -34,6 +35,9 @@ struct GraspTrialOptions {
   double lifted_fraction = 0.9;  // the gripper must rise by this fraction of the lift height
                                  // and the object slip at most (1 - it) x the lift height
                                  // relative to the pads
+  int yaw_samples = 12;          // yaws about z_O tried for an object symmetric about z (the
+                                 // stored one first, then by increasing turn) until the
+                                 // pre-grasp, approach and lift are reachable (>= 1)
   IkOptions ik;                  // solver for the pre-grasp (restarts) and the waypoints
 
   bool IsValid(std::string* error = nullptr) const;
@@ -60,6 +64,8 @@ struct GraspTrialResult {
                                  // closing: what decides "lifted" with gripper_rise and
                                  // object_on_table
   double origin_rise = 0.0;      // m, rise of the object frame's origin (less when it tilts)
+  double yaw = 0.0;              // rad about z_O the grasp was turned by (0 unless the
+                                 // object is symmetric about z and the stored yaw unreachable)
   double lift_height = 0.0;      // m, the LiftRule's for this grasp
   double tilt = 0.0;             // rad, rotation of the object over the lift
   double gripper_rise = 0.0;     // m, measured tool origin z over the same interval
