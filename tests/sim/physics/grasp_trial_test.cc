@@ -111,6 +111,25 @@ TEST(GraspTrialTest, OutOfReachIsUnreachable) {
   EXPECT_NE(r.reason.find("pre-grasp"), std::string::npos) << r.reason;
 }
 
+// The side grasp from the cup's far side (approach along -x_O, towards the
+// arm): out of reach as stored. The cup declared symmetric about z, the trial
+// turns it about the axis until the arm reaches it, and the cup comes up.
+TEST(GraspTrialTest, ASymmetricObjectsGraspIsTurnedToAReachableYaw) {
+  Grasp far = SideGrasp(0.0);
+  far.X_OG =
+      MakePose(AxisAngle(Eigen::Vector3d::UnitZ(), M_PI), Eigen::Vector3d::Zero()) * far.X_OG;
+  Scene scene = CupScene({0.7, 0.0, 0.75});
+  const GraspTrialResult stored = RunTrial(scene, far);
+  EXPECT_EQ(stored.outcome, GraspOutcome::kUnreachable) << stored.reason;
+  EXPECT_EQ(stored.yaw, 0.0);
+  scene.objects[0].symmetry = Symmetry::kContinuousZ;
+  const GraspTrialResult turned = RunTrial(scene, far);
+  EXPECT_EQ(turned.outcome, GraspOutcome::kLifted) << turned.reason;
+  EXPECT_GT(std::abs(turned.yaw), 0.5 * M_PI) << turned.yaw;
+  // A grasp reachable as stored keeps its yaw.
+  EXPECT_EQ(RunTrial(scene, SideGrasp(0.0)).yaw, 0.0);
+}
+
 // A grasp set of `grasps` (scores best first), each from one placeholder box.
 GraspSet SetOf(std::vector<Grasp> grasps) {
   for (size_t i = 0; i < grasps.size(); ++i) {
