@@ -41,6 +41,9 @@ struct Options {
   double spread_margin = PpfVoteOptions().spread_margin;
   bool spread_alpha = PpfVoteOptions().spread_alpha;
   double scene_sampling_rel = DetectorOptions().scene_sampling_rel;
+  int min_points = ScenePrepOptions().min_points;
+  double reference_fraction = PpfVoteOptions().reference_fraction;
+  int max_references = PpfVoteOptions().max_references;
 };
 
 int Run(const Options& opt) {
@@ -62,6 +65,9 @@ int Run(const Options& opt) {
   bo.detector.vote.spread_margin = opt.spread_margin;
   bo.detector.vote.spread_alpha = opt.spread_alpha;
   bo.detector.scene_sampling_rel = opt.scene_sampling_rel;
+  bo.detector.scene.min_points = opt.min_points;
+  bo.detector.vote.reference_fraction = opt.reference_fraction;
+  bo.detector.vote.max_references = opt.max_references;
   if (opt.quick) {
     bo.noise_levels = {0.0, 1.0, 2.0};
     bo.scenes_per_level = std::min(bo.scenes_per_level, 3);
@@ -141,6 +147,19 @@ const Registrar kReg(
                      "scene voxel step of the perception path (symmetric_upright, open set), x "
                      "the smallest model diameter (0: only the |S| budget)")
           ->check(CLI::Range(0.0, 1.0));
+      app.add_option("--min-points", opt->min_points,
+                     "perception path: a finer scene step when the step leaves fewer surflets "
+                     "(0: off)")
+          ->capture_default_str()
+          ->check(CLI::Range(0, 5000));
+      app.add_option("--reference-fraction", opt->reference_fraction,
+                     "|Rs| / |S|, every detector of ours")
+          ->capture_default_str()
+          ->check(CLI::Range(0.001, 1.0));
+      app.add_option("--max-references", opt->max_references,
+                     "at most this many reference points, every detector of ours (0: no cap)")
+          ->capture_default_str()
+          ->check(CLI::NonNegativeNumber);
       app.add_option("--spread-alpha", opt->spread_alpha,
                      "peaks on the accumulator smoothed over alpha (true/false)");
       return [opt] { return Run(*opt); };

@@ -486,6 +486,7 @@ nlohmann::json PpfBenchJson(const PpfBenchResult& r) {
                   {"sweep_resolution_scale", o.sweep_resolution_scale},
                   {"seed", o.seed},
                   {"reference_fraction", o.detector.vote.reference_fraction},
+                  {"max_references", o.detector.vote.max_references},
                   {"scene_sampling_rel", o.detector.scene_sampling_rel},
                   {"sampling_step_rel", o.build.sampling_step_rel},
                   {"distance_step_rel", o.build.distance_step_rel},

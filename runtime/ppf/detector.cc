@@ -1,9 +1,12 @@
 #include "runtime/ppf/detector.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <sstream>
+#include <thread>
 
 #include "runtime/common/cpu_clock.h"
 #include "runtime/common/error.h"
@@ -71,6 +74,22 @@ double ExtentLowerBound(int n, const PointAt& point) {
   };
   const Eigen::Vector3f a = point(farthest(point(0)));
   return (point(farthest(a)) - a).norm();
+}
+
+// Runs task(k, scratch) for k in [0, n) on up to `threads` threads (this
+// one included), each with a scratch of its own from `scratch`.
+template <typename Task>
+void ForEachOnThreads(int n, int threads, std::vector<DetectorScratch>& scratch, const Task& task) {
+  threads = std::max(1, std::min(threads, n));
+  if (static_cast<int>(scratch.size()) < threads) scratch.resize(threads);
+  std::atomic<int> next{0};
+  const auto work = [&](DetectorScratch& s) {
+    for (int k = next++; k < n; k = next++) task(k, s);
+  };
+  std::vector<std::thread> helpers;
+  for (int t = 1; t < threads; ++t) helpers.emplace_back(work, std::ref(scratch[t]));
+  work(scratch[0]);
+  for (std::thread& h : helpers) h.join();
 }
 
 }  // namespace
@@ -201,27 +220,30 @@ void Detector::DetectModel(int m, const SceneSurflets& scene, DetectorWorkspace&
   ClusterPoses(ws.hypotheses, model.symmetry(), copt, &ws.clusters);
   const auto t2 = ThreadCpuMs();
 
-  // Score every cluster at its vote pose; refine the best few and score again.
-  ws.scored.clear();
-  for (const PoseCluster& c : ws.clusters) {
-    Detection d;
-    d.object = model.name();
-    d.model_index = m;
-    d.X_SO = c.X_SO;
-    d.votes = c.votes;
-    Score(model, m, scene, ws, &d);
-    ws.scored.push_back(d);
-  }
+  // Score every cluster at its vote pose; refine the best few and score
+  // again (the clusters, then the refinements, shared by the vote's threads).
+  const int threads = options_.vote.threads;
+  ws.scored.assign(ws.clusters.size(), Detection{});
+  ForEachOnThreads(static_cast<int>(ws.clusters.size()), threads, ws.scratch,
+                   [&](int k, DetectorScratch& s) {
+                     Detection& d = ws.scored[k];
+                     d.object = model.name();
+                     d.model_index = m;
+                     d.X_SO = ws.clusters[k].X_SO;
+                     d.votes = ws.clusters[k].votes;
+                     Score(model, m, scene, ws.scene_tree, s, &d);
+                   });
   std::stable_sort(ws.scored.begin(), ws.scored.end(),
                    [](const Detection& a, const Detection& b) { return a.score > b.score; });
   const std::size_t kept = options_.refine
                                ? std::min<std::size_t>(ws.scored.size(), options_.clusters_refined)
                                : ws.scored.size();
-  for (std::size_t k = 0; k < kept; ++k) {
-    Detection d = ws.scored[k];
-    if (options_.refine) Refine(model, m, scene, ws, &d);
-    ws.candidates.push_back(d);
+  if (options_.refine) {
+    ForEachOnThreads(static_cast<int>(kept), threads, ws.scratch, [&](int k, DetectorScratch& s) {
+      Refine(model, m, scene, ws.scene_tree, s, &ws.scored[k]);
+    });
   }
+  ws.candidates.insert(ws.candidates.end(), ws.scored.begin(), ws.scored.begin() + kept);
   const auto t3 = ThreadCpuMs();
   result->timings.vote_ms += t1 - t0;
   result->timings.cluster_ms += t2 - t1;
@@ -229,7 +251,7 @@ void Detector::DetectModel(int m, const SceneSurflets& scene, DetectorWorkspace&
 }
 
 void Detector::Refine(const PpfModel& model, int m, const SceneSurflets& scene,
-                      DetectorWorkspace& ws, Detection* d) const {
+                      const KdTree3f& tree, DetectorScratch& s, Detection* d) const {
   const double diameter = model.diameter();
   IcpOptions icp;
   icp.max_iterations = options_.icp_iterations;
@@ -237,23 +259,23 @@ void Detector::Refine(const PpfModel& model, int m, const SceneSurflets& scene,
   icp.final_distance = options_.icp_final_rel * diameter;
   const float search = radii_[m] + static_cast<float>(options_.inlier_distance_rel * diameter);
   const Eigen::Vector3f centre = (d->X_SO * centres_O_[m].cast<double>()).cast<float>();
-  ws.local.clear();
-  ws.scene_tree.Radius(centre, search, &ws.local);
-  const int count = static_cast<int>(ws.local.size());
+  s.local.clear();
+  tree.Radius(centre, search, &s.local);
+  const int count = static_cast<int>(s.local.size());
   const int stride = std::max(1, (count + options_.icp_max_points - 1) / options_.icp_max_points);
   const int used = (count + stride - 1) / stride;
-  ws.icp_points.resize(3, used);
-  ws.icp_normals.resize(3, used);
+  s.icp_points.resize(3, used);
+  s.icp_normals.resize(3, used);
   for (int j = 0; j < used; ++j) {
-    const int i = ws.local[j * stride];
-    ws.icp_points.col(j) = scene.point(i);
-    ws.icp_normals.col(j) = scene.normal(i);
+    const int i = s.local[j * stride];
+    s.icp_points.col(j) = scene.point(i);
+    s.icp_normals.col(j) = scene.normal(i);
   }
-  const IcpResult r = RefinePose(model, ws.icp_points, ws.icp_normals, d->X_SO, icp);
+  const IcpResult r = RefinePose(model, s.icp_points, s.icp_normals, d->X_SO, icp);
   if (!r.failed) {
     d->X_SO = model.symmetry() == Symmetry::kContinuousZ ? CollapseYaw(r.X_SO) : r.X_SO;
     d->refined = true;
-    Score(model, m, scene, ws, d);
+    Score(model, m, scene, tree, s, d);
   }
 }
 
@@ -266,13 +288,14 @@ Detection Detector::Evaluate(int m, const Pose& X_SO, const SceneSurflets& scene
   d.object = model.name();
   d.model_index = m;
   d.X_SO = X_SO;
-  Score(model, m, scene, ws, &d);
-  if (options_.refine) Refine(model, m, scene, ws, &d);
+  if (ws.scratch.empty()) ws.scratch.resize(1);
+  Score(model, m, scene, ws.scene_tree, ws.scratch[0], &d);
+  if (options_.refine) Refine(model, m, scene, ws.scene_tree, ws.scratch[0], &d);
   return d;
 }
 
-void Detector::Score(const PpfModel& model, int m, const SceneSurflets& scene,
-                     DetectorWorkspace& ws, Detection* d) const {
+void Detector::Score(const PpfModel& model, int m, const SceneSurflets& scene, const KdTree3f& tree,
+                     DetectorScratch& s, Detection* d) const {
   const float eps = static_cast<float>(options_.inlier_distance_rel * model.diameter());
   const float eps2 = eps * eps;
   const float min_cos = 0.5f;
@@ -283,12 +306,12 @@ void Detector::Score(const PpfModel& model, int m, const SceneSurflets& scene,
 
   // Fitness: nearby scene surflets lying on the model surface.
   const Eigen::Vector3f centre = R_SO * centres_O_[m] + t_SO;
-  ws.local.clear();
-  ws.scene_tree.Radius(centre, radii_[m] + eps, &ws.local);
-  const std::size_t stride = std::max<std::size_t>(1, ws.local.size() / options_.score_points);
+  s.local.clear();
+  tree.Radius(centre, radii_[m] + eps, &s.local);
+  const std::size_t stride = std::max<std::size_t>(1, s.local.size() / options_.score_points);
   int explained = 0, tested = 0;
-  for (std::size_t k = 0; k < ws.local.size(); k += stride, ++tested) {
-    const int i = ws.local[k];
+  for (std::size_t k = 0; k < s.local.size(); k += stride, ++tested) {
+    const int i = s.local[k];
     const Eigen::Vector3f p_O = R_OS * scene.point(i) + t_OS;
     float d2 = 0;
     if (model.refine_tree().NearestCompatible(p_O, R_OS * scene.normal(i), min_cos, eps2, &d2) >= 0)
@@ -314,7 +337,7 @@ void Detector::Score(const PpfModel& model, int m, const SceneSurflets& scene,
   const float cell = 1.5f * step / distance;  // tangent units
   const int half = static_cast<int>(std::ceil(radii_[m] / (distance - radii_[m]) / cell)) + 2;
   const int side = 2 * half + 1;
-  ws.zbuffer.assign(static_cast<std::size_t>(side) * side, std::numeric_limits<float>::infinity());
+  s.zbuffer.assign(static_cast<std::size_t>(side) * side, std::numeric_limits<float>::infinity());
   const auto pixel = [&](const Eigen::Vector3f& p_S, float* depth) {
     const Eigen::Vector3f a = p_S - view;
     *depth = a.dot(axis);
@@ -326,7 +349,7 @@ void Detector::Score(const PpfModel& model, int m, const SceneSurflets& scene,
   for (Eigen::Index j = 0; j < model.num_surflets(); ++j) {
     float depth = 0;
     const int px = pixel(R_SO * model.points().col(j) + t_SO, &depth);
-    if (px >= 0) ws.zbuffer[px] = std::min(ws.zbuffer[px], depth);
+    if (px >= 0) s.zbuffer[px] = std::min(s.zbuffer[px], depth);
   }
   const float tolerance = std::max(eps, 2.0f * step);
   const Eigen::Index model_stride =
@@ -341,12 +364,12 @@ void Detector::Score(const PpfModel& model, int m, const SceneSurflets& scene,
     if (px < 0) continue;
     float front = std::numeric_limits<float>::infinity();
     for (int dv = -1; dv <= 1; ++dv) {
-      for (int du = -1; du <= 1; ++du) front = std::min(front, ws.zbuffer[px + dv * side + du]);
+      for (int du = -1; du <= 1; ++du) front = std::min(front, s.zbuffer[px + dv * side + du]);
     }
     if (depth > front + tolerance) continue;
     ++visible;
     float d2 = 0;
-    if (ws.scene_tree.NearestCompatible(p_S, n_S, min_cos, eps2, &d2) >= 0) ++confirmed;
+    if (tree.NearestCompatible(p_S, n_S, min_cos, eps2, &d2) >= 0) ++confirmed;
   }
   d->coverage = visible > 0 ? static_cast<double>(confirmed) / visible : 0.0;
   d->score = d->fitness * d->coverage;

@@ -36,9 +36,10 @@ struct DetectorOptions {
   // on its largest point distance) is at most size_gate_rel x the model's
   // diameter + size_gate_margin: a 26 cm plate is not matched against a mug.
   // When no model passes (a cluster of two objects), every model is tried.
-  double size_gate_rel = 1.25;           // 0: every model, whatever the scene's size
-  double size_gate_margin = 0.01;        // metres, for depth noise at the cluster's edges
-  PpfVoteOptions vote;                   // |Rs| = 5% of |S|, peaks, seed
+  double size_gate_rel = 1.25;     // 0: every model, whatever the scene's size
+  double size_gate_margin = 0.01;  // metres, for depth noise at the cluster's edges
+  PpfVoteOptions vote;  // |Rs| = 5% of |S|, peaks, seed; its threads also score and refine
+                        // the clusters (the detections do not depend on them)
   double cluster_translation_rel = 0.1;  // pose clustering gate, x model diameter
   double cluster_rotation = 0.26;        // pose clustering gate, radians (15 deg)
   int clusters_scored = 4;   // best clusters (by votes) per model scored at their vote pose
@@ -93,7 +94,15 @@ struct DetectionResult {
   int models_tried = 0;     // models that passed the size gate
 };
 
-// Every buffer a Detect call needs; reuse one per thread.
+// The buffers of one thread scoring and refining candidates.
+struct DetectorScratch {
+  std::vector<int> local;                    // scene surflets near a candidate
+  std::vector<float> zbuffer;                // coverage: coarse depth image of a candidate
+  Eigen::Matrix3Xf icp_points, icp_normals;  // (3 x icp_max_points at most) ICP's scene points
+};
+
+// Every buffer a Detect call needs; reuse one per calling thread (the
+// helper threads of vote.threads have their own parts in it).
 struct DetectorWorkspace {
   ScenePrepWorkspace prep;
   SceneSurflets scene;
@@ -102,12 +111,10 @@ struct DetectorWorkspace {
   std::vector<PoseCluster> clusters;
   std::vector<Detection> scored;  // one model's clusters, scored at their vote poses
   std::vector<Detection> candidates;
-  std::vector<int> finite;         // the finite input points (size gate)
-  std::vector<int> local;          // scene surflets near a candidate
-  Eigen::Matrix3Xf scene_points;   // (3 x |S|)
-  Eigen::Matrix3Xf scene_normals;  // (3 x |S|)
-  std::vector<float> zbuffer;      // coverage: coarse depth image of a candidate
-  Eigen::Matrix3Xf icp_points, icp_normals;
+  std::vector<int> finite;               // the finite input points (size gate)
+  Eigen::Matrix3Xf scene_points;         // (3 x |S|)
+  Eigen::Matrix3Xf scene_normals;        // (3 x |S|)
+  std::vector<DetectorScratch> scratch;  // (threads) scoring and refinement buffers
   KdTree3f scene_tree;
 };
 
@@ -145,12 +152,14 @@ class Detector {
                    DetectionResult* result) const;
   // True when the centre of candidate `c` is within the suppression gate of a kept detection's.
   bool OverlapsKept(const Detection& c, const std::vector<Detection>& kept) const;
-  void Score(const PpfModel& model, int m, const SceneSurflets& scene, DetectorWorkspace& ws,
-             Detection* d) const;
+  // Scores d->X_SO against `scene` (whose k-d tree is `tree`); thread-safe
+  // with a scratch per thread.
+  void Score(const PpfModel& model, int m, const SceneSurflets& scene, const KdTree3f& tree,
+             DetectorScratch& s, Detection* d) const;
   // Point-to-plane ICP from d->X_SO on the scene surflets near it; on
   // convergence (or the iteration limit) the pose is replaced and scored again.
-  void Refine(const PpfModel& model, int m, const SceneSurflets& scene, DetectorWorkspace& ws,
-              Detection* d) const;
+  void Refine(const PpfModel& model, int m, const SceneSurflets& scene, const KdTree3f& tree,
+              DetectorScratch& s, Detection* d) const;
 
   std::vector<std::shared_ptr<const PpfModel>> models_;
   DetectorOptions options_;

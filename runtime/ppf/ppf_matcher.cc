@@ -18,6 +18,9 @@ bool PpfVoteOptions::IsValid(std::string* error) const {
     why << "reference_fraction must be in (0, 1], got " << reference_fraction;
   } else if (min_references < 1) {
     why << "min_references must be >= 1, got " << min_references;
+  } else if (max_references != 0 && max_references < min_references) {
+    why << "max_references must be 0 or >= min_references = " << min_references << ", got "
+        << max_references;
   } else if (peaks_per_reference < 1 || peaks_per_reference > 16) {
     why << "peaks_per_reference must be in [1, 16], got " << peaks_per_reference;
   } else if (!(peak_ratio > 0) || peak_ratio > 1) {
@@ -270,8 +273,9 @@ PpfVoteStats VotePoses(const PpfModel& model, const SceneSurflets& scene,
   const Grid g = SortIntoGrid(scene, range, ws);
 
   // Reference points: a seeded random subset of the sorted positions.
-  const int wanted = std::max(options.min_references,
-                              static_cast<int>(std::lround(options.reference_fraction * n)));
+  int wanted = std::max(options.min_references,
+                        static_cast<int>(std::lround(options.reference_fraction * n)));
+  if (options.max_references > 0) wanted = std::min(wanted, options.max_references);
   const int num_refs = std::min(n, wanted);
   ws.references.resize(n);
   for (int i = 0; i < n; ++i) ws.references[i] = i;

@@ -25,6 +25,9 @@ namespace kg {
 struct PpfVoteOptions {
   double reference_fraction = 0.05;  // |Rs| / |S| (the paper: 5%)
   int min_references = 20;           // but at least this many (all points when |S| is smaller)
+  int max_references = 175;          // and at most this many (0: no cap): beyond |S| = 3500 the
+                                     // votes of more references bought no recognition in `kgrasp
+                                     // bench ppf` (1x-3x noise, |S| = 5000 sweep) and cost time
   int peaks_per_reference = 1;       // hypotheses per reference point (1: Drost's single peak)
   double peak_ratio = 0.8;           // further peaks must reach this fraction of the best one
   std::uint32_t seed = 1;            // choice of the reference points

@@ -123,6 +123,7 @@ TEST_F(PpfDetection, PrunedModelGivesTheSamePeakPosesAsTheFullOne) {
   const SceneSurflets scene = View(*frustum_, X_SO, 3);
   PpfVoteOptions vo;
   vo.reference_fraction = 0.1;
+  vo.max_references = 0;  // the fraction, however large the scene
   PpfVoteWorkspace ws;
   std::vector<PoseHypothesis> pruned, full;
   const PpfVoteStats sp = VotePoses(*pruned_, scene, vo, ws, &pruned);
@@ -154,6 +155,7 @@ TEST_F(PpfDetection, FindsSeveralInstancesOfSeveralModels) {
   Append(&scene, View(*prism_, C, 3));
   DetectorOptions opt;
   opt.vote.reference_fraction = 0.1;
+  opt.vote.max_references = 0;  // the fraction, however large the scene
   opt.clusters_scored = 8;
   opt.clusters_refined = 8;
   const Detector det({pruned_, prism_model_}, opt);
@@ -191,6 +193,37 @@ TEST_P(PpfDetectionAtLevel, DetectionsEqualTheScalarOnesBitForBit) {
   EXPECT_EQ(r.vote.pairs, expected.vote.pairs);
   EXPECT_EQ(r.vote.hits, expected.vote.hits);
   EXPECT_EQ(r.vote.matches, expected.vote.matches);
+  ASSERT_GE(expected.detections.size(), 2u);
+  ASSERT_EQ(r.detections.size(), expected.detections.size());
+  for (std::size_t k = 0; k < r.detections.size(); ++k) {
+    const Detection& a = r.detections[k];
+    const Detection& b = expected.detections[k];
+    EXPECT_EQ(a.model_index, b.model_index) << k;
+    EXPECT_EQ(std::memcmp(a.X_SO.matrix().data(), b.X_SO.matrix().data(), 16 * sizeof(double)), 0)
+        << k;
+    EXPECT_EQ(a.score, b.score) << k;
+    EXPECT_EQ(a.votes, b.votes) << k;
+    EXPECT_EQ(a.refined, b.refined) << k;
+  }
+}
+
+// The vote's threads also score and refine the clusters: the detections
+// on three threads are the one-thread ones, bit for bit.
+TEST_F(PpfDetection, DetectionsDoNotDependOnTheThreads) {
+  SceneSurflets scene =
+      View(*frustum_, ObjectPose(0.3, 0.3, Eigen::Vector3d(-0.15, 0.02, 0.65)), 1, 3000);
+  Append(&scene,
+         View(*prism_,
+              MakePose(AxisAngle(Eigen::Vector3d(1, 2, 3), 1.1), Eigen::Vector3d(0.15, 0.0, 0.62)),
+              3, 3000));
+  DetectorOptions opt;
+  opt.clusters_scored = 6;
+  opt.clusters_refined = 3;
+  DetectorWorkspace ws;
+  const DetectionResult expected = Detector({pruned_, prism_model_}, opt).Detect(scene, ws);
+  opt.vote.threads = 3;
+  DetectorWorkspace ws3;
+  const DetectionResult r = Detector({pruned_, prism_model_}, opt).Detect(scene, ws3);
   ASSERT_GE(expected.detections.size(), 2u);
   ASSERT_EQ(r.detections.size(), expected.detections.size());
   for (std::size_t k = 0; k < r.detections.size(); ++k) {

@@ -127,6 +127,7 @@ TEST_P(PpfMatcherAtLevel, VotesEqualTheBruteForceVoter) {
       SCOPED_TRACE(::testing::Message() << ToString(model->mode()) << " scene " << seed);
       PpfVoteOptions vo;
       vo.reference_fraction = 1.0;
+      vo.max_references = 0;  // the fraction, however large the scene
       vo.simd = GetParam();
       PpfVoteWorkspace ws;
       std::vector<PoseHypothesis> hyps;
@@ -158,6 +159,7 @@ TEST_P(PpfMatcherAtLevel, SpreadVotesEqualTheBruteForceVoter) {
       SCOPED_TRACE(::testing::Message() << ToString(model->mode()) << " scene " << seed);
       PpfVoteOptions vo;
       vo.reference_fraction = 1.0;
+      vo.max_references = 0;  // the fraction, however large the scene
       vo.simd = GetParam();
       PpfVoteWorkspace ws;
       std::vector<PoseHypothesis> plain, hyps;
@@ -196,6 +198,7 @@ TEST_P(PpfMatcherAtLevel, HypothesesEqualTheScalarOnesBitForBit) {
       SCOPED_TRACE(::testing::Message() << ToString(model->mode()) << " scene " << seed);
       PpfVoteOptions vo;
       vo.reference_fraction = 0.3;
+      vo.max_references = 0;  // the fraction, however large the scene
       vo.peaks_per_reference = 3;
       vo.peak_ratio = 0.5;
       vo.seed = static_cast<std::uint32_t>(7 + seed);
@@ -230,6 +233,7 @@ TEST_P(PpfMatcherAtLevel, ThreadsGiveTheOneThreadHypotheses) {
     SCOPED_TRACE(::testing::Message() << "scene " << seed);
     PpfVoteOptions vo;
     vo.reference_fraction = 0.3;
+    vo.max_references = 0;  // the fraction, however large the scene
     vo.peaks_per_reference = 2;
     vo.simd = GetParam();
     PpfVoteWorkspace ws;
