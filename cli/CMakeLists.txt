@@ -26,8 +26,8 @@ kg_add_cli(kgrasp-learn
           cmd_demos_clean.cc cmd_cds_rollout.cc cmd_ds_evaluate.cc cmd_ds_rollout.cc
   DEPS kg::seds kg::lpvds kg::cds kg::demos_io kg::dynamics kg::bundle kg::common)
 kg_add_cli(kgrasp-sim
-  SOURCES helper_main.cc cmd_sim_scene.cc cmd_sim_grasp.cc cmd_run.cc
-  DEPS kg::bench_experiment kg::bench_sim kg::sim_episode kg::sim_physics kg::sim_camera kg::sim_scene
+  SOURCES helper_main.cc cmd_sim_scene.cc cmd_sim_grasp.cc cmd_run.cc cmd_view.cc
+  DEPS kg::view kg::perception kg::bench_experiment kg::bench_sim kg::sim_episode kg::sim_physics kg::sim_camera kg::sim_scene
        kg::pipeline kg::arm kg::grasp kg::bundle kg::cloud_io kg::common nlohmann_json::nlohmann_json)
 kg_add_cli(kgrasp-bench
   SOURCES helper_main.cc cmd_experiment.cc cmd_bench_ppf.cc cmd_bench_lasa.cc cmd_bench_cds.cc

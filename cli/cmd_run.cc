@@ -1,9 +1,10 @@
 // kgrasp run --scene FILE | --random [--seed S] [--objects mug,wine_glass]
-//   [--bundles DIR] [--png DIR] [--push] [--reach cds|line]
+//   [--bundles DIR] [--png DIR] [--html F] [--push] [--reach cds|line]
 // One simulated grasping episode: every stage logged with its timing, the
 // outcome checked against the simulation's ground truth, and optionally two
 // pictures (bench/experiment/episode_figures.h): the camera view with the
-// detection overlay, and the trajectory.
+// detection overlay, and the trajectory; and optionally a 3-D page of it
+// (view/episode_view.h).
 
 #include <cmath>
 #include <cstdio>
@@ -22,6 +23,7 @@
 #include "runtime/pipeline/reach_generator.h"
 #include "sim/scene/scene_geometry.h"
 #include "sim/scene/scene_io.h"
+#include "view/episode_view.h"
 
 namespace kg::cli {
 namespace {
@@ -34,6 +36,7 @@ struct Options {
   std::string bundles = "out/bundles";
   std::string reach = "cds";
   std::string png;
+  std::string html;
   bool push = false;
 };
 
@@ -48,6 +51,7 @@ int Run(const Options& opt) {
         library, KukaLwr4(ex.episode.world.gripper.X_GF().inverse()), X_WB,
         ex.episode.world.gripper, MakeReachGenerator(opt.reach));
   };
+  if (!opt.html.empty()) CheckOutputFolder(opt.html);
   std::unique_ptr<GraspPipeline> pipeline = make_pipeline(ex.scene.X_WB);
   if (opt.random) {
     for (const std::string& name : opt.objects) {
@@ -100,6 +104,12 @@ int Run(const Options& opt) {
                         EpisodeTrajectoryFigure(r).EncodePng());
     std::cout << "wrote " << opt.png << "/camera.png and " << opt.png << "/trajectory.png\n";
   }
+  if (!opt.html.empty()) {
+    WriteFileAtomically(opt.html, view::ViewEpisode(scene, library, r,
+                                                    "kgrasp run: seed " + std::to_string(opt.seed))
+                                      .Html());
+    std::cout << "wrote " << opt.html << "\n";
+  }
   return r.success ? 0 : 4;
 }
 
@@ -118,6 +128,8 @@ const Registrar kReg("run", TopLevelDescription("run"), [](CLI::App& app) -> Run
   app.add_option("--bundles", opt->bundles, "folder of model bundles (all are loaded)")
       ->capture_default_str();
   app.add_option("--png", opt->png, "folder for camera.png and trajectory.png");
+  app.add_option("--html", opt->html,
+                 "3-D page of the episode (scene, tool path and reference, chosen grasp, stages)");
   app.add_flag("--push", opt->push, "push the arm mid-reach");
   return [opt] { return Run(*opt); };
 });

@@ -29,6 +29,9 @@ const std::vector<TopLevelCommand>& TopLevelCommands() {
        "every stage "
        "with its timing; optionally write the camera view and the trajectory as PNG"},
       {"sim", "kgrasp-sim", "Simulated hardware: camera, arm, gripper, MuJoCo world"},
+      {"view", "kgrasp-sim",
+       "Write a self-contained 3-D HTML page (three.js, opens offline) of a bundle or of a cloud "
+       "with its detections"},
   };
   return kCommands;
 }

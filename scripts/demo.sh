@@ -18,7 +18,8 @@ done
 "$kgrasp" bundle inspect "$out/bundles/mug.h5"
 
 echo "== one episode, with pictures in $out/demo"
-"$kgrasp" run --random --seed 1 --objects mug --bundles "$out/bundles" --png "$out/demo"
+"$kgrasp" run --random --seed 1 --objects mug --bundles "$out/bundles" --png "$out/demo" \
+  --html "$out/demo/episode.html"
 
 echo "== experiment: 20 episodes on mug and wine glass, camera noise on"
 "$kgrasp" experiment --objects mug,wine_glass --trials 20 --seed 1 --bundles "$out/bundles" \

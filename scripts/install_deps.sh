@@ -10,7 +10,10 @@ packages=(
   libcli11-dev nlohmann-json3-dev libgtest-dev libgmock-dev libbenchmark-dev
   libmujoco-dev libembree-dev liborocos-kdl-dev libcairo2-dev libpng-dev
   libopencv-contrib-dev libcgal-dev clang-format clang libclang-rt-14-dev
+  nodejs chromium
 )
+# npm: Debian's package, unless node came with its own (NodeSource's nodejs).
+command -v npm >/dev/null || packages+=(npm)
 
 missing=()
 for p in "${packages[@]}"; do
@@ -20,6 +23,7 @@ for p in "${packages[@]}"; do
 done
 
 if [ ${#missing[@]} -eq 0 ]; then
+  "$(dirname "$0")/install_js_deps.sh"
   exit 0
 fi
 
@@ -29,3 +33,4 @@ if [ "$(id -u)" -ne 0 ]; then sudo_cmd=(sudo); fi
 export DEBIAN_FRONTEND=noninteractive
 "${sudo_cmd[@]}" apt-get update -qq
 "${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}"
+"$(dirname "$0")/install_js_deps.sh"

@@ -1,7 +1,7 @@
 # Fails when a C++ file of the tree differs from what the committed
 # .clang-format makes of it. Run by ctest (tests/format/CMakeLists.txt):
 #   cmake -DSOURCE_DIR=<root> -DCLANG_FORMAT=<exe> -P check_format.cmake
-set(_folders bench cli grasp_db learn models runtime sim tests viz)
+set(_folders bench cli grasp_db learn models runtime sim tests view viz)
 set(_files "")
 foreach(_f ${_folders})
   file(GLOB_RECURSE _found ${SOURCE_DIR}/${_f}/*.h ${SOURCE_DIR}/${_f}/*.cc)

@@ -35,16 +35,18 @@ const std::map<std::string, std::set<std::string>> kAllowed = {
     {"grasp_db", {"grasp_db", "runtime", "viz"}},
     {"learn", {"learn", "runtime", "grasp_db", "models", "viz"}},
     {"sim", {"sim", "runtime"}},
+    {"view", {"view", "runtime", "sim"}},
     {"bench", {"bench", "runtime", "sim", "learn", "grasp_db", "models", "viz"}},
-    {"cli", {"cli", "runtime", "sim", "bench", "learn", "grasp_db", "models", "viz"}},
-    {"tests", {"tests", "cli", "runtime", "sim", "bench", "learn", "grasp_db", "models", "viz"}},
+    {"cli", {"cli", "runtime", "sim", "bench", "learn", "grasp_db", "models", "viz", "view"}},
+    {"tests",
+     {"tests", "cli", "runtime", "sim", "bench", "learn", "grasp_db", "models", "viz", "view"}},
 };
 
 // Libraries no runtime target may link, directly or through another target.
 const std::vector<std::string> kForbiddenInRuntime = {
     "NLopt::nlopt",     "Ceres::ceres",  "mujoco::mujoco", "embree", "assimp::assimp",
     "PkgConfig::CAIRO", "kg_opencv_ppf", "kg_pcl_io",      "pcl_io", "fcl",
-    "kg_viz",           "kg_raycast"};
+    "kg_viz",           "kg_raycast",    "kg_view"};
 
 struct Include {
   std::string file;  // relative to the source root
