@@ -19,7 +19,7 @@ namespace kg::view {
 
 struct DetectionViewOptions {
   CloudDetectionOptions detection;  // as `kgrasp detect` takes them (units, viewpoint, table)
-  int max_points = 150000;          // cloud points written into the page (evenly strided), >= 1
+  int max_points = 100000;          // cloud points written into the page (evenly strided), >= 1
   bool IsValid(std::string* error) const;
 };
 

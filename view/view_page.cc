@@ -44,11 +44,20 @@ std::vector<float> Flatten(const Eigen::Matrix3Xd& m) {
   return out;
 }
 
-// Text that may sit inside a <script> element (no "</") or an HTML element.
-std::string ScriptSafe(std::string text) {
-  for (std::size_t at = text.find("</"); at != std::string::npos; at = text.find("</", at + 2))
-    text.replace(at, 2, "<\\/");
-  return text;
+// JSON that may sit inside a <script> element: every '<' (it can only be in
+// a string) as the escape \u003c, so no "</script" or "<!--" ends or
+// changes the element.
+std::string ScriptSafe(const std::string& json) {
+  std::string out;
+  out.reserve(json.size());
+  for (const char c : json) {
+    if (c == '<') {
+      out += "\\u003c";
+    } else {
+      out += c;
+    }
+  }
+  return out;
 }
 
 std::string EscapeHtml(const std::string& text) {

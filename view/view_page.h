@@ -70,7 +70,7 @@ class ViewPage {
   // A square of side `size_m` centred at p_W with unit normal n_W, half
   // transparent, with a grid.
   void AddPlane(const Eigen::Vector3d& n_W, const Eigen::Vector3d& p_W, double size_m, Rgb color,
-                double opacity = 0.25);
+                double opacity = 0.15);
   // An arrow from p_W along d_W, `length_m` long.
   void AddArrow(const Eigen::Vector3d& p_W, const Eigen::Vector3d& d_W, double length_m, Rgb color);
   // The WSG 50 at each grasp (grasps in frame F, best first as a GraspSet

@@ -98,6 +98,7 @@ std::map<std::string, InputCase> InputCases(const fs::path& dir) {
       {"run", {"run --random --bundles " + none, none}},
       {"sim grasp", {"sim grasp --scene " + none + "/s.json --object mug --all", none + "/s.json"}},
       {"sim scene", {"sim scene --scene " + none + "/s.json", none + "/s.json"}},
+      {"view", {"view " + h5 + " -o " + (dir / "v.html").string(), h5}},
   };
 }
 
@@ -147,6 +148,7 @@ TEST_F(ExitCodesCli, AValueTheCommandDoesNotAcceptIsAUsageError) {
            "detect --bundles . --cloud c.pcd --viewpoint 1,2",  // malformed value
            "bench openset --json j.json --min-score 2",         // out of range
            "graspdb build -o " + out,                           // missing source
+           "view --cloud c.pcd -o " + out,                      // --cloud without --bundles
        }) {
     const CliResult r = RunCli(args, *dir_);
     EXPECT_EQ(r.exit_code, 2) << "kgrasp " << args << ": " << r.err;

@@ -160,6 +160,9 @@ TEST_F(ViewBrowser, RendersAnEpisodePage) {
     r.pipeline.trajectory.push_back(s);
   }
   SelectedGrasp g;
+  g.q_pregrasp.setZero();
+  g.q_grasp.setZero();
+  g.q_lift.setZero();
   g.X_WG = MakePose(Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitY()).toRotationMatrix(), goal);
   g.X_WP = g.X_WG * Translation(Eigen::Vector3d(0, 0, -0.1));
   g.X_WL = Translation(Eigen::Vector3d(0, 0, 0.1)) * g.X_WG;
@@ -173,6 +176,27 @@ TEST_F(ViewBrowser, RendersAnEpisodePage) {
   const fs::path page = *dir_ / "episode.html";
   WriteFileAtomically(page, view::ViewEpisode(scene, ModelLibrary(), r, "episode").Html());
   ExpectRendered(page, 0.05);
+}
+
+// The commands on the shipped mug: `kgrasp bundle build`, then
+// `kgrasp view mug.h5` and `kgrasp run --random --seed 1 --html` (about 20 s
+// of building and simulating before the browser).
+TEST_F(ViewBrowser, RendersTheMugBundleAndItsEpisodeFromTheCli) {
+  const fs::path bundles = *dir_ / "mug_bundles";
+  fs::create_directory(bundles);
+  const std::string mug = (bundles / "mug.h5").string();
+  testing::CliResult r =
+      testing::RunCli("bundle build --object mug --demos " +
+                          (testing::SourceDir() / "demos").string() + " -o " + mug,
+                      *dir_);
+  ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
+  ExpectViewRendered(mug, "mug", 0.05);
+  const fs::path episode = *dir_ / "mug_episode.html";
+  r = testing::RunCli("run --random --seed 1 --objects mug --bundles " + bundles.string() +
+                          " --html " + episode.string(),
+                      *dir_);
+  ASSERT_TRUE(fs::exists(episode)) << r.out << r.err;
+  ExpectRendered(episode, 0.05);
 }
 
 }  // namespace

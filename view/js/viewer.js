@@ -169,7 +169,8 @@ function makeGrasps(item) {
   const scores = decode(item.scores, Float32Array);
   const n = scores.length;
   const box = (half) => new THREE.BoxGeometry(2 * half[0], 2 * half[1], 2 * half[2]);
-  const material = new THREE.MeshStandardMaterial({roughness: 0.6});
+  const material = new THREE.MeshStandardMaterial(
+      {roughness: 0.6, transparent: true, opacity: 0.7, depthWrite: false});
   const parts = [
     {geometry: box(item.palm.half), x: () => item.palm.center[0], z: item.palm.center[2]},
     {geometry: box(item.finger.half), x: (w) => -0.5 * w - item.finger.half[0], z: item.finger.z},
@@ -240,7 +241,9 @@ function addPanel(data, groups, graspGroup) {
     label.appendChild(document.createTextNode(' ' + spec.name));
     panel.appendChild(label);
   }
-  if (graspGroup) addGraspSlider(panel, graspGroup.userData.grasps);
+  if (graspGroup && graspGroup.userData.grasps.n > 1) {
+    addGraspSlider(panel, graspGroup.userData.grasps);
+  }
 }
 
 function addGraspSlider(panel, g) {
