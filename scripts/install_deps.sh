@@ -18,7 +18,10 @@ packages=(
   ros-std-msgs ros-geometry-msgs ros-sensor-msgs ros-trajectory-msgs ros-visualization-msgs
   ros-actionlib-msgs ros-message-generation python3-genmsg python3-gencpp catkin
   python3-rosmaster python3-roslaunch python3-rostest python3-rosbag python3-rostopic
+  nodejs chromium
 )
+# npm: Debian's package, unless node came with its own (NodeSource's nodejs).
+command -v npm >/dev/null || packages+=(npm)
 
 missing=()
 for p in "${packages[@]}"; do
@@ -28,6 +31,7 @@ for p in "${packages[@]}"; do
 done
 
 if [ ${#missing[@]} -eq 0 ]; then
+  "$(dirname "$0")/install_js_deps.sh"
   exit 0
 fi
 
@@ -37,3 +41,4 @@ if [ "$(id -u)" -ne 0 ]; then sudo_cmd=(sudo); fi
 export DEBIAN_FRONTEND=noninteractive
 "${sudo_cmd[@]}" apt-get update -qq
 "${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}"
+"$(dirname "$0")/install_js_deps.sh"
