@@ -17,6 +17,19 @@
 namespace kg {
 namespace {
 
+// AddressSanitizer replaces glibc's malloc, whose policy the heap sets.
+#if defined(__SANITIZE_ADDRESS__)
+constexpr bool kGlibcMalloc = false;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+constexpr bool kGlibcMalloc = false;
+#else
+constexpr bool kGlibcMalloc = true;
+#endif
+#else
+constexpr bool kGlibcMalloc = true;
+#endif
+
 bool TransparentHugePagesOff() {
   std::ifstream in("/sys/kernel/mm/transparent_hugepage/enabled");
   std::string text;
@@ -40,6 +53,7 @@ int ThpEligible(std::uintptr_t address) {
 }
 
 TEST(HugePageHeap, LargeBlocksComeFromTheAdvisedRange) {
+  if (!kGlibcMalloc) GTEST_SKIP() << "AddressSanitizer replaces glibc's allocator";
   if (TransparentHugePagesOff()) GTEST_SKIP() << "transparent huge pages are off on this machine";
   const HugePageHeap heap = ReserveHugePageHeap(std::size_t{16} << 20);
   ASSERT_GE(heap.advised_bytes(), std::size_t{12} << 20);
@@ -54,6 +68,7 @@ TEST(HugePageHeap, LargeBlocksComeFromTheAdvisedRange) {
 }
 
 TEST(HugePageHeap, ReusesAFreedBlock) {
+  if (!kGlibcMalloc) GTEST_SKIP() << "AddressSanitizer replaces glibc's allocator";
   ReserveHugePageHeap(std::size_t{8} << 20);
   const std::uintptr_t first =
       reinterpret_cast<std::uintptr_t>(std::vector<char>(std::size_t{3} << 20).data());
