@@ -155,7 +155,8 @@ std::int64_t CycleLength(const Mesh& m, Mesh::Halfedge_index h) {
   return n;
 }
 
-TriangleMesh Wrap(const TriangleMesh& input, double alpha, double offset) {
+TriangleMesh Wrap(const TriangleMesh& input, const std::string& label, double alpha,
+                  double offset) {
   std::vector<Point> points;
   points.reserve(static_cast<size_t>(input.num_vertices()));
   for (Eigen::Index v = 0; v < input.num_vertices(); ++v)
@@ -167,6 +168,9 @@ TriangleMesh Wrap(const TriangleMesh& input, double alpha, double offset) {
                                           static_cast<size_t>(input.faces(2, f))};
     if (t[0] != t[1] && t[1] != t[2] && t[0] != t[2]) faces.push_back(t);
   }
+  // CGAL's wrap crashes on an empty soup (found by mesh_fuzzer).
+  if (faces.empty())
+    throw InputError(label + ": no face has three distinct corners; there is no surface to wrap");
   Mesh wrap;
   CGAL::alpha_wrap_3(points, faces, alpha, offset, wrap);
   return ToTriangleMesh(wrap);
@@ -329,7 +333,7 @@ RepairedMesh RepairMesh(const TriangleMesh& mesh, const std::string& label,
     r.wrapped = true;
     r.wrap_alpha = options.wrap_alpha_rel * diagonal;
     r.wrap_offset = options.wrap_offset_rel * diagonal;
-    out.mesh = Wrap(mesh, r.wrap_alpha, r.wrap_offset);
+    out.mesh = Wrap(mesh, label, r.wrap_alpha, r.wrap_offset);
   }
   r.after = AnalyzeTopology(out.mesh);
   if (!r.after.watertight() || !(SignedVolume(out.mesh) > 0.0)) {

@@ -172,6 +172,24 @@ TEST(MeshRepair, AMeshThatRepairEmptiesIsWrappedNotOriented) {
   EXPECT_TRUE(r.report.after.watertight());
 }
 
+// Found by the mesh_fuzzer campaign: faces that all repeat a corner left
+// CGAL's wrap an empty soup, and it crashed.
+TEST(MeshRepair, FacesWithoutThreeDistinctCornersAreAnInputError) {
+  TriangleMesh slivers;
+  slivers.vertices.resize(3, 3);
+  slivers.vertices << 0, 0.06, 0, 0, 0, 0.06, 0, 0, 0;
+  AddFace(&slivers, 0, 0, 1);
+  AddFace(&slivers, 1, 2, 2);
+  try {
+    RepairMesh(slivers, "slivers.obj");
+    FAIL() << "expected an InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("slivers.obj: no face has three distinct corners"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
 TEST(MeshRepair, RejectsBadOptions) {
   MeshRepairOptions o;
   o.wrap_offset_rel = o.wrap_alpha_rel;
