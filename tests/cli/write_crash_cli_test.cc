@@ -8,6 +8,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <string>
@@ -71,7 +72,11 @@ TEST(WriteCrashCli, ABundleSurvivesAKilledOrLimitedRebuild) {
   ASSERT_GT(good.size(), 100000u);
 
   // The file-size limit: the write fails with EFBIG, reported, cleaned up.
+  const auto t1 = std::chrono::steady_clock::now();
   EXPECT_EQ(Wait(Start(build, log, 64 * 1024)), 1) << ReadFileBytes(log);
+  // It ran up to the write: the shorter of the two runs bounds a build's time
+  // on a machine whose load changes.
+  const auto shortest = std::min(build_time, std::chrono::steady_clock::now() - t1);
   EXPECT_NE(ReadFileBytes(log).find(bundle.string()), std::string::npos) << ReadFileBytes(log);
   EXPECT_TRUE(ReadFileBytes(bundle) == good);
   EXPECT_TRUE(Temporaries(dir).empty());
@@ -79,7 +84,7 @@ TEST(WriteCrashCli, ABundleSurvivesAKilledOrLimitedRebuild) {
   // SIGKILL while it builds and writes: the old bundle stays; the temporary
   // the killed process left is removed by the next write.
   const pid_t pid = Start(build, log, 0);
-  std::this_thread::sleep_for(build_time * 3 / 4);
+  std::this_thread::sleep_for(shortest / 2);
   ::kill(pid, SIGKILL);
   EXPECT_EQ(Wait(pid), 128 + SIGKILL) << "finished before the kill";
   EXPECT_TRUE(ReadFileBytes(bundle) == good);
