@@ -79,6 +79,21 @@ std::shared_ptr<const PpfModel> PpfDetection::pruned_, PpfDetection::full_,
 // Noiseless scenes: the vote pose is exact up to the discretisation (half
 // an alpha bin of rotation, a distance step of translation), the refined
 // pose exact up to the surface sampling.
+// The same detections, bit for bit, in the same order.
+void ExpectSameDetections(const DetectionResult& r, const DetectionResult& expected) {
+  ASSERT_EQ(r.detections.size(), expected.detections.size());
+  for (std::size_t k = 0; k < r.detections.size(); ++k) {
+    const Detection& a = r.detections[k];
+    const Detection& b = expected.detections[k];
+    EXPECT_EQ(a.model_index, b.model_index) << k;
+    EXPECT_EQ(std::memcmp(a.X_SO.matrix().data(), b.X_SO.matrix().data(), 16 * sizeof(double)), 0)
+        << k;
+    EXPECT_EQ(a.score, b.score) << k;
+    EXPECT_EQ(a.votes, b.votes) << k;
+    EXPECT_EQ(a.refined, b.refined) << k;
+  }
+}
+
 TEST_F(PpfDetection, RecoversKnownPosesOnNoiselessScenes) {
   for (const auto& model : {pruned_, full_, prism_model_}) {
     const bool symmetric = model->symmetry() == Symmetry::kContinuousZ;
@@ -194,17 +209,7 @@ TEST_P(PpfDetectionAtLevel, DetectionsEqualTheScalarOnesBitForBit) {
   EXPECT_EQ(r.vote.hits, expected.vote.hits);
   EXPECT_EQ(r.vote.matches, expected.vote.matches);
   ASSERT_GE(expected.detections.size(), 2u);
-  ASSERT_EQ(r.detections.size(), expected.detections.size());
-  for (std::size_t k = 0; k < r.detections.size(); ++k) {
-    const Detection& a = r.detections[k];
-    const Detection& b = expected.detections[k];
-    EXPECT_EQ(a.model_index, b.model_index) << k;
-    EXPECT_EQ(std::memcmp(a.X_SO.matrix().data(), b.X_SO.matrix().data(), 16 * sizeof(double)), 0)
-        << k;
-    EXPECT_EQ(a.score, b.score) << k;
-    EXPECT_EQ(a.votes, b.votes) << k;
-    EXPECT_EQ(a.refined, b.refined) << k;
-  }
+  ExpectSameDetections(r, expected);
 }
 
 // The vote's threads also score and refine the clusters: the detections
@@ -225,17 +230,7 @@ TEST_F(PpfDetection, DetectionsDoNotDependOnTheThreads) {
   DetectorWorkspace ws3;
   const DetectionResult r = Detector({pruned_, prism_model_}, opt).Detect(scene, ws3);
   ASSERT_GE(expected.detections.size(), 2u);
-  ASSERT_EQ(r.detections.size(), expected.detections.size());
-  for (std::size_t k = 0; k < r.detections.size(); ++k) {
-    const Detection& a = r.detections[k];
-    const Detection& b = expected.detections[k];
-    EXPECT_EQ(a.model_index, b.model_index) << k;
-    EXPECT_EQ(std::memcmp(a.X_SO.matrix().data(), b.X_SO.matrix().data(), 16 * sizeof(double)), 0)
-        << k;
-    EXPECT_EQ(a.score, b.score) << k;
-    EXPECT_EQ(a.votes, b.votes) << k;
-    EXPECT_EQ(a.refined, b.refined) << k;
-  }
+  ExpectSameDetections(r, expected);
 }
 
 INSTANTIATE_TEST_SUITE_P(Levels, PpfDetectionAtLevel, testing::AllPpfSimdLevels(),
